@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(robossis
+  VERSION 0.1.0
+  DESCRIPTION "Simulation of robot-assisted femur fracture surgery: Robossis 3-RRPS robot, Sigma.7 haptic leader, OBB/SAT bone contact"
+  LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakeDependentOption)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(RobossisWarnings)
+include(RobossisSubdirs)
+
+option(ROBOSSIS_BUILD_TESTS "Build the C++ tests (and register the Python tests)" ${PROJECT_IS_TOP_LEVEL})
+option(ROBOSSIS_BUILD_BENCHMARKS "Build the Google Benchmark programs into <build>/benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(ROBOSSIS_BUILD_EXAMPLES "Build the example programs (the main demo among them)" ${PROJECT_IS_TOP_LEVEL})
+option(ROBOSSIS_BUILD_PYTHON "Build the Python bindings (needs pybind11 and Python 3 with numpy)" ${PROJECT_IS_TOP_LEVEL})
+option(ROBOSSIS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI turns this on)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# No -march=native anywhere: code that shares objects with Debian's libfcl must keep its ABI (see docs/).
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/robossis/version.hpp" @ONLY)
+
+# robossis::core: every header-only part (math, contact, kinematics). Eigen only.
+add_library(robossis_core INTERFACE)
+add_library(robossis::core ALIAS robossis_core)
+set_target_properties(robossis_core PROPERTIES EXPORT_NAME core)
+target_compile_features(robossis_core INTERFACE cxx_std_17)
+target_include_directories(robossis_core INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(robossis_core INTERFACE Eigen3::Eigen)
+
+# robossis::robossis: the umbrella; compiled components (urdf loaders, ...) are added to it in src/.
+add_library(robossis_robossis INTERFACE)
+add_library(robossis::robossis ALIAS robossis_robossis)
+set_target_properties(robossis_robossis PROPERTIES EXPORT_NAME robossis)
+target_link_libraries(robossis_robossis INTERFACE robossis_core)
+
+set(ROBOSSIS_URDF_DIR "${PROJECT_SOURCE_DIR}/urdf")
+add_subdirectory(src)
+
+if(ROBOSSIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROBOSSIS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(ROBOSSIS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(ROBOSSIS_BUILD_PYTHON)
+  add_subdirectory(bindings/python)
+endif()
