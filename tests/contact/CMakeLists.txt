@@ -1,0 +1,6 @@
+robossis_add_test(test_contact SOURCES test_sat.cpp test_bone_model.cpp)
+
+# The FCL cross-check is its own executable: FCL headers are heavy, and FCL-facing code must keep
+# Debian libfcl's ABI (default flags, never -march=native).
+find_package(fcl 0.7 REQUIRED)
+robossis_add_test(test_contact_fcl SOURCES test_fcl_crosscheck.cpp LIBS fcl)

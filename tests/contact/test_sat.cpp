@@ -1,0 +1,290 @@
+// SAT contact: closed-form cases, symmetry, invariance, batch, bad input.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "robossis/contact/sat.hpp"
+#include "robossis/contact/sat_batch.hpp"
+#include "support/box_families.hpp"
+#include "support/eigen_matchers.hpp"
+#include "support/random.hpp"
+
+namespace {
+using robossis::Contact;
+using robossis::Matrix3d;
+using robossis::Obb;
+using robossis::SatAxisKind;
+using robossis::Vector3d;
+using robossis::test::Family;
+
+const Matrix3d I = Matrix3d::Identity();
+
+Matrix3d rot_z(double angle) { return Eigen::AngleAxisd(angle, Vector3d::UnitZ()).toRotationMatrix(); }
+
+TEST(SatClosedForm, AlignedFaceFaceDepthIsTheIntervalOverlap) {
+  // Cube of side 2 at the origin, box of side 2 at x = 1.5: overlap 0.5 along x (FCL brief, section 3).
+  const Obb a{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
+  const Obb b{Vector3d(1.5, 0, 0), I, Vector3d(1, 1, 1)};
+  const Contact c = robossis::sat_contact(a, b);
+  ASSERT_TRUE(c.colliding);
+  EXPECT_DOUBLE_EQ(c.depth, 0.5);
+  EXPECT_EIGEN_NEAR(c.normal, Vector3d(1, 0, 0), 0.0);
+  EXPECT_EQ(c.axis, 0);
+  EXPECT_EQ(c.axis_kind(), SatAxisKind::kFaceA);
+  // Full face overlap: the contact point is the patch centre on the midplane x = 0.75.
+  EXPECT_EIGEN_NEAR(c.point, Vector3d(0.75, 0, 0), 1e-15);
+
+  const Obb below{Vector3d(0, 0, -1.8), I, Vector3d(1, 1, 1)};
+  const Contact d = robossis::sat_contact(a, below);
+  EXPECT_NEAR(d.depth, 0.2, 1e-15);
+  EXPECT_EIGEN_NEAR(d.normal, Vector3d(0, 0, -1), 0.0);
+}
+
+TEST(SatClosedForm, PartialFacePatchCentre) {
+  // b is offset in y and z so the patch is [0.5, 1] x [0.25, 1] on a's +x face.
+  const Obb a{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
+  const Obb b{Vector3d(1.9, 1.5, 1.25), I, Vector3d(1, 1, 1)};
+  const Contact c = robossis::sat_contact(a, b);
+  ASSERT_TRUE(c.colliding);
+  EXPECT_NEAR(c.depth, 0.1, 1e-15);
+  EXPECT_EQ(c.axis, 0);
+  EXPECT_EIGEN_NEAR(c.point, Vector3d(0.95, 0.75, 0.625), 1e-15);
+}
+
+TEST(SatClosedForm, RotatedBoxCornerIntoFace) {
+  // Box of side 1 rotated 45 deg about z at x = 1.6: its corner reaches 1.6 - sqrt(2)/2 (FCL brief).
+  const Obb a{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
+  const Obb b{Vector3d(1.6, 0, 0), rot_z(M_PI / 4), Vector3d(0.5, 0.5, 0.5)};
+  const Contact c = robossis::sat_contact(a, b);
+  ASSERT_TRUE(c.colliding);
+  EXPECT_NEAR(c.depth, 1.0 + std::sqrt(2.0) / 2.0 - 1.6, 1e-15);
+  EXPECT_EIGEN_NEAR(c.normal, Vector3d(1, 0, 0), 1e-15);
+  // The corner edge (parallel to z, at y = 0) is what penetrates: point at x = 1 - depth/2, y = 0.
+  EXPECT_EIGEN_NEAR(c.point, Vector3d(1.0 - c.depth / 2, 0, 0), 1e-12);
+}
+
+TEST(SatClosedForm, EdgeEdgeCrossedBars) {
+  // Two long bars crossing like an X seen from above, each rotated 45 deg about its length so an edge
+  // points at the other: the minimum overlap is on the edge-edge axis z.
+  const double h = 0.1;
+  const Matrix3d Ra = Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitX()).toRotationMatrix();  // bar along x
+  const Matrix3d Rb = rot_z(M_PI / 2) * Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitX()).toRotationMatrix();  // along y
+  const double reach = h * std::sqrt(2.0);  // edge distance from the bar axis
+  const double gap = -0.01;                 // penetration 0.01
+  const Obb a{Vector3d::Zero(), Ra, Vector3d(1, h, h)};
+  const Obb b{Vector3d(0, 0, 2 * reach + gap), Rb, Vector3d(1, h, h)};
+  const Contact c = robossis::sat_contact(a, b);
+  ASSERT_TRUE(c.colliding);
+  EXPECT_EQ(c.axis_kind(), SatAxisKind::kEdge);
+  EXPECT_NEAR(c.depth, 0.01, 1e-15);
+  EXPECT_EIGEN_NEAR(c.normal, Vector3d(0, 0, 1), 1e-15);
+  EXPECT_EIGEN_NEAR(c.point, Vector3d(0, 0, reach - 0.005), 1e-15);
+}
+
+TEST(SatClosedForm, TouchingCollidesWithZeroDepthAndSeparatedDoesNot) {
+  const Obb a{Vector3d::Zero(), I, Vector3d(0.5, 0.5, 0.5)};
+  Obb b{Vector3d(1.0, 0.2, 0), I, Vector3d(0.5, 0.5, 0.5)};
+  const Contact touching = robossis::sat_contact(a, b);
+  EXPECT_TRUE(touching.colliding);
+  EXPECT_EQ(touching.depth, 0.0);
+  EXPECT_TRUE(robossis::sat_overlap(a, b));
+
+  b.center.x() = 1.0 + 1e-12;
+  const Contact apart = robossis::sat_contact(a, b);
+  EXPECT_FALSE(apart.colliding);
+  EXPECT_FALSE(robossis::sat_overlap(a, b));
+  EXPECT_EQ(apart.depth, 0.0);
+  EXPECT_EIGEN_NEAR(apart.normal, Vector3d::Zero(), 0.0);
+  EXPECT_EQ(apart.axis, 0);
+  EXPECT_NEAR(apart.separation, 1e-12, 1e-16);
+
+  b.center = Vector3d(3, 0, 0);
+  EXPECT_NEAR(robossis::sat_contact(a, b).separation, 2.0, 1e-15);
+}
+
+TEST(SatClosedForm, ConcentricBoxesPickTheSmallestSlab) {
+  const Obb a{Vector3d::Zero(), I, Vector3d(1, 2, 3)};
+  const Obb b{Vector3d::Zero(), I, Vector3d(0.5, 0.5, 0.5)};
+  const Contact c = robossis::sat_contact(a, b);
+  ASSERT_TRUE(c.colliding);
+  EXPECT_DOUBLE_EQ(c.depth, 1.5);  // along a's x: 1 + 0.5
+  EXPECT_EIGEN_NEAR(c.normal, Vector3d(1, 0, 0), 0.0);  // zero projection: +axis
+}
+
+TEST(SatProperties, SwapGivesSameDepthAndOppositeNormal) {
+  for (Family f : {Family::kGeneral, Family::kShallow, Family::kAligned}) {
+    const auto pairs = robossis::test::make_pairs(f, 3000, 11);
+    for (const auto& p : pairs) {
+      const Contact ab = robossis::sat_contact(p.a, p.b), ba = robossis::sat_contact(p.b, p.a);
+      ASSERT_EQ(ab.colliding, ba.colliding);
+      const double tol = 1e-12 * p.scale();
+      EXPECT_NEAR(ab.depth, ba.depth, tol) << family_name(f);
+      // Equal overlaps on two axes (a tie) may resolve to different axes after the swap; the normal
+      // only has to match when the winner is unique.
+      double o[15];
+      robossis::sat_axis_overlaps(p.a, p.b, o);
+      int near = 0;
+      for (double v : o) near += v <= ab.depth + tol;
+      if (near == 1) {
+        EXPECT_LE((ab.normal + ba.normal).norm(), 1e-12) << family_name(f);
+        EXPECT_LE((ab.point - ba.point).norm(), 1e-9 * p.scale()) << family_name(f);
+      }
+    }
+  }
+}
+
+TEST(SatProperties, InvariantUnderACommonRigidMotion) {
+  robossis::test::Rng rng(12);
+  const auto pairs = robossis::test::make_pairs(Family::kShallow, 3000, 13);
+  for (const auto& p : pairs) {
+    const robossis::Pose X{robossis::test::uniform_vector(rng, -5, 5), robossis::test::uniform_rotation(rng)};
+    const Contact c0 = robossis::sat_contact(p.a, p.b);
+    const Contact c1 = robossis::sat_contact(p.a.transformed(X), p.b.transformed(X));
+    ASSERT_TRUE(c0.colliding && c1.colliding);
+    const double tol = 1e-11 * (p.scale() + 5);
+    EXPECT_NEAR(c0.depth, c1.depth, tol);
+    EXPECT_LE((X.rotation * c0.normal - c1.normal).norm(), 1e-9);
+    EXPECT_LE((X.transform_point(c0.point) - c1.point).norm(), 1e-9 * p.scale());
+  }
+}
+
+TEST(SatProperties, NormalPointsFromAToBAndIsUnit) {
+  const auto pairs = robossis::test::make_pairs(Family::kGeneral, 5000, 14);
+  for (const auto& p : pairs) {
+    const Contact c = robossis::sat_contact(p.a, p.b);
+    ASSERT_TRUE(c.colliding);
+    EXPECT_NEAR(c.normal.norm(), 1.0, 1e-14);
+    EXPECT_GE(c.normal.dot(p.b.center - p.a.center), -1e-12);
+    EXPECT_GE(c.depth, 0.0);
+  }
+}
+
+TEST(SatProperties, DepthIsTheSmallestTranslationThatSeparates) {
+  // Moving b by (depth + margin) * normal separates the pair; by (depth - margin) it still overlaps.
+  const auto pairs = robossis::test::make_pairs(Family::kShallow, 5000, 15);
+  for (const auto& p : pairs) {
+    const Contact c = robossis::sat_contact(p.a, p.b);
+    const double margin = 1e-9 * p.scale();
+    Obb moved = p.b;
+    moved.center += (c.depth + margin) * c.normal;
+    EXPECT_FALSE(robossis::sat_overlap(p.a, moved));
+    moved.center = p.b.center + std::max(0.0, c.depth - margin) * c.normal;
+    EXPECT_TRUE(robossis::sat_overlap(p.a, moved));
+  }
+}
+
+TEST(SatProperties, ShallowContactPointLiesInTheContactRegion) {
+  // The point is an estimate (see face_point): always inside the box that owns the winning face (or, for
+  // edge-edge, near both edges), and inside both boxes except when an incident corner that hangs past the
+  // reference face's rim is pulled back onto it. Measured: that happens for < 0.5% of shallow pairs.
+  const auto pairs = robossis::test::make_pairs(Family::kShallow, 5000, 16);
+  int outside_b = 0;
+  for (const auto& p : pairs) {
+    const Contact c = robossis::sat_contact(p.a, p.b);
+    const double tol = c.depth + 1e-9 * p.scale();
+    const bool in_a = p.a.contains(c.point, tol), in_b = p.b.contains(c.point, tol);
+    if (c.axis_kind() == SatAxisKind::kFaceA) { EXPECT_TRUE(in_a); }
+    if (c.axis_kind() == SatAxisKind::kFaceB) { EXPECT_TRUE(in_b); }
+    if (c.axis_kind() == SatAxisKind::kEdge) { EXPECT_TRUE(in_a && in_b); }
+    outside_b += !(in_a && in_b);
+  }
+  EXPECT_LT(outside_b, 25) << "of " << pairs.size();
+}
+
+TEST(SatProperties, OverlapAgreesWithContactAndWithTheAxisOverlaps) {
+  for (Family f : {Family::kMixed, Family::kTouching, Family::kParallelEdges}) {
+    const auto pairs = robossis::test::make_pairs(f, 5000, 17);
+    for (const auto& p : pairs) {
+      const Contact c = robossis::sat_contact(p.a, p.b);
+      EXPECT_EQ(robossis::sat_overlap(p.a, p.b), c.colliding);
+      double o[15];
+      robossis::sat_axis_overlaps(p.a, p.b, o);
+      double min_o = std::numeric_limits<double>::infinity();
+      for (double v : o) min_o = std::min(min_o, v);
+      EXPECT_EQ(c.colliding, min_o >= 0.0) << family_name(f);
+      if (c.colliding) {
+        EXPECT_NEAR(c.depth, min_o, 1e-12 * p.scale());
+        EXPECT_NEAR(o[c.axis], min_o, 1e-12 * p.scale());
+      } else {
+        EXPECT_NEAR(c.separation, -o[c.axis], 1e-12 * p.scale());
+        EXPECT_GT(c.separation, 0.0);
+      }
+    }
+  }
+}
+
+TEST(SatProperties, ExactlyParallelEdgesSkipTheirAxisAndStayFinite) {
+  const auto pairs = robossis::test::make_pairs(Family::kParallelEdges, 5000, 18);
+  for (const auto& p : pairs) {
+    const Contact c = robossis::sat_contact(p.a, p.b);
+    ASSERT_TRUE(c.colliding);
+    EXPECT_TRUE(std::isfinite(c.depth));
+    EXPECT_TRUE(c.normal.allFinite());
+    EXPECT_TRUE(c.point.allFinite());
+    EXPECT_NEAR(c.normal.norm(), 1.0, 1e-12);
+  }
+}
+
+TEST(SatBatch, EqualsPerPairResults) {
+  const auto pairs = robossis::test::make_pairs(Family::kMixed, 2000, 19);
+  std::vector<Obb> a, b;
+  for (const auto& p : pairs) {
+    a.push_back(p.a);
+    b.push_back(p.b);
+  }
+  std::vector<Contact> out(pairs.size());
+  std::unique_ptr<bool[]> flags(new bool[pairs.size()]);
+  robossis::sat_contact_batch(a.data(), b.data(), a.size(), out.data());
+  robossis::sat_overlap_batch(a.data(), b.data(), a.size(), flags.get());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Contact c = robossis::sat_contact(a[k], b[k]);
+    EXPECT_EQ(out[k].colliding, c.colliding);
+    EXPECT_EQ(out[k].depth, c.depth);
+    EXPECT_EQ(out[k].normal, c.normal);
+    EXPECT_EQ(out[k].axis, c.axis);
+    EXPECT_EQ(flags[k], c.colliding);
+  }
+}
+
+TEST(SatInput, NonFiniteInputIsAStatusNotANaN) {
+  const Obb good{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
+  const double bad_values[] = {std::nan(""), std::numeric_limits<double>::infinity()};
+  for (double bad : bad_values) {
+    for (int field = 0; field < 3; ++field) {
+      Obb b = good;
+      if (field == 0) b.center.y() = bad;
+      if (field == 1) b.rotation(1, 2) = bad;
+      if (field == 2) b.half_extents.z() = bad;
+      for (const Contact& c : {robossis::sat_contact(good, b), robossis::sat_contact(b, good)}) {
+        EXPECT_EQ(c.status, robossis::ContactStatus::kNonFiniteInput);
+        EXPECT_FALSE(c.colliding);
+        EXPECT_EQ(c.depth, 0.0);
+        EXPECT_TRUE(c.normal.allFinite());
+      }
+      EXPECT_FALSE(robossis::sat_overlap(good, b));
+    }
+  }
+}
+
+TEST(ObbChecked, RejectsEachBadValueWithItsName) {
+  const auto expect_message = [](auto&& make, const std::string& fragment) {
+    try {
+      make();
+      ADD_FAILURE() << "expected InvalidArgument containing '" << fragment << "'";
+    } catch (const robossis::InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  const Vector3d c(0, 0, 0), e(0.1, 0.2, 0.3);
+  EXPECT_NO_THROW((void)Obb::checked(c, I, e));
+  expect_message([&] { (void)Obb::checked(Vector3d(NAN, 0, 0), I, e, "distal box 1"); }, "distal box 1.center");
+  expect_message([&] { (void)Obb::checked(c, I, Vector3d(0.1, 0, 0.3)); }, "obb.half_extents = [0.1   0 0.3]");
+  expect_message([&] { (void)Obb::checked(c, I, Vector3d(0.1, -0.2, 0.3)); }, "expected three finite values > 0");
+  expect_message([&] { (void)Obb::checked(c, I, Vector3d(0.1, INFINITY, 0.3)); }, "obb.half_extents");
+  Matrix3d reflect = I;
+  reflect(1, 1) = -1;
+  expect_message([&] { (void)Obb::checked(c, reflect, e); }, "obb.rotation");
+  expect_message([&] { (void)Obb::checked(c, Matrix3d(1.01 * I), e); }, "not a rotation");
+}
+}  // namespace
