@@ -1,0 +1,86 @@
+/// @file
+/// Delta forward kinematics in {Δ}: model angles θ -> effector centre, closed form by intersecting three
+/// spheres. Implements kinematics.md section 2.6 (paper IV.B: the delta of the sigma.7 gives the 3 DoF of
+/// translation). Noexcept, no heap; failures come back as a status.
+#pragma once
+
+#include <cmath>
+
+#include "robossis/sigma7/delta_geometry.hpp"
+
+namespace robossis {
+
+enum class DeltaFkStatus {
+  kOk,          ///< position holds the branch below the base
+  kNoSolution,  ///< the three spheres do not meet (h² < 0): no assembly for these angles
+  kDegenerate,  ///< two sphere centres coincide or the three are collinear (no unique circle)
+};
+
+[[nodiscard]] inline const char* to_string(DeltaFkStatus s) noexcept {
+  switch (s) {
+    case DeltaFkStatus::kOk: return "ok";
+    case DeltaFkStatus::kNoSolution: return "no_solution";
+    case DeltaFkStatus::kDegenerate: return "degenerate";
+  }
+  return "unknown";
+}
+
+template <class S>
+struct DeltaFkResultT {
+  Vector3<S> position = Vector3<S>::Zero();  ///< effector centre [m]; zero unless ok()
+  DeltaFkStatus status = DeltaFkStatus::kNoSolution;
+  S h_squared = S(0);  ///< h² of kinematics.md 2.6 [m²]; -> 0 at the direct singularity, < 0 without solution
+  [[nodiscard]] bool ok() const noexcept { return status == DeltaFkStatus::kOk; }
+};
+
+using DeltaFkResult = DeltaFkResultT<double>;
+
+/// Effector centre p_Δ [m] in {Δ} for model angles θ [rad] (kinematics.md 2.6).
+/// Sphere i has centre c_i = E_i(θ_i) − r_E ê_ri and radius L_b; of the two intersections the one with the
+/// smaller z_Δ (below the base) is returned.
+template <class S>
+[[nodiscard]] DeltaFkResultT<S> delta_fk(const DeltaGeometryT<S>& g, const Vector3In<S>& theta) noexcept {
+  DeltaFkResultT<S> out;
+  Vector3<S> c[3];
+  const S rho0 = g.base_radius() - g.effector_radius();
+  for (int i = 0; i < 3; ++i) {
+    const S rho = rho0 + g.upper_arm() * std::cos(theta[i]);
+    c[i] = Vector3<S>(rho * g.cos_phi(i), rho * g.sin_phi(i), -g.upper_arm() * std::sin(theta[i]));
+  }
+  const S Lb = g.forearm();
+  const S tiny = S(1e-9) * Lb;
+  const Vector3<S> d21 = c[1] - c[0];
+  const Vector3<S> d31 = c[2] - c[0];
+  const S D = d21.norm();
+  if (!(D > tiny)) {
+    out.status = DeltaFkStatus::kDegenerate;
+    return out;
+  }
+  const Vector3<S> ex = d21 / D;
+  const S i = ex.dot(d31);
+  Vector3<S> ey = d31 - i * ex;
+  const S ey_norm = ey.norm();
+  if (!(ey_norm > tiny)) {
+    out.status = DeltaFkStatus::kDegenerate;
+    return out;
+  }
+  ey /= ey_norm;
+  const S j = ey.dot(d31);
+  const Vector3<S> ez = ex.cross(ey);
+  const S x = D / S(2);
+  const S y = (i * i + j * j - S(2) * i * x) / (S(2) * j);
+  const S h2 = Lb * Lb - x * x - y * y;
+  out.h_squared = h2;
+  if (!(h2 >= S(0))) {  // also catches NaN input
+    out.status = DeltaFkStatus::kNoSolution;
+    return out;
+  }
+  const S h = std::sqrt(h2);
+  const Vector3<S> mid = c[0] + x * ex + y * ey;
+  // Two roots mid ± h ez; the effector is below the base (smaller z_Δ).
+  out.position = (ez.z() > S(0)) ? Vector3<S>(mid - h * ez) : Vector3<S>(mid + h * ez);
+  out.status = DeltaFkStatus::kOk;
+  return out;
+}
+
+}  // namespace robossis

@@ -1,0 +1,10 @@
+# sigma.7 leader device (issue 4): header-only kinematics tests, URDF loader tests, check_urdf on the file.
+robossis_add_test(test_sigma7 SOURCES test_sigma7_delta.cpp test_sigma7_wrist.cpp)
+
+
+find_program(ROBOSSIS_CHECK_URDF check_urdf)
+if(ROBOSSIS_CHECK_URDF)
+  add_test(NAME sigma7.check_urdf COMMAND "${ROBOSSIS_CHECK_URDF}" "${ROBOSSIS_URDF_DIR}/sigma7.urdf")
+else()
+  message(WARNING "check_urdf not found (Debian: liburdfdom-tools); the sigma7.check_urdf test is not registered")
+endif()
