@@ -36,7 +36,7 @@
 namespace robossis {
 
 /// Edge pairs whose |a_i x b_j| (sine of the angle between the edges) is below this are not tested.
-inline constexpr double kParallelEdgeEpsilon = 1e-9;
+inline constexpr double kParallelEdgeEpsilon = 1e-6;
 
 /// Which kind of feature the winning (or separating) axis belongs to.
 enum class SatAxisKind : std::uint8_t {
@@ -75,52 +75,99 @@ using Contact = ContactT<double>;
 
 namespace detail {
 
-/// b relative to a, in a's axes: R = R_a^T R_b (R(i, j) = a_i . b_j), t = R_a^T (c_b - c_a).
+inline constexpr double kParallelEdgeEpsilon2 = kParallelEdgeEpsilon * kParallelEdgeEpsilon;
+
+/// b relative to a in a's axes, and the overlaps of the 15 axes before normalisation.
+///   R = R_a^T R_b (R(i, j) = a_i . b_j), t = R_a^T (c_b - c_a), tb = R_b^T (c_b - c_a)
+///   face a_i: overlap = ea_i + sum_j |R(i, j)| eb_j - |t_i|
+///   face b_j: overlap = eb_j + sum_i ea_i |R(i, j)| - |tb_j|
+///   edge L_ij = a_i x b_j, with (i, i1, i2) and (j, j1, j2) cyclic:
+///     |L_ij|^2 = R(i1, j)^2 + R(i2, j)^2,   L_ij . (c_b - c_a) = t_i2 R(i1, j) - t_i1 R(i2, j)
+///     E_a = ea_i1 |R(i2, j)| + ea_i2 |R(i1, j)|,   E_b = eb_j1 |R(i, j2)| + eb_j2 |R(i, j1)|
+///   (E_b uses the cofactor identity of a rotation, so the inputs must be rotations; see kRotationTolerance.)
+/// Edge overlaps and projections are scaled by |L_ij|; divide by sqrt(len2) for lengths.
 template <class S>
-struct SatFrame {
+struct SatAxes {
   Matrix3<S> R;
+  Vector3<S> t, tb;
+  S overlap[15];  ///< faces: lengths; edges: scaled by |L_ij|
+  S proj[15];     ///< signed projection of c_b - c_a (edges scaled by |L_ij|)
+  S len2[15];     ///< |L|^2: 1 for faces
+
   Matrix3<S> absR;
-  Vector3<S> t;
-  Vector3<S> tb;  ///< t in b's axes: R^T t
+  const Vector3<S>& ea;
+  const Vector3<S>& eb;
 
-  SatFrame(const ObbT<S>& a, const ObbT<S>& b) noexcept
-      : R(a.rotation.transpose() * b.rotation), absR(R.cwiseAbs()), t(a.rotation.transpose() * (b.center - a.center)),
-        tb(R.transpose() * t) {}
+  /// Computes the frame and the six face axes (0-5); compute_edges() adds 6-14.
+  SatAxes(const ObbT<S>& a, const ObbT<S>& b) noexcept : ea(a.half_extents), eb(b.half_extents) {
+    // Written out by hand: the compiler schedules these 3x3 products better than the generic ones.
+    const Matrix3<S>& Ra = a.rotation;
+    const Matrix3<S>& Rb = b.rotation;
+    const S d[3] = {b.center[0] - a.center[0], b.center[1] - a.center[1], b.center[2] - a.center[2]};
+    for (int i = 0; i < 3; ++i) {
+      t[i] = Ra(0, i) * d[0] + Ra(1, i) * d[1] + Ra(2, i) * d[2];
+      tb[i] = Rb(0, i) * d[0] + Rb(1, i) * d[1] + Rb(2, i) * d[2];
+      for (int j = 0; j < 3; ++j) {
+        R(i, j) = Ra(0, i) * Rb(0, j) + Ra(1, i) * Rb(1, j) + Ra(2, i) * Rb(2, j);
+        absR(i, j) = std::abs(R(i, j));
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      overlap[i] = ea[i] + absR(i, 0) * eb[0] + absR(i, 1) * eb[1] + absR(i, 2) * eb[2] - std::abs(t[i]);
+      proj[i] = t[i];
+      overlap[3 + i] = eb[i] + absR(0, i) * ea[0] + absR(1, i) * ea[1] + absR(2, i) * ea[2] - std::abs(tb[i]);
+      proj[3 + i] = tb[i];
+      len2[i] = len2[3 + i] = S(1);
+    }
+  }
+
+  [[nodiscard]] bool face_separated() const noexcept {
+    bool sep = false;
+    for (int k = 0; k < 6; ++k) sep |= overlap[k] < S(0);
+    return sep;
+  }
+
+  void compute_edges() noexcept {
+    for (int i = 0; i < 3; ++i) {
+      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+      for (int j = 0; j < 3; ++j) {
+        const int j1 = (j + 1) % 3, j2 = (j + 2) % 3, k = 6 + 3 * i + j;
+        proj[k] = t[i2] * R(i1, j) - t[i1] * R(i2, j);
+        const S ra = ea[i1] * absR(i2, j) + ea[i2] * absR(i1, j);
+        const S rb = eb[j1] * absR(i, j2) + eb[j2] * absR(i, j1);
+        overlap[k] = ra + rb - std::abs(proj[k]);
+        len2[k] = R(i1, j) * R(i1, j) + R(i2, j) * R(i2, j);
+      }
+    }
+  }
+
+  /// After compute_edges(): some tested edge axis separates.
+  [[nodiscard]] bool edge_separated() const noexcept {
+    bool sep = false;
+    for (int k = 6; k < 15; ++k) sep |= (len2[k] >= S(kParallelEdgeEpsilon2)) & (overlap[k] < S(0));
+    return sep;
+  }
+
+  /// True when NaN or Inf appears anywhere in the inputs: every entry of R, t, tb and both extents enters
+  /// the six face overlaps, so their sum is non-finite exactly then (edge overlaps derive from the same).
+  [[nodiscard]] bool non_finite() const noexcept {
+    return !std::isfinite(overlap[0] + overlap[1] + overlap[2] + overlap[3] + overlap[4] + overlap[5]);
+  }
+  /// Unit direction of axis k in a's axes (not oriented).
+  [[nodiscard]] Vector3<S> local_axis(int k) const noexcept {
+    if (k < 3) return Vector3<S>::Unit(k);
+    if (k < 6) return R.col(k - 3);
+    const int i = (k - 6) / 3, j = (k - 6) % 3, i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    Vector3<S> L = Vector3<S>::Zero();
+    L[i1] = -R(i2, j);
+    L[i2] = R(i1, j);
+    return L / std::sqrt(len2[k]);
+  }
 };
-
-/// Raw data of one edge axis L = a_i x b_j (in a's axes, not normalised): overlap and projection are
-/// scaled by |L|; len2 = |L|^2.
-template <class S>
-struct EdgeAxis {
-  S overlap;
-  S proj;
-  S len2;
-};
-
-template <class S>
-[[nodiscard]] inline EdgeAxis<S> edge_axis(const SatFrame<S>& f, const Vector3<S>& ea, const Vector3<S>& eb, int i,
-                                           int j) noexcept {
-  const int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-  // L = e_i x r_j: L[i] = 0, L[i1] = -R(i2, j), L[i2] = R(i1, j).
-  const S L1 = -f.R(i2, j), L2 = f.R(i1, j);
-  const S proj = L1 * f.t[i1] + L2 * f.t[i2];
-  const S ra = ea[i1] * std::abs(L1) + ea[i2] * std::abs(L2);
-  // L . r_k for the two other columns of b, from the cross product itself (L . r_j = 0 exactly).
-  const S lb1 = L1 * f.R(i1, j1) + L2 * f.R(i2, j1);
-  const S lb2 = L1 * f.R(i1, j2) + L2 * f.R(i2, j2);
-  const S rb = eb[j1] * std::abs(lb1) + eb[j2] * std::abs(lb2);
-  return {ra + rb - std::abs(proj), proj, L1 * L1 + L2 * L2};
-}
 
 template <class S>
 [[nodiscard]] inline S sign_of(S x) noexcept {
   return x >= S(0) ? S(1) : S(-1);  // a zero projection orients the axis as +L, as FCL does
-}
-
-template <class S>
-[[nodiscard]] inline bool finite_input(const ObbT<S>& a, const ObbT<S>& b, const SatFrame<S>& f) noexcept {
-  // One sum: NaN or Inf anywhere in the inputs makes it non-finite.
-  return std::isfinite(f.R.sum() + f.t.sum() + a.half_extents.sum() + b.half_extents.sum());
 }
 
 /// Contact point for a face axis: the reference box owns the face (normal s * e_k in its own axes); the
@@ -168,7 +215,7 @@ template <class S>
 /// the closest points of the two contacting edges (a's edge furthest along +n, b's furthest along -n),
 /// each clamped to its edge.
 template <class S>
-[[nodiscard]] inline Vector3<S> edge_point(const SatFrame<S>& f, const Vector3<S>& ea, const Vector3<S>& eb, int i,
+[[nodiscard]] inline Vector3<S> edge_point(const SatAxes<S>& f, const Vector3<S>& ea, const Vector3<S>& eb, int i,
                                            int j, const Vector3<S>& n) noexcept {
   Vector3<S> pa = Vector3<S>::Zero();
   for (int m = 0; m < 3; ++m)
@@ -179,7 +226,7 @@ template <class S>
   const Vector3<S> c = f.R.col(j);
   const Vector3<S> d = pb - pa;
   const S bij = f.R(i, j), ad = d[i], cd = c.dot(d);
-  const S denom = S(1) - bij * bij;  // = |a_i x b_j|^2 > 0 for a tested edge axis
+  const S denom = f.len2[6 + 3 * i + j];  // = 1 - (a_i . b_j)^2 > 0 for a tested edge axis
   S s = (ad - bij * cd) / denom, u = (bij * ad - cd) / denom;
   s = std::min(ea[i], std::max(-ea[i], s));
   u = std::min(eb[j], std::max(-eb[j], u));
@@ -190,119 +237,85 @@ template <class S>
 
 }  // namespace detail
 
-/// Boolean overlap test with early exit at the first separating axis; touching counts as overlapping.
+/// What sat_contact computes besides the flag, depth, normal and axis.
+enum class SatOutput : std::uint8_t {
+  kWithPoint,    ///< also the contact point estimate (needed for torques); the default
+  kDepthNormal,  ///< skip the contact point (point stays zero): depth and normal only
+};
+
+/// Boolean overlap test with early exit after the face axes; touching counts as overlapping.
 /// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding.
 /// Returns false for non-finite input. Noexcept, no heap.
 template <class S>
 [[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
-  const detail::SatFrame<S> f(a, b);
-  const Vector3<S>& ea = a.half_extents;
-  const Vector3<S>& eb = b.half_extents;
-  if (!detail::finite_input(a, b, f)) return false;
-  for (int i = 0; i < 3; ++i)
-    if (ea[i] + f.absR.row(i).dot(eb) - std::abs(f.t[i]) < S(0)) return false;
-  for (int j = 0; j < 3; ++j)
-    if (eb[j] + f.absR.col(j).dot(ea) - std::abs(f.tb[j]) < S(0)) return false;
-  const S eps2 = S(kParallelEdgeEpsilon * kParallelEdgeEpsilon);
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      const detail::EdgeAxis<S> e = detail::edge_axis(f, ea, eb, i, j);
-      if (e.len2 >= eps2 && e.overlap < S(0)) return false;
-    }
-  }
-  return true;
+  detail::SatAxes<S> f(a, b);
+  if (f.face_separated() || f.non_finite()) return false;
+  f.compute_edges();
+  return !f.edge_separated();
 }
 
 /// Full SAT contact between boxes a and b (both expressed in the same frame): colliding flag, depth,
-/// normal from a toward b, winning axis, contact point estimate. Ties keep the lower axis index (as FCL).
-/// Noexcept, no heap; O(1) (15 axes, early exit when separated).
+/// normal from a toward b, winning axis and (unless `output` is kDepthNormal) a contact point estimate.
+/// Ties keep the lower axis index (as FCL). Noexcept, no heap, no loops over data: O(1).
 template <class S>
-[[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+[[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
+                                      SatOutput output = SatOutput::kWithPoint) noexcept {
   ContactT<S> out;
-  const detail::SatFrame<S> f(a, b);
-  const Vector3<S>& ea = a.half_extents;
-  const Vector3<S>& eb = b.half_extents;
-  if (!detail::finite_input(a, b, f)) {
+  detail::SatAxes<S> f(a, b);
+  if (f.non_finite()) {
     out.status = ContactStatus::kNonFiniteInput;
     return out;
   }
-  S best = std::numeric_limits<S>::infinity();
-  int best_axis = -1;
-  for (int i = 0; i < 3; ++i) {
-    const S o = ea[i] + f.absR.row(i).dot(eb) - std::abs(f.t[i]);
-    if (o < S(0)) {
-      out.separation = -o;
-      out.axis = i;
-      return out;
-    }
-    if (o < best) {
-      best = o;
-      best_axis = i;
-    }
-  }
-  for (int j = 0; j < 3; ++j) {
-    const S o = eb[j] + f.absR.col(j).dot(ea) - std::abs(f.tb[j]);
-    if (o < S(0)) {
-      out.separation = -o;
-      out.axis = 3 + j;
-      return out;
-    }
-    if (o < best) {
-      best = o;
-      best_axis = 3 + j;
-    }
-  }
-  // Edge axes: compare o / l < best as o^2 < best^2 l^2 (both sides >= 0), so only the winner needs a
-  // square root.
-  const S eps2 = S(kParallelEdgeEpsilon * kParallelEdgeEpsilon);
-  S best_len2 = S(1), best_proj = S(0);
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      const detail::EdgeAxis<S> e = detail::edge_axis(f, ea, eb, i, j);
-      if (e.len2 < eps2) continue;
-      if (e.overlap < S(0)) {
-        out.separation = -e.overlap / std::sqrt(e.len2);
-        out.axis = 6 + 3 * i + j;
-        return out;
-      }
-      if (e.overlap * e.overlap * best_len2 < best * best * e.len2) {
-        best = e.overlap;
-        best_len2 = e.len2;
-        best_proj = e.proj;
-        best_axis = 6 + 3 * i + j;
+  const bool face_sep = f.face_separated();
+  if (!face_sep) f.compute_edges();
+  if (face_sep || f.edge_separated()) {
+    // Report the first separating axis and its gap.
+    const int last = face_sep ? 6 : 15;
+    for (int k = 0; k < last; ++k) {
+      if (f.overlap[k] < S(0) && f.len2[k] >= S(detail::kParallelEdgeEpsilon2)) {
+        out.axis = k;
+        out.separation = -f.overlap[k] / std::sqrt(f.len2[k]);
+        break;
       }
     }
+    return out;
   }
-
+  // Minimum of overlap / |L| over the axes without dividing: o_k^2 |L_best|^2 < o_best^2 |L_k|^2 (all
+  // o >= 0 here). Strictly smaller replaces, so ties keep the lower index; selects are branch-free.
+  S best = f.overlap[0], best_len2 = S(1);
+  int axis = 0;
+  for (int k = 1; k < 6; ++k) {
+    const bool lt = f.overlap[k] < best;
+    best = lt ? f.overlap[k] : best;
+    axis = lt ? k : axis;
+  }
+  for (int k = 6; k < 15; ++k) {
+    const S o = f.overlap[k], l2 = f.len2[k];
+    const bool lt = (l2 >= S(detail::kParallelEdgeEpsilon2)) & (o * o * best_len2 < best * best * l2);
+    best = lt ? o : best;
+    best_len2 = lt ? l2 : best_len2;
+    axis = lt ? k : axis;
+  }
+  const S l = std::sqrt(best_len2);
+  const S s = detail::sign_of(f.proj[axis]);
+  const Vector3<S> n_a = s * f.local_axis(axis);
   out.colliding = true;
-  out.axis = best_axis;
-  if (best_axis < 3) {
-    const int k = best_axis;
-    const S s = detail::sign_of(f.t[k]);
-    out.depth = best;
-    out.normal = s * a.rotation.col(k);
-    out.point = a.center + a.rotation * detail::face_point(f.t, f.R, ea, eb, k, s, best);
-  } else if (best_axis < 6) {
-    const int k = best_axis - 3;
-    const S s = detail::sign_of(f.tb[k]);
-    out.depth = best;
-    out.normal = s * b.rotation.col(k);
-    // Reference box b; a's centre in b's axes is -tb and a's axes are the columns of R^T. b's face that
+  out.axis = axis;
+  out.depth = best / l;
+  out.normal.noalias() = a.rotation * n_a;
+  if (output == SatOutput::kDepthNormal) return out;
+
+  const Vector3<S>& ea = a.half_extents;
+  const Vector3<S>& eb = b.half_extents;
+  if (axis < 3) {
+    out.point = a.center + a.rotation * detail::face_point(f.t, f.R, ea, eb, axis, s, out.depth);
+  } else if (axis < 6) {
+    // Reference box b: a's centre in b's axes is -tb and a's axes are the columns of R^T. b's face that
     // faces a has outward normal -s * e_k.
     out.point = b.center + b.rotation * detail::face_point(Vector3<S>(-f.tb), Matrix3<S>(f.R.transpose()), eb, ea,
-                                                           k, -s, best);
+                                                           axis - 3, -s, out.depth);
   } else {
-    const int i = (best_axis - 6) / 3, j = (best_axis - 6) % 3;
-    const S l = std::sqrt(best_len2);
-    const S s = detail::sign_of(best_proj);
-    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    Vector3<S> n_a = Vector3<S>::Zero();
-    n_a[i1] = -f.R(i2, j);
-    n_a[i2] = f.R(i1, j);
-    n_a *= s / l;
-    out.depth = best / l;
-    out.normal = a.rotation * n_a;
-    out.point = a.center + a.rotation * detail::edge_point(f, ea, eb, i, j, n_a);
+    out.point = a.center + a.rotation * detail::edge_point(f, ea, eb, (axis - 6) / 3, (axis - 6) % 3, n_a);
   }
   return out;
 }
@@ -311,17 +324,11 @@ template <class S>
 /// numbering above. For diagnostics and cross-checks (e.g. emulating another library's axis choice).
 template <class S>
 void sat_axis_overlaps(const ObbT<S>& a, const ObbT<S>& b, S (&overlaps)[15]) noexcept {
-  const detail::SatFrame<S> f(a, b);
-  const Vector3<S>& ea = a.half_extents;
-  const Vector3<S>& eb = b.half_extents;
-  for (int i = 0; i < 3; ++i) overlaps[i] = ea[i] + f.absR.row(i).dot(eb) - std::abs(f.t[i]);
-  for (int j = 0; j < 3; ++j) overlaps[3 + j] = eb[j] + f.absR.col(j).dot(ea) - std::abs(f.tb[j]);
-  const S eps2 = S(kParallelEdgeEpsilon * kParallelEdgeEpsilon);
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      const detail::EdgeAxis<S> e = detail::edge_axis(f, ea, eb, i, j);
-      overlaps[6 + 3 * i + j] = e.len2 < eps2 ? std::numeric_limits<S>::infinity() : e.overlap / std::sqrt(e.len2);
-    }
+  detail::SatAxes<S> f(a, b);
+  f.compute_edges();
+  for (int k = 0; k < 15; ++k) {
+    overlaps[k] = f.len2[k] < S(detail::kParallelEdgeEpsilon2) ? std::numeric_limits<S>::infinity()
+                                                                : f.overlap[k] / std::sqrt(f.len2[k]);
   }
 }
 
