@@ -8,3 +8,8 @@ if(ROBOSSIS_CHECK_URDF)
 else()
   message(WARNING "check_urdf not found (Debian: liburdfdom-tools); the sigma7.check_urdf test is not registered")
 endif()
+
+# URDF loader (compiled robossis::urdf, owned by the Robossis/URDF engineer; load_sigma7.cpp is ours).
+if(TARGET robossis::urdf)
+  robossis_add_test(test_load_sigma7 SOURCES test_load_sigma7.cpp LIBS robossis::urdf GTest::gmock)
+endif()

@@ -35,17 +35,18 @@ struct DeltaFkResultT {
 
 using DeltaFkResult = DeltaFkResultT<double>;
 
-/// Effector centre p_Δ [m] in {Δ} for model angles θ [rad] (kinematics.md 2.6).
-/// Sphere i has centre c_i = E_i(θ_i) − r_E ê_ri and radius L_b; of the two intersections the one with the
-/// smaller z_Δ (below the base) is returned.
+namespace sigma7_detail {
+
+/// Sphere centres c_i = E_i(θ_i) − r_E ê_ri and the trilateration of kinematics.md 2.6, from precomputed
+/// sin θ_i and cos θ_i (shared with the Jacobian so each angle costs one sin/cos pair).
 template <class S>
-[[nodiscard]] DeltaFkResultT<S> delta_fk(const DeltaGeometryT<S>& g, const Vector3In<S>& theta) noexcept {
+[[nodiscard]] DeltaFkResultT<S> delta_fk_from_trig(const DeltaGeometryT<S>& g, const S* st, const S* ct,
+                                                   Vector3<S>* c) noexcept {
   DeltaFkResultT<S> out;
-  Vector3<S> c[3];
   const S rho0 = g.base_radius() - g.effector_radius();
   for (int i = 0; i < 3; ++i) {
-    const S rho = rho0 + g.upper_arm() * std::cos(theta[i]);
-    c[i] = Vector3<S>(rho * g.cos_phi(i), rho * g.sin_phi(i), -g.upper_arm() * std::sin(theta[i]));
+    const S rho = rho0 + g.upper_arm() * ct[i];
+    c[i] = Vector3<S>(rho * g.cos_phi(i), rho * g.sin_phi(i), -g.upper_arm() * st[i]);
   }
   const S Lb = g.forearm();
   const S tiny = S(1e-9) * Lb;
@@ -81,6 +82,22 @@ template <class S>
   out.position = (ez.z() > S(0)) ? Vector3<S>(mid - h * ez) : Vector3<S>(mid + h * ez);
   out.status = DeltaFkStatus::kOk;
   return out;
+}
+
+}  // namespace sigma7_detail
+
+/// Effector centre p_Δ [m] in {Δ} for model angles θ [rad] (kinematics.md 2.6).
+/// Sphere i has centre c_i = E_i(θ_i) − r_E ê_ri and radius L_b; of the two intersections the one with the
+/// smaller z_Δ (below the base) is returned.
+template <class S>
+[[nodiscard]] DeltaFkResultT<S> delta_fk(const DeltaGeometryT<S>& g, const Vector3In<S>& theta) noexcept {
+  S st[3], ct[3];
+  for (int i = 0; i < 3; ++i) {
+    st[i] = std::sin(theta[i]);
+    ct[i] = std::cos(theta[i]);
+  }
+  Vector3<S> c[3];
+  return sigma7_detail::delta_fk_from_trig(g, st, ct, c);
 }
 
 }  // namespace robossis

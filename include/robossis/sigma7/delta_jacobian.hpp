@@ -33,6 +33,37 @@ struct DeltaJacobianResultT {
 
 using DeltaJacobianResult = DeltaJacobianResultT<double>;
 
+namespace sigma7_detail {
+
+/// A, B and J from sin/cos of θ and the forearm vectors s_i (kinematics.md 2.7).
+template <class S>
+void delta_jacobian_from_trig(const DeltaGeometryT<S>& g, const S* st, const S* ct, const Vector3<S>* s,
+                              S tolerance, DeltaJacobianResultT<S>& out) noexcept {
+  Matrix3<S> A;
+  Vector3<S> b;
+  const S La = g.upper_arm(), Lb = g.forearm();
+  for (int i = 0; i < 3; ++i) {
+    A.row(i) = s[i].transpose();
+    // s_iᵀ ∂E_i/∂θ_i with ∂E_i/∂θ_i = L_a (−sin θ ê_ri − cos θ ẑ).
+    b[i] = -La * (st[i] * (g.cos_phi(i) * s[i].x() + g.sin_phi(i) * s[i].y()) + ct[i] * s[i].z());
+  }
+  // det A and A⁻¹ = adj(A) / det A from the row cross products.
+  const Vector3<S> c0 = s[1].cross(s[2]), c1 = s[2].cross(s[0]), c2 = s[0].cross(s[1]);
+  const S det = s[0].dot(c0);
+  out.direct_measure = det / (Lb * Lb * Lb);
+  out.inverse_measure = b / (La * Lb);
+  out.direct_singular = !(std::abs(out.direct_measure) >= tolerance);
+  out.inverse_singular = !(out.inverse_measure.cwiseAbs().minCoeff() >= tolerance);
+  if (out.direct_singular) return;
+  const S inv = S(1) / det;
+  // J = A⁻¹ diag(b): column k of A⁻¹ (= c_k / det) scaled by b_k.
+  out.J.col(0) = c0 * (b[0] * inv);
+  out.J.col(1) = c1 * (b[1] * inv);
+  out.J.col(2) = c2 * (b[2] * inv);
+}
+
+}  // namespace sigma7_detail
+
 /// J at a known configuration (θ, p) in {Δ} (p must satisfy the forearm constraints for θ).
 template <class S>
 [[nodiscard]] DeltaJacobianResultT<S> delta_jacobian(const DeltaGeometryT<S>& g, const Vector3In<S>& theta,
@@ -41,46 +72,37 @@ template <class S>
   DeltaJacobianResultT<S> out;
   out.position = p;
   out.fk_status = DeltaFkStatus::kOk;
-  Matrix3<S> A;
-  Vector3<S> b;
-  const S La = g.upper_arm(), Lb = g.forearm();
+  S st[3], ct[3];
+  Vector3<S> s[3];
   for (int i = 0; i < 3; ++i) {
-    const S st = std::sin(theta[i]), ct = std::cos(theta[i]);
-    const S rho = g.base_radius() + La * ct;
-    const Vector3<S> e_r(g.cos_phi(i), g.sin_phi(i), S(0));
-    const Vector3<S> E(rho * e_r.x(), rho * e_r.y(), -La * st);
-    const Vector3<S> s = p + g.effector_radius() * e_r - E;
-    const Vector3<S> dE(-La * st * e_r.x(), -La * st * e_r.y(), -La * ct);
-    A.row(i) = s.transpose();
-    b[i] = s.dot(dE);
+    st[i] = std::sin(theta[i]);
+    ct[i] = std::cos(theta[i]);
+    s[i] = g.forearm_vector(i, theta[i], p);
   }
-  const S det = A.determinant();
-  out.direct_measure = det / (Lb * Lb * Lb);
-  out.inverse_measure = b / (La * Lb);
-  out.direct_singular = !(std::abs(out.direct_measure) >= tolerance);
-  out.inverse_singular = !(out.inverse_measure.cwiseAbs().minCoeff() >= tolerance);
-  if (out.direct_singular) return out;
-  // A⁻¹ = adj(A) / det A; J = A⁻¹ diag(b): scale column k of A⁻¹ by b_k.
-  Matrix3<S> Ainv;
-  Ainv.col(0) = A.row(1).cross(A.row(2)).transpose();
-  Ainv.col(1) = A.row(2).cross(A.row(0)).transpose();
-  Ainv.col(2) = A.row(0).cross(A.row(1)).transpose();
-  Ainv /= det;
-  out.J = Ainv * b.asDiagonal();
+  sigma7_detail::delta_jacobian_from_trig(g, st, ct, s, tolerance, out);
   return out;
 }
 
-/// J for model angles θ: runs delta_fk first; when it fails, fk_status says why and J is zero.
+/// J for model angles θ: runs the FK first (sharing sin/cos); when it fails, fk_status says why and J is zero.
 template <class S>
 [[nodiscard]] DeltaJacobianResultT<S> delta_jacobian(const DeltaGeometryT<S>& g, const Vector3In<S>& theta,
                                                      ScalarIn<S> tolerance = S(kDeltaSingularityTolerance)) noexcept {
-  const DeltaFkResultT<S> fk = delta_fk(g, theta);
-  if (!fk.ok()) {
-    DeltaJacobianResultT<S> out;
-    out.fk_status = fk.status;
-    return out;
+  S st[3], ct[3];
+  for (int i = 0; i < 3; ++i) {
+    st[i] = std::sin(theta[i]);
+    ct[i] = std::cos(theta[i]);
   }
-  return delta_jacobian(g, theta, fk.position, tolerance);
+  Vector3<S> c[3];
+  const DeltaFkResultT<S> fk = sigma7_detail::delta_fk_from_trig(g, st, ct, c);
+  DeltaJacobianResultT<S> out;
+  out.fk_status = fk.status;
+  if (!fk.ok()) return out;
+  out.position = fk.position;
+  // s_i = p + r_E ê_ri − E_i = p − c_i.
+  Vector3<S> s[3];
+  for (int i = 0; i < 3; ++i) s[i] = fk.position - c[i];
+  sigma7_detail::delta_jacobian_from_trig(g, st, ct, s, tolerance, out);
+  return out;
 }
 
 }  // namespace robossis
