@@ -13,3 +13,9 @@ endif()
 if(TARGET robossis::urdf)
   robossis_add_test(test_load_sigma7 SOURCES test_load_sigma7.cpp LIBS robossis::urdf GTest::gmock)
 endif()
+
+# The file's loop-closure convention composed with urdfdom directly (independent of the loader).
+find_package(urdfdom QUIET)
+if(urdfdom_FOUND)
+  robossis_add_test(test_sigma7_urdf_chain SOURCES test_sigma7_urdf_chain.cpp LIBS urdfdom::urdfdom_model)
+endif()
