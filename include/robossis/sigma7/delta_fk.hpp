@@ -57,19 +57,20 @@ template <class S>
     out.status = DeltaFkStatus::kDegenerate;
     return out;
   }
-  const Vector3<S> ex = d21 / D;
+  const Vector3<S> ex = d21 * (S(1) / D);
   const S i = ex.dot(d31);
   Vector3<S> ey = d31 - i * ex;
-  const S ey_norm = ey.norm();
+  const S ey_norm = ey.norm();  // = j, the distance of c_3 from the line c_1 c_2
   if (!(ey_norm > tiny)) {
     out.status = DeltaFkStatus::kDegenerate;
     return out;
   }
-  ey /= ey_norm;
-  const S j = ey.dot(d31);
+  const S inv_j = S(1) / ey_norm;
+  ey *= inv_j;
+  const S j = ey_norm;
   const Vector3<S> ez = ex.cross(ey);
   const S x = D / S(2);
-  const S y = (i * i + j * j - S(2) * i * x) / (S(2) * j);
+  const S y = (i * i + j * j - S(2) * i * x) * (S(0.5) * inv_j);
   const S h2 = Lb * Lb - x * x - y * y;
   out.h_squared = h2;
   if (!(h2 >= S(0))) {  // also catches NaN input
