@@ -132,6 +132,7 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
                           source << ":" << l->Row() << ": link '" << name << "' is defined twice; expected unique names");
   }
   std::set<std::string> joints;
+  std::set<std::string> children;
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
     ROBOSSIS_THROW_UNLESS(name != nullptr && *name != '\0',
@@ -151,6 +152,7 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
                             source << ":" << s->Row() << ": joint '" << name << "' <" << side << " link=\""
                                    << (link ? link : "") << "\">: no such link");
     }
+    children.insert(j->FirstChildElement("child")->Attribute("link"));
     const std::string t(type);
     if (t == "revolute" || t == "prismatic") {
       const TiXmlElement* lim = j->FirstChildElement("limit");
@@ -163,6 +165,14 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
       }
     }
   }
+  std::string roots;
+  int n_roots = 0;
+  for (const std::string& l : links) {
+    if (children.count(l) != 0) continue;
+    roots += (n_roots++ ? ", '" : "'") + l + "'";
+  }
+  ROBOSSIS_THROW_UNLESS(n_roots == 1, source << ": " << (n_roots ? "links " + roots : std::string("no link"))
+                                             << " without a parent joint; expected exactly one root link");
 }
 
 void check_raw(const std::string& xml, const std::string& source) {

@@ -1,0 +1,135 @@
+/// @file
+/// Joint-limit workspace of Robossis around home (kinematics.md 1.3, "swept one axis at a time from home").
+///
+/// Axes, in order: x, y, z (translation of the ring centre from P0 along the base axes [m]) and rx, ry, rz
+/// (rotation about the base axes through the ring centre, R = Rot(e_k, angle) R0 [rad]). A pose is
+/// reachable when ik() reports every joint within limits (theta, psi, d and the spherical cone); link and
+/// ring collisions are not included (check them with the contact code). For each axis the range is found
+/// by marching out from home in steps and bisecting the first failure. The reachable fraction is estimated
+/// by uniform sampling (seeded) of the 6-D box spanned by the six per-axis ranges, the table's shape of
+/// 1.3. Noexcept, no heap (the RNG lives on the stack).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <random>
+
+#include "robossis/core/rotation.hpp"
+#include "robossis/core/types.hpp"
+#include "robossis/robot/ik.hpp"
+#include "robossis/robot/model.hpp"
+
+namespace robossis {
+
+enum class WorkspaceAxis : int { kX = 0, kY, kZ, kRx, kRy, kRz };
+
+[[nodiscard]] inline const char* to_string(WorkspaceAxis a) noexcept {
+  constexpr const char* names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  const int k = static_cast<int>(a);
+  return (k >= 0 && k < 6) ? names[k] : "unknown";
+}
+
+template <class S>
+struct WorkspaceOptionsT {
+  S max_translation = S(0.5);       ///< search bound per translation axis [m]
+  S max_rotation = S(EIGEN_PI);     ///< search bound per rotation axis [rad]
+  S translation_step = S(0.002);    ///< marching step [m]
+  S rotation_step = S(0.01);        ///< marching step [rad]
+  S tolerance = S(1e-7);            ///< bisection tolerance [m or rad]
+  std::size_t samples = 20000;      ///< random samples for the reachable fraction (0: skip)
+  std::uint64_t seed = 42;
+};
+
+template <class S>
+struct WorkspaceReportT {
+  std::array<S, 6> lower{};  ///< per-axis minimum offset from home (x, y, z [m]; rx, ry, rz [rad]), <= 0
+  std::array<S, 6> upper{};  ///< per-axis maximum, >= 0
+  bool home_reachable = false;
+  std::size_t samples = 0;
+  std::size_t reachable = 0;
+  S reachable_fraction = S(0);  ///< reachable / samples over the box [lower, upper]^6
+};
+
+/// Pose displaced from home by `offset` (x, y, z, rx, ry, rz): P = P0 + offset.head(3),
+/// R = exp([rx, ry, rz]) R0 for the sampled box; a single-axis offset is a rotation about that base axis.
+template <class S>
+[[nodiscard]] inline PoseT<S> workspace_pose(const RobossisModelT<S>& model, const Vector6<NonDeduced<S>>& offset) noexcept {
+  const Vector3<S> w = offset.template tail<3>();
+  return {model.home_position + offset.template head<3>(), so3_exp(w) * model.home_rotation};
+}
+
+/// True when the pose is within every joint limit.
+template <class S>
+[[nodiscard]] inline bool reachable(const RobossisModelT<S>& model, const PoseT<S>& X_FM) noexcept {
+  IkResultT<S> r;
+  ik(model, X_FM.position, X_FM.rotation, r);
+  return r.ok();
+}
+
+/// Extent of the reachable interval along one axis in direction sign (+1 / -1), from home.
+template <class S>
+[[nodiscard]] inline S workspace_axis_extent(const RobossisModelT<S>& model, WorkspaceAxis axis, int sign,
+                                             const WorkspaceOptionsT<S>& opt = {}) noexcept {
+  const int k = static_cast<int>(axis);
+  const bool rot = k >= 3;
+  const S step = rot ? opt.rotation_step : opt.translation_step;
+  const S bound = rot ? opt.max_rotation : opt.max_translation;
+  auto ok_at = [&](S value) noexcept {
+    Vector6<S> off = Vector6<S>::Zero();
+    off[k] = S(sign) * value;
+    return reachable(model, workspace_pose(model, off));
+  };
+  if (!ok_at(S(0))) return S(0);
+  S good = S(0), bad = bound;
+  bool failed = false;
+  for (S v = step; v <= bound; v += step) {
+    if (!ok_at(v)) {
+      bad = v;
+      failed = true;
+      break;
+    }
+    good = v;
+  }
+  if (!failed) {
+    if (ok_at(bound)) return S(sign) * bound;
+    bad = bound;
+  }
+  while (bad - good > opt.tolerance) {
+    const S mid = S(0.5) * (good + bad);
+    if (ok_at(mid)) good = mid;
+    else bad = mid;
+  }
+  return S(sign) * good;
+}
+
+/// Per-axis reachable ranges and the reachable fraction (see the file comment).
+template <class S>
+[[nodiscard]] inline WorkspaceReportT<S> workspace_report(const RobossisModelT<S>& model,
+                                                          const WorkspaceOptionsT<S>& opt = {}) noexcept {
+  WorkspaceReportT<S> rep;
+  rep.home_reachable = reachable(model, model.home());
+  if (!rep.home_reachable) return rep;
+  for (int k = 0; k < 6; ++k) {
+    rep.lower[static_cast<std::size_t>(k)] = workspace_axis_extent(model, static_cast<WorkspaceAxis>(k), -1, opt);
+    rep.upper[static_cast<std::size_t>(k)] = workspace_axis_extent(model, static_cast<WorkspaceAxis>(k), +1, opt);
+  }
+  std::mt19937_64 rng(opt.seed);
+  std::uniform_real_distribution<S> unit(S(0), S(1));
+  for (std::size_t n = 0; n < opt.samples; ++n) {
+    Vector6<S> off;
+    for (int k = 0; k < 6; ++k) {
+      const std::size_t j = static_cast<std::size_t>(k);
+      off[k] = rep.lower[j] + (rep.upper[j] - rep.lower[j]) * unit(rng);
+    }
+    if (reachable(model, workspace_pose(model, off))) ++rep.reachable;
+  }
+  rep.samples = opt.samples;
+  rep.reachable_fraction = opt.samples ? S(rep.reachable) / S(opt.samples) : S(0);
+  return rep;
+}
+
+using WorkspaceOptions = WorkspaceOptionsT<double>;
+using WorkspaceReport = WorkspaceReportT<double>;
+
+}  // namespace robossis

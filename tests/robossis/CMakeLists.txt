@@ -1,0 +1,19 @@
+# Robossis 3-RRPS kinematics (issue 3): header-only kinematics + the URDF loader.
+robossis_add_test(test_robossis
+  SOURCES test_ik.cpp test_fk.cpp test_jacobian.cpp test_workspace.cpp test_load_robossis.cpp
+  LIBS robossis::urdf)
+
+# Real-time guarantee: IK / FK / Jacobian / conditioning / batch IK never touch the heap (a counting
+# global operator new, so it is its own executable).
+robossis_add_test(test_robossis_noalloc SOURCES test_noalloc.cpp LIBS robossis::urdf)
+
+# The bundled URDF must pass urdfdom's own checker (Debian liburdfdom-tools).
+find_program(ROBOSSIS_CHECK_URDF check_urdf)
+if(ROBOSSIS_CHECK_URDF)
+  add_test(NAME urdf.robossis.check_urdf COMMAND "${ROBOSSIS_CHECK_URDF}" "${ROBOSSIS_URDF_DIR}/robossis.urdf")
+  set_tests_properties(urdf.robossis.check_urdf PROPERTIES
+    PASS_REGULAR_EXPRESSION "Successfully Parsed XML"
+    FAIL_REGULAR_EXPRESSION "[Ee]rror")
+else()
+  message(WARNING "robossis: check_urdf not found (Debian package liburdfdom-tools); urdf.robossis.check_urdf not registered")
+endif()
