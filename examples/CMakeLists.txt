@@ -13,3 +13,18 @@ robossis_add_example(robossis_demo SOURCES contact_demo.cpp)
 if(ROBOSSIS_BUILD_TESTS)
   add_test(NAME example.robossis_demo COMMAND robossis_demo)
 endif()
+
+robossis_add_example(sat_example SOURCES sat_example.cpp)
+if(ROBOSSIS_BUILD_TESTS)
+  add_test(NAME example.sat_example COMMAND sat_example)
+endif()
+
+robossis_add_example(robossis_workspace SOURCES robossis_workspace.cpp)
+if(ROBOSSIS_BUILD_TESTS)
+  add_test(NAME example.robossis_workspace COMMAND robossis_workspace)
+endif()
+
+robossis_add_example(sigma7_example SOURCES sigma7_example.cpp)
+if(ROBOSSIS_BUILD_TESTS)
+  add_test(NAME example.sigma7_example COMMAND sigma7_example)
+endif()

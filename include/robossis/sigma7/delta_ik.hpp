@@ -1,6 +1,6 @@
 /// @file
 /// Delta inverse kinematics in {Δ}: effector centre -> model angles θ, closed form for each arm (elbow-out
-/// branch). Implements kinematics.md section 2.5. Noexcept, no heap, never NaN: an unreachable target comes
+/// branch). Implements kinematics.md section 2.5 (paper IV.B: active joints J_HC A_1-3). Noexcept, no heap, never NaN: an unreachable target comes
 /// back as a status naming the first failing arm.
 #pragma once
 

@@ -1,5 +1,7 @@
 /// @file
 /// Load the sigma.7 model from URDF (compiled in robossis::urdf; urdfdom stays inside src/urdf).
+/// Implements the file side of kinematics.md section 2 (parameters of 2.4, limits, wrist axes of 2.8) and the
+/// link/joint description of paper IV.B (the HC as links connected by joints, parent-child, closed loops).
 ///
 /// File convention (urdf/sigma7.urdf documents it in its header comment, docs/sigma7_kinematics.md in full):
 /// - root link `sigma7_device` = device frame {D}; fixed joint `delta_mount` -> `delta_base` = {Δ}, origin
