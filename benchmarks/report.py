@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""Print benchmark targets as ratios from Google Benchmark JSON files written in one run.
+
+Usage: report.py RESULT.json [RESULT.json ...]
+Targets are written as (numerator, denominator, bound, kind): kind "ratio>=" means
+numerator/denominator >= bound; "<=ns" means the named benchmark's time <= bound nanoseconds.
+With repetitions, the median aggregate is used.
+"""
+import json
+import sys
+
+TARGETS = [
+    ("BM_FclCollideBox", "BM_SatContact", 20.0, "ratio>="),
+    ("BM_FclObbOverlap", "BM_SatOverlap", 1.0, "ratio>="),
+    ("BM_FclCollideBox", "BM_BoneModelForce", 1.0, "ratio>="),
+    ("BM_RobossisIK", None, 200.0, "<=ns"),
+    ("BM_RobossisFKWarm", None, 1000.0, "<=ns"),
+    ("BM_DeltaFK", None, 150.0, "<=ns"),
+    ("BM_DeltaIK", None, 150.0, "<=ns"),
+    ("BM_DeltaJacobian", None, 150.0, "<=ns"),
+    ("BM_WristFK", None, 150.0, "<=ns"),
+]
+
+UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+
+def load(paths):
+    times = {}
+    for path in paths:
+        with open(path) as f:
+            data = json.load(f)
+        for b in data.get("benchmarks", []):
+            name = b.get("run_name", b["name"])
+            if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+                continue
+            ns = b["real_time"] * UNIT_NS[b.get("time_unit", "ns")]
+            # Prefer the median aggregate when repetitions were run.
+            if b.get("run_type") == "aggregate" or name not in times:
+                times[name] = ns
+    return times
+
+
+def main(paths):
+    times = load(paths)
+    for name in sorted(times):
+        print(f"  {name:32s} {times[name]:12.1f} ns")
+    print("targets (measured in this run):")
+    failed = 0
+    for num, den, bound, kind in TARGETS:
+        if num not in times or (den and den not in times):
+            continue
+        if kind == "ratio>=":
+            value = times[num] / times[den]
+            ok = value >= bound
+            print(f"  {'PASS' if ok else 'MISS'}  {num} / {den} = {value:.2f} (target >= {bound:g})")
+        else:
+            value = times[num]
+            ok = value <= bound
+            print(f"  {'PASS' if ok else 'MISS'}  {num} = {value:.1f} ns (target <= {bound:g} ns)")
+        failed += not ok
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
