@@ -28,8 +28,3 @@ robossis_add_example(sigma7_example SOURCES sigma7_example.cpp)
 if(ROBOSSIS_BUILD_TESTS)
   add_test(NAME example.sigma7_example COMMAND sigma7_example)
 endif()
-
-robossis_add_example(sigma7_example SOURCES sigma7_example.cpp)
-if(ROBOSSIS_BUILD_TESTS)
-  add_test(NAME example.sigma7_example COMMAND sigma7_example)
-endif()
