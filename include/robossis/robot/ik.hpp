@@ -153,20 +153,23 @@ inline bool leg_ik(const LegT<S>& leg, const Vector3<NonDeduced<S>>& P, const Ma
     st.add(LegJoint::kLength, leg.length.excess(d) > S(0) ? leg.length.excess(d) : S(1));
     return false;
   }
-  const Vector3<S> ub = leg.frame.transpose() * (L / d);
-  // cos(psi) u_bar components; cp = sqrt(uy^2 + uz^2) >= 0 on the IK branch |psi| <= pi/2.
+  const Vector3<S> u = L / d;
+  const Vector3<S> ub = leg.frame.transpose() * u;
+  // cos(psi) = sqrt(u_bar_y^2 + u_bar_z^2) >= 0 on the IK branch |psi| <= pi/2; cos/sin(theta) follow from
+  // u_bar without a trig call. At cos(psi) = 0 theta is undefined: take 0.
   const S cp = std::sqrt(ub.y() * ub.y() + ub.z() * ub.z());
-  const S psi = std::atan2(ub.x(), cp);  // = asin(u_bar_x), accurate near +-pi/2 too
-  const S theta = std::atan2(-ub.y(), ub.z());
+  const S ct = cp > S(0) ? ub.z() / cp : S(1);
+  const S stt = cp > S(0) ? -ub.y() / cp : S(0);
+  // psi = asin(u_bar_x), theta = atan2(-u_bar_y, u_bar_z). asin is several times cheaper than atan2 and
+  // well conditioned for |argument| < 0.7 (45 deg); atan2 covers the rest of the range.
+  const S psi = std::abs(ub.x()) < S(0.7) ? std::asin(ub.x()) : std::atan2(ub.x(), cp);
+  const S theta = (ct > S(0) && std::abs(stt) < S(0.7)) ? std::asin(stt) : std::atan2(-ub.y(), ub.z());
   out.angles[static_cast<Eigen::Index>(i)] = theta;
   out.passive_angles[static_cast<Eigen::Index>(i)] = psi;
-  // R_leg = Q Rx(theta) Ry(psi), built from the unit vectors directly (fewer trig calls).
-  const S ct = std::cos(theta), stt = std::sin(theta);
-  const Vector3<S> yp = ct * leg.frame.col(1) + stt * leg.frame.col(2);   // Q Rx(theta) e_y
-  const Vector3<S> u = L / d;                                              // Q Rx Ry e_z
-  const Vector3<S> xp = yp.cross(u);                                       // Q Rx Ry e_x
+  // R_leg = Q Rx(theta) Ry(psi) = [y' x u, y', u] with y' = Q Rx(theta) e_y = cos(theta) a2 + sin(theta) e0.
+  const Vector3<S> yp = ct * leg.frame.col(1) + stt * leg.frame.col(2);
   Matrix3<S>& Rl = out.leg_rotations[i];
-  Rl.col(0) = xp;
+  Rl.col(0) = yp.cross(u);
   Rl.col(1) = yp;
   Rl.col(2) = u;
   const Matrix3<S> Rs = Rl.transpose() * (R * leg.socket_rotation);
