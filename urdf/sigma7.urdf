@@ -42,10 +42,16 @@
   axes (no translations); its axis order and signs are read from the <axis> elements (default x, y, z in
   {D}; kinematics.md 2.8 [ASM]: fit on hardware against dhdGetOrientationFrame).
   Handedness is read from the grasp limits: [0, max] right hand, [-max, 0] left hand.
+  The <visual> shapes are indicative only (sized for the defaults, not read by the loader).
 -->
 <robot name="sigma7_right">
   <link name="sigma7_device"/>
-  <link name="delta_base"/>
+  <link name="delta_base">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.07" length="0.01"/></geometry>
+    </visual>
+  </link>
   <joint name="delta_mount" type="fixed">
     <parent link="sigma7_device"/>
     <child link="delta_base"/>
@@ -54,9 +60,19 @@
   </joint>
 
   <!-- arm 0: phi_0 = 0 deg -->
-  <link name="arm0_upper"/>
+  <link name="arm0_upper">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.05 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.012 0.012"/></geometry>
+    </visual>
+  </link>
   <link name="arm0_elbow"/>
-  <link name="arm0_forearm"/>
+  <link name="arm0_forearm">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.08 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.004" length="0.16"/></geometry>
+    </visual>
+  </link>
   <link name="arm0_distal"/>
   <link name="arm0_tip"/>
   <joint name="arm0_motor" type="revolute">
@@ -93,9 +109,19 @@
   </joint>
 
   <!-- arm 1: phi_1 = 120 deg -->
-  <link name="arm1_upper"/>
+  <link name="arm1_upper">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.05 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.012 0.012"/></geometry>
+    </visual>
+  </link>
   <link name="arm1_elbow"/>
-  <link name="arm1_forearm"/>
+  <link name="arm1_forearm">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.08 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.004" length="0.16"/></geometry>
+    </visual>
+  </link>
   <link name="arm1_distal"/>
   <link name="arm1_tip"/>
   <joint name="arm1_motor" type="revolute">
@@ -132,9 +158,19 @@
   </joint>
 
   <!-- arm 2: phi_2 = 240 deg -->
-  <link name="arm2_upper"/>
+  <link name="arm2_upper">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.05 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.1 0.012 0.012"/></geometry>
+    </visual>
+  </link>
   <link name="arm2_elbow"/>
-  <link name="arm2_forearm"/>
+  <link name="arm2_forearm">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.08 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.004" length="0.16"/></geometry>
+    </visual>
+  </link>
   <link name="arm2_distal"/>
   <link name="arm2_tip"/>
   <joint name="arm2_motor" type="revolute">
@@ -171,7 +207,12 @@
   </joint>
 
   <!-- effector: placed in the tree by a floating joint at its home pose c_0; fixed by the loop closures -->
-  <link name="effector"/>
+  <link name="effector">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><cylinder radius="0.025" length="0.008"/></geometry>
+    </visual>
+  </link>
   <joint name="effector_floating" type="floating">
     <parent link="delta_base"/>
     <child link="effector"/>
@@ -202,7 +243,12 @@
   <!-- wrist: three intersecting axes, order x-y-z in {D} [ASM, kinematics.md 2.8] -->
   <link name="wrist_link_1"/>
   <link name="wrist_link_2"/>
-  <link name="handle"/>
+  <link name="handle">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.04 0 0" rpy="0 1.5707963267948966 0"/>
+      <geometry><cylinder radius="0.012" length="0.08"/></geometry>
+    </visual>
+  </link>
   <joint name="wrist_1" type="revolute">
     <parent link="effector"/>
     <child link="wrist_link_1"/>
@@ -227,7 +273,12 @@
   </joint>
 
   <!-- grasp: right hand opens toward positive angles (kinematics.md 2.3); pivot position [ASM] -->
-  <link name="grasp_finger"/>
+  <link name="grasp_finger">
+    <visual>  <!-- indicative shape for viewers; not read by the loader -->
+      <origin xyz="0.024 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.048 0.01 0.004"/></geometry>
+    </visual>
+  </link>
   <link name="grasp_finger_tip"/>
   <joint name="grasp" type="revolute">
     <parent link="handle"/>

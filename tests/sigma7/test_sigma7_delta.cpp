@@ -306,6 +306,23 @@ TEST(Sigma7Delta, ArmJointsCloseTheUrdfLoops) {
   }
 }
 
+TEST(Sigma7Delta, ModelArmJointsUseDeviceAngles) {
+  Sigma7Model m;
+  m.delta_sign = Vector3d(-1.0, 1.0, 1.0);
+  m.delta_offset = Vector3d(0.2, 0.0, -0.1);
+  const Vector3d q(-0.1, 0.5, 0.7);
+  const Vector3d th = m.delta_model_angles(q);
+  EXPECT_EIGEN_NEAR(th, Vector3d(0.3, 0.5, 0.6), 1e-15);
+  const auto aj = m.arm_joints(q);
+  EXPECT_EIGEN_NEAR(aj.motor, th, 0.0);
+  EXPECT_LT(aj.loop_error, 1e-12);
+  const auto ref = robossis::delta_arm_joints(m.delta, th, robossis::delta_fk(m.delta, th).position);
+  EXPECT_EIGEN_NEAR(aj.elbow_swing, ref.elbow_swing, 0.0);
+  Sigma7Model shorty;
+  shorty.delta = DeltaGeometry(0.060, 0.020, 0.100, 0.050, DeltaGeometry::default_arm_angles());
+  EXPECT_TRUE(std::isinf(shorty.arm_joints(Vector3d::Zero()).loop_error));
+}
+
 TEST(Sigma7Delta, FloatInstantiation) {
   const robossis::Sigma7ModelT<float> m;
   const auto ik = m.delta_ik(robossis::Vector3<float>(0.02f, -0.01f, 0.03f));

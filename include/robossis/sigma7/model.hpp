@@ -18,10 +18,12 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/types.hpp"
+#include "robossis/sigma7/arm_joints.hpp"
 #include "robossis/sigma7/delta_fk.hpp"
 #include "robossis/sigma7/delta_geometry.hpp"
 #include "robossis/sigma7/delta_ik.hpp"
@@ -174,6 +176,19 @@ struct Sigma7ModelT {
     out.torques = r.J.transpose() * force;
     out.ok = true;
     return out;
+  }
+
+  /// Values of every URDF arm joint (active θ_i and the passive ones) for device joint angles q, to drive a
+  /// drawn model (arm_joints.hpp). All zero with loop_error = +inf when the delta FK has no solution.
+  [[nodiscard]] DeltaArmJointsT<S> arm_joints(const Vector3<S>& q) const noexcept {
+    const Vector3<S> th = delta_model_angles(q);
+    const DeltaFkResultT<S> fk = ::robossis::delta_fk(delta, th);
+    if (!fk.ok()) {
+      DeltaArmJointsT<S> out;
+      out.loop_error = std::numeric_limits<S>::infinity();
+      return out;
+    }
+    return delta_arm_joints(delta, th, fk.position);
   }
 
   // ---- wrist and grasp ----------------------------------------------------------------------------------
