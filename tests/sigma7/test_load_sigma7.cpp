@@ -253,6 +253,10 @@ TEST(LoadSigma7, InconsistentGeometryIsRejectedNamingTheElement) {
   // Home pose not at the workspace centre.
   expect_rejected<InvalidArgument>(edit(t, "<origin xyz=\"0 0 -0.150\"", "<origin xyz=\"0 0 -0.140\""),
                                    {"effector_floating"});
+  // A workspace centre out of reach (both c_0 encodings moved consistently).
+  expect_rejected<InvalidArgument>(edit(edit(t, "<origin xyz=\"-0.150 0 0\"", "<origin xyz=\"-0.300 0 0\""),
+                                        "<origin xyz=\"0 0 -0.150\"", "<origin xyz=\"0 0 -0.300\""),
+                                   {"not reachable"});
   // Motor off the base plane, and a loop-closure frame at the wrong angle.
   expect_rejected<InvalidArgument>(edit(t, "<origin xyz=\"0.06 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"0.06 0 0.01\" rpy=\"0 0 0\"/>"),
                                    {"arm0_motor"});

@@ -351,6 +351,14 @@ TEST(Sigma7Delta, InvalidParametersThrowNamingTheValue) {
   m = Sigma7Model{};
   m.delta_to_device(0, 0) = 1.0;
   EXPECT_THROW(m.validate(), robossis::InvalidArgument);
+  m = Sigma7Model{};
+  m.workspace_centre = Vector3d(0.0, 0.0, -0.30);  // below the reach of L_a + L_b
+  try {
+    m.validate();
+    ADD_FAILURE() << "no throw";
+  } catch (const robossis::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("not reachable"), std::string::npos) << e.what();
+  }
   EXPECT_NO_THROW(Sigma7Model{}.validate());
 }
 

@@ -101,6 +101,11 @@ struct Sigma7ModelT {
     grasp.validate();
     ROBOSSIS_THROW_UNLESS(std::isfinite(singularity_tolerance) && singularity_tolerance > S(0),
                           "sigma7 singularity_tolerance = " << singularity_tolerance << "; expected > 0");
+    // The workspace centre (device origin) must be an assembled, in-limit configuration.
+    const DeltaIkResultT<S> home = delta_ik(Vector3<S>::Zero());
+    ROBOSSIS_THROW_UNLESS(home.ok(), "sigma7 workspace_centre c_0 = [" << workspace_centre.transpose()
+                                         << "] m is not reachable within the motor limits (" << to_string(home.status)
+                                         << ", arm " << home.arm << "); expected the device origin inside the workspace");
   }
 
   // ---- frames and angle conventions -----------------------------------------------------------------
