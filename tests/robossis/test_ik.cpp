@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "robossis/robot/fk.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/ik_batch.hpp"
 #include "robossis/robot/load_robossis.hpp"
@@ -177,6 +178,26 @@ TEST(RobossisIkBatch, EqualsPerItem) {
   MatrixX3Rd L(n, 3), A(n, 3), Ps(n, 3);
   EXPECT_EQ(ik_batch(m, P, R, ok, L, A, Ps), BatchStatus::kSizeMismatch);
   EXPECT_THROW((void)ik_batch(m, P, MatrixX9R<double>(n - 1, 9)), InvalidArgument);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(RobossisIk, FloatInstantiationAgreesWithDouble) {
+  using namespace robossis;
+  const RobossisModelT<float> mf = make_robossis_model<float>();
+  const RobossisModel md = make_robossis_model<double>();
+  const Eigen::Vector3f P(0.02f, -0.03f, 0.26f);
+  const Eigen::Matrix3f R = so3_exp(Eigen::Vector3f(0.1f, 0.05f, -0.2f));
+  const IkResultT<float> rf = ik(mf, P, R);
+  const IkResult rd = ik(md, P.cast<double>(), R.cast<double>());
+  ASSERT_TRUE(rf.ok());
+  EXPECT_EIGEN_NEAR(rf.lengths.cast<double>(), rd.lengths, 1e-6);
+  EXPECT_EIGEN_NEAR(rf.angles.cast<double>(), rd.angles, 1e-5);
+  const FkResultT<float> ff = fk(mf, rf.lengths, rf.angles, rf.passive_angles, FkOptionsT<float>{40, 1e-6f, true});
+  EXPECT_TRUE(ff.ok()) << to_string(ff.status);
+  EXPECT_EIGEN_NEAR(ff.position.cast<double>(), P.cast<double>(), 1e-5);
 }
 
 }  // namespace
