@@ -149,7 +149,7 @@ TEST(Sigma7Delta, TorquesMatchVirtualWork) {
     const Vector3d q = ik.angles;
     const Vector3d F = robossis::test::uniform_vector(rng, -20.0, 20.0);  // sigma.7 range, N
     const auto tr = m.delta_joint_torques(q, F);
-    ASSERT_TRUE(tr.ok);
+    ASSERT_TRUE(tr.ok());
     const Vector3d dq = robossis::test::unit_vector(rng);
     const Vector3d dp = (m.delta_fk(q + h * dq).position - m.delta_fk(q - h * dq).position) / (2 * h);
     EXPECT_NEAR(tr.torques.dot(dq), F.dot(dp), 1e-7 * (1.0 + F.norm())) << "q = " << q.transpose();

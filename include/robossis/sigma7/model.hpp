@@ -35,8 +35,10 @@ namespace robossis {
 
 template <class S>
 struct DeltaTorquesResultT {
-  Vector3<S> torques = Vector3<S>::Zero();  ///< τ = Jᵀ F [N·m] per device joint; zero unless ok
-  bool ok = false;                          ///< false when the Jacobian is not available (no FK / singular)
+  Vector3<S> torques = Vector3<S>::Zero();  ///< τ = Jᵀ F [N·m] per device joint; zero unless ok()
+  DeltaFkStatus fk_status = DeltaFkStatus::kNoSolution;  ///< of the FK run for q
+  bool direct_singular = true;                          ///< J unavailable (det A ≈ 0)
+  [[nodiscard]] bool ok() const noexcept { return fk_status == DeltaFkStatus::kOk && !direct_singular; }
 };
 
 using DeltaTorquesResult = DeltaTorquesResultT<double>;
@@ -177,9 +179,9 @@ struct Sigma7ModelT {
   [[nodiscard]] DeltaTorquesResultT<S> delta_joint_torques(const Vector3<S>& q, const Vector3<S>& force) const noexcept {
     const DeltaJacobianResultT<S> r = delta_jacobian_detailed(q);
     DeltaTorquesResultT<S> out;
-    if (!r.ok()) return out;
-    out.torques = r.J.transpose() * force;
-    out.ok = true;
+    out.fk_status = r.fk_status;
+    out.direct_singular = r.direct_singular;
+    if (r.ok()) out.torques = r.J.transpose() * force;
     return out;
   }
 
