@@ -119,6 +119,62 @@ void check_numeric_attributes(const std::string& source, const TiXmlElement* e) 
   }
 }
 
+struct RequiredAttribute {
+  const char* element;
+  const char* attribute;
+};
+
+// Attributes urdfdom needs when the element is present (it logs and fails, or skips, without them).
+constexpr RequiredAttribute kRequiredAttributes[] = {
+    {"box", "size"},     {"cylinder", "radius"}, {"cylinder", "length"}, {"sphere", "radius"},
+    {"mesh", "filename"}, {"mass", "value"},      {"inertia", "ixx"},     {"inertia", "ixy"},
+    {"inertia", "ixz"},  {"inertia", "iyy"},     {"inertia", "iyz"},     {"inertia", "izz"},
+    {"color", "rgba"},   {"material", "name"},
+};
+
+void check_required_elements(const std::string& source, const TiXmlElement* e) {
+  const std::string tag = e->ValueStr();
+  for (const auto& ra : kRequiredAttributes) {
+    if (tag != ra.element) continue;
+    ROBOSSIS_THROW_UNLESS(e->Attribute(ra.attribute) != nullptr,
+                          where(source, e) << ": missing attribute " << ra.attribute << "; expected " << ra.attribute
+                                           << "=\"...\"");
+  }
+  if (tag == "geometry") {
+    const TiXmlElement* shape = e->FirstChildElement();
+    ROBOSSIS_THROW_UNLESS(shape != nullptr, where(source, e) << ": no shape element; expected one of <box>, <cylinder>, "
+                                                                "<sphere>, <mesh>");
+    const std::string s = shape->ValueStr();
+    ROBOSSIS_THROW_UNLESS(s == "box" || s == "cylinder" || s == "sphere" || s == "mesh",
+                          where(source, e) << ": shape <" << s << ">; expected one of <box>, <cylinder>, <sphere>, <mesh>");
+  }
+  if (tag == "inertial") {
+    ROBOSSIS_THROW_UNLESS(e->FirstChildElement("mass") != nullptr && e->FirstChildElement("inertia") != nullptr,
+                          where(source, e) << ": expected both <mass value=\"...\"/> and <inertia .../>");
+  }
+  for (const TiXmlElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    check_required_elements(source, c);
+  }
+}
+
+/// A <material name="m"/> inside a <visual> without <color>/<texture> must name a top-level material.
+void check_materials(const std::string& source, const TiXmlElement* robot) {
+  std::set<std::string> defined;
+  for (const TiXmlElement* m = robot->FirstChildElement("material"); m; m = m->NextSiblingElement("material")) {
+    if (const char* n = m->Attribute("name")) defined.insert(n);
+  }
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    for (const TiXmlElement* v = l->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual")) {
+      const TiXmlElement* m = v->FirstChildElement("material");
+      if (m == nullptr || m->FirstChildElement("color") || m->FirstChildElement("texture")) continue;
+      const char* n = m->Attribute("name");
+      ROBOSSIS_THROW_UNLESS(n != nullptr && defined.count(n) == 1,
+                            where(source, m) << ": material '" << (n ? n : "")
+                                             << "' has no <color>/<texture> and no top-level <material> of that name");
+    }
+  }
+}
+
 const std::set<std::string> kJointTypes{"revolute", "continuous", "prismatic", "fixed", "floating", "planar"};
 
 /// Structural checks urdfdom would only print about (and then return null) or let through.
@@ -152,7 +208,10 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
                             source << ":" << s->Row() << ": joint '" << name << "' <" << side << " link=\""
                                    << (link ? link : "") << "\">: no such link");
     }
-    children.insert(j->FirstChildElement("child")->Attribute("link"));
+    const char* child = j->FirstChildElement("child")->Attribute("link");
+    ROBOSSIS_THROW_UNLESS(children.insert(child).second, source << ":" << j->Row() << ": joint '" << name << "': link '"
+                                                                << child << "' is already the child of another "
+                                                                            "joint; expected one parent per link");
     const std::string t(type);
     if (t == "revolute" || t == "prismatic") {
       const TiXmlElement* lim = j->FirstChildElement("limit");
@@ -188,8 +247,13 @@ void check_raw(const std::string& xml, const std::string& source) {
   if (robot == nullptr) throw FileError(source + " is not well-formed XML: no root element");
   ROBOSSIS_THROW_UNLESS(robot->ValueStr() == "robot",
                         source << ": root element is <" << robot->ValueStr() << ">; expected <robot>");
+  const char* robot_name = robot->Attribute("name");
+  ROBOSSIS_THROW_UNLESS(robot_name != nullptr && *robot_name != '\0',
+                        source << ":" << robot->Row() << ": <robot> has no name attribute; expected name=\"...\"");
   check_raw_structure(source, robot);
+  check_required_elements(source, robot);
   check_numeric_attributes(source, robot);
+  check_materials(source, robot);
 }
 
 std::string why_suffix(const std::string& why) { return why.empty() ? std::string() : " (needed for " + why + ")"; }

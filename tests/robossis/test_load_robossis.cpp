@@ -248,4 +248,23 @@ TEST(LoadRobossisRejects, InconsistentGeometry) {
                                    {"link 'distal_bone'", "not a <box>"});
 }
 
+TEST(LoadRobossisRejects, InputUrdfdomOnlyLogsOrAccepts) {
+  // urdfdom 3.0 prints an error and returns null, or silently accepts, for each of these; the raw XML
+  // checks turn them into InvalidArgument naming the element.
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<robot name=\"robossis\">", "<robot>"),
+                                   {"<robot> has no name attribute"});
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<geometry><box size=\"0.028 0.028 0.2\"/></geometry></collision>",
+                                            "<geometry></geometry></collision>"),
+                                   {"link 'proximal_bone'", "<geometry>", "no shape element"});
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<box size=\"0.028 0.028 0.2\"/></geometry></collision>",
+                                            "<box/></geometry></collision>"),
+                                   {"link 'proximal_bone'", "<box>", "missing attribute size"});
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<child link=\"ring_anchor3\"/>", "<child link=\"ring_anchor2\"/>"),
+                                   {"joint 'ring_anchor3_mount'", "already the child of another joint"});
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<material name=\"bone\"/></visual>", "<material name=\"ivory\"/></visual>"),
+                                   {"link 'proximal_bone'", "material 'ivory'"});
+  expect_rejected<InvalidArgument>(replaced(bundled(), "type=\"prismatic\"", "type=\"telescopic\""),
+                                   {"joint 'leg1_d'", "type=\"telescopic\""});
+}
+
 }  // namespace
