@@ -255,6 +255,12 @@ TEST(Sigma7Delta, UnreachableGivesStatusNotNaN) {
   EXPECT_FALSE(jn.ok());
   EXPECT_EQ(jn.fk_status, DeltaFkStatus::kNoSolution);
   EXPECT_EIGEN_NEAR(jn.J, Matrix3d::Zero(), 0.0);
+  Sigma7Model short_model;
+  short_model.delta = shorty;
+  const auto tn = short_model.delta_joint_torques(Vector3d::Zero(), Vector3d(1.0, 2.0, 3.0));
+  EXPECT_FALSE(tn.ok());
+  EXPECT_EQ(tn.fk_status, DeltaFkStatus::kNoSolution);
+  EXPECT_EIGEN_NEAR(tn.torques, Vector3d::Zero(), 0.0);
   const auto fnan = m.delta_fk(Vector3d(nan, 0.0, 0.0));
   EXPECT_FALSE(fnan.ok());
   EXPECT_TRUE(fnan.position.allFinite());
