@@ -1,6 +1,7 @@
 /// Robossis FK (kinematics.md 1.7): IK -> FK round trip, warm start, limits, and the cold-start
 /// enumeration of assembly modes.
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -161,6 +162,46 @@ TEST(RobossisAssemblyModes, HomeHasItsMirrorBelowTheBase) {
   EXPECT_TRUE(home);
   EXPECT_TRUE(mirror);
   EXPECT_EQ(modes.current, -1);  // no reference given
+}
+
+TEST(RobossisAssemblyModes, FindsEveryModeThatMultiStartNewtonFinds) {
+  // Independent oracle: plain FK from a 10 x 10 x 10 grid of seeds over [-pi, pi)^3. Every distinct
+  // solution it converges to must be in the sweep's list.
+  const RobossisModel m = load_robossis();
+  Rng rng(23);
+  FkOptions opt;
+  opt.check_limits = false;
+  opt.max_iterations = 60;
+  const auto poses = robossis::test::reachable_poses(rng, m, 12);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const IkResult q = ik(m, poses[k]);
+    const AssemblyModes modes = assembly_modes(m, q.lengths, q.angles);
+    int oracle_distinct = 0;
+    std::vector<Eigen::Vector3d> seen;
+    for (int a = 0; a < 10; ++a)
+      for (int b = 0; b < 10; ++b)
+        for (int c = 0; c < 10; ++c) {
+          const Eigen::Vector3d seed(-M_PI + 0.2 * M_PI * a, -M_PI + 0.2 * M_PI * b, -M_PI + 0.2 * M_PI * c);
+          const FkResult f = fk(m, q.lengths, q.angles, seed, opt);
+          if (f.status != FkStatus::kConverged) continue;
+          bool known = false;
+          for (const auto& s : seen)
+            known = known || (Eigen::Vector3d(wrap_angle(s[0] - f.passive_angles[0]), wrap_angle(s[1] - f.passive_angles[1]),
+                                              wrap_angle(s[2] - f.passive_angles[2])).cwiseAbs().maxCoeff() < 1e-6);
+          if (known) continue;
+          seen.push_back(f.passive_angles);
+          ++oracle_distinct;
+          bool listed = false;
+          for (int i = 0; i < modes.count; ++i) {
+            const auto& mode = modes.modes[static_cast<std::size_t>(i)];
+            listed = listed || ((mode.position - f.position).norm() < 1e-8 &&
+                                (mode.rotation - f.rotation).cwiseAbs().maxCoeff() < 1e-8);
+          }
+          EXPECT_TRUE(listed) << "pose " << k << ": multi-start mode psi = " << f.passive_angles.transpose()
+                              << " missing from the " << modes.count << " enumerated modes";
+        }
+    EXPECT_GE(modes.count, oracle_distinct) << "pose " << k;
+  }
 }
 
 }  // namespace
