@@ -1,21 +1,21 @@
 // Contact demo (the README's main demo until the teleoperation session exists): the distal fragment of
-// the default femur model, carried by the moving ring, approaches the proximal fragment along a scripted
+// the femur model in the bundled urdf/robossis.urdf, carried by the moving ring, approaches the proximal fragment along a scripted
 // path (axial push with a lateral drift and a small tilt). Every step prints the pairs in contact, the
 // penetration depth [mm], the normal and the penalty force of eq. 6-7 [N]; the last line is a summary.
 #include <cmath>
 #include <cstdio>
 
 #include "robossis/robossis.hpp"
+#include "robossis/robot/load_robossis.hpp"
 
 int main() {
   using robossis::Vector3d;
-  const robossis::BoneModel bones = robossis::BoneModel::default_femur();
+  const robossis::RobossisModel robot = robossis::load_robossis();  // bundled URDF ($ROBOSSIS_DATA_DIR overrides)
+  const robossis::BoneModel& bones = robot.bones;
   const robossis::PenaltyParameters params;  // k = 1000 N/m, c = 10 N*s/m (paper)
   robossis::BoneContactData data(bones);
-  const char* names_p[] = {"proximal shaft", "proximal segment"};
-  const char* names_d[] = {"distal shaft", "distal segment"};
 
-  const robossis::Pose home{Vector3d(0, 0, 0.250), Eigen::Matrix3d::Identity()};
+  const robossis::Pose home = robot.home();
   const int steps = 40;
   const double duration = 2.0, dt = duration / steps;  // [s]
   int contact_steps = 0;
@@ -43,7 +43,7 @@ int main() {
     for (const auto& pair : data.pairs) {
       if (!pair.contact.colliding) continue;
       char label[64];
-      std::snprintf(label, sizeof label, "%s / %s", names_p[pair.proximal], names_d[pair.distal]);
+      std::snprintf(label, sizeof label, "proximal box %d / distal box %d", pair.proximal, pair.distal);
       const Vector3d& n = pair.contact.normal;
       std::printf("%4d %6.3f  %-36s %9.3f  (%+.3f, %+.3f, %+.3f)  (%+.3f, %+.3f, %+.3f)\n", k, k * dt, label,
                   1e3 * pair.contact.depth, n.x(), n.y(), n.z(), f.x(), f.y(), f.z());
