@@ -153,13 +153,14 @@ inline bool leg_ik(const LegT<S>& leg, const Vector3<NonDeduced<S>>& P, const Ma
     st.add(LegJoint::kLength, leg.length.excess(d) > S(0) ? leg.length.excess(d) : S(1));
     return false;
   }
-  const Vector3<S> u = L / d;
+  const Vector3<S> u = L * (S(1) / d);
   const Vector3<S> ub = leg.frame.transpose() * u;
   // cos(psi) = sqrt(u_bar_y^2 + u_bar_z^2) >= 0 on the IK branch |psi| <= pi/2; cos/sin(theta) follow from
   // u_bar without a trig call. At cos(psi) = 0 theta is undefined: take 0.
   const S cp = std::sqrt(ub.y() * ub.y() + ub.z() * ub.z());
-  const S ct = cp > S(0) ? ub.z() / cp : S(1);
-  const S stt = cp > S(0) ? -ub.y() / cp : S(0);
+  const S inv_cp = cp > S(0) ? S(1) / cp : S(0);
+  const S ct = cp > S(0) ? ub.z() * inv_cp : S(1);
+  const S stt = -ub.y() * inv_cp;
   // psi = asin(u_bar_x), theta = atan2(-u_bar_y, u_bar_z). asin is several times cheaper than atan2 and
   // well conditioned for |argument| < 0.7 (45 deg); atan2 covers the rest of the range.
   const S psi = std::abs(ub.x()) < S(0.7) ? std::asin(ub.x()) : std::atan2(ub.x(), cp);
