@@ -39,6 +39,7 @@ TEST(RobossisFk, RoundTripOnTenThousandReachablePoses) {
     ASSERT_LE(er, 1e-9) << "pose " << k;
     EXPECT_EIGEN_NEAR(f.passive_angles, q.passive_angles, 1e-9) << "pose " << k;
     EXPECT_LE(f.residual, 1e-12);
+    EXPECT_NEAR(f.seed_distance, (q.passive_angles - seed).cwiseAbs().maxCoeff(), 1e-9);
     worst_p = std::max(worst_p, ep);
     worst_r = std::max(worst_r, er);
     worst_it = std::max(worst_it, f.iterations);
@@ -86,6 +87,7 @@ TEST(RobossisFk, OutOfRangeInputsAndBranchesAreFlagged) {
   EXPECT_EQ(far.status, FkStatus::kJointLimit);
   EXPECT_TRUE(far.legs[0].violates(LegJoint::kPassive));
   EXPECT_NEAR(far.position.z(), -0.25, 1e-9);
+  EXPECT_NEAR(far.seed_distance, M_PI - 3.1, 1e-9);
   EXPECT_EQ(fk(m, Eigen::Vector3d(0.25, NAN, 0.25), Eigen::Vector3d::Zero()).status, FkStatus::kInvalidInput);
   EXPECT_EQ(fk(m, Eigen::Vector3d(0.25, 0, 0.25), Eigen::Vector3d::Zero()).status, FkStatus::kInvalidInput);
 }

@@ -142,6 +142,10 @@ TEST(RobossisIk, NonFiniteInputIsAStatusNotAThrow) {
   const IkResult r = ik(m, Eigen::Vector3d(NAN, 0, 0.25), Eigen::Matrix3d::Identity());
   EXPECT_EQ(r.status, IkStatus::kInvalidInput);
   EXPECT_FALSE(r.ok());
+  // The ring centre at the base centre with the ring in the base plane: every leg has zero length.
+  const IkResult z = ik(m, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity());
+  EXPECT_EQ(z.status, IkStatus::kDegenerate);
+  EXPECT_EQ(z.legs[0].joint, LegJoint::kLength);
 }
 
 TEST(RobossisIkBatch, EqualsPerItem) {

@@ -132,6 +132,7 @@ TEST(RobossisConditioning, TangentAxisVariantIsSingularAtHome) {
   Vector6d twist_z = Vector6d::Zero();
   twist_z[5] = 1.0;
   EXPECT_LT((jacobian(r) * twist_z).norm(), 1e-12);
+  EXPECT_FALSE(efforts_from_wrench(jacobian(r), twist_z).ok);  // no efforts can resist a moment about z
   // The code-built variant agrees, and moving off home makes it regular again.
   const RobossisModel tangent2 = make_robossis_model<double>(LegAxisLayout::kTangent);
   EXPECT_TRUE(is_singular(tangent2, tangent2.home_position, tangent2.home_rotation));

@@ -123,6 +123,9 @@ struct FkResultT {
   std::array<LegStatusT<S>, 3> legs{};              ///< limit status per leg (when check_limits)
   int iterations = 0;                               ///< accepted Newton / LM steps
   S residual = S(0);  ///< max_ij | |B_i - B_j| - l_ij | [m] at the returned pose
+  /// max_i |wrap(psi_i - seed_i)| [rad]: how far the solution moved from the warm start. A jump much larger
+  /// than one control period's motion suggests a switch of assembly branch (kinematics.md 1.7: flag it).
+  S seed_distance = S(0);
   FkStatus status = FkStatus::kInvalidInput;
 
   [[nodiscard]] bool ok() const noexcept { return status == FkStatus::kConverged; }
@@ -214,7 +217,10 @@ inline void fk(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& len
   Vector3<S> psi = seed;
   std::array<Vector3<S>, 3> B;
   const int it = fk_solve_passive(c, tri.l2, psi, opt, B);
-  for (int i = 0; i < 3; ++i) psi[i] = wrap_angle(psi[i]);
+  for (int i = 0; i < 3; ++i) {
+    psi[i] = wrap_angle(psi[i]);
+    out.seed_distance = std::max(out.seed_distance, std::abs(wrap_angle(psi[i] - seed[i])));
+  }
   out.passive_angles = psi;
   out.spherical_centers = B;
   out.iterations = it >= 0 ? it : opt.max_iterations;
