@@ -33,6 +33,27 @@
 #include "robossis/contact/obb.hpp"
 #include "robossis/core/types.hpp"
 
+// Forces inlining of the small SAT helpers, so their arrays become registers (GCC's heuristics otherwise
+// keep the edge block out of line and in memory).
+#if defined(__GNUC__) || defined(__clang__)
+#define ROBOSSIS_SAT_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define ROBOSSIS_SAT_INLINE __forceinline
+#else
+#define ROBOSSIS_SAT_INLINE inline
+#endif
+// SSE2 (baseline on x86-64) for the branch-free selections; portable scalar code otherwise.
+#ifndef ROBOSSIS_SAT_SSE2
+#if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
+#define ROBOSSIS_SAT_SSE2 1
+#else
+#define ROBOSSIS_SAT_SSE2 0
+#endif
+#endif
+#if ROBOSSIS_SAT_SSE2
+#include <emmintrin.h>
+#endif
+
 namespace robossis {
 
 /// Edge pairs whose |a_i x b_j| (sine of the angle between the edges) is below this are not tested.
@@ -77,7 +98,12 @@ namespace detail {
 
 inline constexpr double kParallelEdgeEpsilon2 = kParallelEdgeEpsilon * kParallelEdgeEpsilon;
 
-/// b relative to a in a's axes, and the overlaps of the 15 axes before normalisation.
+/// Edge k = 3 i + j (axis 6 + k) is stored at slot kEdgeSlot[k]; slot order (0, 3, 1, 4, 2, 5, 6, 7, 8)
+/// is the order in which the SSE2 code produces the edges (pairs (i = 0, 1) per column j, then i = 2).
+inline constexpr signed char kEdgeSlot[9] = {0, 2, 4, 1, 3, 5, 6, 7, 8};
+inline constexpr signed char kSlotEdge[9] = {0, 3, 1, 4, 2, 5, 6, 7, 8};
+
+/// Everything the SAT needs about a pair, computed by sat_core:
 ///   R = R_a^T R_b (R(i, j) = a_i . b_j), t = R_a^T (c_b - c_a), tb = R_b^T (c_b - c_a)
 ///   face a_i: overlap = ea_i + sum_j |R(i, j)| eb_j - |t_i|
 ///   face b_j: overlap = eb_j + sum_i ea_i |R(i, j)| - |tb_j|
@@ -85,126 +111,373 @@ inline constexpr double kParallelEdgeEpsilon2 = kParallelEdgeEpsilon * kParallel
 ///     |L_ij|^2 = R(i1, j)^2 + R(i2, j)^2,   L_ij . (c_b - c_a) = t_i2 R(i1, j) - t_i1 R(i2, j)
 ///     E_a = ea_i1 |R(i2, j)| + ea_i2 |R(i1, j)|,   E_b = eb_j1 |R(i, j2)| + eb_j2 |R(i, j1)|
 ///   (E_b uses the cofactor identity of a rotation, so the inputs must be rotations; see kRotationTolerance.)
-/// Edge overlaps and projections are scaled by |L_ij|; divide by sqrt(len2) for lengths.
+///   Edge overlaps and projections are scaled by |L_ij|; divide by sqrt(len2) for lengths.
+/// Every quantity is evaluated in the same order by the generic and the SSE2 code, so both give the same
+/// bits.
 template <class S>
-struct SatAxes {
-  Matrix3<S> R;
-  Vector3<S> t, tb;
-  S overlap[15];  ///< faces: lengths; edges: scaled by |L_ij|
-  S proj[15];     ///< signed projection of c_b - c_a (edges scaled by |L_ij|)
-  S len2[15];     ///< |L|^2: 1 for faces
-
-  Matrix3<S> absR;
-  const Vector3<S>& ea;
-  const Vector3<S>& eb;
-
-  /// Computes the frame and the six face axes (0-5); compute_edges() adds 6-14.
-  SatAxes(const ObbT<S>& a, const ObbT<S>& b) noexcept : ea(a.half_extents), eb(b.half_extents) {
-    // Written out by hand: the compiler schedules these 3x3 products better than the generic ones.
-    const Matrix3<S>& Ra = a.rotation;
-    const Matrix3<S>& Rb = b.rotation;
-    const S d[3] = {b.center[0] - a.center[0], b.center[1] - a.center[1], b.center[2] - a.center[2]};
-    for (int i = 0; i < 3; ++i) {
-      t[i] = Ra(0, i) * d[0] + Ra(1, i) * d[1] + Ra(2, i) * d[2];
-      tb[i] = Rb(0, i) * d[0] + Rb(1, i) * d[1] + Rb(2, i) * d[2];
-      for (int j = 0; j < 3; ++j) {
-        R(i, j) = Ra(0, i) * Rb(0, j) + Ra(1, i) * Rb(1, j) + Ra(2, i) * Rb(2, j);
-        absR(i, j) = std::abs(R(i, j));
-      }
-    }
-    for (int i = 0; i < 3; ++i) {
-      overlap[i] = ea[i] + absR(i, 0) * eb[0] + absR(i, 1) * eb[1] + absR(i, 2) * eb[2] - std::abs(t[i]);
-      proj[i] = t[i];
-      overlap[3 + i] = eb[i] + absR(0, i) * ea[0] + absR(1, i) * ea[1] + absR(2, i) * ea[2] - std::abs(tb[i]);
-      proj[3 + i] = tb[i];
-      len2[i] = len2[3 + i] = S(1);
-    }
-  }
-
-  [[nodiscard]] bool face_separated() const noexcept {
-    bool sep = false;
-    for (int k = 0; k < 6; ++k) sep |= overlap[k] < S(0);
-    return sep;
-  }
-
-  void compute_edges() noexcept {
-    for (int i = 0; i < 3; ++i) {
-      const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-      for (int j = 0; j < 3; ++j) {
-        const int j1 = (j + 1) % 3, j2 = (j + 2) % 3, k = 6 + 3 * i + j;
-        proj[k] = t[i2] * R(i1, j) - t[i1] * R(i2, j);
-        const S ra = ea[i1] * absR(i2, j) + ea[i2] * absR(i1, j);
-        const S rb = eb[j1] * absR(i, j2) + eb[j2] * absR(i, j1);
-        overlap[k] = ra + rb - std::abs(proj[k]);
-        len2[k] = R(i1, j) * R(i1, j) + R(i2, j) * R(i2, j);
-      }
-    }
-  }
-
-  /// After compute_edges(): some tested edge axis separates.
-  [[nodiscard]] bool edge_separated() const noexcept {
-    bool sep = false;
-    for (int k = 6; k < 15; ++k) sep |= (len2[k] >= S(kParallelEdgeEpsilon2)) & (overlap[k] < S(0));
-    return sep;
-  }
-
-  /// True when NaN or Inf appears anywhere in the inputs: every entry of R, t, tb and both extents enters
-  /// the six face overlaps, so their sum is non-finite exactly then (edge overlaps derive from the same).
-  [[nodiscard]] bool non_finite() const noexcept {
-    return !std::isfinite(overlap[0] + overlap[1] + overlap[2] + overlap[3] + overlap[4] + overlap[5]);
-  }
-  /// Unit direction of axis k in a's axes (not oriented).
-  [[nodiscard]] Vector3<S> local_axis(int k) const noexcept {
-    if (k < 3) return Vector3<S>::Unit(k);
-    if (k < 6) return R.col(k - 3);
-    const int i = (k - 6) / 3, j = (k - 6) % 3, i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-    Vector3<S> L = Vector3<S>::Zero();
-    L[i1] = -R(i2, j);
-    L[i2] = R(i1, j);
-    return L / std::sqrt(len2[k]);
-  }
+struct SatCore {
+  enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
+  S R[9];  ///< column-major: R[3 j + i] = R(i, j)
+  S t[6];  ///< t (0-2), then tb (3-5): the projections of the face axes
+  S face[6];                      ///< overlaps of axes 0-5 (lengths)
+  S eo[9], ep[9], el[9];          ///< edge overlap, projection and |L|^2 by slot (see kEdgeSlot)
+  int face_k = 0, edge_k = -1;    ///< argmin (kContact): best face; best tested edge or -1 (see sat_argmin)
+  int state = kColliding;
 };
 
-template <class S>
-[[nodiscard]] inline S sign_of(S x) noexcept {
-  return x >= S(0) ? S(1) : S(-1);  // a zero projection orients the axis as +L, as FCL does
+/// How far sat_core goes.
+enum class SatCoreMode {
+  kOverlap,  ///< stop at the first separation (flags only)
+  kContact,  ///< also the argmin when colliding
+  kAll,      ///< all 15 axes, no early exit, no argmin
+};
+
+/// Index of the lowest set bit of m != 0.
+[[nodiscard]] ROBOSSIS_SAT_INLINE int lowest_bit(unsigned m) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_ctz(m);
+#else
+  int k = 0;
+  while (!(m & 1u)) {
+    m >>= 1;
+    ++k;
+  }
+  return k;
+#endif
 }
+
+/// True when NaN or Inf appears anywhere in the inputs: every entry of R, t, tb and both extents enters
+/// the six face overlaps, so their sum is non-finite exactly then (edge overlaps derive from the same).
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_non_finite(S f0, S f1, S f2, S f3, S f4, S f5) noexcept {
+  return !std::isfinite(f0 + f1 + f2 + f3 + f4 + f5);
+}
+
+/// Generic (reference) version. The minimum-overlap search, for colliding pairs (all overlaps >= 0):
+///   faces: the lowest k in 0-5 with face[k] minimal (exact);
+///   edges: the lowest k in 0-8 with q_k = overlap_k^2 / len2_k minimal over the tested edges (squared
+///   overlap per unit length), -1 when no edge is tested.
+/// Minimum then first-equal is branch-free in the SSE2 version and keeps the lower index on ties.
+template <SatCoreMode kMode, class S>
+ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>& c) noexcept {
+  const Matrix3<S>& Ra = a.rotation;
+  const Matrix3<S>& Rb = b.rotation;
+  const S* ea = a.half_extents.data();
+  const S* eb = b.half_extents.data();
+  const S d[3] = {b.center[0] - a.center[0], b.center[1] - a.center[1], b.center[2] - a.center[2]};
+  S absR[9];
+  for (int i = 0; i < 3; ++i) {
+    c.t[i] = Ra(0, i) * d[0] + Ra(1, i) * d[1] + Ra(2, i) * d[2];
+    c.t[3 + i] = Rb(0, i) * d[0] + Rb(1, i) * d[1] + Rb(2, i) * d[2];
+    for (int j = 0; j < 3; ++j) {
+      c.R[3 * j + i] = Ra(0, i) * Rb(0, j) + Ra(1, i) * Rb(1, j) + Ra(2, i) * Rb(2, j);
+      absR[3 * j + i] = std::abs(c.R[3 * j + i]);
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    c.face[i] = ea[i] + absR[i] * eb[0] + absR[3 + i] * eb[1] + absR[6 + i] * eb[2] - std::abs(c.t[i]);
+    c.face[3 + i] = eb[i] + absR[3 * i] * ea[0] + absR[3 * i + 1] * ea[1] + absR[3 * i + 2] * ea[2] - std::abs(c.t[3 + i]);
+  }
+  if (kMode != SatCoreMode::kAll) {
+    if (sat_non_finite(c.face[0], c.face[1], c.face[2], c.face[3], c.face[4], c.face[5])) {
+      c.state = SatCore<S>::kNonFinite;
+      return;
+    }
+    bool sep = false;
+    for (int k = 0; k < 6; ++k) sep |= c.face[k] < S(0);
+    if (sep) {
+      c.state = SatCore<S>::kFaceSeparated;
+      return;
+    }
+  }
+  bool sep = false;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3, slot = kEdgeSlot[3 * i + j];
+      const S r1 = c.R[3 * j + i1], r2 = c.R[3 * j + i2];
+      const S proj = c.t[i2] * r1 - c.t[i1] * r2;
+      const S ra = ea[i1] * absR[3 * j + i2] + ea[i2] * absR[3 * j + i1];
+      const S rb = eb[j1] * absR[3 * j2 + i] + eb[j2] * absR[3 * j1 + i];
+      c.eo[slot] = ra + rb - std::abs(proj);
+      c.ep[slot] = proj;
+      c.el[slot] = r1 * r1 + r2 * r2;
+      sep |= (c.el[slot] >= S(kParallelEdgeEpsilon2)) & (c.eo[slot] < S(0));
+    }
+  }
+  if (kMode == SatCoreMode::kAll) return;
+  if (sep) {
+    c.state = SatCore<S>::kEdgeSeparated;
+    return;
+  }
+  if (kMode != SatCoreMode::kContact) return;
+  int fk = 0;
+  for (int k = 1; k < 6; ++k) fk = c.face[k] < c.face[fk] ? k : fk;
+  c.face_k = fk;
+  S best = std::numeric_limits<S>::infinity();
+  int ek = -1;
+  for (int k = 0; k < 9; ++k) {
+    const int slot = kEdgeSlot[k];
+    const S q = c.el[slot] >= S(kParallelEdgeEpsilon2) ? c.eo[slot] * c.eo[slot] / c.el[slot]
+                                                        : std::numeric_limits<S>::infinity();
+    if (q < best) {
+      best = q;
+      ek = k;
+    }
+  }
+  c.edge_k = ek;
+}
+
+#if ROBOSSIS_SAT_SSE2
+/// SSE2 version for double: two lanes per register, the same operations in the same order per lane.
+template <SatCoreMode kMode>
+ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, SatCore<double>& c) noexcept {
+  const double* A = a.rotation.data();  // column-major: A[3 i + m] = Ra(m, i)
+  const double* B = b.rotation.data();
+  const double* ea = a.half_extents.data();
+  const double* eb = b.half_extents.data();
+  const __m128d sign_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+  const auto abs = [&](__m128d x) { return _mm_and_pd(x, sign_mask); };
+  const auto add = [](__m128d x, __m128d y) { return _mm_add_pd(x, y); };
+  const auto sub = [](__m128d x, __m128d y) { return _mm_sub_pd(x, y); };
+  const auto mul = [](__m128d x, __m128d y) { return _mm_mul_pd(x, y); };
+  const auto lo = [](__m128d x) { return _mm_cvtsd_f64(x); };
+  const auto hi = [](__m128d x) { return _mm_cvtsd_f64(_mm_unpackhi_pd(x, x)); };
+
+  const __m128d d01 = _mm_sub_pd(_mm_loadu_pd(b.center.data()), _mm_loadu_pd(a.center.data()));
+  const double d2 = b.center[2] - a.center[2];
+  const __m128d D0 = _mm_unpacklo_pd(d01, d01), D1 = _mm_unpackhi_pd(d01, d01), D2 = _mm_set1_pd(d2);
+  // Rows m of the first two columns: Am = (Ra(m, 0), Ra(m, 1)), Bm = (Rb(m, 0), Rb(m, 1)).
+  const __m128d A0 = _mm_set_pd(A[3], A[0]), A1 = _mm_set_pd(A[4], A[1]), A2 = _mm_set_pd(A[5], A[2]);
+  const __m128d B0 = _mm_set_pd(B[3], B[0]), B1 = _mm_set_pd(B[4], B[1]), B2 = _mm_set_pd(B[5], B[2]);
+  // Cj = (R(0, j), R(1, j)); R2 = (R(2, 0), R(2, 1)); r22 = R(2, 2).
+  const auto col = [&](int j) {
+    return add(add(mul(A0, _mm_set1_pd(B[3 * j])), mul(A1, _mm_set1_pd(B[3 * j + 1]))),
+               mul(A2, _mm_set1_pd(B[3 * j + 2])));
+  };
+  const __m128d C0 = col(0), C1 = col(1), C2 = col(2);
+  const __m128d R2 = add(add(mul(_mm_set1_pd(A[6]), B0), mul(_mm_set1_pd(A[7]), B1)), mul(_mm_set1_pd(A[8]), B2));
+  const double r22 = A[6] * B[6] + A[7] * B[7] + A[8] * B[8];
+  const __m128d T01 = add(add(mul(A0, D0), mul(A1, D1)), mul(A2, D2));
+  const double t2 = A[6] * lo(D0) + A[7] * lo(D1) + A[8] * d2;
+  const __m128d TB01 = add(add(mul(B0, D0), mul(B1, D1)), mul(B2, D2));
+  const double tb2 = B[6] * lo(D0) + B[7] * lo(D1) + B[8] * d2;
+  // Rows 0 and 1 of the first two columns.
+  const __m128d Row0 = _mm_unpacklo_pd(C0, C1), Row1 = _mm_unpackhi_pd(C0, C1);
+  const __m128d aC0 = abs(C0), aC1 = abs(C1), aC2 = abs(C2), aR2 = abs(R2), aRow0 = abs(Row0), aRow1 = abs(Row1);
+  const double ar20 = lo(aR2), ar21 = hi(aR2), ar22 = std::abs(r22), ar02 = lo(aC2), ar12 = hi(aC2);
+
+  const __m128d EA0 = _mm_set1_pd(ea[0]), EA1 = _mm_set1_pd(ea[1]), EA2 = _mm_set1_pd(ea[2]);
+  const __m128d EB0 = _mm_set1_pd(eb[0]), EB1 = _mm_set1_pd(eb[1]), EB2 = _mm_set1_pd(eb[2]);
+  const __m128d EA01 = _mm_loadu_pd(ea), EB01 = _mm_loadu_pd(eb);
+  const __m128d FA = sub(add(add(add(EA01, mul(aC0, EB0)), mul(aC1, EB1)), mul(aC2, EB2)), abs(T01));
+  const double fa2 = ea[2] + ar20 * eb[0] + ar21 * eb[1] + ar22 * eb[2] - std::abs(t2);
+  const __m128d FB = sub(add(add(add(EB01, mul(aRow0, EA0)), mul(aRow1, EA1)), mul(aR2, EA2)), abs(TB01));
+  const double fb2 = eb[2] + ar02 * ea[0] + ar12 * ea[1] + ar22 * ea[2] - std::abs(tb2);
+
+  _mm_storeu_pd(c.R, C0);
+  c.R[2] = lo(R2);
+  _mm_storeu_pd(c.R + 3, C1);
+  c.R[5] = hi(R2);
+  _mm_storeu_pd(c.R + 6, C2);
+  c.R[8] = r22;
+  _mm_storeu_pd(c.t, T01);
+  c.t[2] = t2;
+  _mm_storeu_pd(c.t + 3, TB01);
+  c.t[3 + 2] = tb2;
+  _mm_storeu_pd(c.face, FA);
+  c.face[2] = fa2;
+  _mm_storeu_pd(c.face + 3, FB);
+  c.face[5] = fb2;
+
+  const __m128d zero = _mm_setzero_pd();
+  const __m128d F25 = _mm_set_pd(fb2, fa2);
+  if (kMode != SatCoreMode::kAll) {
+    if (sat_non_finite(lo(FA), hi(FA), fa2, lo(FB), hi(FB), fb2)) {
+      c.state = SatCore<double>::kNonFinite;
+      return;
+    }
+    if (_mm_movemask_pd(_mm_cmplt_pd(_mm_min_pd(_mm_min_pd(FA, FB), F25), zero))) {
+      c.state = SatCore<double>::kFaceSeparated;
+      return;
+    }
+  }
+
+  // Edges (i = 0, 1) of column j: R(i1, j) = (R(1, j), R(2, j)), R(i2, j) = (R(2, j), R(0, j)).
+  const __m128d T_i1 = _mm_shuffle_pd(T01, _mm_set_sd(t2), 1);    // (t1, t2)
+  const __m128d T_i2 = _mm_unpacklo_pd(_mm_set_sd(t2), T01);      // (t2, t0)
+  const __m128d EA_i1 = _mm_loadu_pd(ea + 1);                     // (ea1, ea2)
+  const __m128d EA_i2 = _mm_unpacklo_pd(EA2, EA01);               // (ea2, ea0)
+  const __m128d eps2 = _mm_set1_pd(kParallelEdgeEpsilon2);
+  __m128d sep = zero;
+  const auto edge_pair = [&](__m128d r1, __m128d r2, __m128d t_i1, __m128d t_i2, __m128d ea_i1, __m128d ea_i2,
+                             __m128d eb_j1, __m128d ar_j2, __m128d eb_j2, __m128d ar_j1, int slot) {
+    const __m128d proj = sub(mul(t_i2, r1), mul(t_i1, r2));
+    const __m128d ra = add(mul(ea_i1, abs(r2)), mul(ea_i2, abs(r1)));
+    const __m128d rb = add(mul(eb_j1, ar_j2), mul(eb_j2, ar_j1));
+    const __m128d ov = sub(add(ra, rb), abs(proj));
+    const __m128d len2 = add(mul(r1, r1), mul(r2, r2));
+    sep = _mm_or_pd(sep, _mm_and_pd(_mm_cmpge_pd(len2, eps2), _mm_cmplt_pd(ov, zero)));
+    _mm_storeu_pd(c.eo + slot, ov);
+    _mm_storeu_pd(c.ep + slot, proj);
+    _mm_storeu_pd(c.el + slot, len2);
+  };
+  const __m128d X0 = R2, X1 = _mm_unpackhi_pd(R2, R2), X2 = _mm_set_sd(r22);  // R(2, j) in the low lane
+  edge_pair(_mm_shuffle_pd(C0, X0, 1), _mm_unpacklo_pd(X0, C0), T_i1, T_i2, EA_i1, EA_i2, EB1, aC2, EB2, aC1, 0);
+  edge_pair(_mm_shuffle_pd(C1, X1, 1), _mm_unpacklo_pd(X1, C1), T_i1, T_i2, EA_i1, EA_i2, EB2, aC0, EB0, aC2, 2);
+  edge_pair(_mm_shuffle_pd(C2, X2, 1), _mm_unpacklo_pd(X2, C2), T_i1, T_i2, EA_i1, EA_i2, EB0, aC1, EB1, aC0, 4);
+  // Edges (2, 0) and (2, 1): R(i1, j) = R(0, j), R(i2, j) = R(1, j).
+  const __m128d aX2 = _mm_set_sd(ar22);
+  edge_pair(Row0, Row1, _mm_unpacklo_pd(T01, T01), _mm_unpackhi_pd(T01, T01), EA0, EA1, _mm_loadu_pd(eb + 1),
+            _mm_unpacklo_pd(aX2, aR2), _mm_unpacklo_pd(EB2, EB01), _mm_shuffle_pd(aR2, aX2, 1), 6);
+  // Edge (2, 2) (slot 8): R(i1, j) = R(0, 2), R(i2, j) = R(1, 2).
+  {
+    const double r1 = lo(C2), r2 = hi(C2), t0 = lo(T01), t1 = hi(T01);
+    const double proj = t1 * r1 - t0 * r2;
+    const double ra = ea[0] * std::abs(r2) + ea[1] * std::abs(r1);
+    const double rb = eb[0] * ar21 + eb[1] * ar20;
+    c.eo[8] = ra + rb - std::abs(proj);
+    c.ep[8] = proj;
+    c.el[8] = r1 * r1 + r2 * r2;
+  }
+  const __m128d o8 = _mm_set1_pd(c.eo[8]), l8 = _mm_set1_pd(c.el[8]);
+  sep = _mm_or_pd(sep, _mm_and_pd(_mm_cmpge_pd(l8, eps2), _mm_cmplt_pd(o8, zero)));
+  if (kMode == SatCoreMode::kAll) return;
+  if (_mm_movemask_pd(sep)) {
+    c.state = SatCore<double>::kEdgeSeparated;
+    return;
+  }
+  if (kMode != SatCoreMode::kContact) return;
+
+  // Faces: minimum, then the lowest index holding it.
+  __m128d fm = _mm_min_pd(_mm_min_pd(FA, FB), F25);
+  fm = _mm_min_pd(fm, _mm_shuffle_pd(fm, fm, 1));
+  const unsigned ma = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(FA, fm))),
+                 mb = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(FB, fm))),
+                 m25 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(F25, fm)));
+  c.face_k = lowest_bit(ma | (m25 & 1u) << 2 | mb << 3 | (m25 & 2u) << 4);
+  // Edges: q = o^2 / len2 on tested lanes, +inf on the others (max with +inf also replaces a 0/0 NaN).
+  const __m128d inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
+  const auto key = [&](__m128d ov, __m128d len2) {
+    return _mm_max_pd(_mm_div_pd(mul(ov, ov), len2), _mm_and_pd(_mm_cmplt_pd(len2, eps2), inf));
+  };
+  const __m128d q0 = key(_mm_loadu_pd(c.eo), _mm_loadu_pd(c.el)), q1 = key(_mm_loadu_pd(c.eo + 2), _mm_loadu_pd(c.el + 2)),
+                q2 = key(_mm_loadu_pd(c.eo + 4), _mm_loadu_pd(c.el + 4)),
+                q3 = key(_mm_loadu_pd(c.eo + 6), _mm_loadu_pd(c.el + 6)), q8 = key(o8, l8);
+  __m128d em = _mm_min_pd(_mm_min_pd(_mm_min_pd(q0, q1), _mm_min_pd(q2, q3)), q8);
+  em = _mm_min_pd(em, _mm_shuffle_pd(em, em, 1));
+  const unsigned m0 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q0, em))),
+                 m1 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q1, em))),
+                 m2 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q2, em))),
+                 m3 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q3, em))),
+                 m8 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q8, em)));
+  // Slot lanes back to edge indices k = 3 i + j: slot pair j holds (k = j, k = 3 + j).
+  const unsigned kbits = (m0 & 1u) | (m1 & 1u) << 1 | (m2 & 1u) << 2 | (m0 & 2u) << 2 | (m1 & 2u) << 3 |
+                         (m2 & 2u) << 4 | m3 << 6 | (m8 & 1u) << 8;
+  c.edge_k = _mm_comilt_sd(em, inf) ? lowest_bit(kbits) : -1;
+}
+#endif
+
+/// +1 for x >= 0 (a zero projection orients the axis as +L, as FCL does), -1 for x < 0; branch-free
+/// (x + 0 turns -0 into +0). Finite x only.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S sign_of(S x) noexcept {
+  return std::copysign(S(1), x + S(0));
+}
+
+/// std::sqrt without the errno branch for negative input (callers pass x >= 0).
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S sat_sqrt(S x) noexcept {
+  return std::sqrt(x);
+}
+#if ROBOSSIS_SAT_SSE2
+[[nodiscard]] ROBOSSIS_SAT_INLINE double sat_sqrt(double x) noexcept {
+  const __m128d v = _mm_set_sd(x);
+  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+}
+#endif
+
+/// Component tables of the (unnormalised) axes in a's axes: component c of axis k is
+/// kAxisSign[k][c] * v[kAxisIndex[k][c]] with v = {R column-major (0-8), 0 (9), 1 (10)}. Faces of a:
+/// unit vectors; faces of b: columns of R; edge a_i x b_j: L_i = 0, L_i1 = -R(i2, j), L_i2 = R(i1, j).
+inline constexpr signed char kAxisIndex[15][3] = {
+    {10, 9, 9}, {9, 10, 9}, {9, 9, 10},  // a_0, a_1, a_2
+    {0, 1, 2},  {3, 4, 5},  {6, 7, 8},   // b_0, b_1, b_2
+    {9, 2, 1},  {9, 5, 4},  {9, 8, 7},   // a_0 x b_j: (0, -R(2, j), R(1, j))
+    {2, 9, 0},  {5, 9, 3},  {8, 9, 6},   // a_1 x b_j: (R(2, j), 0, -R(0, j))
+    {1, 0, 9},  {4, 3, 9},  {7, 6, 9},   // a_2 x b_j: (-R(1, j), R(0, j), 0)
+};
+inline constexpr double kAxisSign[15][3] = {
+    {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, -1, 1}, {1, -1, 1},
+    {1, -1, 1}, {1, 1, -1}, {1, 1, -1}, {1, 1, -1}, {-1, 1, 1}, {-1, 1, 1}, {-1, 1, 1},
+};
 
 /// Contact point for a face axis: the reference box owns the face (normal s * e_k in its own axes); the
 /// incident box has centre c and axes Q (columns) in the reference box's axes. Every incident corner is
 /// weighted by how far it has passed the reference face (max(0, penetration)), after clamping it into the
 /// face rectangle; the point lies halfway through the depth. This is continuous in the poses (no jump
 /// between corners when faces become parallel), and exact (the patch centre) for parallel faces.
+/// Q is given as Q(r, col) = q[r * q_row + col * q_col], so R and R^T share the code.
 template <class S>
-[[nodiscard]] inline Vector3<S> face_point(const Vector3<S>& c, const Matrix3<S>& Q, const Vector3<S>& e_ref,
-                                           const Vector3<S>& e_inc, int k, S s, S depth) noexcept {
+[[nodiscard]] ROBOSSIS_SAT_INLINE Vector3<S> face_point(const S* c, const S* q, int q_row, int q_col, const S* e_ref,
+                                           const S* e_inc, int k, S s, S depth) noexcept {
   const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-  const Vector3<S> q0 = Q.col(0) * e_inc[0], q1 = Q.col(1) * e_inc[1], q2 = Q.col(2) * e_inc[2];
-  S w_sum = S(0), u_sum = S(0), v_sum = S(0);
-  S best_pen = -std::numeric_limits<S>::infinity(), best_u = S(0), best_v = S(0);
-  for (int m = 0; m < 8; ++m) {
-    const Vector3<S> p = c + ((m & 1) ? q0 : Vector3<S>(-q0)) + ((m & 2) ? q1 : Vector3<S>(-q1)) +
-                         ((m & 4) ? q2 : Vector3<S>(-q2));
-    const S pen = e_ref[k] - s * p[k];
-    const S u = std::min(e_ref[k1], std::max(-e_ref[k1], p[k1]));
-    const S v = std::min(e_ref[k2], std::max(-e_ref[k2], p[k2]));
-    if (pen > best_pen) {
-      best_pen = pen;
-      best_u = u;
-      best_v = v;
+  // Rows k, k1, k2 of Q scaled by the incident extents (the corner offsets along the three components).
+  S qk[3], qu[3], qv[3];
+  for (int m = 0; m < 3; ++m) {
+    qk[m] = q[k * q_row + m * q_col] * e_inc[m];
+    qu[m] = q[k1 * q_row + m * q_col] * e_inc[m];
+    qv[m] = q[k2 * q_row + m * q_col] * e_inc[m];
+  }
+  // Corner m (bit b of m: sign of offset b) = ((c + +-q0) + +-q1) + +-q2, shared through a sum tree.
+  S pk[8], pu[8], pv[8];
+  {
+    S k1s[2], u1[2], v1[2];
+    for (int b0 = 0; b0 < 2; ++b0) {
+      k1s[b0] = c[k] + (b0 ? qk[0] : -qk[0]);
+      u1[b0] = c[k1] + (b0 ? qu[0] : -qu[0]);
+      v1[b0] = c[k2] + (b0 ? qv[0] : -qv[0]);
     }
-    if (pen > S(0)) {
-      w_sum += pen;
-      u_sum += pen * u;
-      v_sum += pen * v;
+    S k2s[4], u2[4], v2[4];
+    for (int m = 0; m < 4; ++m) {
+      const bool b1 = (m & 2) != 0;
+      k2s[m] = k1s[m & 1] + (b1 ? qk[1] : -qk[1]);
+      u2[m] = u1[m & 1] + (b1 ? qu[1] : -qu[1]);
+      v2[m] = v1[m & 1] + (b1 ? qv[1] : -qv[1]);
+    }
+    for (int m = 0; m < 8; ++m) {
+      const bool b2 = (m & 4) != 0;
+      pk[m] = k2s[m & 3] + (b2 ? qk[2] : -qk[2]);
+      pu[m] = u2[m & 3] + (b2 ? qu[2] : -qu[2]);
+      pv[m] = v2[m & 3] + (b2 ? qv[2] : -qv[2]);
     }
   }
+  const S ek = e_ref[k], eu = e_ref[k1], ev = e_ref[k2];
+  S w_sum = S(0), u_sum = S(0), v_sum = S(0);
+  for (int m = 0; m < 8; ++m) {
+    const S pen = ek - s * pk[m];
+    const S w = pen > S(0) ? pen : S(0);
+    const S u = std::min(eu, std::max(-eu, pu[m]));
+    const S v = std::min(ev, std::max(-ev, pv[m]));
+    w_sum += w;
+    u_sum += w * u;
+    v_sum += w * v;
+  }
   Vector3<S> point;
-  point[k] = s * (e_ref[k] - depth / S(2));
+  point[k] = s * (ek - depth / S(2));
   if (w_sum > S(0)) {
     point[k1] = u_sum / w_sum;
     point[k2] = v_sum / w_sum;
-  } else {  // touching (depth 0): the deepest corner
+  } else {  // touching (depth 0): the deepest corner (the first one of the deepest)
+    S best_pen = -std::numeric_limits<S>::infinity(), best_u = S(0), best_v = S(0);
+    for (int m = 0; m < 8; ++m) {
+      const S pen = ek - s * pk[m];
+      if (pen > best_pen) {
+        best_pen = pen;
+        best_u = std::min(eu, std::max(-eu, pu[m]));
+        best_v = std::min(ev, std::max(-ev, pv[m]));
+      }
+    }
     point[k1] = best_u;
     point[k2] = best_v;
   }
@@ -213,20 +486,20 @@ template <class S>
 
 /// Contact point for edge axis a_i x b_j with unit normal n (a's axes, from a toward b): the midpoint of
 /// the closest points of the two contacting edges (a's edge furthest along +n, b's furthest along -n),
-/// each clamped to its edge.
+/// each clamped to its edge. R is the relative rotation (column-major), t = R_a^T (c_b - c_a).
 template <class S>
-[[nodiscard]] inline Vector3<S> edge_point(const SatAxes<S>& f, const Vector3<S>& ea, const Vector3<S>& eb, int i,
-                                           int j, const Vector3<S>& n) noexcept {
+[[nodiscard]] inline Vector3<S> edge_point(const Matrix3<S>& R, const Vector3<S>& t, S len2, const Vector3<S>& ea,
+                                           const Vector3<S>& eb, int i, int j, const Vector3<S>& n) noexcept {
   Vector3<S> pa = Vector3<S>::Zero();
   for (int m = 0; m < 3; ++m)
     if (m != i) pa[m] = ea[m] * sign_of(n[m]);
-  Vector3<S> pb = f.t;
+  Vector3<S> pb = t;
   for (int m = 0; m < 3; ++m)
-    if (m != j) pb -= eb[m] * sign_of(n.dot(f.R.col(m))) * f.R.col(m);
-  const Vector3<S> c = f.R.col(j);
+    if (m != j) pb -= eb[m] * sign_of(n.dot(R.col(m))) * R.col(m);
+  const Vector3<S> c = R.col(j);
   const Vector3<S> d = pb - pa;
-  const S bij = f.R(i, j), ad = d[i], cd = c.dot(d);
-  const S denom = f.len2[6 + 3 * i + j];  // = 1 - (a_i . b_j)^2 > 0 for a tested edge axis
+  const S bij = R(i, j), ad = d[i], cd = c.dot(d);
+  const S denom = len2;  // = 1 - (a_i . b_j)^2 > 0 for a tested edge axis
   S s = (ad - bij * cd) / denom, u = (bij * ad - cd) / denom;
   s = std::min(ea[i], std::max(-ea[i], s));
   u = std::min(eb[j], std::max(-eb[j], u));
@@ -248,10 +521,9 @@ enum class SatOutput : std::uint8_t {
 /// Returns false for non-finite input. Noexcept, no heap.
 template <class S>
 [[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
-  detail::SatAxes<S> f(a, b);
-  if (f.face_separated() || f.non_finite()) return false;
-  f.compute_edges();
-  return !f.edge_separated();
+  detail::SatCore<S> c;
+  detail::sat_core<detail::SatCoreMode::kOverlap>(a, b, c);
+  return c.state == detail::SatCore<S>::kColliding;
 }
 
 /// Full SAT contact between boxes a and b (both expressed in the same frame): colliding flag, depth,
@@ -260,62 +532,77 @@ template <class S>
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
                                       SatOutput output = SatOutput::kWithPoint) noexcept {
+  using Core = detail::SatCore<S>;
   ContactT<S> out;
-  detail::SatAxes<S> f(a, b);
-  if (f.non_finite()) {
-    out.status = ContactStatus::kNonFiniteInput;
-    return out;
-  }
-  const bool face_sep = f.face_separated();
-  if (!face_sep) f.compute_edges();
-  if (face_sep || f.edge_separated()) {
-    // Report the first separating axis and its gap.
-    const int last = face_sep ? 6 : 15;
-    for (int k = 0; k < last; ++k) {
-      if (f.overlap[k] < S(0) && f.len2[k] >= S(detail::kParallelEdgeEpsilon2)) {
-        out.axis = k;
-        out.separation = -f.overlap[k] / std::sqrt(f.len2[k]);
-        break;
+  Core c;
+  detail::sat_core<detail::SatCoreMode::kContact>(a, b, c);
+  if (c.state != Core::kColliding) {
+    if (c.state == Core::kNonFinite) {
+      out.status = ContactStatus::kNonFiniteInput;
+    } else {  // report the first separating axis and its gap
+      for (int k = 0; k < 6; ++k) {
+        if (c.face[k] < S(0)) {
+          out.axis = k;
+          out.separation = -c.face[k];
+          return out;
+        }
+      }
+      for (int k = 0; k < 9; ++k) {
+        const int slot = detail::kEdgeSlot[k];
+        if (c.eo[slot] < S(0) && c.el[slot] >= S(detail::kParallelEdgeEpsilon2)) {
+          out.axis = 6 + k;
+          out.separation = -c.eo[slot] / std::sqrt(c.el[slot]);
+          return out;
+        }
       }
     }
     return out;
   }
-  // Minimum of overlap / |L| over the axes without dividing: o_k^2 |L_best|^2 < o_best^2 |L_k|^2 (all
-  // o >= 0 here). Strictly smaller replaces, so ties keep the lower index; selects are branch-free.
-  S best = f.overlap[0], best_len2 = S(1);
-  int axis = 0;
-  for (int k = 1; k < 6; ++k) {
-    const bool lt = f.overlap[k] < best;
-    best = lt ? f.overlap[k] : best;
-    axis = lt ? k : axis;
-  }
-  for (int k = 6; k < 15; ++k) {
-    const S o = f.overlap[k], l2 = f.len2[k];
-    const bool lt = (l2 >= S(detail::kParallelEdgeEpsilon2)) & (o * o * best_len2 < best * best * l2);
-    best = lt ? o : best;
-    best_len2 = lt ? l2 : best_len2;
-    axis = lt ? k : axis;
-  }
-  const S l = std::sqrt(best_len2);
-  const S s = detail::sign_of(f.proj[axis]);
-  const Vector3<S> n_a = s * f.local_axis(axis);
+  // Minimum of overlap / |L|: the best face and the best tested edge (see sat_core), then face against
+  // edge without dividing: the edge wins when o_e^2 < o_f^2 |L_e|^2 (ties keep the face, the lower index).
+  // Both candidates are finished in parallel and the winner is picked by index, without branches.
+  const int fk = c.face_k, ek = c.edge_k, ekk = ek < 0 ? 0 : ek, eslot = detail::kEdgeSlot[ekk];
+  const S fo = c.face[fk], eo = c.eo[eslot], el2 = c.el[eslot];
+  const S le = detail::sat_sqrt(el2);
+  const bool edge_wins = (ek >= 0) & (eo * eo * S(1) < fo * fo * el2);
+  const int axis = edge_wins ? 6 + ek : fk;
+  const S sf = detail::sign_of(c.t[fk]), se = detail::sign_of(c.ep[eslot]);
+  // Unit axes in a's axes, oriented from a toward b (a face axis has |L| = 1).
+  const S v[11] = {c.R[0], c.R[1], c.R[2], c.R[3], c.R[4], c.R[5], c.R[6], c.R[7], c.R[8], S(0), S(1)};
+  const int ea_axis = 6 + ekk;
+  const S cand[2][6] = {
+      {fo, sf * (S(detail::kAxisSign[fk][0]) * v[detail::kAxisIndex[fk][0]]),
+       sf * (S(detail::kAxisSign[fk][1]) * v[detail::kAxisIndex[fk][1]]),
+       sf * (S(detail::kAxisSign[fk][2]) * v[detail::kAxisIndex[fk][2]]), sf, S(1)},
+      {eo / le, se * (S(detail::kAxisSign[ea_axis][0]) * v[detail::kAxisIndex[ea_axis][0]] / le),
+       se * (S(detail::kAxisSign[ea_axis][1]) * v[detail::kAxisIndex[ea_axis][1]] / le),
+       se * (S(detail::kAxisSign[ea_axis][2]) * v[detail::kAxisIndex[ea_axis][2]] / le), se, el2}};
+  const S* w = cand[edge_wins ? 1 : 0];
+  const Vector3<S> n_a(w[1], w[2], w[3]);
+  const S s = w[4], best_len2 = w[5];
   out.colliding = true;
   out.axis = axis;
-  out.depth = best / l;
+  out.depth = w[0];
   out.normal.noalias() = a.rotation * n_a;
   if (output == SatOutput::kDepthNormal) return out;
 
-  const Vector3<S>& ea = a.half_extents;
-  const Vector3<S>& eb = b.half_extents;
-  if (axis < 3) {
-    out.point = a.center + a.rotation * detail::face_point(f.t, f.R, ea, eb, axis, s, out.depth);
-  } else if (axis < 6) {
-    // Reference box b: a's centre in b's axes is -tb and a's axes are the columns of R^T. b's face that
-    // faces a has outward normal -s * e_k.
-    out.point = b.center + b.rotation * detail::face_point(Vector3<S>(-f.tb), Matrix3<S>(f.R.transpose()), eb, ea,
-                                                           axis - 3, -s, out.depth);
+  if (axis < 6) {
+    // Reference box a (axes 0-2): incident centre t, axes R. Reference box b (3-5): a's centre in b's axes
+    // is -tb and a's axes are the columns of R^T; b's face that faces a has outward normal -s * e_k.
+    const bool ref_a = axis < 3;
+    const S minus_tb[3] = {-c.t[3 + 0], -c.t[3 + 1], -c.t[3 + 2]};
+    const S* ea = a.half_extents.data();
+    const S* eb = b.half_extents.data();
+    const ObbT<S>& ref = ref_a ? a : b;
+    const Vector3<S> local = detail::face_point(ref_a ? c.t : minus_tb, c.R, ref_a ? 1 : 3, ref_a ? 3 : 1,
+                                                ref_a ? ea : eb, ref_a ? eb : ea, ref_a ? axis : axis - 3,
+                                                ref_a ? s : -s, out.depth);
+    out.point = ref.center + ref.rotation * local;
   } else {
-    out.point = a.center + a.rotation * detail::edge_point(f, ea, eb, (axis - 6) / 3, (axis - 6) % 3, n_a);
+    const Eigen::Map<const Matrix3<S>> R(c.R);
+    const Vector3<S> t(c.t[0], c.t[1], c.t[2]);
+    out.point = a.center + a.rotation * detail::edge_point(Matrix3<S>(R), t, best_len2, a.half_extents,
+                                                           b.half_extents, (axis - 6) / 3, (axis - 6) % 3, n_a);
   }
   return out;
 }
@@ -324,11 +611,13 @@ template <class S>
 /// numbering above. For diagnostics and cross-checks (e.g. emulating another library's axis choice).
 template <class S>
 void sat_axis_overlaps(const ObbT<S>& a, const ObbT<S>& b, S (&overlaps)[15]) noexcept {
-  detail::SatAxes<S> f(a, b);
-  f.compute_edges();
-  for (int k = 0; k < 15; ++k) {
-    overlaps[k] = f.len2[k] < S(detail::kParallelEdgeEpsilon2) ? std::numeric_limits<S>::infinity()
-                                                                : f.overlap[k] / std::sqrt(f.len2[k]);
+  detail::SatCore<S> c;
+  detail::sat_core<detail::SatCoreMode::kAll>(a, b, c);
+  for (int k = 0; k < 6; ++k) overlaps[k] = c.face[k];
+  for (int k = 0; k < 9; ++k) {
+    const int slot = detail::kEdgeSlot[k];
+    overlaps[6 + k] = c.el[slot] < S(detail::kParallelEdgeEpsilon2) ? std::numeric_limits<S>::infinity()
+                                                                    : c.eo[slot] / std::sqrt(c.el[slot]);
   }
 }
 
