@@ -211,8 +211,9 @@ TEST(LoadRobossisRejects, NotXml) {
 }
 
 TEST(LoadRobossisRejects, MissingFile) {
-  expect_error<FileError>([] { (void)load_robossis("/nonexistent/dir/robossis.urdf"); },
-                          {"/nonexistent/dir/robossis.urdf", "does not exist"});
+  const std::string missing =
+      (std::filesystem::temp_directory_path() / "robossis-no-such-dir" / "robossis.urdf").string();
+  expect_error<FileError>([&] { (void)load_robossis(missing); }, {missing.c_str(), "does not exist"});
   expect_error<FileError>([] { (void)load_robossis(std::filesystem::temp_directory_path().string()); },
                           {"is a directory"});
 }

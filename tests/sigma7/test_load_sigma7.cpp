@@ -214,11 +214,12 @@ TEST(LoadSigma7, MalformedFilesAreRejectedNamingTheElement) {
   expect_rejected<InvalidArgument>(edit(t, "upper=\"2.0507\"", "upper=\"\""), {"wrist_1"});
   // not XML, missing file
   expect_rejected<FileError>("this is <robot not xml", {"bad.urdf"});
+  const std::string missing = (std::filesystem::temp_directory_path() / "robossis-no-such-dir" / "sigma7.urdf").string();
   try {
-    (void)robossis::load_sigma7("/nonexistent/sigma7.urdf");
+    (void)robossis::load_sigma7(missing);
     ADD_FAILURE() << "no exception";
   } catch (const FileError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/sigma7.urdf"));
+    EXPECT_THAT(e.what(), HasSubstr(missing));
   }
 }
 
