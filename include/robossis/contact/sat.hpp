@@ -103,6 +103,43 @@ inline constexpr double kParallelEdgeEpsilon2 = kParallelEdgeEpsilon * kParallel
 inline constexpr signed char kEdgeSlot[9] = {0, 2, 4, 1, 3, 5, 6, 7, 8};
 inline constexpr signed char kSlotEdge[9] = {0, 3, 1, 4, 2, 5, 6, 7, 8};
 
+/// +1 for x >= 0 (a zero projection orients the axis as +L, as FCL does), -1 for x < 0; branch-free
+/// (x + 0 turns -0 into +0). Finite x only.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S sign_of(S x) noexcept {
+  return std::copysign(S(1), x + S(0));
+}
+
+/// std::sqrt without the errno branch for negative input (callers pass x >= 0).
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S sat_sqrt(S x) noexcept {
+  return std::sqrt(x);
+}
+#if ROBOSSIS_SAT_SSE2
+[[nodiscard]] ROBOSSIS_SAT_INLINE double sat_sqrt(double x) noexcept {
+  const __m128d v = _mm_set_sd(x);
+  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
+}
+#endif
+
+/// Component tables of the (unnormalised) axes in a's axes: component c of axis k is
+/// kAxisSign[k][c] * R[kAxisIndex[k][c]] with SatCore::R = {R column-major (0-8), 0 (9), 1 (10)}. Faces of a:
+/// unit vectors; faces of b: columns of R; edge a_i x b_j: L_i = 0, L_i1 = -R(i2, j), L_i2 = R(i1, j).
+inline constexpr signed char kAxisIndex[15][3] = {
+    {10, 9, 9}, {9, 10, 9}, {9, 9, 10},  // a_0, a_1, a_2
+    {0, 1, 2},  {3, 4, 5},  {6, 7, 8},   // b_0, b_1, b_2
+    {9, 2, 1},  {9, 5, 4},  {9, 8, 7},   // a_0 x b_j: (0, -R(2, j), R(1, j))
+    {2, 9, 0},  {5, 9, 3},  {8, 9, 6},   // a_1 x b_j: (R(2, j), 0, -R(0, j))
+    {1, 0, 9},  {4, 3, 9},  {7, 6, 9},   // a_2 x b_j: (-R(1, j), R(0, j), 0)
+};
+inline constexpr double kAxisSign[15][3] = {
+    {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, -1, 1}, {1, -1, 1},
+    {1, -1, 1}, {1, 1, -1}, {1, 1, -1}, {1, 1, -1}, {-1, 1, 1}, {-1, 1, 1}, {-1, 1, 1},
+};
+
+/// Face axes of a in a's axes.
+inline constexpr double kUnitAxes[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
 /// Everything the SAT needs about a pair, computed by sat_core:
 ///   R = R_a^T R_b (R(i, j) = a_i . b_j), t = R_a^T (c_b - c_a), tb = R_b^T (c_b - c_a)
 ///   face a_i: overlap = ea_i + sum_j |R(i, j)| eb_j - |t_i|
@@ -117,11 +154,15 @@ inline constexpr signed char kSlotEdge[9] = {0, 3, 1, 4, 2, 5, 6, 7, 8};
 template <class S>
 struct SatCore {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
-  S R[9];  ///< column-major: R[3 j + i] = R(i, j)
+  S R[11];  ///< column-major: R[3 j + i] = R(i, j); then 0 and 1 (for kAxisIndex)
   S t[6];  ///< t (0-2), then tb (3-5): the projections of the face axes
   S face[6];                      ///< overlaps of axes 0-5 (lengths)
   S eo[9], ep[9], el[9];          ///< edge overlap, projection and |L|^2 by slot (see kEdgeSlot)
-  int face_k = 0, edge_k = -1;    ///< argmin (kContact): best face; best tested edge or -1 (see sat_argmin)
+  // kContact, colliding: the winner (see sat_core) with its unit axis n in a's axes, oriented from a
+  // toward b, the sign s that oriented it and |L|^2 (1 for faces).
+  int axis = -1;
+  S depth, n[3], s, len2;
+  S normal[3];  ///< R_a n: the normal in the boxes' frame
   int state = kColliding;
 };
 
@@ -213,7 +254,6 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
   if (kMode != SatCoreMode::kContact) return;
   int fk = 0;
   for (int k = 1; k < 6; ++k) fk = c.face[k] < c.face[fk] ? k : fk;
-  c.face_k = fk;
   S best = std::numeric_limits<S>::infinity();
   int ek = -1;
   for (int k = 0; k < 9; ++k) {
@@ -225,7 +265,26 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
       ek = k;
     }
   }
-  c.edge_k = ek;
+  c.R[9] = S(0);
+  c.R[10] = S(1);
+  const S fo = c.face[fk];
+  const int slot = kEdgeSlot[ek < 0 ? 0 : ek];
+  const S eo = c.eo[slot], el2 = c.el[slot];
+  if (ek >= 0 && eo * eo * S(1) < fo * fo * el2) {
+    const S l = sat_sqrt(el2);
+    c.axis = 6 + ek;
+    c.depth = eo / l;
+    c.s = sign_of(c.ep[slot]);
+    c.len2 = el2;
+    for (int m = 0; m < 3; ++m) c.n[m] = c.s * (S(kAxisSign[c.axis][m]) * c.R[kAxisIndex[c.axis][m]] / l);
+  } else {
+    c.axis = fk;
+    c.depth = fo;
+    c.s = sign_of(c.t[fk]);
+    c.len2 = S(1);
+    for (int m = 0; m < 3; ++m) c.n[m] = c.s * (fk < 3 ? S(kUnitAxes[fk][m]) : c.R[3 * (fk - 3) + m]);
+  }
+  Eigen::Map<Vector3<S>>(c.normal).noalias() = a.rotation * Eigen::Map<const Vector3<S>>(c.n);
 }
 
 #if ROBOSSIS_SAT_SSE2
@@ -355,7 +414,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const unsigned ma = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(FA, fm))),
                  mb = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(FB, fm))),
                  m25 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(F25, fm)));
-  c.face_k = lowest_bit(ma | (m25 & 1u) << 2 | mb << 3 | (m25 & 2u) << 4);
+  const int fk = lowest_bit(ma | (m25 & 1u) << 2 | mb << 3 | (m25 & 2u) << 4);
   // Edges: q = o^2 / len2 on tested lanes, +inf on the others (max with +inf also replaces a 0/0 NaN).
   const __m128d inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
   const auto key = [&](__m128d ov, __m128d len2) {
@@ -371,46 +430,57 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
                  m2 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q2, em))),
                  m3 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q3, em))),
                  m8 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q8, em)));
-  // Slot lanes back to edge indices k = 3 i + j: slot pair j holds (k = j, k = 3 + j).
-  const unsigned kbits = (m0 & 1u) | (m1 & 1u) << 1 | (m2 & 1u) << 2 | (m0 & 2u) << 2 | (m1 & 2u) << 3 |
-                         (m2 & 2u) << 4 | m3 << 6 | (m8 & 1u) << 8;
-  c.edge_k = _mm_comilt_sd(em, inf) ? lowest_bit(kbits) : -1;
+  // Lowest slot holding the minimum; slot order differs from k order only on ties (rare), which map the
+  // lanes back to edge indices k = 3 i + j (slot pair j holds k = j and k = 3 + j).
+  const unsigned sbits = m0 | m1 << 2 | m2 << 4 | m3 << 6 | (m8 & 1u) << 8;  // != 0: em is one of the lanes
+  int slot = lowest_bit(sbits);
+  if (sbits & (sbits - 1u)) {
+    const unsigned kbits = (m0 & 1u) | (m1 & 1u) << 1 | (m2 & 1u) << 2 | (m0 & 2u) << 2 | (m1 & 2u) << 3 |
+                           (m2 & 2u) << 4 | m3 << 6 | (m8 & 1u) << 8;
+    slot = kEdgeSlot[lowest_bit(kbits)];
+  }
+  const int ek = kSlotEdge[slot];
+  const bool has_edge = _mm_comilt_sd(em, inf);
+
+  // Finish both candidates, then pick one with a mask: the edge wins when o_e^2 < o_f^2 |L_e|^2 (as the
+  // generic code; ties keep the face, the lower index).
+  c.R[9] = 0.0;
+  c.R[10] = 1.0;
+  const double fo = _mm_cvtsd_f64(fm);
+  const double sf = sign_of(c.t[fk]);
+  const double* fcol = fk < 3 ? kUnitAxes[fk] : c.R + 3 * (fk - 3);
+  const int eaxis = 6 + ek;
+  const double eo = c.eo[slot], el2 = c.el[slot];
+  const double se = sign_of(c.ep[slot]);
+  const __m128d le = _mm_sqrt_pd(_mm_set1_pd(el2));
+  const signed char* idx = kAxisIndex[eaxis];
+  const double* sgn = kAxisSign[eaxis];
+  const __m128d e01 = _mm_mul_pd(_mm_set1_pd(se), _mm_div_pd(_mm_set_pd(sgn[1] * c.R[idx[1]], sgn[0] * c.R[idx[0]]), le));
+  const __m128d e2d = _mm_div_pd(_mm_set_pd(eo, sgn[2] * c.R[idx[2]]), le);  // (L_2 / l, depth)
+  const __m128d SF = _mm_set1_pd(sf);
+  const __m128d f01 = _mm_mul_pd(SF, _mm_set_pd(fcol[1], fcol[0]));
+  const __m128d f2d = _mm_set_pd(fo, sf * fcol[2]);
+  const bool edge_wins = has_edge & (eo * eo * 1.0 < fo * fo * el2);
+  const __m128d m = _mm_castsi128_pd(_mm_set1_epi64x(-static_cast<long long>(edge_wins)));
+  const auto pick = [&](__m128d e, __m128d f) { return _mm_or_pd(_mm_and_pd(m, e), _mm_andnot_pd(m, f)); };
+  const __m128d n01 = pick(e01, f01);
+  const __m128d n2d = pick(_mm_move_sd(e2d, _mm_mul_sd(_mm_set_sd(se), e2d)), f2d);
+  const __m128d sl = pick(_mm_set_pd(el2, se), _mm_set_pd(1.0, sf));
+  _mm_storeu_pd(c.n, n01);
+  c.n[2] = _mm_cvtsd_f64(n2d);
+  // normal = R_a n, in Eigen's order for a 3x3 times 3 product with SSE2 (rows 0-1 as a packet, row 2 as
+  // Ra(2, 0) n0 + (Ra(2, 1) n1 + Ra(2, 2) n2)), so the result matches Ra * n computed by Eigen.
+  {
+    const __m128d N0 = _mm_unpacklo_pd(n01, n01), N1 = _mm_unpackhi_pd(n01, n01), N2 = _mm_unpacklo_pd(n2d, n2d);
+    _mm_storeu_pd(c.normal, add(add(mul(_mm_loadu_pd(A), N0), mul(_mm_loadu_pd(A + 3), N1)), mul(_mm_loadu_pd(A + 6), N2)));
+    c.normal[2] = A[2] * lo(N0) + (A[5] * lo(N1) + A[8] * lo(N2));
+  }
+  c.depth = _mm_cvtsd_f64(_mm_unpackhi_pd(n2d, n2d));
+  c.s = _mm_cvtsd_f64(sl);
+  c.len2 = _mm_cvtsd_f64(_mm_unpackhi_pd(sl, sl));
+  c.axis = edge_wins ? eaxis : fk;
 }
 #endif
-
-/// +1 for x >= 0 (a zero projection orients the axis as +L, as FCL does), -1 for x < 0; branch-free
-/// (x + 0 turns -0 into +0). Finite x only.
-template <class S>
-[[nodiscard]] ROBOSSIS_SAT_INLINE S sign_of(S x) noexcept {
-  return std::copysign(S(1), x + S(0));
-}
-
-/// std::sqrt without the errno branch for negative input (callers pass x >= 0).
-template <class S>
-[[nodiscard]] ROBOSSIS_SAT_INLINE S sat_sqrt(S x) noexcept {
-  return std::sqrt(x);
-}
-#if ROBOSSIS_SAT_SSE2
-[[nodiscard]] ROBOSSIS_SAT_INLINE double sat_sqrt(double x) noexcept {
-  const __m128d v = _mm_set_sd(x);
-  return _mm_cvtsd_f64(_mm_sqrt_sd(v, v));
-}
-#endif
-
-/// Component tables of the (unnormalised) axes in a's axes: component c of axis k is
-/// kAxisSign[k][c] * v[kAxisIndex[k][c]] with v = {R column-major (0-8), 0 (9), 1 (10)}. Faces of a:
-/// unit vectors; faces of b: columns of R; edge a_i x b_j: L_i = 0, L_i1 = -R(i2, j), L_i2 = R(i1, j).
-inline constexpr signed char kAxisIndex[15][3] = {
-    {10, 9, 9}, {9, 10, 9}, {9, 9, 10},  // a_0, a_1, a_2
-    {0, 1, 2},  {3, 4, 5},  {6, 7, 8},   // b_0, b_1, b_2
-    {9, 2, 1},  {9, 5, 4},  {9, 8, 7},   // a_0 x b_j: (0, -R(2, j), R(1, j))
-    {2, 9, 0},  {5, 9, 3},  {8, 9, 6},   // a_1 x b_j: (R(2, j), 0, -R(0, j))
-    {1, 0, 9},  {4, 3, 9},  {7, 6, 9},   // a_2 x b_j: (-R(1, j), R(0, j), 0)
-};
-inline constexpr double kAxisSign[15][3] = {
-    {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, -1, 1}, {1, -1, 1},
-    {1, -1, 1}, {1, 1, -1}, {1, 1, -1}, {1, 1, -1}, {-1, 1, 1}, {-1, 1, 1}, {-1, 1, 1},
-};
 
 /// Contact point for a face axis: the reference box owns the face (normal s * e_k in its own axes); the
 /// incident box has centre c and axes Q (columns) in the reference box's axes. Every incident corner is
@@ -484,28 +554,102 @@ template <class S>
   return point;
 }
 
+#if ROBOSSIS_SAT_SSE2
+/// SSE2 version of face_point: the two in-face components (k1, k2) share a register, the normal
+/// component k is duplicated in both lanes (so the weights need no broadcast). Same operations per value.
+[[nodiscard]] ROBOSSIS_SAT_INLINE Vector3<double> face_point(const double* c, const double* q, int q_row, int q_col,
+                                                            const double* e_ref, const double* e_inc, int k, double s,
+                                                            double depth) noexcept {
+  const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+  __m128d K[3], UV[3];
+  for (int m = 0; m < 3; ++m) {
+    const __m128d e = _mm_set1_pd(e_inc[m]);
+    K[m] = _mm_mul_pd(_mm_set1_pd(q[k * q_row + m * q_col]), e);
+    UV[m] = _mm_mul_pd(_mm_set_pd(q[k2 * q_row + m * q_col], q[k1 * q_row + m * q_col]), e);
+  }
+  // Corner m (bit b of m: sign of offset b) = ((c + +-q0) + +-q1) + +-q2, shared through a sum tree.
+  const __m128d ck = _mm_set1_pd(c[k]), cuv = _mm_set_pd(c[k2], c[k1]);
+  const __m128d k1s[2] = {_mm_sub_pd(ck, K[0]), _mm_add_pd(ck, K[0])};
+  const __m128d uv1[2] = {_mm_sub_pd(cuv, UV[0]), _mm_add_pd(cuv, UV[0])};
+  __m128d k2s[4], uv2[4];
+  for (int m = 0; m < 4; ++m) {
+    k2s[m] = (m & 2) ? _mm_add_pd(k1s[m & 1], K[1]) : _mm_sub_pd(k1s[m & 1], K[1]);
+    uv2[m] = (m & 2) ? _mm_add_pd(uv1[m & 1], UV[1]) : _mm_sub_pd(uv1[m & 1], UV[1]);
+  }
+  // pen = e_k - s * p_k (s = +-1: a sign flip), w = max(0, pen), (u, v) clamped into the face.
+  const __m128d flip = _mm_and_pd(_mm_set1_pd(s), _mm_castsi128_pd(_mm_set1_epi64x(static_cast<long long>(0x8000000000000000ULL))));
+  const __m128d ek = _mm_set1_pd(e_ref[k]), euv = _mm_set_pd(e_ref[k2], e_ref[k1]);
+  const __m128d neg_euv = _mm_xor_pd(euv, _mm_castsi128_pd(_mm_set1_epi64x(static_cast<long long>(0x8000000000000000ULL))));
+  const __m128d zero = _mm_setzero_pd();
+  __m128d w_sum = zero, uv_sum = zero;
+  for (int m = 0; m < 8; ++m) {
+    const __m128d pk = (m & 4) ? _mm_add_pd(k2s[m & 3], K[2]) : _mm_sub_pd(k2s[m & 3], K[2]);
+    const __m128d puv = (m & 4) ? _mm_add_pd(uv2[m & 3], UV[2]) : _mm_sub_pd(uv2[m & 3], UV[2]);
+    const __m128d w = _mm_max_pd(_mm_sub_pd(ek, _mm_xor_pd(pk, flip)), zero);
+    w_sum = _mm_add_pd(w_sum, w);
+    uv_sum = _mm_add_pd(uv_sum, _mm_mul_pd(w, _mm_min_pd(_mm_max_pd(puv, neg_euv), euv)));
+  }
+  Vector3<double> point;
+  point[k] = s * (e_ref[k] - depth / 2.0);
+  if (_mm_comigt_sd(w_sum, zero)) {
+    const __m128d uv = _mm_div_pd(uv_sum, w_sum);
+    point[k1] = _mm_cvtsd_f64(uv);
+    point[k2] = _mm_cvtsd_f64(_mm_unpackhi_pd(uv, uv));
+  } else {  // touching (depth 0): the deepest corner (the first one of the deepest)
+    double best_pen = -std::numeric_limits<double>::infinity(), best_u = 0.0, best_v = 0.0;
+    for (int m = 0; m < 8; ++m) {
+      const __m128d pk = (m & 4) ? _mm_add_pd(k2s[m & 3], K[2]) : _mm_sub_pd(k2s[m & 3], K[2]);
+      const __m128d puv = (m & 4) ? _mm_add_pd(uv2[m & 3], UV[2]) : _mm_sub_pd(uv2[m & 3], UV[2]);
+      const double pen = _mm_cvtsd_f64(_mm_sub_pd(ek, _mm_xor_pd(pk, flip)));
+      if (pen > best_pen) {
+        const __m128d uv = _mm_min_pd(_mm_max_pd(puv, neg_euv), euv);
+        best_pen = pen;
+        best_u = _mm_cvtsd_f64(uv);
+        best_v = _mm_cvtsd_f64(_mm_unpackhi_pd(uv, uv));
+      }
+    }
+    point[k1] = best_u;
+    point[k2] = best_v;
+  }
+  return point;
+}
+#endif
+
+/// x when keep, else +0 (branch-free).
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S keep_if(bool keep, S x) noexcept {
+  return keep ? x : S(0);
+}
+#if ROBOSSIS_SAT_SSE2
+[[nodiscard]] ROBOSSIS_SAT_INLINE double keep_if(bool keep, double x) noexcept {
+  return _mm_cvtsd_f64(_mm_and_pd(_mm_castsi128_pd(_mm_set1_epi64x(-static_cast<long long>(keep))), _mm_set_sd(x)));
+}
+#endif
+
 /// Contact point for edge axis a_i x b_j with unit normal n (a's axes, from a toward b): the midpoint of
 /// the closest points of the two contacting edges (a's edge furthest along +n, b's furthest along -n),
 /// each clamped to its edge. R is the relative rotation (column-major), t = R_a^T (c_b - c_a).
 template <class S>
-[[nodiscard]] inline Vector3<S> edge_point(const Matrix3<S>& R, const Vector3<S>& t, S len2, const Vector3<S>& ea,
-                                           const Vector3<S>& eb, int i, int j, const Vector3<S>& n) noexcept {
-  Vector3<S> pa = Vector3<S>::Zero();
-  for (int m = 0; m < 3; ++m)
-    if (m != i) pa[m] = ea[m] * sign_of(n[m]);
-  Vector3<S> pb = t;
-  for (int m = 0; m < 3; ++m)
-    if (m != j) pb -= eb[m] * sign_of(n.dot(R.col(m))) * R.col(m);
-  const Vector3<S> c = R.col(j);
-  const Vector3<S> d = pb - pa;
-  const S bij = R(i, j), ad = d[i], cd = c.dot(d);
+[[nodiscard]] ROBOSSIS_SAT_INLINE Vector3<S> edge_point(const S* R, const S* t, S len2, const S* ea, const S* eb,
+                                                        int i, int j, const S* n) noexcept {
+  S pa[3], pb[3] = {t[0], t[1], t[2]};
+  for (int m = 0; m < 3; ++m) pa[m] = keep_if(m != i, ea[m] * sign_of(n[m]));
+  for (int m = 0; m < 3; ++m) {
+    const S* col = R + 3 * m;
+    const S g = eb[m] * sign_of(n[0] * col[0] + n[1] * col[1] + n[2] * col[2]);
+    for (int r = 0; r < 3; ++r) pb[r] -= keep_if(m != j, g * col[r]);  // x - (+0) == x
+  }
+  const S* c = R + 3 * j;
+  const S d[3] = {pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
+  const S bij = c[i], ad = d[i], cd = c[0] * d[0] + c[1] * d[1] + c[2] * d[2];
   const S denom = len2;  // = 1 - (a_i . b_j)^2 > 0 for a tested edge axis
   S s = (ad - bij * cd) / denom, u = (bij * ad - cd) / denom;
   s = std::min(ea[i], std::max(-ea[i], s));
   u = std::min(eb[j], std::max(-eb[j], u));
-  Vector3<S> qa = pa;
-  qa[i] += s;
-  return (qa + pb + u * c) / S(2);
+  Vector3<S> p;
+  // pa[m] != 0 for m != i (extents > 0), so adding +0 there changes nothing.
+  for (int r = 0; r < 3; ++r) p[r] = (pa[r] + keep_if(r == i, s) + pb[r] + u * c[r]) / S(2);
+  return p;
 }
 
 }  // namespace detail
@@ -558,32 +702,13 @@ template <class S>
     }
     return out;
   }
-  // Minimum of overlap / |L|: the best face and the best tested edge (see sat_core), then face against
-  // edge without dividing: the edge wins when o_e^2 < o_f^2 |L_e|^2 (ties keep the face, the lower index).
-  // Both candidates are finished in parallel and the winner is picked by index, without branches.
-  const int fk = c.face_k, ek = c.edge_k, ekk = ek < 0 ? 0 : ek, eslot = detail::kEdgeSlot[ekk];
-  const S fo = c.face[fk], eo = c.eo[eslot], el2 = c.el[eslot];
-  const S le = detail::sat_sqrt(el2);
-  const bool edge_wins = (ek >= 0) & (eo * eo * S(1) < fo * fo * el2);
-  const int axis = edge_wins ? 6 + ek : fk;
-  const S sf = detail::sign_of(c.t[fk]), se = detail::sign_of(c.ep[eslot]);
-  // Unit axes in a's axes, oriented from a toward b (a face axis has |L| = 1).
-  const S v[11] = {c.R[0], c.R[1], c.R[2], c.R[3], c.R[4], c.R[5], c.R[6], c.R[7], c.R[8], S(0), S(1)};
-  const int ea_axis = 6 + ekk;
-  const S cand[2][6] = {
-      {fo, sf * (S(detail::kAxisSign[fk][0]) * v[detail::kAxisIndex[fk][0]]),
-       sf * (S(detail::kAxisSign[fk][1]) * v[detail::kAxisIndex[fk][1]]),
-       sf * (S(detail::kAxisSign[fk][2]) * v[detail::kAxisIndex[fk][2]]), sf, S(1)},
-      {eo / le, se * (S(detail::kAxisSign[ea_axis][0]) * v[detail::kAxisIndex[ea_axis][0]] / le),
-       se * (S(detail::kAxisSign[ea_axis][1]) * v[detail::kAxisIndex[ea_axis][1]] / le),
-       se * (S(detail::kAxisSign[ea_axis][2]) * v[detail::kAxisIndex[ea_axis][2]] / le), se, el2}};
-  const S* w = cand[edge_wins ? 1 : 0];
-  const Vector3<S> n_a(w[1], w[2], w[3]);
-  const S s = w[4], best_len2 = w[5];
+  const int axis = c.axis;
+  const Vector3<S> n_a(c.n[0], c.n[1], c.n[2]);
+  const S s = c.s, best_len2 = c.len2;
   out.colliding = true;
   out.axis = axis;
-  out.depth = w[0];
-  out.normal.noalias() = a.rotation * n_a;
+  out.depth = c.depth;
+  out.normal = Vector3<S>(c.normal[0], c.normal[1], c.normal[2]);
   if (output == SatOutput::kDepthNormal) return out;
 
   if (axis < 6) {
@@ -599,10 +724,8 @@ template <class S>
                                                 ref_a ? s : -s, out.depth);
     out.point = ref.center + ref.rotation * local;
   } else {
-    const Eigen::Map<const Matrix3<S>> R(c.R);
-    const Vector3<S> t(c.t[0], c.t[1], c.t[2]);
-    out.point = a.center + a.rotation * detail::edge_point(Matrix3<S>(R), t, best_len2, a.half_extents,
-                                                           b.half_extents, (axis - 6) / 3, (axis - 6) % 3, n_a);
+    out.point = a.center + a.rotation * detail::edge_point(c.R, c.t, best_len2, a.half_extents.data(),
+                                                           b.half_extents.data(), (axis - 6) / 3, (axis - 6) % 3, c.n);
   }
   return out;
 }
