@@ -42,7 +42,8 @@
 #else
 #define ROBOSSIS_SAT_INLINE inline
 #endif
-// SSE2 (baseline on x86-64) for the branch-free selections; portable scalar code otherwise.
+// SSE2 (baseline on x86-64, no -m flags needed) for the pair computations; portable scalar code otherwise
+// (define ROBOSSIS_SAT_SSE2 to 0 to force it). Both give the same bits: same operations, same order.
 #ifndef ROBOSSIS_SAT_SSE2
 #if defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2)
 #define ROBOSSIS_SAT_SSE2 1
@@ -197,8 +198,12 @@ template <class S>
 /// Generic (reference) version. The minimum-overlap search, for colliding pairs (all overlaps >= 0):
 ///   faces: the lowest k in 0-5 with face[k] minimal (exact);
 ///   edges: the lowest k in 0-8 with q_k = overlap_k^2 / len2_k minimal over the tested edges (squared
-///   overlap per unit length), -1 when no edge is tested.
-/// Minimum then first-equal is branch-free in the SSE2 version and keeps the lower index on ties.
+///   overlap per unit length);
+///   then the edge wins only when o_e^2 < o_f^2 |L_e|^2 (strictly; ties keep the face, the lower index).
+/// This is the linear "strictly smaller replaces" scan of the 15 axes, except that comparisons between
+/// two edges use q (rounded once) instead of cross-multiplied squares: the axis can differ from the scan's
+/// only when two edge overlaps per unit length agree to rounding. The SSE2 version computes the minimum,
+/// then the first index holding it, without branches.
 template <SatCoreMode kMode, class S>
 ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>& c) noexcept {
   const Matrix3<S>& Ra = a.rotation;
@@ -301,21 +306,25 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const auto sub = [](__m128d x, __m128d y) { return _mm_sub_pd(x, y); };
   const auto mul = [](__m128d x, __m128d y) { return _mm_mul_pd(x, y); };
   const auto lo = [](__m128d x) { return _mm_cvtsd_f64(x); };
+  // Lane broadcasts with pshufd: one non-destructive instruction (unpck*pd needs a copy first).
+  const auto dup_lo = [](__m128d x) { return _mm_castsi128_pd(_mm_shuffle_epi32(_mm_castpd_si128(x), 0x44)); };
+  const auto dup_hi = [](__m128d x) { return _mm_castsi128_pd(_mm_shuffle_epi32(_mm_castpd_si128(x), 0xEE)); };
   const auto hi = [](__m128d x) { return _mm_cvtsd_f64(_mm_unpackhi_pd(x, x)); };
 
   const __m128d d01 = _mm_sub_pd(_mm_loadu_pd(b.center.data()), _mm_loadu_pd(a.center.data()));
   const double d2 = b.center[2] - a.center[2];
-  const __m128d D0 = _mm_unpacklo_pd(d01, d01), D1 = _mm_unpackhi_pd(d01, d01), D2 = _mm_set1_pd(d2);
+  const __m128d D0 = dup_lo(d01), D1 = dup_hi(d01), D2 = _mm_set1_pd(d2);
   // Rows m of the first two columns: Am = (Ra(m, 0), Ra(m, 1)), Bm = (Rb(m, 0), Rb(m, 1)).
   const __m128d A0 = _mm_set_pd(A[3], A[0]), A1 = _mm_set_pd(A[4], A[1]), A2 = _mm_set_pd(A[5], A[2]);
   const __m128d B0 = _mm_set_pd(B[3], B[0]), B1 = _mm_set_pd(B[4], B[1]), B2 = _mm_set_pd(B[5], B[2]);
   // Cj = (R(0, j), R(1, j)); R2 = (R(2, 0), R(2, 1)); r22 = R(2, 2).
   const auto col = [&](int j) {
-    return add(add(mul(A0, _mm_set1_pd(B[3 * j])), mul(A1, _mm_set1_pd(B[3 * j + 1]))),
-               mul(A2, _mm_set1_pd(B[3 * j + 2])));
+    const __m128d b01 = _mm_loadu_pd(B + 3 * j);
+    return add(add(mul(A0, dup_lo(b01)), mul(A1, dup_hi(b01))), mul(A2, _mm_set1_pd(B[3 * j + 2])));
   };
   const __m128d C0 = col(0), C1 = col(1), C2 = col(2);
-  const __m128d R2 = add(add(mul(_mm_set1_pd(A[6]), B0), mul(_mm_set1_pd(A[7]), B1)), mul(_mm_set1_pd(A[8]), B2));
+  const __m128d a67 = _mm_loadu_pd(A + 6);
+  const __m128d R2 = add(add(mul(dup_lo(a67), B0), mul(dup_hi(a67), B1)), mul(_mm_set1_pd(A[8]), B2));
   const double r22 = A[6] * B[6] + A[7] * B[7] + A[8] * B[8];
   const __m128d T01 = add(add(mul(A0, D0), mul(A1, D1)), mul(A2, D2));
   const double t2 = A[6] * lo(D0) + A[7] * lo(D1) + A[8] * d2;
@@ -326,9 +335,9 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const __m128d aC0 = abs(C0), aC1 = abs(C1), aC2 = abs(C2), aR2 = abs(R2), aRow0 = abs(Row0), aRow1 = abs(Row1);
   const double ar20 = lo(aR2), ar21 = hi(aR2), ar22 = std::abs(r22), ar02 = lo(aC2), ar12 = hi(aC2);
 
-  const __m128d EA0 = _mm_set1_pd(ea[0]), EA1 = _mm_set1_pd(ea[1]), EA2 = _mm_set1_pd(ea[2]);
-  const __m128d EB0 = _mm_set1_pd(eb[0]), EB1 = _mm_set1_pd(eb[1]), EB2 = _mm_set1_pd(eb[2]);
   const __m128d EA01 = _mm_loadu_pd(ea), EB01 = _mm_loadu_pd(eb);
+  const __m128d EA0 = dup_lo(EA01), EA1 = dup_hi(EA01), EA2 = _mm_set1_pd(ea[2]);
+  const __m128d EB0 = dup_lo(EB01), EB1 = dup_hi(EB01), EB2 = _mm_set1_pd(eb[2]);
   const __m128d FA = sub(add(add(add(EA01, mul(aC0, EB0)), mul(aC1, EB1)), mul(aC2, EB2)), abs(T01));
   const double fa2 = ea[2] + ar20 * eb[0] + ar21 * eb[1] + ar22 * eb[2] - std::abs(t2);
   const __m128d FB = sub(add(add(add(EB01, mul(aRow0, EA0)), mul(aRow1, EA1)), mul(aR2, EA2)), abs(TB01));
@@ -356,7 +365,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
       c.state = SatCore<double>::kNonFinite;
       return;
     }
-    if (_mm_movemask_pd(_mm_cmplt_pd(_mm_min_pd(_mm_min_pd(FA, FB), F25), zero))) {
+    if (_mm_movemask_pd(_mm_or_pd(_mm_or_pd(FA, FB), F25))) {  // a sign bit: overlap < 0 (never -0)
       c.state = SatCore<double>::kFaceSeparated;
       return;
     }
@@ -367,8 +376,12 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const __m128d T_i2 = _mm_unpacklo_pd(_mm_set_sd(t2), T01);      // (t2, t0)
   const __m128d EA_i1 = _mm_loadu_pd(ea + 1);                     // (ea1, ea2)
   const __m128d EA_i2 = _mm_unpacklo_pd(EA2, EA01);               // (ea2, ea0)
-  const __m128d eps2 = _mm_set1_pd(kParallelEdgeEpsilon2);
+  const __m128d eps2 = _mm_set1_pd(kParallelEdgeEpsilon2), inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
+  // Separation: a tested edge with overlap < 0, read from the sign bit (an overlap is never -0: it is
+  // (E_a + E_b) - |p| with E_a + E_b >= +0, and x - x = +0).
   __m128d sep = zero;
+  // Key for the minimum search (kContact): q = o^2 / len2 on tested lanes, +inf on the others (max with
+  // +inf also replaces a 0/0 NaN). Unused (and removed by the compiler) in the other modes.
   const auto edge_pair = [&](__m128d r1, __m128d r2, __m128d t_i1, __m128d t_i2, __m128d ea_i1, __m128d ea_i2,
                              __m128d eb_j1, __m128d ar_j2, __m128d eb_j2, __m128d ar_j1, int slot) {
     const __m128d proj = sub(mul(t_i2, r1), mul(t_i1, r2));
@@ -376,31 +389,41 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
     const __m128d rb = add(mul(eb_j1, ar_j2), mul(eb_j2, ar_j1));
     const __m128d ov = sub(add(ra, rb), abs(proj));
     const __m128d len2 = add(mul(r1, r1), mul(r2, r2));
-    sep = _mm_or_pd(sep, _mm_and_pd(_mm_cmpge_pd(len2, eps2), _mm_cmplt_pd(ov, zero)));
+    const __m128d untested = _mm_cmplt_pd(len2, eps2);
+    sep = _mm_or_pd(sep, _mm_andnot_pd(untested, ov));
     _mm_storeu_pd(c.eo + slot, ov);
     _mm_storeu_pd(c.ep + slot, proj);
     _mm_storeu_pd(c.el + slot, len2);
+    return _mm_max_pd(_mm_div_pd(mul(ov, ov), len2), _mm_and_pd(untested, inf));
   };
-  const __m128d X0 = R2, X1 = _mm_unpackhi_pd(R2, R2), X2 = _mm_set_sd(r22);  // R(2, j) in the low lane
-  edge_pair(_mm_shuffle_pd(C0, X0, 1), _mm_unpacklo_pd(X0, C0), T_i1, T_i2, EA_i1, EA_i2, EB1, aC2, EB2, aC1, 0);
-  edge_pair(_mm_shuffle_pd(C1, X1, 1), _mm_unpacklo_pd(X1, C1), T_i1, T_i2, EA_i1, EA_i2, EB2, aC0, EB0, aC2, 2);
-  edge_pair(_mm_shuffle_pd(C2, X2, 1), _mm_unpacklo_pd(X2, C2), T_i1, T_i2, EA_i1, EA_i2, EB0, aC1, EB1, aC0, 4);
+  const __m128d X0 = R2, X1 = dup_hi(R2), X2 = _mm_set_sd(r22);  // R(2, j) in the low lane
+  const __m128d q0 =
+      edge_pair(_mm_shuffle_pd(C0, X0, 1), _mm_unpacklo_pd(X0, C0), T_i1, T_i2, EA_i1, EA_i2, EB1, aC2, EB2, aC1, 0);
+  const __m128d q1 =
+      edge_pair(_mm_shuffle_pd(C1, X1, 1), _mm_unpacklo_pd(X1, C1), T_i1, T_i2, EA_i1, EA_i2, EB2, aC0, EB0, aC2, 2);
+  const __m128d q2 =
+      edge_pair(_mm_shuffle_pd(C2, X2, 1), _mm_unpacklo_pd(X2, C2), T_i1, T_i2, EA_i1, EA_i2, EB0, aC1, EB1, aC0, 4);
   // Edges (2, 0) and (2, 1): R(i1, j) = R(0, j), R(i2, j) = R(1, j).
   const __m128d aX2 = _mm_set_sd(ar22);
-  edge_pair(Row0, Row1, _mm_unpacklo_pd(T01, T01), _mm_unpackhi_pd(T01, T01), EA0, EA1, _mm_loadu_pd(eb + 1),
-            _mm_unpacklo_pd(aX2, aR2), _mm_unpacklo_pd(EB2, EB01), _mm_shuffle_pd(aR2, aX2, 1), 6);
+  const __m128d q3 = edge_pair(Row0, Row1, dup_lo(T01), dup_hi(T01), EA0, EA1,
+                               _mm_loadu_pd(eb + 1), _mm_unpacklo_pd(aX2, aR2), _mm_unpacklo_pd(EB2, EB01),
+                               _mm_shuffle_pd(aR2, aX2, 1), 6);
   // Edge (2, 2) (slot 8): R(i1, j) = R(0, 2), R(i2, j) = R(1, 2).
+  double o8s, l8s;
   {
     const double r1 = lo(C2), r2 = hi(C2), t0 = lo(T01), t1 = hi(T01);
     const double proj = t1 * r1 - t0 * r2;
     const double ra = ea[0] * std::abs(r2) + ea[1] * std::abs(r1);
     const double rb = eb[0] * ar21 + eb[1] * ar20;
-    c.eo[8] = ra + rb - std::abs(proj);
+    o8s = ra + rb - std::abs(proj);
+    l8s = r1 * r1 + r2 * r2;
+    c.eo[8] = o8s;
     c.ep[8] = proj;
-    c.el[8] = r1 * r1 + r2 * r2;
+    c.el[8] = l8s;
   }
-  const __m128d o8 = _mm_set1_pd(c.eo[8]), l8 = _mm_set1_pd(c.el[8]);
-  sep = _mm_or_pd(sep, _mm_and_pd(_mm_cmpge_pd(l8, eps2), _mm_cmplt_pd(o8, zero)));
+  const __m128d o8 = _mm_set1_pd(o8s), l8 = _mm_set1_pd(l8s);
+  const __m128d untested8 = _mm_cmplt_pd(l8, eps2);
+  sep = _mm_or_pd(sep, _mm_andnot_pd(untested8, o8));
   if (kMode == SatCoreMode::kAll) return;
   if (_mm_movemask_pd(sep)) {
     c.state = SatCore<double>::kEdgeSeparated;
@@ -415,14 +438,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
                  mb = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(FB, fm))),
                  m25 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(F25, fm)));
   const int fk = lowest_bit(ma | (m25 & 1u) << 2 | mb << 3 | (m25 & 2u) << 4);
-  // Edges: q = o^2 / len2 on tested lanes, +inf on the others (max with +inf also replaces a 0/0 NaN).
-  const __m128d inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
-  const auto key = [&](__m128d ov, __m128d len2) {
-    return _mm_max_pd(_mm_div_pd(mul(ov, ov), len2), _mm_and_pd(_mm_cmplt_pd(len2, eps2), inf));
-  };
-  const __m128d q0 = key(_mm_loadu_pd(c.eo), _mm_loadu_pd(c.el)), q1 = key(_mm_loadu_pd(c.eo + 2), _mm_loadu_pd(c.el + 2)),
-                q2 = key(_mm_loadu_pd(c.eo + 4), _mm_loadu_pd(c.el + 4)),
-                q3 = key(_mm_loadu_pd(c.eo + 6), _mm_loadu_pd(c.el + 6)), q8 = key(o8, l8);
+  const __m128d q8 = _mm_max_pd(_mm_div_pd(mul(o8, o8), l8), _mm_and_pd(untested8, inf));
   __m128d em = _mm_min_pd(_mm_min_pd(_mm_min_pd(q0, q1), _mm_min_pd(q2, q3)), q8);
   em = _mm_min_pd(em, _mm_shuffle_pd(em, em, 1));
   const unsigned m0 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q0, em))),
