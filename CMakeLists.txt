@@ -9,6 +9,7 @@ include(CMakeDependentOption)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(RobossisWarnings)
 include(RobossisSubdirs)
+include(RobossisInstall)  # robossis_install_component(); install rules are written by robossis_finalize_install()
 
 option(ROBOSSIS_BUILD_TESTS "Build the C++ tests (and register the Python tests)" ${PROJECT_IS_TOP_LEVEL})
 option(ROBOSSIS_BUILD_BENCHMARKS "Build the Google Benchmark programs into <build>/benchmarks" ${PROJECT_IS_TOP_LEVEL})
@@ -61,3 +62,6 @@ endif()
 if(ROBOSSIS_BUILD_PYTHON)
   add_subdirectory(bindings/python)
 endif()
+
+# Install/export everything the areas registered (headers, components, URDFs, CMake package, robossis.pc).
+robossis_finalize_install()

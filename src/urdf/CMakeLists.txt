@@ -8,8 +8,17 @@ add_library(robossis::urdf ALIAS robossis_urdf)
 set_target_properties(robossis_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 target_include_directories(robossis_urdf PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(robossis_urdf PUBLIC robossis::core PRIVATE urdfdom::urdfdom_model)
-# Compiled-in default data directory (overridable at run time by the ROBOSSIS_DATA_DIR environment variable).
-target_compile_definitions(robossis_urdf PRIVATE ROBOSSIS_DEFAULT_DATA_DIR="${ROBOSSIS_URDF_DIR}")
+# Data directory lookup (urdf_reader.cpp data_dir()): $ROBOSSIS_DATA_DIR, then the installed urdf/ next to
+# the binary holding this code (relocatable installs), then the configured install prefix's, then the source
+# tree's urdf/ (a build tree).
+target_compile_definitions(robossis_urdf PRIVATE
+  ROBOSSIS_DEFAULT_DATA_DIR="${ROBOSSIS_URDF_DIR}"
+  ROBOSSIS_INSTALLED_DATA_DIR="${ROBOSSIS_INSTALLED_URDF_DIR}"
+  ROBOSSIS_DATA_DIR_FROM_LIBDIR="${ROBOSSIS_URDF_DIR_FROM_LIBDIR}"
+  ROBOSSIS_DATA_DIR_FROM_BINDIR="${ROBOSSIS_URDF_DIR_FROM_BINDIR}")
+target_link_libraries(robossis_urdf PRIVATE ${CMAKE_DL_LIBS})
 robossis_target_warnings(robossis_urdf)
 
 target_link_libraries(robossis_robossis INTERFACE robossis_urdf)
+# Static by default: urdfdom is exported as $<LINK_ONLY:>, so the package must find it.
+robossis_install_component(robossis_urdf FIND_DEPENDENCY urdfdom)

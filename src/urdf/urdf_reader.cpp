@@ -5,19 +5,25 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <system_error>
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <dlfcn.h>
+#endif
+
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "robossis/core/check.hpp"
 
-#ifndef ROBOSSIS_DEFAULT_DATA_DIR
-#error "ROBOSSIS_DEFAULT_DATA_DIR must be defined by src/urdf/CMakeLists.txt"
+#if !defined(ROBOSSIS_DEFAULT_DATA_DIR) || !defined(ROBOSSIS_INSTALLED_DATA_DIR) || \
+    !defined(ROBOSSIS_DATA_DIR_FROM_LIBDIR) || !defined(ROBOSSIS_DATA_DIR_FROM_BINDIR)
+#error "the ROBOSSIS_*DATA_DIR* macros must be defined by src/urdf/CMakeLists.txt"
 #endif
 
 namespace robossis::urdf_detail {
@@ -282,9 +288,49 @@ UrdfDocument read_urdf_file(const std::string& path) {
   return read_urdf_string(text.str(), path);
 }
 
+namespace {
+
+bool is_dir(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::is_directory(p, ec);
+}
+
+/// The file holding this code: the shared library it is linked into, or the program (static linking).
+std::filesystem::path this_binary() {
+#if defined(__unix__) || defined(__APPLE__)
+  static const char marker = 0;  // any object defined in this binary
+  Dl_info info{};
+  if (dladdr(&marker, &info) != 0 && info.dli_fname != nullptr &&
+      std::strchr(info.dli_fname, '/') != nullptr) {
+    std::error_code ec;
+    const auto p = std::filesystem::canonical(info.dli_fname, ec);
+    if (!ec) return p;
+  }
+#endif
+#if defined(__linux__)
+  // The main program: glibc's dladdr reports argv[0], which may be a bare name.
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) return exe;
+#endif
+  return {};
+}
+
+}  // namespace
+
 std::string data_dir() {
   const char* env = std::getenv("ROBOSSIS_DATA_DIR");
   if (env != nullptr && *env != '\0') return env;
+  // An installed tree, wherever it was installed to: <prefix>/lib/... or <prefix>/bin/... next to
+  // <prefix>/share/robossis/urdf.
+  const std::filesystem::path binary = this_binary();
+  if (!binary.empty()) {
+    for (const char* rel : {ROBOSSIS_DATA_DIR_FROM_LIBDIR, ROBOSSIS_DATA_DIR_FROM_BINDIR}) {
+      const auto candidate = (binary.parent_path() / rel).lexically_normal();
+      if (is_dir(candidate) && std::filesystem::exists(candidate / "robossis.urdf")) return candidate.string();
+    }
+  }
+  if (is_dir(ROBOSSIS_INSTALLED_DATA_DIR)) return ROBOSSIS_INSTALLED_DATA_DIR;
   return ROBOSSIS_DEFAULT_DATA_DIR;
 }
 

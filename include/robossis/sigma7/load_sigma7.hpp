@@ -45,7 +45,7 @@ namespace robossis {
 [[nodiscard]] Sigma7Model load_sigma7_from_string(const std::string& xml, const std::string& source = "<string>");
 
 /// Path of the bundled URDF: $ROBOSSIS_DATA_DIR/sigma7.urdf when the environment variable is set and
-/// non-empty, else <compiled-in data dir>/sigma7.urdf (the source tree's urdf/ until installation exists).
+/// non-empty, else <data dir>/sigma7.urdf: the installed share/robossis/urdf, or the source tree's urdf/.
 [[nodiscard]] std::string default_sigma7_urdf_path();
 
 }  // namespace robossis

@@ -1,0 +1,135 @@
+# Install and export logic: `cmake --install <build> [--prefix <dir>]` installs the headers, the compiled
+# components, the bundled URDFs, the CMake package (robossis::<component> targets) and robossis.pc.
+#
+# Area libraries call, from their own CMakeLists.txt:
+#   robossis_install_component(<target> [FIND_DEPENDENCY "<find_package args>" ...])
+# which installs <target> into the export set robossisTargets (consumers see robossis::<EXPORT_NAME>) and
+# records the find_dependency() calls robossisConfig.cmake must make before loading the targets (needed for
+# every imported target a static library links, even PRIVATE ones: CMake exports them as $<LINK_ONLY:>).
+# The top-level CMakeLists.txt calls robossis_finalize_install() once, after every area is added.
+
+include_guard(GLOBAL)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(ROBOSSIS_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/robossis" CACHE STRING
+  "Where robossisConfig.cmake is installed (relative to the prefix)")
+set(ROBOSSIS_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/robossis" CACHE STRING
+  "Where the bundled data (urdf/) is installed (relative to the prefix)")
+
+# Paths from an installed library or program to the installed URDF directory; compiled into robossis_urdf
+# so that a relocated install (cmake --install --prefix <anywhere>) still finds its data.
+file(RELATIVE_PATH ROBOSSIS_URDF_DIR_FROM_LIBDIR "/_p/${CMAKE_INSTALL_LIBDIR}" "/_p/${ROBOSSIS_INSTALL_DATADIR}/urdf")
+file(RELATIVE_PATH ROBOSSIS_URDF_DIR_FROM_BINDIR "/_p/${CMAKE_INSTALL_BINDIR}" "/_p/${ROBOSSIS_INSTALL_DATADIR}/urdf")
+if(IS_ABSOLUTE "${ROBOSSIS_INSTALL_DATADIR}")
+  set(ROBOSSIS_INSTALLED_URDF_DIR "${ROBOSSIS_INSTALL_DATADIR}/urdf")
+else()
+  set(ROBOSSIS_INSTALLED_URDF_DIR "${CMAKE_INSTALL_PREFIX}/${ROBOSSIS_INSTALL_DATADIR}/urdf")
+endif()
+
+function(robossis_install_component target)
+  cmake_parse_arguments(ARG "" "" "FIND_DEPENDENCY" ${ARGN})
+  get_property(_done GLOBAL PROPERTY ROBOSSIS_INSTALLED_COMPONENTS)
+  if(target IN_LIST _done)
+    return()
+  endif()
+  install(TARGETS ${target} EXPORT robossisTargets
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT robossis
+    LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT robossis
+    RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT robossis
+    INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  set_property(GLOBAL APPEND PROPERTY ROBOSSIS_INSTALLED_COMPONENTS ${target})
+  foreach(_dep IN LISTS ARG_FIND_DEPENDENCY)
+    set_property(GLOBAL APPEND PROPERTY ROBOSSIS_FIND_DEPENDENCIES "${_dep}")
+  endforeach()
+endfunction()
+
+function(robossis_finalize_install)
+  # Safety net: a compiled library linked into the umbrella without calling robossis_install_component()
+  # would make install(EXPORT) fail at generate time for everyone; install it here and say so.
+  get_target_property(_umbrella_libs robossis_robossis INTERFACE_LINK_LIBRARIES)
+  get_property(_done GLOBAL PROPERTY ROBOSSIS_INSTALLED_COMPONENTS)
+  set(_pc_libs "")
+  foreach(_lib IN LISTS _umbrella_libs)
+    if(NOT TARGET ${_lib})
+      continue()
+    endif()
+    get_target_property(_aliased ${_lib} ALIASED_TARGET)
+    if(_aliased)
+      set(_lib ${_aliased})
+    endif()
+    get_target_property(_imported ${_lib} IMPORTED)
+    get_target_property(_type ${_lib} TYPE)
+    if(_imported OR _lib STREQUAL "robossis_core")
+      continue()
+    endif()
+    if(NOT _lib IN_LIST _done)
+      message(WARNING "robossis: ${_lib} is linked into robossis::robossis but did not call "
+        "robossis_install_component(); installing it without find_dependency() entries")
+      robossis_install_component(${_lib})
+    endif()
+    if(NOT _type STREQUAL "INTERFACE_LIBRARY")
+      string(APPEND _pc_libs " -l$<TARGET_FILE_BASE_NAME:${_lib}>")
+    endif()
+  endforeach()
+
+  # Everything here is in the install component "robossis" (the Python package has its own, "python").
+  install(TARGETS robossis_core robossis_robossis EXPORT robossisTargets
+    INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/robossis" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+    COMPONENT robossis)
+  install(FILES "${PROJECT_BINARY_DIR}/include/robossis/version.hpp"
+    DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/robossis" COMPONENT robossis)
+  install(DIRECTORY "${ROBOSSIS_URDF_DIR}/" DESTINATION "${ROBOSSIS_INSTALL_DATADIR}/urdf"
+    COMPONENT robossis FILES_MATCHING PATTERN "*.urdf")
+
+  install(EXPORT robossisTargets NAMESPACE robossis:: DESTINATION "${ROBOSSIS_INSTALL_CMAKEDIR}"
+    COMPONENT robossis)
+
+  # Component names (EXPORT_NAME of every installed target) for find_package(... COMPONENTS ...).
+  get_property(_done GLOBAL PROPERTY ROBOSSIS_INSTALLED_COMPONENTS)
+  set(ROBOSSIS_CONFIG_COMPONENTS core robossis)
+  foreach(_t IN LISTS _done)
+    get_target_property(_name ${_t} EXPORT_NAME)
+    if(NOT _name)
+      set(_name ${_t})
+    endif()
+    list(APPEND ROBOSSIS_CONFIG_COMPONENTS ${_name})
+  endforeach()
+  get_property(_deps GLOBAL PROPERTY ROBOSSIS_FIND_DEPENDENCIES)
+  list(REMOVE_DUPLICATES _deps)
+  set(ROBOSSIS_CONFIG_FIND_DEPENDENCIES "")
+  foreach(_dep IN LISTS _deps)
+    string(APPEND ROBOSSIS_CONFIG_FIND_DEPENDENCIES "find_dependency(${_dep})\n")
+  endforeach()
+  set(ROBOSSIS_CONFIG_DATADIR "${ROBOSSIS_INSTALL_DATADIR}/urdf")
+
+  configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/robossisConfig.cmake.in"
+    "${PROJECT_BINARY_DIR}/robossisConfig.cmake"
+    INSTALL_DESTINATION "${ROBOSSIS_INSTALL_CMAKEDIR}" PATH_VARS ROBOSSIS_CONFIG_DATADIR)
+  write_basic_package_version_file("${PROJECT_BINARY_DIR}/robossisConfigVersion.cmake"
+    VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+  install(FILES "${PROJECT_BINARY_DIR}/robossisConfig.cmake" "${PROJECT_BINARY_DIR}/robossisConfigVersion.cmake"
+    DESTINATION "${ROBOSSIS_INSTALL_CMAKEDIR}" COMPONENT robossis)
+
+  # pkg-config. The compiled components are static by default, so what they link (urdfdom) is a public
+  # Requires, not Requires.private. ${pcfiledir} keeps the file relocatable like the CMake package.
+  set(ROBOSSIS_PC_LIBS "${_pc_libs}")
+  set(ROBOSSIS_PC_REQUIRES "eigen3")
+  if(TARGET robossis_urdf)
+    string(APPEND ROBOSSIS_PC_REQUIRES " urdfdom")
+  endif()
+  file(RELATIVE_PATH ROBOSSIS_PC_TO_PREFIX "/_p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/_p")
+  string(REGEX REPLACE "/$" "" ROBOSSIS_PC_TO_PREFIX "${ROBOSSIS_PC_TO_PREFIX}")
+  set(ROBOSSIS_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
+  set(ROBOSSIS_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
+  set(ROBOSSIS_PC_DATADIR "${ROBOSSIS_INSTALL_DATADIR}")
+  configure_file("${PROJECT_SOURCE_DIR}/cmake/robossis.pc.in" "${PROJECT_BINARY_DIR}/robossis.pc.configured" @ONLY)
+  file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/robossis.pc" INPUT "${PROJECT_BINARY_DIR}/robossis.pc.configured")
+  install(FILES "${PROJECT_BINARY_DIR}/robossis.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT robossis)
+  if(TARGET robossis_c)
+    configure_file("${PROJECT_SOURCE_DIR}/cmake/robossis_c.pc.in" "${PROJECT_BINARY_DIR}/robossis_c.pc.configured" @ONLY)
+    file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/robossis_c.pc" INPUT "${PROJECT_BINARY_DIR}/robossis_c.pc.configured")
+    install(FILES "${PROJECT_BINARY_DIR}/robossis_c.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT robossis)
+  endif()
+endfunction()

@@ -1,0 +1,57 @@
+# cmake -DMODE=find_package|add_subdirectory -DROBOSSIS_BUILD_DIR=.. -DROBOSSIS_SOURCE_DIR=.. -DWORK_DIR=..
+#       -DGENERATOR=.. -DCXX_COMPILER=.. [-DC_COMPILER=..] -DBUILD_TYPE=.. -P run_check.cmake
+cmake_minimum_required(VERSION 3.25)
+
+function(run)
+  message(STATUS "+ ${ARGN}")
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "command failed (${rc}): ${ARGN}")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+set(common -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=${BUILD_TYPE} "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
+if(C_COMPILER)
+  list(APPEND common "-DCMAKE_C_COMPILER=${C_COMPILER}")
+endif()
+
+if(MODE STREQUAL "find_package")
+  # Only the library's own install component: the Python package installs into site-packages.
+  run(${CMAKE_COMMAND} --install "${ROBOSSIS_BUILD_DIR}" --prefix "${prefix}" --component robossis)
+  foreach(f include/robossis/version.hpp include/robossis/robossis.hpp share/robossis/urdf/robossis.urdf
+            share/robossis/urdf/sigma7.urdf lib/cmake/robossis/robossisConfig.cmake
+            lib/cmake/robossis/robossisConfigVersion.cmake lib/pkgconfig/robossis.pc)
+    if(NOT EXISTS "${prefix}/${f}")
+      message(FATAL_ERROR "not installed: ${prefix}/${f}")
+    endif()
+  endforeach()
+  run(${CMAKE_COMMAND} -S "${ROBOSSIS_SOURCE_DIR}/tests/packaging/consumer" -B "${WORK_DIR}/build" ${common}
+      "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_INSTALL_PREFIX=${prefix}")
+  run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j1)
+  run(${CMAKE_COMMAND} --install "${WORK_DIR}/build")
+  # Run the *installed* programs with no override: the library must find <prefix>/share/robossis/urdf.
+  file(GLOB programs "${prefix}/bin/*")
+  if(NOT programs)
+    message(FATAL_ERROR "no consumer program installed in ${prefix}/bin")
+  endif()
+  foreach(p IN LISTS programs)
+    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${p}")
+  endforeach()
+elseif(MODE STREQUAL "add_subdirectory")
+  # A prefix that does not exist, so the build tree must fall back to the source tree's urdf/.
+  run(${CMAKE_COMMAND} -S "${ROBOSSIS_SOURCE_DIR}/tests/packaging/subdir" -B "${WORK_DIR}/build" ${common}
+      "-DROBOSSIS_SOURCE_DIR=${ROBOSSIS_SOURCE_DIR}" "-DCMAKE_INSTALL_PREFIX=${WORK_DIR}/no-such-prefix")
+  run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j1)
+  file(GLOB programs "${WORK_DIR}/build/robossis_*consumer*")
+  if(NOT programs)
+    message(FATAL_ERROR "no consumer program built in ${WORK_DIR}/build")
+  endif()
+  foreach(p IN LISTS programs)
+    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${p}")
+  endforeach()
+else()
+  message(FATAL_ERROR "MODE must be find_package or add_subdirectory, got '${MODE}'")
+endif()
