@@ -464,7 +464,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   c.R[10] = 1.0;
   const double fo = _mm_cvtsd_f64(fm);
   const double sf = sign_of(c.t[fk]);
-  const double* fcol = fk < 3 ? kUnitAxes[fk] : c.R + 3 * (fk - 3);
+  const signed char* fidx = kAxisIndex[fk];  // unit vector or column of R, by table (no branch)
   const int eaxis = 6 + ek;
   const double eo = c.eo[slot], el2 = c.el[slot];
   const double se = sign_of(c.ep[slot]);
@@ -474,8 +474,8 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const __m128d e01 = _mm_mul_pd(_mm_set1_pd(se), _mm_div_pd(_mm_set_pd(sgn[1] * c.R[idx[1]], sgn[0] * c.R[idx[0]]), le));
   const __m128d e2d = _mm_div_pd(_mm_set_pd(eo, sgn[2] * c.R[idx[2]]), le);  // (L_2 / l, depth)
   const __m128d SF = _mm_set1_pd(sf);
-  const __m128d f01 = _mm_mul_pd(SF, _mm_set_pd(fcol[1], fcol[0]));
-  const __m128d f2d = _mm_set_pd(fo, sf * fcol[2]);
+  const __m128d f01 = _mm_mul_pd(SF, _mm_set_pd(c.R[fidx[1]], c.R[fidx[0]]));
+  const __m128d f2d = _mm_set_pd(fo, sf * c.R[fidx[2]]);
   const bool edge_wins = has_edge & (eo * eo * 1.0 < fo * fo * el2);
   const __m128d m = _mm_castsi128_pd(_mm_set1_epi64x(-static_cast<long long>(edge_wins)));
   const auto pick = [&](__m128d e, __m128d f) { return _mm_or_pd(_mm_and_pd(m, e), _mm_andnot_pd(m, f)); };
