@@ -1,0 +1,127 @@
+// Headless fracture-reduction session (the README's main demo): a simulated sigma.7, held by a simulated
+// hand that follows the reduction script, teleoperates the Robossis robot holding the distal fragment
+// (paper Fig. 1, Algorithm 1 + 2). The distal fragment starts malrotated (-8 deg about the femur axis) and
+// laterally offset (2 mm); the hand pulls traction, derotates, corrects the offset and pushes the fragments
+// together; the contact force comes back to the hand, which yields. Models come from the bundled URDFs.
+// Prints a summary, writes demo-output/session.csv (relative to the working directory) and exits non-zero
+// if the session did not work (no contact, excessive penetration, reduction not achieved, faults).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <memory>
+
+#include "robossis/device/simulated_sigma7.hpp"
+#include "robossis/robossis.hpp"
+#include "robossis/robot/load_robossis.hpp"
+#include "robossis/sigma7/load_sigma7.hpp"
+#include "robossis/sim/haptic_loop.hpp"
+#include "robossis/sim/latency_histogram.hpp"
+#include "robossis/sim/session_recorder.hpp"
+
+namespace {
+
+int run() {
+  using namespace robossis;
+  const RobossisModel robot = load_robossis();
+  const Sigma7Model sigma7 = load_sigma7();
+  const double rad2deg = 180.0 / EIGEN_PI;
+
+  // The surgeon faces the leg: device x (toward the operator) is the robot's y; z (up) is the femur axis.
+  const Matrix3d R_FD = Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitZ()).toRotationMatrix();
+  const double scale = 0.5;                                       // 2 mm of hand motion -> 1 mm of fragment
+  const double malrotation = -0.14;                               // [rad] about the femur axis (-8 deg)
+  const Vector3d malposition(0.0, 0.002, 0.0);                    // [m] lateral offset in {F}
+
+  FractureReductionParameters script;  // device-side motion; derotation +0.14 rad, lateral -4 mm (-> -2 mm)
+  script.femur_axis_D = R_FD.transpose() * Vector3d::UnitZ();
+  script.lateral_D = R_FD.transpose() * Vector3d::UnitY();
+  script.derotation = -malrotation;
+  script.lateral = -malposition.y() / scale;
+  script.traction = 0.024;
+  script.push = 0.060;
+  auto path = fracture_reduction_script(script);
+
+  SimulatedSigma7 device(sigma7, path);
+  TeleopMapper mapper(0.025, 0.3, scale, MapperMode::kSo3);  // Max_v = 25 mm/s, Max_w = 0.3 rad/s at the robot
+  mapper.set_registration(R_FD);
+  mapper.set_workspace_guard(robot, WorkspaceGuardMode::kBoundary);
+
+  HapticLoopConfig config;
+  config.drive = JointDriveParameters::for_model(robot);
+  config.start_pose_is_home = false;
+  config.start_pose = {robot.home_position + malposition,
+                       Eigen::AngleAxisd(malrotation, Vector3d::UnitZ()).toRotationMatrix() * robot.home_rotation};
+  HapticLoop loop(robot, device, mapper, config);
+  loop.start();
+
+  const double dt = 1e-3;
+  const auto ticks = static_cast<std::size_t>(std::ceil((path->duration() + 0.5) / dt));
+  SessionRecorder recorder(ticks + 1);
+  LatencyHistogram latency(25e-9, 5e-3);
+  using Clock = std::chrono::steady_clock;
+  const auto wall0 = Clock::now();
+  for (std::size_t k = 0; k < ticks; ++k) {
+    const auto t0 = Clock::now();
+    const HapticSnapshot& s = loop.tick(dt);
+    latency.add(std::chrono::duration<double>(Clock::now() - t0).count());
+    recorder.record(s);
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  std::filesystem::create_directories("demo-output");
+  recorder.write_csv("demo-output/session.csv");
+
+  const SessionSummary sum = recorder.summary();
+  const TrackingErrorSummary err = recorder.tracking_error();
+  const HapticSnapshot& last = loop.snapshot();
+  const Matrix3d R_rel = robot.home_rotation.transpose() * last.X_FM.rotation;
+  const double residual_rotation = std::abs(so3_log(R_rel).z()) * rad2deg;
+  const double residual_lateral = 1e3 * std::hypot(last.X_FM.position.x() - robot.home_position.x(),
+                                                   last.X_FM.position.y() - robot.home_position.y());
+  const LoopCounters& c = last.counters;
+
+  std::printf("robossis fracture-reduction session (simulated sigma.7, %s mapper, scale %.2f, k = %.0f N/m, c = %.0f N s/m)\n",
+              to_string(mapper.mode()), scale, config.penalty.stiffness, config.penalty.damping);
+  std::printf("  ticks                 %zu at %.0f Hz (%.3f s simulated, %.3f s wall)\n", sum.ticks, 1.0 / dt,
+              sum.duration, wall);
+  std::printf("  tracking error        max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (robot vs scaled device motion)\n",
+              err.max_translation_mm, err.max_rotation_deg, err.rms_translation_mm, err.rms_rotation_deg);
+  std::printf("  peak contact force    %.3f N on the fragment, %.3f N at the hand\n", sum.peak_force, sum.peak_device_force);
+  std::printf("  contact time          %.3f s (first contact at t = %.3f s)\n", sum.contact_time, sum.first_contact);
+  std::printf("  max penetration       %.3f mm\n", 1e3 * sum.max_penetration);
+  std::printf("  capped ticks          %zu (velocity caps), %zu force-saturated\n", sum.capped_ticks, sum.saturated_ticks);
+  std::printf("  IK refusals           %zu (workspace guard %llu)\n", sum.ik_refusals,
+              static_cast<unsigned long long>(c.guard));
+  std::printf("  loop latency          p50 %.2f us, p99 %.2f us, max %.2f us\n", 1e6 * latency.quantile(0.5),
+              1e6 * latency.quantile(0.99), 1e6 * latency.max());
+  std::printf("  reduction             residual malrotation %.3f deg (from %.1f), lateral offset %.3f mm (from %.1f)\n",
+              residual_rotation, std::abs(malrotation) * rad2deg, residual_lateral, 1e3 * malposition.norm());
+  std::printf("  output                demo-output/session.csv (%zu rows)\n", recorder.rows().size());
+
+  bool ok = true;
+  auto fail = [&](const char* why) {
+    std::fprintf(stderr, "session_demo: FAILED: %s\n", why);
+    ok = false;
+  };
+  if (sum.contact_time <= 0.0) fail("the fragments never came into contact");
+  if (!(sum.max_penetration < 0.010)) fail("penetration above 10 mm");
+  if (!(sum.peak_device_force > 0.1) || !std::isfinite(sum.peak_device_force)) fail("no force reached the hand");
+  if (!(residual_rotation < 1.0)) fail("malrotation not reduced below 1 deg");
+  if (!(residual_lateral < 0.5)) fail("lateral offset not reduced below 0.5 mm");
+  if (sum.faulty_ticks != 0 || c.fk_failures != 0) fail("device or FK faults during the session");
+  if (!(err.max_translation_mm < 5.0)) fail("tracking error above 5 mm");
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main() {
+  try {
+    return run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "session_demo: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,276 @@
+/// @file
+/// Scripted hand motions for the simulated sigma.7 (device/simulated_sigma7.hpp): where the surgeon's hand
+/// wants the handle at time t, in the device frame {D}. A line, a 6-DOF sine, a waypoint path with
+/// minimum-jerk segments (the fracture-reduction script is one), and the replay of a recorded CSV.
+/// Construction allocates and throws InvalidArgument on bad input; sample() is noexcept and heap-free.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "robossis/core/check.hpp"
+#include "robossis/core/pose.hpp"
+#include "robossis/core/rotation.hpp"
+#include "robossis/core/types.hpp"
+
+namespace robossis {
+
+/// What the hand does at one instant.
+struct ScriptSample {
+  Pose X_DH;                   ///< desired handle pose in {D}
+  double gripper_angle = 0.0;  ///< [rad]
+  std::uint32_t buttons = 0;   ///< bit i = button i held
+};
+
+/// A hand motion: sample(t) for t >= 0 (times past duration() hold the last sample).
+class DeviceScript {
+ public:
+  virtual ~DeviceScript() = default;
+  virtual void sample(double t, ScriptSample& out) const noexcept = 0;
+  [[nodiscard]] virtual double duration() const noexcept = 0;
+};
+
+/// Minimum-jerk blend s(u) = 10u^3 - 15u^4 + 6u^5 on u in [0, 1] (zero velocity and acceleration at both ends).
+[[nodiscard]] inline double min_jerk(double u) noexcept {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+}
+
+/// Pose a -> b: position along the segment, rotation along the geodesic, both with the blend s in [0, 1].
+[[nodiscard]] inline Pose interpolate_pose(const Pose& a, const Pose& b, double s) noexcept {
+  const Vector3d w = so3_log(Matrix3d(b.rotation * a.rotation.transpose()));
+  return {a.position + s * (b.position - a.position), so3_exp(Vector3d(s * w)) * a.rotation};
+}
+
+/// Straight line from `start` to `end` in `duration` seconds (minimum jerk), then holds.
+class LineScript final : public DeviceScript {
+ public:
+  LineScript(const Pose& start, const Pose& end, double duration) : start_(start), end_(end), duration_(duration) {
+    ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0, "line duration = " << duration << " s; expected > 0");
+    (void)Pose::checked(start.position, start.rotation, "line start");
+    (void)Pose::checked(end.position, end.rotation, "line end");
+  }
+  void sample(double t, ScriptSample& out) const noexcept override {
+    out = ScriptSample{};
+    out.X_DH = interpolate_pose(start_, end_, min_jerk(t / duration_));
+  }
+  [[nodiscard]] double duration() const noexcept override { return duration_; }
+
+ private:
+  Pose start_, end_;
+  double duration_;
+};
+
+/// 6-DOF sine about `centre`: p = p_c + a_lin (.) sin(2 pi f_lin t + phase), R = exp(a_ang (.) sin(...)) R_c,
+/// per axis of {D}; amplitudes [m], [rad], frequencies [Hz], phases [rad]. Runs for `duration`.
+class SineScript final : public DeviceScript {
+ public:
+  SineScript(const Pose& centre, const Vector6d& amplitude, const Vector6d& frequency_hz, const Vector6d& phase,
+             double duration)
+      : centre_(centre), amplitude_(amplitude), frequency_(frequency_hz), phase_(phase), duration_(duration) {
+    ROBOSSIS_THROW_UNLESS(amplitude.allFinite() && frequency_hz.allFinite() && phase.allFinite(),
+                          "sine amplitude/frequency/phase must be finite");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0, "sine duration = " << duration << " s; expected > 0");
+    (void)Pose::checked(centre.position, centre.rotation, "sine centre");
+  }
+  void sample(double t, ScriptSample& out) const noexcept override {
+    out = ScriptSample{};
+    t = std::min(t, duration_);
+    Vector6d x;
+    for (int i = 0; i < 6; ++i) x[i] = amplitude_[i] * std::sin(2.0 * EIGEN_PI * frequency_[i] * t + phase_[i]);
+    out.X_DH.position = centre_.position + x.head<3>();
+    out.X_DH.rotation = so3_exp(Vector3d(x.tail<3>())) * centre_.rotation;
+  }
+  [[nodiscard]] double duration() const noexcept override { return duration_; }
+
+ private:
+  Pose centre_;
+  Vector6d amplitude_, frequency_, phase_;
+  double duration_;
+};
+
+/// One waypoint: reach `pose` at `time` (minimum-jerk from the previous one); `buttons` and `gripper_angle`
+/// hold from the previous waypoint's time until this one's.
+struct Waypoint {
+  double time = 0.0;
+  Pose pose;
+  std::uint32_t buttons = 0;
+  double gripper_angle = 0.0;
+};
+
+/// Piecewise minimum-jerk path through waypoints (strictly increasing times, the first at t >= 0).
+class WaypointScript : public DeviceScript {
+ public:
+  explicit WaypointScript(std::vector<Waypoint> waypoints) : wp_(std::move(waypoints)) {
+    ROBOSSIS_THROW_UNLESS(!wp_.empty(), "waypoint script: 0 waypoints; expected >= 1");
+    for (std::size_t i = 0; i < wp_.size(); ++i) {
+      ROBOSSIS_THROW_UNLESS(std::isfinite(wp_[i].time) && wp_[i].time >= 0 && (i == 0 || wp_[i].time > wp_[i - 1].time),
+                            "waypoint " << i << " time = " << wp_[i].time
+                                        << " s; expected finite, >= 0 and after the previous waypoint");
+      (void)Pose::checked(wp_[i].pose.position, wp_[i].pose.rotation, "waypoint " + std::to_string(i));
+    }
+  }
+  void sample(double t, ScriptSample& out) const noexcept override {
+    out = ScriptSample{};
+    if (t <= wp_.front().time) {
+      out.X_DH = wp_.front().pose;
+      out.buttons = wp_.front().buttons;
+      out.gripper_angle = wp_.front().gripper_angle;
+      return;
+    }
+    const auto it = std::upper_bound(wp_.begin(), wp_.end(), t, [](double x, const Waypoint& w) { return x < w.time; });
+    if (it == wp_.end()) {
+      out.X_DH = wp_.back().pose;
+      out.buttons = wp_.back().buttons;
+      out.gripper_angle = wp_.back().gripper_angle;
+      return;
+    }
+    const Waypoint& b = *it;
+    const Waypoint& a = *(it - 1);
+    out.X_DH = interpolate_pose(a.pose, b.pose, min_jerk((t - a.time) / (b.time - a.time)));
+    out.buttons = b.buttons;
+    out.gripper_angle = b.gripper_angle;
+  }
+  [[nodiscard]] double duration() const noexcept override { return wp_.back().time; }
+  [[nodiscard]] const std::vector<Waypoint>& waypoints() const noexcept { return wp_; }
+
+ private:
+  std::vector<Waypoint> wp_;
+};
+
+/// The fracture-reduction manoeuvre in device coordinates (the surgeon's hand, before scale and
+/// registration): hold, pull traction along the femur axis, derotate about it, correct the lateral offset,
+/// push the fragments together past contact and press, then back off. Distances are device motion [m].
+struct FractureReductionParameters {
+  Vector3d femur_axis_D = Vector3d::UnitZ();     ///< femur axis (distal direction) in {D}, unit
+  Vector3d lateral_D = Vector3d::UnitX();         ///< direction of the lateral correction in {D}, unit
+  double traction = 0.024;                        ///< pull along +axis [m]
+  double derotation = 0.14;                       ///< rotation about +axis [rad]
+  double lateral = -0.004;                        ///< lateral correction [m]
+  double push = 0.060;                            ///< push along -axis from the traction position [m]
+  double back_off = 0.030;                        ///< release along +axis at the end [m]
+  double hold = 0.3, traction_time = 1.2, derotation_time = 1.2, lateral_time = 0.6, push_time = 1.4,
+         press_time = 1.0, back_off_time = 0.6;   ///< phase durations [s]
+  Pose start;                                     ///< hand pose at t = 0
+};
+
+/// Builds the fracture-reduction waypoint path.
+[[nodiscard]] inline std::shared_ptr<WaypointScript> fracture_reduction_script(const FractureReductionParameters& p = {}) {
+  ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < 1e-9, "femur_axis_D must be a unit vector");
+  ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < 1e-9, "lateral_D must be a unit vector");
+  std::vector<Waypoint> w;
+  double t = 0.0;
+  Pose x = p.start;
+  w.push_back({t, x, 0u, 0.0});
+  t += p.hold;
+  w.push_back({t, x, 0u, 0.0});
+  x.position += p.traction * p.femur_axis_D;
+  t += p.traction_time;
+  w.push_back({t, x, 0u, 0.0});
+  x.rotation = Eigen::AngleAxisd(p.derotation, p.femur_axis_D).toRotationMatrix() * x.rotation;
+  t += p.derotation_time;
+  w.push_back({t, x, 0u, 0.0});
+  x.position += p.lateral * p.lateral_D;
+  t += p.lateral_time;
+  w.push_back({t, x, 0u, 0.0});
+  x.position -= p.push * p.femur_axis_D;
+  t += p.push_time;
+  w.push_back({t, x, 0u, 0.0});
+  t += p.press_time;
+  w.push_back({t, x, 0u, 0.0});
+  x.position += p.back_off * p.femur_axis_D;
+  t += p.back_off_time;
+  w.push_back({t, x, 0u, 0.0});
+  return std::make_shared<WaypointScript>(std::move(w));
+}
+
+/// Replay of a recorded CSV with a header row naming the columns `time`, `dev_x`, `dev_y`, `dev_z`,
+/// `dev_qw`, `dev_qx`, `dev_qy`, `dev_qz` (unit quaternion of R_DH; normalised here) and optionally
+/// `gripper` and `buttons` (the SessionRecorder writes all of them). Linear/geodesic interpolation between
+/// rows; times must increase. Throws FileError / InvalidArgument naming the file and line.
+class CsvReplayScript final : public DeviceScript {
+ public:
+  explicit CsvReplayScript(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw FileError("cannot open the replay CSV '" + path + "'");
+    std::string line;
+    ROBOSSIS_THROW_UNLESS(static_cast<bool>(std::getline(in, line)), "replay CSV '" << path << "' is empty");
+    std::map<std::string, int> col;
+    {
+      std::stringstream ss(line);
+      std::string name;
+      int i = 0;
+      while (std::getline(ss, name, ',')) col[trim(name)] = i++;
+    }
+    const char* required[] = {"time", "dev_x", "dev_y", "dev_z", "dev_qw", "dev_qx", "dev_qy", "dev_qz"};
+    for (const char* r : required)
+      ROBOSSIS_THROW_UNLESS(col.count(r) != 0, "replay CSV '" << path << "' has no column '" << r << "'");
+    const int ig = col.count("gripper") ? col["gripper"] : -1, ib = col.count("buttons") ? col["buttons"] : -1;
+    int lineno = 1;
+    std::vector<double> v;
+    while (std::getline(in, line)) {
+      ++lineno;
+      if (trim(line).empty()) continue;
+      v.clear();
+      std::stringstream ss(line);
+      std::string cell;
+      while (std::getline(ss, cell, ',')) {
+        char* end = nullptr;
+        const std::string c = trim(cell);
+        const double d = std::strtod(c.c_str(), &end);
+        v.push_back(end != c.c_str() ? d : std::nan(""));
+      }
+      auto at = [&](int k) { return k >= 0 && k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : std::nan(""); };
+      Waypoint w;
+      w.time = at(col["time"]);
+      const Vector3d p(at(col["dev_x"]), at(col["dev_y"]), at(col["dev_z"]));
+      const Eigen::Quaterniond q(at(col["dev_qw"]), at(col["dev_qx"]), at(col["dev_qy"]), at(col["dev_qz"]));
+      ROBOSSIS_THROW_UNLESS(std::isfinite(w.time) && p.allFinite() && q.coeffs().allFinite() && q.norm() > 1e-9,
+                            "replay CSV '" << path << "' line " << lineno << ": non-finite time, position or quaternion");
+      ROBOSSIS_THROW_UNLESS(rows_.empty() || w.time > rows_.back().time,
+                            "replay CSV '" << path << "' line " << lineno << ": time " << w.time
+                                           << " s does not increase");
+      w.pose = {p, q.normalized().toRotationMatrix()};
+      if (ig >= 0 && std::isfinite(at(ig))) w.gripper_angle = at(ig);
+      if (ib >= 0 && std::isfinite(at(ib))) w.buttons = static_cast<std::uint32_t>(at(ib));
+      rows_.push_back(w);
+    }
+    ROBOSSIS_THROW_UNLESS(!rows_.empty(), "replay CSV '" << path << "' has no data rows");
+    t0_ = rows_.front().time;
+  }
+  /// t = 0 is the first row's time.
+  void sample(double t, ScriptSample& out) const noexcept override {
+    out = ScriptSample{};
+    t += t0_;
+    const auto it = std::upper_bound(rows_.begin(), rows_.end(), t, [](double x, const Waypoint& w) { return x < w.time; });
+    const Waypoint& b = it == rows_.end() ? rows_.back() : *it;
+    const Waypoint& a = it == rows_.begin() ? rows_.front() : (it == rows_.end() ? rows_.back() : *(it - 1));
+    const double s = b.time > a.time ? std::clamp((t - a.time) / (b.time - a.time), 0.0, 1.0) : 0.0;
+    out.X_DH = interpolate_pose(a.pose, b.pose, s);
+    out.buttons = a.buttons;
+    out.gripper_angle = a.gripper_angle + s * (b.gripper_angle - a.gripper_angle);
+  }
+  [[nodiscard]] double duration() const noexcept override { return rows_.back().time - t0_; }
+  [[nodiscard]] std::size_t size() const noexcept { return rows_.size(); }
+
+ private:
+  static std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+  }
+  std::vector<Waypoint> rows_;
+  double t0_ = 0.0;
+};
+
+}  // namespace robossis

@@ -1,0 +1,217 @@
+/// @file
+/// Session recording and the paper's tracking-error analysis (section VI.A, Fig. 5C).
+///
+/// SessionRecorder keeps one compact row per tick (preallocated capacity: record() never allocates and,
+/// once full, drops rows and counts them) and writes them as CSV, one row per tick: time, device pose
+/// (position, quaternion and rotation vector), commanded and achieved robot pose (position and rotation
+/// vector of R_FM), the six driven joints, contacts, the contact wrench, the device force, and status columns.
+/// The replay script (device/device_script.hpp, CsvReplayScript) reads its device columns back.
+///
+/// Tracking error (Fig. 5C): the deviation of the achieved robot pose (FK of the driven joints) from the
+/// scaled device motion, i.e. the mapper's target (device increments x scale through the registration,
+/// after caps, locks and guard): max and RMS of |P_cmd - P| [mm] and of the angle of R_cmd^T R [deg].
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "robossis/core/check.hpp"
+#include "robossis/core/rotation.hpp"
+#include "robossis/sim/haptic_loop.hpp"
+
+namespace robossis {
+
+/// One recorded tick.
+struct SessionRow {
+  double time = 0.0;
+  std::uint64_t sequence = 0;
+  Vector3d device_position = Vector3d::Zero();
+  Eigen::Quaterniond device_quaternion = Eigen::Quaterniond::Identity();
+  Vector3d device_rotvec = Vector3d::Zero();
+  double gripper = 0.0;
+  std::uint32_t buttons = 0;
+  Vector3d command_position = Vector3d::Zero(), command_rotvec = Vector3d::Zero();
+  Vector3d robot_position = Vector3d::Zero(), robot_rotvec = Vector3d::Zero();
+  Vector6d q = Vector6d::Zero();
+  int contact_count = 0;
+  double max_depth = 0.0;
+  Vector3d force_F = Vector3d::Zero(), torque_F = Vector3d::Zero();
+  Vector3d contact_point_F = Vector3d::Zero();  ///< depth-weighted mean of the contact points (0 without contact)
+  Vector3d force_D = Vector3d::Zero();          ///< written to the device (saturated)
+  double tracking_translation = 0.0, tracking_rotation = 0.0;
+  std::uint8_t loop_status = 0, mapper_status = 0;
+  bool linear_capped = false, angular_capped = false, clutched = false, force_saturated = false;
+};
+
+struct TrackingErrorSummary {
+  std::size_t samples = 0;
+  double max_translation_mm = 0.0, rms_translation_mm = 0.0;
+  double max_rotation_deg = 0.0, rms_rotation_deg = 0.0;
+};
+
+/// What the demo prints, from the recorded rows.
+struct SessionSummary {
+  std::size_t ticks = 0;
+  double duration = 0.0;        ///< [s] simulated
+  double peak_force = 0.0;      ///< [N] |F_g| on the distal fragment
+  double peak_device_force = 0.0;  ///< [N] written to the device
+  double contact_time = 0.0;    ///< [s] with at least one pair in contact
+  double max_penetration = 0.0; ///< [m]
+  double first_contact = -1.0;  ///< [s], -1 if none
+  std::size_t capped_ticks = 0, saturated_ticks = 0, clutched_ticks = 0, guard_ticks = 0, ik_refusals = 0,
+              faulty_ticks = 0;
+};
+
+class SessionRecorder {
+ public:
+  /// Reserve `capacity` rows (allocates here only).
+  explicit SessionRecorder(std::size_t capacity) { rows_.reserve(capacity); }
+
+  /// Append a row; noexcept and heap-free (a full recorder drops the row and counts it).
+  void record(const HapticSnapshot& s) noexcept {
+    if (rows_.size() >= rows_.capacity()) {
+      ++dropped_;
+      return;
+    }
+    SessionRow r;
+    r.time = s.time;
+    r.sequence = s.reading.sequence;
+    r.device_position = s.reading.X_DH.position;
+    if (s.reading.X_DH.rotation.allFinite()) {
+      r.device_quaternion = Eigen::Quaterniond(s.reading.X_DH.rotation);
+      r.device_rotvec = so3_log(s.reading.X_DH.rotation);
+    } else {
+      r.device_quaternion.coeffs().setConstant(std::nan(""));
+      r.device_rotvec.setConstant(std::nan(""));
+    }
+    r.gripper = s.reading.gripper_angle;
+    r.buttons = s.reading.buttons;
+    r.command_position = s.X_FM_command.position;
+    r.command_rotvec = so3_log(s.X_FM_command.rotation);
+    r.robot_position = s.X_FM.position;
+    r.robot_rotvec = so3_log(s.X_FM.rotation);
+    r.q = s.q;
+    r.contact_count = s.contact_count;
+    r.max_depth = s.max_depth;
+    r.force_F = s.wrench_F.force;
+    r.torque_F = s.wrench_F.torque;
+    double wsum = 0.0;
+    for (int i = 0; i < s.pair_count; ++i) {
+      const SnapshotPair& p = s.pairs[static_cast<std::size_t>(i)];
+      if (!p.colliding) continue;
+      const double w = std::max(p.depth, 1e-12);
+      r.contact_point_F += w * p.point;
+      wsum += w;
+    }
+    if (wsum > 0) r.contact_point_F /= wsum;
+    r.force_D = s.command.force_D;
+    r.tracking_translation = s.tracking_translation;
+    r.tracking_rotation = s.tracking_rotation;
+    r.loop_status = static_cast<std::uint8_t>(s.status);
+    r.mapper_status = static_cast<std::uint8_t>(s.mapper.status);
+    r.linear_capped = s.mapper.linear_capped;
+    r.angular_capped = s.mapper.angular_capped;
+    r.clutched = s.clutched;
+    r.force_saturated = s.force_saturated;
+    rows_.push_back(r);
+  }
+
+  [[nodiscard]] const std::vector<SessionRow>& rows() const noexcept { return rows_; }
+  [[nodiscard]] std::size_t dropped() const noexcept { return dropped_; }
+  void clear() noexcept {
+    rows_.clear();
+    dropped_ = 0;
+  }
+
+  /// Fig. 5C over the rows with t >= from_time (skip a start-up transient if wanted).
+  [[nodiscard]] TrackingErrorSummary tracking_error(double from_time = 0.0) const noexcept {
+    TrackingErrorSummary e;
+    double st = 0.0, sr = 0.0;
+    for (const SessionRow& r : rows_) {
+      if (r.time < from_time) continue;
+      ++e.samples;
+      const double t = 1e3 * r.tracking_translation, a = r.tracking_rotation * 180.0 / EIGEN_PI;
+      e.max_translation_mm = std::max(e.max_translation_mm, t);
+      e.max_rotation_deg = std::max(e.max_rotation_deg, a);
+      st += t * t;
+      sr += a * a;
+    }
+    if (e.samples > 0) {
+      e.rms_translation_mm = std::sqrt(st / static_cast<double>(e.samples));
+      e.rms_rotation_deg = std::sqrt(sr / static_cast<double>(e.samples));
+    }
+    return e;
+  }
+
+  [[nodiscard]] SessionSummary summary() const noexcept {
+    SessionSummary s;
+    s.ticks = rows_.size();
+    double prev = rows_.empty() ? 0.0 : rows_.front().time;
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+      const SessionRow& r = rows_[i];
+      const double dt = i == 0 ? r.time : r.time - prev;
+      prev = r.time;
+      s.peak_force = std::max(s.peak_force, r.force_F.norm());
+      s.peak_device_force = std::max(s.peak_device_force, r.force_D.norm());
+      if (r.contact_count > 0) {
+        s.contact_time += dt;
+        if (s.first_contact < 0) s.first_contact = r.time;
+      }
+      s.max_penetration = std::max(s.max_penetration, r.max_depth);
+      if (r.linear_capped || r.angular_capped) ++s.capped_ticks;
+      if (r.force_saturated) ++s.saturated_ticks;
+      if (r.clutched) ++s.clutched_ticks;
+      const auto ms = static_cast<MapperStatus>(r.mapper_status);
+      if (ms == MapperStatus::kGuardHeld || ms == MapperStatus::kGuardBoundary) ++s.guard_ticks;
+      const auto ls = static_cast<LoopStatus>(r.loop_status);
+      if (ms == MapperStatus::kGuardHeld || ms == MapperStatus::kGuardBoundary || ls == LoopStatus::kIkRefused) ++s.ik_refusals;
+      if (ls == LoopStatus::kDeviceError || ls == LoopStatus::kStaleData || ls == LoopStatus::kNonFiniteData) ++s.faulty_ticks;
+    }
+    s.duration = rows_.empty() ? 0.0 : rows_.back().time;
+    return s;
+  }
+
+  /// Write the CSV (header + one row per tick). Throws FileError if the file cannot be written.
+  void write_csv(const std::string& path) const {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) throw FileError("cannot write the session CSV '" + path + "'");
+    std::fprintf(f,
+                 "time,sequence,dev_x,dev_y,dev_z,dev_qw,dev_qx,dev_qy,dev_qz,dev_rx,dev_ry,dev_rz,gripper,buttons,"
+                 "cmd_x,cmd_y,cmd_z,cmd_rx,cmd_ry,cmd_rz,rob_x,rob_y,rob_z,rob_rx,rob_ry,rob_rz,"
+                 "d1,theta1,d2,theta2,d3,theta3,contacts,max_depth,fx,fy,fz,tx,ty,tz,cpx,cpy,cpz,"
+                 "dev_fx,dev_fy,dev_fz,err_trans,err_rot,loop_status,mapper_status,lin_capped,ang_capped,clutched,"
+                 "force_saturated\n");
+    for (const SessionRow& r : rows_) {
+      const auto& q = r.device_quaternion;
+      std::fprintf(f, "%.6f,%llu,", r.time, static_cast<unsigned long long>(r.sequence));
+      std::fprintf(f, "%.9g,%.9g,%.9g,%.12g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g,%.6g,%u,", r.device_position.x(),
+                   r.device_position.y(), r.device_position.z(), q.w(), q.x(), q.y(), q.z(), r.device_rotvec.x(),
+                   r.device_rotvec.y(), r.device_rotvec.z(), r.gripper, r.buttons);
+      std::fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", r.command_position.x(),
+                   r.command_position.y(), r.command_position.z(), r.command_rotvec.x(), r.command_rotvec.y(),
+                   r.command_rotvec.z(), r.robot_position.x(), r.robot_position.y(), r.robot_position.z(),
+                   r.robot_rotvec.x(), r.robot_rotvec.y(), r.robot_rotvec.z());
+      for (int i = 0; i < 6; ++i) std::fprintf(f, "%.9g,", r.q[i]);
+      std::fprintf(f, "%d,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u,%d,%d,%d,%d\n",
+                   r.contact_count, r.max_depth, r.force_F.x(), r.force_F.y(), r.force_F.z(), r.torque_F.x(),
+                   r.torque_F.y(), r.torque_F.z(), r.contact_point_F.x(), r.contact_point_F.y(), r.contact_point_F.z(),
+                   r.force_D.x(), r.force_D.y(), r.force_D.z(), r.tracking_translation, r.tracking_rotation,
+                   static_cast<unsigned>(r.loop_status), static_cast<unsigned>(r.mapper_status), r.linear_capped ? 1 : 0,
+                   r.angular_capped ? 1 : 0, r.clutched ? 1 : 0, r.force_saturated ? 1 : 0);
+    }
+    const bool ok = std::ferror(f) == 0;
+    if (std::fclose(f) != 0 || !ok) throw FileError("error while writing the session CSV '" + path + "'");
+  }
+
+ private:
+  std::vector<SessionRow> rows_;
+  std::size_t dropped_ = 0;
+};
+
+}  // namespace robossis
