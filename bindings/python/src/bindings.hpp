@@ -1,0 +1,23 @@
+// One bind_<area>() per source file of the Python module.
+#pragma once
+
+#include <string>
+
+#include <pybind11/pybind11.h>
+
+namespace robossis::python {
+
+void bind_core(pybind11::module_& m);
+void bind_contact(pybind11::module_& m);
+void bind_robot(pybind11::module_& m);
+void bind_sigma7(pybind11::module_& m);
+void bind_device(pybind11::module_& m);
+/// Areas whose headers may not exist yet (teleop, sim, imaging): each is compiled only when its header is
+/// present (__has_include), see extra.cpp.
+void bind_extra(pybind11::module_& m);
+
+/// Loader bindings record the path they were given, so the FileError translator can tell a missing file
+/// (FileNotFoundError) from a malformed one (ValueError).
+void set_last_path(const std::string& path);
+
+}  // namespace robossis::python

@@ -1,0 +1,377 @@
+// Device interface: enums, capabilities, readings, commands, HapticDevice (subclassable from Python through a
+// trampoline), NullDevice, and poll_device (C++ drives any device, GIL released) for tests and tools.
+//
+// Python implementers of HapticDevice override read(self) -> DeviceReading (or a DeviceResult when there is
+// no reading) and write(self, command) -> DeviceResult or None (None = ok). capabilities/open/close/
+// enable_forces/state/fault_reason have working defaults. The C++ read/write are noexcept: any Python
+// exception (or a wrong return type) turns into DeviceResult.FAULT with FaultReason.OTHER and the message in
+// fault_message(); it never reaches std::terminate.
+#include <cstdint>
+#include <mutex>
+#include <sstream>
+#include <string>
+
+#include "bindings.hpp"
+#include "common.hpp"
+#include "robossis/device/haptic_device.hpp"
+
+namespace robossis::python {
+namespace {
+
+class PyHapticDevice : public HapticDevice {
+ public:
+  DeviceCapabilities capabilities() const override {
+    py::gil_scoped_acquire gil;
+    if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "capabilities")) {
+      return f().cast<DeviceCapabilities>();
+    }
+    DeviceCapabilities c;
+    c.name = "python";
+    return c;
+  }
+  DeviceResult open() override {
+    DeviceResult r = DeviceResult::kOk;
+    {
+      py::gil_scoped_acquire gil;
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "open")) r = result_of(f());
+    }
+    if (r == DeviceResult::kOk) {
+      state_ = DeviceState::kDisabled;
+      fault_ = FaultReason::kNone;
+    }
+    return r;
+  }
+  void close() override {
+    {
+      py::gil_scoped_acquire gil;
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "close")) f();
+    }
+    state_ = DeviceState::kClosed;
+  }
+  DeviceResult enable_forces(bool on) override {
+    DeviceResult r = state_ == DeviceState::kClosed ? DeviceResult::kNotOpen : DeviceResult::kOk;
+    {
+      py::gil_scoped_acquire gil;
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "enable_forces")) r = result_of(f(on));
+    }
+    if (r == DeviceResult::kOk) {
+      state_ = on ? DeviceState::kEnabled : DeviceState::kDisabled;
+      fault_ = FaultReason::kNone;
+      set_message("");
+    }
+    return r;
+  }
+
+  DeviceResult read(DeviceReading& out) noexcept override {
+    try {
+      py::gil_scoped_acquire gil;
+      try {
+        py::function f = py::get_override(static_cast<const HapticDevice*>(this), "read");
+        if (!f) return fail("HapticDevice subclass does not implement read()");
+        py::object r = f();
+        if (py::isinstance<DeviceReading>(r)) {
+          out = r.cast<DeviceReading>();
+          if (!out.X_DH.is_finite() || !out.V_D.is_finite() || !out.delta_joints.allFinite() ||
+              !out.wrist_joints.allFinite() || !std::isfinite(out.gripper_angle)) {
+            // Reported as data, like a real device would deliver it: the loop's guards handle NaN.
+            return DeviceResult::kOk;
+          }
+          return DeviceResult::kOk;
+        }
+        if (py::isinstance<DeviceResult>(r)) return r.cast<DeviceResult>();
+        return fail("read() returned " + py::str(py::type::of(r)).cast<std::string>() +
+                    "; expected a DeviceReading or a DeviceResult");
+      } catch (py::error_already_set& e) {
+        return fail(std::string("read() raised ") + e.what());
+      } catch (const std::exception& e) {
+        return fail(std::string("read() failed: ") + e.what());
+      }
+    } catch (...) {
+      return fail_nogil("read() failed with an unknown error");
+    }
+  }
+
+  DeviceResult write(const DeviceCommand& command) noexcept override {
+    try {
+      py::gil_scoped_acquire gil;
+      try {
+        py::function f = py::get_override(static_cast<const HapticDevice*>(this), "write");
+        if (!f) return state_ == DeviceState::kClosed ? DeviceResult::kNotOpen : DeviceResult::kOk;
+        py::object r = f(command);
+        if (r.is_none()) return DeviceResult::kOk;
+        if (py::isinstance<DeviceResult>(r)) return r.cast<DeviceResult>();
+        return fail("write() returned " + py::str(py::type::of(r)).cast<std::string>() +
+                    "; expected a DeviceResult or None");
+      } catch (py::error_already_set& e) {
+        return fail(std::string("write() raised ") + e.what());
+      } catch (const std::exception& e) {
+        return fail(std::string("write() failed: ") + e.what());
+      }
+    } catch (...) {
+      return fail_nogil("write() failed with an unknown error");
+    }
+  }
+
+  DeviceState state() const noexcept override {
+    try {
+      py::gil_scoped_acquire gil;
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "state")) return f().cast<DeviceState>();
+    } catch (...) {
+    }
+    return state_;
+  }
+  FaultReason fault_reason() const noexcept override {
+    try {
+      py::gil_scoped_acquire gil;
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "fault_reason")) return f().cast<FaultReason>();
+    } catch (...) {
+    }
+    return fault_;
+  }
+  const char* fault_message() const noexcept override { return message_.c_str(); }
+
+  // Base-class defaults callable from Python (super().open() etc.).
+  DeviceState tracked_state() const noexcept { return state_; }
+  FaultReason tracked_fault() const noexcept { return fault_; }
+
+ private:
+  static DeviceResult result_of(const py::object& r) {
+    if (r.is_none()) return DeviceResult::kOk;
+    return r.cast<DeviceResult>();
+  }
+  void set_message(const std::string& s) noexcept {
+    try {
+      message_ = s;
+    } catch (...) {
+    }
+  }
+  DeviceResult fail(const std::string& msg) noexcept {
+    state_ = DeviceState::kFault;
+    fault_ = FaultReason::kOther;
+    set_message(msg);
+    return DeviceResult::kFault;
+  }
+  DeviceResult fail_nogil(const char* msg) noexcept { return fail(msg); }
+
+  DeviceState state_ = DeviceState::kClosed;
+  FaultReason fault_ = FaultReason::kNone;
+  std::string message_;
+};
+
+py::object read_py(HapticDevice& d) {
+  DeviceReading r;
+  DeviceResult res;
+  {
+    py::gil_scoped_release release;
+    res = d.read(r);
+  }
+  if (res == DeviceResult::kOk) return py::cast(r);
+  return py::cast(res);
+}
+
+std::string reading_repr(const DeviceReading& r) {
+  std::ostringstream s;
+  s << "DeviceReading(sequence=" << r.sequence << ", time=" << r.time << ", position=" << fmt(r.X_DH.position)
+    << ", buttons=" << r.buttons << ", state='" << to_string(r.state) << "')";
+  return s.str();
+}
+
+}  // namespace
+
+void bind_device(py::module_& m) {
+  py::enum_<DeviceState>(m, "DeviceState", "State of a haptic device.")
+      .value("CLOSED", DeviceState::kClosed)
+      .value("DISABLED", DeviceState::kDisabled)
+      .value("ENABLED", DeviceState::kEnabled)
+      .value("FAULT", DeviceState::kFault);
+  py::enum_<FaultReason>(m, "FaultReason", "Why a device is in fault.")
+      .value("NONE", FaultReason::kNone)
+      .value("DISCONNECTED", FaultReason::kDisconnected)
+      .value("STALE_DATA", FaultReason::kStaleData)
+      .value("NON_FINITE_DATA", FaultReason::kNonFiniteData)
+      .value("COMMAND_EXPIRED", FaultReason::kCommandExpired)
+      .value("SDK_ERROR", FaultReason::kSdkError)
+      .value("WATCHDOG", FaultReason::kWatchdog)
+      .value("TIMING", FaultReason::kTiming)
+      .value("OTHER", FaultReason::kOther);
+  py::enum_<DeviceResult>(m, "DeviceResult", "Result of a device call.")
+      .value("OK", DeviceResult::kOk)
+      .value("NOT_OPEN", DeviceResult::kNotOpen)
+      .value("REJECTED", DeviceResult::kRejected)
+      .value("FAULT", DeviceResult::kFault);
+
+  py::class_<DeviceCapabilities>(m, "DeviceCapabilities",
+                                 "What a device can render (defaults: Sigma.7 as configured by CHAI3D).")
+      .def(py::init<>())
+      .def_readwrite("name", &DeviceCapabilities::name)
+      .def_readwrite("max_force", &DeviceCapabilities::max_force, "[N]")
+      .def_readwrite("max_torque", &DeviceCapabilities::max_torque, "[N m]")
+      .def_readwrite("max_gripper_force", &DeviceCapabilities::max_gripper_force, "[N]")
+      .def_readwrite("max_linear_stiffness", &DeviceCapabilities::max_linear_stiffness, "[N/m] at rated_rate_hz")
+      .def_readwrite("max_angular_stiffness", &DeviceCapabilities::max_angular_stiffness, "[N m/rad]")
+      .def_readwrite("max_linear_damping", &DeviceCapabilities::max_linear_damping, "[N s/m]")
+      .def_readwrite("max_angular_damping", &DeviceCapabilities::max_angular_damping, "[N m s/rad]")
+      .def_readwrite("rated_rate_hz", &DeviceCapabilities::rated_rate_hz, "[Hz]")
+      .def_readwrite("workspace_radius", &DeviceCapabilities::workspace_radius, "[m] around the origin of {D}")
+      .def_property("handedness", [](const DeviceCapabilities& c) { return std::string(to_string(c.handedness)); },
+                    [](DeviceCapabilities& c, const std::string& h) {
+                      ROBOSSIS_THROW_UNLESS(h == "right" || h == "left", "handedness = '" << h << "'; expected 'right' or 'left'");
+                      c.handedness = h == "right" ? Handedness::kRight : Handedness::kLeft;
+                    }, "'right' or 'left'.")
+      .def_readwrite("has_wrist", &DeviceCapabilities::has_wrist)
+      .def_readwrite("has_active_wrist", &DeviceCapabilities::has_active_wrist)
+      .def_readwrite("has_gripper", &DeviceCapabilities::has_gripper)
+      .def_readwrite("has_active_gripper", &DeviceCapabilities::has_active_gripper)
+      .def_readwrite("button_count", &DeviceCapabilities::button_count)
+      .def("__repr__", [](const DeviceCapabilities& c) {
+        std::ostringstream s;
+        s << "DeviceCapabilities(name='" << c.name << "', max_force=" << c.max_force << ", max_torque=" << c.max_torque
+          << ", workspace_radius=" << c.workspace_radius << ")";
+        return s.str();
+      });
+
+  py::class_<DeviceReading>(m, "DeviceReading",
+                            "One timestamped device reading, in the device frame {D} (x toward the operator, y right, "
+                            "z up). Set the fields from Python when implementing a HapticDevice.")
+      .def(py::init([](std::uint64_t sequence, double time, const py::object& position, const py::object& rotation,
+                       const py::object& linear_velocity, const py::object& angular_velocity, std::uint32_t buttons,
+                       DeviceState state) {
+             DeviceReading r;
+             r.sequence = sequence;
+             r.time = time;
+             if (!position.is_none()) r.X_DH.position = vec3(position, "position");
+             if (!rotation.is_none()) r.X_DH.rotation = rotation3(rotation, "rotation");
+             if (!linear_velocity.is_none()) r.V_D.linear = vec3(linear_velocity, "linear_velocity");
+             if (!angular_velocity.is_none()) r.V_D.angular = vec3(angular_velocity, "angular_velocity");
+             r.buttons = buttons;
+             r.state = state;
+             return r;
+           }),
+           "sequence"_a = 0, "time"_a = 0.0, "position"_a = py::none(), "rotation"_a = py::none(),
+           "linear_velocity"_a = py::none(), "angular_velocity"_a = py::none(), "buttons"_a = 0,
+           "state"_a = DeviceState::kEnabled,
+           "DeviceReading(sequence, time [s], position [m] (3,), rotation (3, 3), linear_velocity [m/s] (3,), "
+           "angular_velocity [rad/s] (3,), buttons (bit mask), state).")
+      .def_readwrite("sequence", &DeviceReading::sequence, "Advances by >= 1 for every new sample.")
+      .def_readwrite("time", &DeviceReading::time, "[s] device clock of the sample.")
+      .def_property("position", [](const DeviceReading& r) { return to_numpy<3>(r.X_DH.position); },
+                    [](DeviceReading& r, const py::object& p) { r.X_DH.position = vec3(p, "position"); },
+                    "Handle position [m] in {D}, numpy (3,).")
+      .def_property("rotation", [](const DeviceReading& r) { return to_numpy(r.X_DH.rotation); },
+                    [](DeviceReading& r, const py::object& R) { r.X_DH.rotation = rotation3(R, "rotation"); },
+                    "Handle rotation in {D}, numpy (3, 3).")
+      .def_property("pose", [](const DeviceReading& r) { return r.X_DH; }, [](DeviceReading& r, const Pose& X) { r.X_DH = X; },
+                    "X_DH as a Pose.")
+      .def_property("linear_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.linear); },
+                    [](DeviceReading& r, const py::object& v) { r.V_D.linear = vec3(v, "linear_velocity"); }, "[m/s] in {D}.")
+      .def_property("angular_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.angular); },
+                    [](DeviceReading& r, const py::object& v) { r.V_D.angular = vec3(v, "angular_velocity"); }, "[rad/s] in {D}.")
+      .def_property("delta_joints", [](const DeviceReading& r) { return to_numpy<3>(r.delta_joints); },
+                    [](DeviceReading& r, const py::object& v) { r.delta_joints = vec3(v, "delta_joints"); }, "[rad] (3,).")
+      .def_property("wrist_joints", [](const DeviceReading& r) { return to_numpy<3>(r.wrist_joints); },
+                    [](DeviceReading& r, const py::object& v) { r.wrist_joints = vec3(v, "wrist_joints"); }, "[rad] (3,).")
+      .def_readwrite("gripper_angle", &DeviceReading::gripper_angle, "[rad], signed by handedness.")
+      .def_readwrite("buttons", &DeviceReading::buttons, "Bit i = button i pressed.")
+      .def_readwrite("state", &DeviceReading::state)
+      .def_readwrite("fault", &DeviceReading::fault)
+      .def("button", &DeviceReading::button, "i"_a, "True when button i is pressed.")
+      .def("__repr__", &reading_repr);
+
+  py::class_<DeviceCommand>(m, "DeviceCommand", "A force command in {D}; the device applies zero after `expiry`.")
+      .def(py::init([](const py::object& force, const py::object& torque, double gripper_force, double expiry) {
+             DeviceCommand c;
+             if (!force.is_none()) c.force_D = vec3(force, "force");
+             if (!torque.is_none()) c.torque_D = vec3(torque, "torque");
+             c.gripper_force = finite_scalar(gripper_force, "gripper_force", "N");
+             c.expiry = expiry;
+             return c;
+           }),
+           "force"_a = py::none(), "torque"_a = py::none(), "gripper_force"_a = 0.0, "expiry"_a = 0.0,
+           "DeviceCommand(force [N] (3,), torque [N m] (3,), gripper_force [N], expiry [s] device clock).")
+      .def_property("force", [](const DeviceCommand& c) { return to_numpy<3>(c.force_D); },
+                    [](DeviceCommand& c, const py::object& f) { c.force_D = vec3(f, "force"); }, "[N] in {D}, numpy (3,).")
+      .def_property("torque", [](const DeviceCommand& c) { return to_numpy<3>(c.torque_D); },
+                    [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque"); }, "[N m] in {D}, numpy (3,).")
+      .def_readwrite("gripper_force", &DeviceCommand::gripper_force, "[N], positive closes.")
+      .def_readwrite("expiry", &DeviceCommand::expiry, "[s] device clock.")
+      .def("__repr__", [](const DeviceCommand& c) {
+        std::ostringstream s;
+        s << "DeviceCommand(force=" << fmt(c.force_D) << ", torque=" << fmt(c.torque_D) << ", gripper_force=" << c.gripper_force
+          << ", expiry=" << c.expiry << ")";
+        return s.str();
+      });
+
+  py::class_<HapticDevice, PyHapticDevice, std::shared_ptr<HapticDevice>>(
+      m, "HapticDevice",
+      "Abstract haptic device. Subclass it in Python (call super().__init__()) and override read(self) -> "
+      "DeviceReading (or a DeviceResult when there is no reading) and write(self, command) -> DeviceResult or None. "
+      "Optional overrides: capabilities, open, close, enable_forces, state, fault_reason. A Python exception in "
+      "read/write becomes DeviceResult.FAULT with FaultReason.OTHER and the message in fault_message(); C++ "
+      "callers (the haptic loop) never see an exception.")
+      .def(py::init<>())
+      .def("capabilities", &HapticDevice::capabilities, "DeviceCapabilities of this device.")
+      .def("open", &HapticDevice::open, "Open the device (state DISABLED on success).")
+      .def("close", &HapticDevice::close, "Close the device.")
+      .def("enable_forces", &HapticDevice::enable_forces, "on"_a, "Forces on/off; enabling also clears a fault.")
+      .def("read", &read_py,
+           "Read one sample: a DeviceReading, or the DeviceResult (NOT_OPEN, FAULT, ...) when there is none.")
+      .def("write",
+           [](HapticDevice& d, const DeviceCommand& c) {
+             py::gil_scoped_release release;
+             return d.write(c);
+           },
+           "command"_a, "Send a DeviceCommand; returns a DeviceResult.")
+      .def("state", &HapticDevice::state, "DeviceState.")
+      .def("fault_reason", &HapticDevice::fault_reason, "FaultReason (NONE unless in fault).")
+      .def("fault_message", [](const HapticDevice& d) { return std::string(d.fault_message()); },
+           "Detail of the last fault (e.g. the Python exception); empty if none.")
+      .def("__repr__", [](const HapticDevice& d) {
+        return "<HapticDevice '" + d.capabilities().name + "' state=" + to_string(d.state()) + ">";
+      });
+
+  py::class_<NullDevice, HapticDevice, std::shared_ptr<NullDevice>>(m, "NullDevice",
+                                                                    "A device that reports the origin and ignores commands.")
+      .def(py::init<>());
+
+  m.def(
+      "poll_device",
+      [](HapticDevice& device, int ticks, const py::object& command) {
+        ROBOSSIS_THROW_UNLESS(ticks >= 0, "ticks = " << ticks << "; expected >= 0");
+        const DeviceCommand cmd = command.is_none() ? DeviceCommand{} : command.cast<DeviceCommand>();
+        const auto n = static_cast<py::ssize_t>(ticks);
+        py::array_t<std::uint8_t> read_results(n), write_results(n);
+        py::array_t<std::uint64_t> sequences(n);
+        py::array_t<double> times(n), positions({n, py::ssize_t(3)});
+        std::uint8_t* rr = read_results.mutable_data();
+        std::uint8_t* wr = write_results.mutable_data();
+        std::uint64_t* seq = sequences.mutable_data();
+        double* t = times.mutable_data();
+        double* p = positions.mutable_data();
+        {
+          py::gil_scoped_release release;
+          DeviceReading r;
+          for (py::ssize_t k = 0; k < n; ++k) {
+            r = DeviceReading{};
+            const DeviceResult res = device.read(r);
+            rr[k] = static_cast<std::uint8_t>(res);
+            seq[k] = r.sequence;
+            t[k] = r.time;
+            for (int i = 0; i < 3; ++i) p[3 * k + i] = r.X_DH.position[i];
+            wr[k] = static_cast<std::uint8_t>(device.write(cmd));
+          }
+        }
+        py::dict out;
+        out["read_results"] = read_results;
+        out["write_results"] = write_results;
+        out["sequences"] = sequences;
+        out["times"] = times;
+        out["positions"] = positions;
+        return out;
+      },
+      "device"_a, "ticks"_a, "command"_a = py::none(),
+      "Drive a device from C++ for `ticks` cycles (read, then write `command`) with the GIL released, as a "
+      "haptic loop does. Returns a dict of numpy arrays: read_results/write_results (N,) uint8 (DeviceResult "
+      "values), sequences (N,) uint64, times (N,) [s], positions (N, 3) [m].");
+}
+
+}  // namespace robossis::python
