@@ -2,13 +2,15 @@
 # against it with find_package, and build/run tests/packaging/subdir, which uses add_subdirectory.
 # The projects under tests/packaging/ are separate CMake projects; that directory has no CMakeLists.txt of
 # its own so robossis_add_area_subdirectories() does not add it to this build.
+set(ROBOSSIS_PACKAGING_JOBS 2 CACHE STRING "Parallel jobs of the packaging checks' own builds")
 set(_pkg_args
   -DROBOSSIS_BUILD_DIR=${PROJECT_BINARY_DIR}
   -DROBOSSIS_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   -DGENERATOR=${CMAKE_GENERATOR}
   -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
   -DC_COMPILER=${CMAKE_C_COMPILER}
-  -DBUILD_TYPE=$<IF:$<CONFIG:>,Release,$<CONFIG>>)
+  -DBUILD_TYPE=$<IF:$<CONFIG:>,Release,$<CONFIG>>
+  -DJOBS=${ROBOSSIS_PACKAGING_JOBS})
 add_test(NAME packaging.find_package
   COMMAND ${CMAKE_COMMAND} ${_pkg_args} -DMODE=find_package
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/find_package -P ${CMAKE_CURRENT_SOURCE_DIR}/run_check.cmake)

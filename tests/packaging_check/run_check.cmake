@@ -10,6 +10,9 @@ function(run)
   endif()
 endfunction()
 
+if(NOT JOBS)
+  set(JOBS 1)
+endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
@@ -30,7 +33,7 @@ if(MODE STREQUAL "find_package")
   endforeach()
   run(${CMAKE_COMMAND} -S "${ROBOSSIS_SOURCE_DIR}/tests/packaging/consumer" -B "${WORK_DIR}/build" ${common}
       "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_INSTALL_PREFIX=${prefix}")
-  run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j1)
+  run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j ${JOBS})
   run(${CMAKE_COMMAND} --install "${WORK_DIR}/build")
   # Run the *installed* programs with no override: the library must find <prefix>/share/robossis/urdf.
   file(GLOB programs "${prefix}/bin/*")
@@ -40,11 +43,31 @@ if(MODE STREQUAL "find_package")
   foreach(p IN LISTS programs)
     run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${p}")
   endforeach()
+  # pkg-config: build the C consumer from robossis_c.pc alone and run it (from the build dir, so the
+  # rpath points at <prefix>/lib and the library's own location finds the data).
+  find_program(PKG_CONFIG pkg-config)
+  if(PKG_CONFIG AND C_COMPILER)
+    set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
+    execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs robossis_c OUTPUT_VARIABLE pc_flags
+                    RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "pkg-config robossis_c failed")
+    endif()
+    execute_process(COMMAND "${PKG_CONFIG}" --cflags robossis OUTPUT_VARIABLE pc_cxx RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0 OR NOT pc_cxx MATCHES "include")
+      message(FATAL_ERROR "pkg-config robossis failed: ${pc_cxx}")
+    endif()
+    separate_arguments(pc_list UNIX_COMMAND "${pc_flags}")
+    run("${C_COMPILER}" -std=c99 -Wall -Werror "${ROBOSSIS_SOURCE_DIR}/tests/packaging/consumer_c.c" ${pc_list}
+        "-DROBOSSIS_EXPECTED_DATA_DIR=\"${prefix}/share/robossis/urdf\"" "-Wl,-rpath,${prefix}/lib" -lm
+        -o "${WORK_DIR}/consumer_c_pkgconfig")
+    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${WORK_DIR}/consumer_c_pkgconfig")
+  endif()
 elseif(MODE STREQUAL "add_subdirectory")
   # A prefix that does not exist, so the build tree must fall back to the source tree's urdf/.
   run(${CMAKE_COMMAND} -S "${ROBOSSIS_SOURCE_DIR}/tests/packaging/subdir" -B "${WORK_DIR}/build" ${common}
       "-DROBOSSIS_SOURCE_DIR=${ROBOSSIS_SOURCE_DIR}" "-DCMAKE_INSTALL_PREFIX=${WORK_DIR}/no-such-prefix")
-  run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j1)
+  run(${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j ${JOBS})
   file(GLOB programs "${WORK_DIR}/build/robossis_*consumer*")
   if(NOT programs)
     message(FATAL_ERROR "no consumer program built in ${WORK_DIR}/build")

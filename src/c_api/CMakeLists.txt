@@ -1,0 +1,24 @@
+# robossis::c: the C API (include/robossis/c_api.h) as a shared library with only the C symbols exported.
+# No exception crosses the boundary: every entry point catches and turns it into a status code.
+add_library(robossis_c SHARED c_api.cpp callback_device.cpp)
+add_library(robossis::c ALIAS robossis_c)
+set_target_properties(robossis_c PROPERTIES
+  EXPORT_NAME c
+  OUTPUT_NAME robossis_c
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  # Next to the C test program and the Python ctypes test: <build>/lib.
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib"
+  RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+target_compile_definitions(robossis_c PRIVATE ROBOSSIS_C_BUILDING)
+target_include_directories(robossis_c PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(robossis_c PRIVATE robossis::core robossis::urdf)
+# Export only the robossis_* C symbols: hide what the static robossis_urdf brings in.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(robossis_c PRIVATE "LINKER:--exclude-libs,ALL")
+endif()
+robossis_target_warnings(robossis_c)
+robossis_install_component(robossis_c)

@@ -1,0 +1,32 @@
+# C API tests: a C99 program (built with the strictest C warnings) and a Python ctypes test, both against
+# the shared library robossis_c.
+if(NOT TARGET robossis_c)
+  return()
+endif()
+enable_language(C)
+find_package(Threads REQUIRED)
+
+add_executable(test_c_api test_c_api.c)
+set_target_properties(test_c_api PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(test_c_api PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(test_c_api PRIVATE robossis::c Threads::Threads m)
+add_test(NAME c_api.c99 COMMAND test_c_api)
+
+# The header alone must compile as strict C99 with gcc -std=c99 -Wall -Werror (what C frontends use).
+add_test(NAME c_api.header_c99
+  COMMAND ${CMAKE_C_COMPILER} -std=c99 -Wall -Wextra -Wpedantic -Werror -fsyntax-only
+          -I${PROJECT_SOURCE_DIR}/include -x c ${PROJECT_SOURCE_DIR}/include/robossis/c_api.h)
+
+set(_robossis_python "${Python3_EXECUTABLE}")
+if(NOT _robossis_python)
+  set(_robossis_python /usr/bin/python3)
+endif()
+add_test(NAME c_api.python_ctypes
+  COMMAND "${_robossis_python}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/test_c_api_ctypes.py")
+set_tests_properties(c_api.python_ctypes PROPERTIES ENVIRONMENT "ROBOSSIS_C_LIBRARY=$<TARGET_FILE:robossis_c>")
+
+# Only the C entry points are exported (the static robossis_urdf and Eigen stay hidden).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_NM)
+  add_test(NAME c_api.exports_only_c_symbols
+    COMMAND sh -c "! '${CMAKE_NM}' -D --defined-only '$<TARGET_FILE:robossis_c>' | grep -E ' [TWDBR] ' | grep -v ' robossis_'")
+endif()
