@@ -332,7 +332,13 @@ class TeleopMapper {
         }
         out.guard_fraction = lo;
         out.status = lo > 0.0 ? MapperStatus::kGuardBoundary : MapperStatus::kGuardHeld;
-        candidate(lo, dp, dang, P, Rt, rpy);
+        if (lo > 0.0) {
+          candidate(lo, dp, dang, P, Rt, rpy);
+        } else {  // hold exactly (no re-orthonormalisation drift)
+          P = robot_position_;
+          Rt = robot_rotation_;
+          rpy = robot_rpy_;
+        }
         dp *= lo;
         dang *= lo;
       }

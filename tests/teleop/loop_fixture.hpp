@@ -1,0 +1,44 @@
+/// @file
+/// A complete teleoperated setup for the loop tests: default Robossis model (built in code), default
+/// sigma.7 model, a simulated device running a script, a mapper and a HapticLoop.
+#pragma once
+
+#include <memory>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+#include "robossis/device/simulated_sigma7.hpp"
+#include "robossis/robot/model.hpp"
+#include "robossis/sim/haptic_loop.hpp"
+
+namespace robossis::test {
+
+struct LoopSetup {
+  RobossisModel robot = make_robossis_model<double>();
+  Sigma7Model sigma7{};
+  std::unique_ptr<SimulatedSigma7> device;
+  std::unique_ptr<HapticLoop> loop;
+
+  LoopSetup(std::shared_ptr<const DeviceScript> script, const TeleopMapper& mapper, HapticLoopConfig config = {},
+            SimulatedSigma7Options options = {}) {
+    device = std::make_unique<SimulatedSigma7>(sigma7, std::move(script), options);
+    loop = std::make_unique<HapticLoop>(robot, *device, mapper, config);
+    loop->start();
+  }
+  const HapticSnapshot& run(int ticks, double dt = 1e-3) {
+    for (int k = 0; k < ticks - 1; ++k) loop->tick(dt);
+    return loop->tick(dt);
+  }
+};
+
+/// Registration used by the loop tests: device y -> robot z, device z -> robot -y (Rx(90 deg)).
+inline Matrix3d test_registration() { return Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitX()).toRotationMatrix(); }
+
+/// Hand script that pushes along device -y (robot -z: the distal fragment toward the proximal one) by
+/// `depth` in `time` seconds, then holds.
+inline std::shared_ptr<LineScript> push_script(double depth, double time = 1.0) {
+  return std::make_shared<LineScript>(Pose{}, Pose{Vector3d(0.0, -depth, 0.0), Matrix3d::Identity()}, time);
+}
+
+}  // namespace robossis::test

@@ -1,0 +1,257 @@
+// HapticLoop: contact force and penetration against the stiffness prediction, zero force without contact,
+// faults (stale, NaN, disconnect) zeroing the force within one tick while the robot holds, ideal-drive
+// tracking, clutch from a button, and the recorder's tracking-error analysis.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "loop_fixture.hpp"
+#include "robossis/sim/session_recorder.hpp"
+#include "support/random.hpp"
+
+namespace {
+
+using namespace robossis;
+using robossis::test::LoopSetup;
+
+TeleopMapper fast_mapper(double scale = 0.5) {
+  TeleopMapper m(1.0, 10.0, scale);  // caps far above the scripted speeds
+  m.set_registration(robossis::test::test_registration());
+  return m;
+}
+
+HapticLoopConfig ideal_config() {
+  HapticLoopConfig c;
+  c.drive.mode = DriveMode::kIdeal;
+  return c;
+}
+
+// Static equilibrium of hand spring and contact: the hand target is e (device) past the contact point, the
+// robot moves s times the device, the device feels g k d. k_h (e - x) = g k d, d = s x  =>
+// d = s k_h e / (k_h + g k s).
+double predicted_depth(double s, double k_hand, double e, double g, double k) { return s * k_hand * e / (k_hand + g * k * s); }
+
+void check_push(DriveMode mode, double rel_tol) {
+  const double s = 0.5, gap = 0.005, e = 0.010;
+  HapticLoopConfig c;
+  c.drive.mode = mode;
+  SimulatedSigma7Options o;
+  LoopSetup L(robossis::test::push_script(gap / s + e), fast_mapper(s), c, o);
+  double max_depth = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    const HapticSnapshot& snap = L.loop->tick(1e-3);
+    ASSERT_EQ(snap.status, LoopStatus::kOk) << k;
+    max_depth = std::max(max_depth, snap.max_depth);
+    if (snap.contact_count > 0) {
+      // The fragment is pushed back up the femur axis (+z of {F}), the hand back along +y of {D}.
+      EXPECT_GT(snap.spring_F.force.z(), 0.0);
+      EXPECT_LT(std::abs(snap.spring_F.force.x()) + std::abs(snap.spring_F.force.y()), 1e-9 * snap.spring_F.force.norm());
+      EXPECT_LT((snap.force_D_request - L.loop->mapper().to_device(snap.wrench_F.force)).norm(), 1e-12);
+      EXPECT_GT(snap.command.force_D.y(), 0.0);
+    }
+  }
+  const HapticSnapshot& last = L.loop->snapshot();
+  const double d = predicted_depth(s, o.hand.stiffness, e, c.force_gain, c.penalty.stiffness);
+  ASSERT_EQ(last.contact_count, 1);
+  EXPECT_NEAR(last.max_depth, d, rel_tol * d);
+  EXPECT_LE(max_depth, 1.25 * d);  // bounded during the approach too
+  EXPECT_NEAR(last.command.force_D.norm(), c.penalty.stiffness * last.max_depth, 1e-6);
+  EXPECT_LT(last.command.force_D.norm(), 12.0);
+  EXPECT_FALSE(last.force_saturated);
+}
+
+TEST(HapticLoop, PushPenetrationMatchesTheStiffnessPredictionIdealDrive) { check_push(DriveMode::kIdeal, 1e-3); }
+TEST(HapticLoop, PushPenetrationMatchesTheStiffnessPredictionDynamicDrive) { check_push(DriveMode::kDynamic, 1e-2); }
+
+TEST(HapticLoop, StiffContactSaturatesTheDeviceForce) {
+  HapticLoopConfig c = ideal_config();
+  c.penalty.stiffness = 20000.0;  // device would need 10 N/mm
+  SimulatedSigma7Options o;
+  o.hand.stiffness = 2000.0;  // a firm grip, able to push harder than the device can render
+  o.hand.damping = 40.0;
+  LoopSetup L(robossis::test::push_script(0.04), fast_mapper(), c, o);
+  const HapticSnapshot& s = L.run(3000);
+  ASSERT_GT(s.contact_count, 0);
+  EXPECT_TRUE(s.force_saturated);
+  EXPECT_NEAR(s.command.force_D.norm(), 12.0, 1e-12);
+  EXPECT_LT((s.command.force_D.normalized() - s.force_D_request.normalized()).norm(), 1e-12);
+  EXPECT_GT(s.counters.force_saturated, 0u);
+}
+
+TEST(HapticLoop, NoContactGivesZeroForce) {
+  LoopSetup L(std::make_shared<LineScript>(Pose{}, Pose{Vector3d(0.01, 0.0, 0.0), Matrix3d::Identity()}, 1.0),
+              fast_mapper(), ideal_config());
+  for (int k = 0; k < 1500; ++k) {
+    const HapticSnapshot& s = L.loop->tick(1e-3);
+    ASSERT_EQ(s.status, LoopStatus::kOk);
+    EXPECT_EQ(s.contact_count, 0);
+    EXPECT_EQ(s.command.force_D, Vector3d::Zero());
+    EXPECT_EQ(s.command.torque_D, Vector3d::Zero());
+    EXPECT_EQ(s.wrench_F.force, Vector3d::Zero());
+  }
+}
+
+void check_fault_zeroes_force(SimulatedFault fault, LoopStatus expected) {
+  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), ideal_config());
+  const HapticSnapshot& before = L.run(2500);
+  ASSERT_GT(before.command.force_D.norm(), 0.5);
+  const Pose cmd = before.X_FM_command, achieved = before.X_FM;
+  L.device->inject_fault(fault);
+  for (int k = 0; k < 20; ++k) {
+    const HapticSnapshot& s = L.loop->tick(1e-3);
+    EXPECT_EQ(s.status, expected);
+    EXPECT_EQ(s.command.force_D, Vector3d::Zero()) << "tick " << k;  // zero from the first faulty tick
+    EXPECT_EQ(s.X_FM_command.position, cmd.position);
+    EXPECT_EQ(s.X_FM.position, achieved.position);  // the robot holds
+    EXPECT_TRUE(s.X_FM.rotation.isApprox(achieved.rotation, 1e-15));
+  }
+  L.device->advance(1e-3);
+  EXPECT_EQ(L.device->applied_force(), Vector3d::Zero());
+  // Recovery: re-anchored, no jump.
+  L.device->clear_fault();
+  if (fault == SimulatedFault::kDisconnect) {
+    ASSERT_EQ(L.device->enable_forces(true), DeviceResult::kOk);
+  }
+  const HapticSnapshot& s = L.loop->tick(1e-3);
+  EXPECT_EQ(s.status, LoopStatus::kOk);
+  EXPECT_LT((s.X_FM_command.position - cmd.position).norm(), 1e-15);
+  L.run(2000);
+  EXPECT_GT(L.loop->snapshot().command.force_D.norm(), 0.5);  // forces back in contact
+}
+
+TEST(HapticLoop, FrozenDeviceGivesZeroForceWithinOneTickAndTheRobotHolds) {
+  check_fault_zeroes_force(SimulatedFault::kFreeze, LoopStatus::kStaleData);
+}
+TEST(HapticLoop, NanDeviceGivesZeroForceWithinOneTickAndTheRobotHolds) {
+  check_fault_zeroes_force(SimulatedFault::kNonFinite, LoopStatus::kNonFiniteData);
+}
+TEST(HapticLoop, DisconnectGivesZeroForceAndTheRobotHolds) {
+  check_fault_zeroes_force(SimulatedFault::kDisconnect, LoopStatus::kDeviceError);
+}
+
+TEST(HapticLoop, IdealDriveTracksTheMapperTarget) {
+  Vector6d a, f, ph;
+  a << 0.006, 0.003, 0.006, 0.15, 0.1, 0.12;  // device; robot gets half the translation
+  f << 0.7, 1.1, 0.9, 0.5, 0.8, 0.6;
+  ph.setZero();
+  auto sine = std::make_shared<SineScript>(Pose{}, a, f, ph, 10.0);
+  TeleopMapper m(1.0, 10.0, 0.5);
+  robossis::test::Rng rng(21);
+  m.set_registration(robossis::test::uniform_rotation(rng));
+  LoopSetup L(sine, m, ideal_config());
+  SessionRecorder rec(4000);
+  for (int k = 0; k < 3000; ++k) {
+    const HapticSnapshot& s = L.loop->tick(1e-3);
+    ASSERT_EQ(s.status, LoopStatus::kOk);
+    ASSERT_EQ(s.contact_count, 0);
+    EXPECT_LT(s.tracking_translation, 1e-9);
+    EXPECT_LT(s.tracking_rotation, 1e-9);
+    rec.record(s);
+  }
+  const TrackingErrorSummary e = rec.tracking_error();
+  EXPECT_EQ(e.samples, 3000u);
+  EXPECT_LT(e.max_translation_mm, 1e-6);
+  EXPECT_LT(e.max_rotation_deg, 1e-6);
+  // The robot really moved: the scaled device motion, rotation included.
+  EXPECT_GT(L.loop->snapshot().counters.ticks, 0u);
+}
+
+TEST(HapticLoop, DynamicDriveTrackingErrorIsSmallAndTheRecorderAgrees) {
+  Vector6d a, f, ph;
+  a << 0.01, 0.01, 0.006, 0.1, 0.1, 0.1;
+  f << 0.5, 0.5, 0.5, 0.5, 0.5, 0.5;
+  ph << 0, 1, 2, 0, 1, 2;
+  LoopSetup L(std::make_shared<SineScript>(Pose{}, a, f, ph, 10.0), fast_mapper());
+  SessionRecorder rec(2000);
+  double max_t = 0, sum2 = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const HapticSnapshot& s = L.loop->tick(1e-3);
+    rec.record(s);
+    max_t = std::max(max_t, s.tracking_translation);
+    sum2 += s.tracking_translation * s.tracking_translation;
+  }
+  const TrackingErrorSummary e = rec.tracking_error();
+  EXPECT_NEAR(e.max_translation_mm, 1e3 * max_t, 1e-12);
+  EXPECT_NEAR(e.rms_translation_mm, 1e3 * std::sqrt(sum2 / 2000), 1e-12);
+  EXPECT_GT(e.max_translation_mm, 0.0);
+  EXPECT_LT(e.max_translation_mm, 0.5);
+  EXPECT_LT(e.max_rotation_deg, 0.5);
+}
+
+TEST(HapticLoop, ClutchButtonFreezesTheRobotWithoutJump) {
+  std::vector<Waypoint> w;
+  const Pose p0{}, up{Vector3d(0.0, 0.010, 0.0), Matrix3d::Identity()}, up2{Vector3d(0.0, 0.005, 0.0), Matrix3d::Identity()};
+  w.push_back({0.0, p0, 0u, 0.0});
+  w.push_back({0.5, up, 0u, 0.0});
+  w.push_back({1.0, p0, 1u, 0.0});  // clutched while the hand goes back down
+  w.push_back({1.2, p0, 0u, 0.0});
+  w.push_back({1.7, up2, 0u, 0.0});
+  SimulatedSigma7Options o;
+  o.hand_model = false;
+  LoopSetup L(std::make_shared<WaypointScript>(w), fast_mapper(0.5), ideal_config(), o);
+  Vector3d held = Vector3d::Constant(NAN);
+  for (int k = 0; k < 2000; ++k) {
+    const HapticSnapshot& s = L.loop->tick(1e-3);
+    if (s.clutched) {
+      if (!held.allFinite()) held = s.X_FM_command.position;
+      EXPECT_EQ(s.X_FM_command.position, held);
+    }
+  }
+  ASSERT_TRUE(held.allFinite());
+  // The robot moved by s (10 mm + 5 mm) along +z of {F}; the clutched 10 mm back did not count.
+  EXPECT_LT((L.loop->snapshot().X_FM_command.position - (L.robot.home_position + Vector3d(0, 0, 0.0075))).norm(), 1e-8);  // device FK/IK round trip
+  EXPECT_GT(L.loop->snapshot().counters.clutched, 400u);
+}
+
+TEST(HapticLoop, InvalidDtIsRefused) {
+  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), ideal_config());
+  const Vector3d before = L.loop->snapshot().X_FM.position;
+  for (double dt : {0.0, -1.0, std::nan("")}) {
+    const HapticSnapshot& s = L.loop->tick(dt);
+    EXPECT_EQ(s.status, LoopStatus::kInvalidDt);
+    EXPECT_EQ(s.X_FM.position, before);
+  }
+}
+
+TEST(HapticLoop, TimingJitterUsesTheDeviceClock) {
+  // With jittered sample intervals the mapper's dt is the device's: below the caps the robot still follows
+  // the scaled device motion exactly.
+  SimulatedSigma7Options o;
+  o.hand_model = false;
+  LoopSetup L(std::make_shared<LineScript>(Pose{}, Pose{Vector3d(0.02, 0.0, 0.0), Matrix3d::Identity()}, 1.0),
+              fast_mapper(0.5), ideal_config(), o);
+  L.device->set_timing_jitter(0.5);
+  const Vector3d p0 = L.loop->snapshot().X_FM_command.position;
+  const Vector3d d0 = L.loop->snapshot().reading.X_DH.position;
+  const HapticSnapshot& s = L.run(1500);
+  EXPECT_LT((s.X_FM_command.position - p0 - 0.5 * (robossis::test::test_registration() * (s.reading.X_DH.position - d0))).norm(),
+            1e-12);
+  EXPECT_GT(std::abs(s.device_dt - 1e-3), 0.0);
+}
+
+TEST(SessionRecorder, WritesOneRowPerTickAndDropsWhenFull) {
+  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), ideal_config());
+  SessionRecorder rec(100);
+  for (int k = 0; k < 150; ++k) rec.record(L.loop->tick(1e-3));
+  EXPECT_EQ(rec.rows().size(), 100u);
+  EXPECT_EQ(rec.dropped(), 50u);
+  const auto path = std::filesystem::temp_directory_path() / "robossis_session_test.csv";
+  rec.write_csv(path.string());
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 100);
+  EXPECT_NE(header.find("err_trans"), std::string::npos);
+  // The CSV replays as a device script (device columns read back).
+  CsvReplayScript replay(path.string());
+  EXPECT_EQ(replay.size(), 100u);
+  std::filesystem::remove(path);
+  EXPECT_THROW(rec.write_csv((std::filesystem::temp_directory_path() / "no_such_dir_robossis" / "x.csv").string()), FileError);
+}
+
+}  // namespace

@@ -1,0 +1,288 @@
+// TeleopMapper: increments below the caps, speeds above them, the paper's eq. 1-2 on a hand-computed case,
+// clutch, locks, the workspace guard and refused steps.
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "robossis/robot/ik.hpp"
+#include "robossis/robot/model.hpp"
+#include "robossis/teleop/mapper.hpp"
+#include "support/random.hpp"
+
+namespace {
+
+using robossis::Matrix3d;
+using robossis::MapperMode;
+using robossis::MapperOutput;
+using robossis::MapperStatus;
+using robossis::TeleopMapper;
+using robossis::Vector3d;
+using robossis::test::Rng;
+
+Matrix3d axis_angle(double a, const Vector3d& axis) { return Eigen::AngleAxisd(a, axis.normalized()).toRotationMatrix(); }
+
+TEST(TeleopMapper, BelowCapsIncrementsEqualScaledDeviceIncrements) {
+  Rng rng(11);
+  const double scale = 0.37, dt = 1e-3;
+  for (MapperMode mode : {MapperMode::kSo3, MapperMode::kPaper}) {
+    TeleopMapper m(0.5, 3.0, scale, mode);
+    const Matrix3d R_FD = robossis::test::uniform_rotation(rng);
+    m.set_registration(R_FD);
+    Vector3d p = Vector3d(0.01, -0.02, 0.005);
+    Matrix3d R = axis_angle(0.3, Vector3d(1, 2, 3));
+    m.reset(p, R, Vector3d(0.0, 0.0, 0.25), axis_angle(0.1, Vector3d(0, 0, 1)));
+    for (int k = 0; k < 200; ++k) {
+      const Vector3d dp = robossis::test::uniform_vector(rng, -1e-4, 1e-4);   // <= 0.17 m/s x 0.37
+      const Vector3d dw = robossis::test::uniform_vector(rng, -1e-3, 1e-3);   // <= 1.7 rad/s
+      const Vector3d P0 = m.robot_position();
+      const Matrix3d R0 = m.robot_rotation();
+      const Matrix3d Rd0 = R;
+      p += dp;
+      R = robossis::so3_exp(dw) * R;
+      const MapperOutput o = m.step(p, R, dt);
+      ASSERT_EQ(o.status, MapperStatus::kOk);
+      EXPECT_FALSE(o.linear_capped);
+      EXPECT_FALSE(o.angular_capped);
+      EXPECT_LT((o.robot_position - P0 - scale * (R_FD * dp)).cwiseAbs().maxCoeff(), 1e-12) << "step " << k;
+      if (mode == MapperMode::kSo3) {
+        // Robot rotation increment = the device increment seen in {F}: R_FD dR R_FD^T.
+        const Matrix3d dR_robot = o.robot_rotation * R0.transpose();
+        const Matrix3d dR_dev = R * Rd0.transpose();
+        EXPECT_LT((dR_robot - R_FD * dR_dev * R_FD.transpose()).cwiseAbs().maxCoeff(), 1e-12) << "step " << k;
+      } else {
+        // Eq. 1 on the registered roll-pitch-yaw angles.
+        const Vector3d a_dev1 = robossis::rpy_from_rotation(Matrix3d(R_FD * R * R_FD.transpose()));
+        const Vector3d a_dev0 = robossis::rpy_from_rotation(Matrix3d(R_FD * Rd0 * R_FD.transpose()));
+        const Vector3d a_rob1 = robossis::rpy_from_rotation(o.robot_rotation);
+        const Vector3d a_rob0 = robossis::rpy_from_rotation(R0);
+        for (int i = 0; i < 3; ++i)
+          EXPECT_NEAR(robossis::wrap_to_pi(a_rob1[i] - a_rob0[i]), robossis::wrap_to_pi(a_dev1[i] - a_dev0[i]), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(TeleopMapper, AboveCapsRobotSpeedEqualsCap) {
+  Rng rng(12);
+  const double vmax = 0.02, wmax = 0.4, dt = 1e-3, scale = 2.0;
+  for (MapperMode mode : {MapperMode::kSo3, MapperMode::kPaper}) {
+    TeleopMapper m(vmax, wmax, scale, mode);
+    Vector3d p = Vector3d::Zero();
+    Matrix3d R = Matrix3d::Identity();
+    m.reset(p, R, Vector3d(0.0, 0.0, 0.25), Matrix3d::Identity());
+    for (int k = 0; k < 100; ++k) {
+      const Vector3d dp = 1e-3 * robossis::test::unit_vector(rng);  // 2 m/s after scale: 100x the cap
+      const Vector3d dw = 0.01 * robossis::test::unit_vector(rng);  // 10 rad/s
+      const Vector3d P0 = m.robot_position();
+      const Matrix3d R0 = m.robot_rotation();
+      const Vector3d a0 = robossis::rpy_from_rotation(R0);
+      const Vector3d ad0 = robossis::rpy_from_rotation(R);
+      p += dp;
+      R = robossis::so3_exp(dw) * R;
+      const MapperOutput o = m.step(p, R, dt);
+      ASSERT_EQ(o.status, MapperStatus::kOk);
+      EXPECT_TRUE(o.linear_capped);
+      EXPECT_TRUE(o.angular_capped);
+      const Vector3d dP = o.robot_position - P0;
+      EXPECT_NEAR(dP.norm() / dt, vmax, 1e-12);
+      EXPECT_NEAR(dP.normalized().dot(dp.normalized()), 1.0, 1e-12);  // the direction is kept
+      if (mode == MapperMode::kSo3) {
+        const Vector3d phi = robossis::so3_log(Matrix3d(o.robot_rotation * R0.transpose()));
+        EXPECT_NEAR(phi.norm() / dt, wmax, 1e-12);
+        EXPECT_NEAR(phi.normalized().dot(dw.normalized()), 1.0, 1e-9);
+      } else {
+        // Paper: the capped quantity is the rpy increment.
+        const Vector3d a1 = robossis::rpy_from_rotation(o.robot_rotation);
+        Vector3d da;
+        for (int i = 0; i < 3; ++i) da[i] = robossis::wrap_to_pi(a1[i] - a0[i]);
+        EXPECT_NEAR(da.norm() / dt, wmax, 1e-9);
+        const Vector3d ad1 = robossis::rpy_from_rotation(R);
+        Vector3d dad;
+        for (int i = 0; i < 3; ++i) dad[i] = robossis::wrap_to_pi(ad1[i] - ad0[i]);
+        EXPECT_NEAR(o.angular_scale, wmax / (dad.norm() / dt), 1e-9);
+      }
+    }
+  }
+}
+
+// Paper eq. 1-2, worked by hand. Device from the origin; dt = 1 ms; Max_v = 0.05 m/s, Max_w = 2 rad/s.
+TEST(TeleopMapper, PaperModeReproducesEquations1And2) {
+  TeleopMapper m(0.05, 2.0, 1.0, "paper");
+  EXPECT_EQ(m.mode(), MapperMode::kPaper);
+  m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0.0, 0.0, 0.25), Matrix3d::Identity());
+  // Step 1: dx = (0.003, 0.004, 0) m -> |v| = 5 m/s > 0.05: S_v = 0.01, robot dx = (3e-5, 4e-5, 0).
+  //         d(alpha) = 0.001 rad -> |w| = 1 rad/s <= 2: S_w = 1.
+  const Matrix3d Rx = Eigen::AngleAxisd(0.001, Vector3d::UnitX()).toRotationMatrix();
+  MapperOutput o = m.step(Vector3d(0.003, 0.004, 0.0), Rx, 1e-3);
+  ASSERT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_NEAR(o.linear_scale, 0.01, 1e-15);
+  EXPECT_EQ(o.angular_scale, 1.0);
+  EXPECT_LT((o.robot_position - Vector3d(3e-5, 4e-5, 0.25)).norm(), 1e-15);
+  EXPECT_LT((o.robot_rotation - Rx).cwiseAbs().maxCoeff(), 1e-15);
+  // Step 2: no translation; (beta, gamma) go 0 -> (0.004, 0.003): |w| = 5 rad/s > 2: S_w = 0.4, so the
+  // robot goes to (alpha, beta, gamma) = (0.001, 0.0016, 0.0012), R = Rz(0.0012) Ry(0.0016) Rx(0.001).
+  const Matrix3d Rd = Eigen::AngleAxisd(0.003, Vector3d::UnitZ()).toRotationMatrix() *
+                      Eigen::AngleAxisd(0.004, Vector3d::UnitY()).toRotationMatrix() * Rx;
+  o = m.step(Vector3d(0.003, 0.004, 0.0), Rd, 1e-3);
+  ASSERT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_NEAR(o.angular_scale, 0.4, 1e-12);
+  EXPECT_EQ(o.linear_scale, 1.0);
+  const Matrix3d expected = Eigen::AngleAxisd(0.0012, Vector3d::UnitZ()).toRotationMatrix() *
+                            Eigen::AngleAxisd(0.0016, Vector3d::UnitY()).toRotationMatrix() *
+                            Eigen::AngleAxisd(0.001, Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_LT((o.robot_rotation - expected).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((o.robot_position - Vector3d(3e-5, 4e-5, 0.25)).norm(), 1e-15);
+  // Step 3 with the device twist (Algorithm 1 line 9): |v| = 10 m/s from the SDK, dx = (0, 0, 0.001):
+  // S_v = 0.005 whatever the increment says.
+  robossis::Twist V;
+  V.linear = Vector3d(10.0, 0.0, 0.0);
+  o = m.step(Vector3d(0.003, 0.004, 0.001), Rd, V, 1e-3);
+  EXPECT_NEAR(o.linear_scale, 0.005, 1e-15);
+  EXPECT_LT((o.robot_position - Vector3d(3e-5, 4e-5, 0.25 + 5e-6)).norm(), 1e-15);
+}
+
+TEST(TeleopMapper, PaperAndSo3ModesDifferAwayFromIdentity) {
+  // Same device rotation increment about x at a device pitched by 60 deg: so3 reproduces it, the paper's
+  // Euler differences do not (their increment depends on where the device is).
+  const Matrix3d R0 = axis_angle(1.0472, Vector3d::UnitY());
+  const Matrix3d R1 = axis_angle(0.001, Vector3d::UnitX()) * R0;
+  TeleopMapper a(1.0, 10.0, 1.0, MapperMode::kSo3), b(1.0, 10.0, 1.0, MapperMode::kPaper);
+  a.reset(Vector3d::Zero(), R0, Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  b.reset(Vector3d::Zero(), R0, Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  const Matrix3d Ra = a.step(Vector3d::Zero(), R1, 1e-3).robot_rotation;
+  const Matrix3d Rb = b.step(Vector3d::Zero(), R1, 1e-3).robot_rotation;
+  EXPECT_LT((robossis::so3_log(Ra) - Vector3d(0.001, 0.0, 0.0)).norm(), 1e-12);
+  EXPECT_GT(robossis::so3_log(Matrix3d(Rb * Ra.transpose())).norm(), 1e-4);
+}
+
+TEST(TeleopMapper, ClutchCausesNoJump) {
+  TeleopMapper m(1.0, 5.0, 0.5);
+  m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  Vector3d p(0.001, 0, 0);
+  m.step(p, Matrix3d::Identity(), 1e-3);
+  const Vector3d held = m.robot_position();
+  const Matrix3d held_R = m.robot_rotation();
+  m.set_clutch(true);
+  Matrix3d R = Matrix3d::Identity();
+  for (int k = 0; k < 50; ++k) {  // the hand repositions by 25 mm and 0.5 rad while clutched
+    p += Vector3d(0.0005, 0.0, 0.0);
+    R = axis_angle(0.01, Vector3d::UnitZ()) * R;
+    const MapperOutput o = m.step(p, R, 1e-3);
+    EXPECT_EQ(o.status, MapperStatus::kClutched);
+    EXPECT_EQ(o.robot_position, held);
+    EXPECT_EQ(o.robot_rotation, held_R);
+  }
+  m.set_clutch(false);
+  MapperOutput o = m.step(p, R, 1e-3);  // release without moving: nothing moves
+  EXPECT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_position - held).norm(), 1e-15);
+  EXPECT_LT((o.robot_rotation - held_R).cwiseAbs().maxCoeff(), 1e-15);
+  o = m.step(p + Vector3d(0, 0.0002, 0), R, 1e-3);  // then only the new increment
+  EXPECT_LT((o.robot_position - held - Vector3d(0, 0.0001, 0)).norm(), 1e-15);
+}
+
+TEST(TeleopMapper, LocksHold) {
+  Rng rng(13);
+  TeleopMapper m(1.0, 5.0, 1.0);
+  m.set_locks(robossis::kLockZ | robossis::kLockRotX | robossis::kLockRotY);
+  const Matrix3d R_FD = robossis::test::uniform_rotation(rng);
+  m.set_registration(R_FD);
+  Vector3d p = Vector3d::Zero();
+  Matrix3d R = Matrix3d::Identity();
+  m.reset(p, R, Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  for (int k = 0; k < 200; ++k) {
+    const Matrix3d R0 = m.robot_rotation();
+    p += robossis::test::uniform_vector(rng, -2e-4, 2e-4);
+    R = robossis::so3_exp(robossis::test::uniform_vector(rng, -2e-3, 2e-3)) * R;
+    const MapperOutput o = m.step(p, R, 1e-3);
+    EXPECT_EQ(o.robot_position.z(), 0.25);
+    const Vector3d phi = robossis::so3_log(Matrix3d(o.robot_rotation * R0.transpose()));
+    EXPECT_LT(std::abs(phi.x()) + std::abs(phi.y()), 1e-14);
+  }
+  // Only rotation about z of {F} accumulated: the robot z axis never tilted.
+  EXPECT_LT((m.robot_rotation().col(2) - Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_GT(std::abs(m.robot_position().x()) + std::abs(m.robot_position().y()), 1e-3);
+}
+
+TEST(TeleopMapper, WorkspaceGuardNeverSendsAnUnreachableTarget) {
+  const robossis::RobossisModel model = robossis::make_robossis_model<double>();
+  for (auto guard : {robossis::WorkspaceGuardMode::kHold, robossis::WorkspaceGuardMode::kBoundary}) {
+    Rng rng(14);
+    TeleopMapper m(10.0, 50.0, 1.0);
+    m.set_workspace_guard(model, guard);
+    Vector3d p = Vector3d::Zero();
+    Matrix3d R = Matrix3d::Identity();
+    m.reset(p, R, model.home_position, model.home_rotation);
+    int guarded = 0, boundary = 0;
+    for (int k = 0; k < 3000; ++k) {  // a drifting random walk that keeps hitting the workspace limits
+      const Vector3d P0 = m.robot_position();
+      const Matrix3d R0 = m.robot_rotation();
+      p += robossis::test::uniform_vector(rng, -0.004, 0.004) + Vector3d(0.0005, 0.0, 0.0005);
+      R = robossis::so3_exp(robossis::test::uniform_vector(rng, -0.03, 0.03)) * R;
+      const MapperOutput o = m.step(p, R, 1e-3);
+      ASSERT_TRUE(robossis::ik(model, o.robot_position, o.robot_rotation).ok()) << "step " << k;
+      if (o.guarded()) {
+        ++guarded;
+        EXPECT_NE(o.guard_ik, robossis::IkStatus::kOk);
+        if (o.status == MapperStatus::kGuardHeld) {
+          EXPECT_EQ(o.robot_position, P0);
+          EXPECT_EQ(o.robot_rotation, R0);
+        } else {
+          ++boundary;
+          EXPECT_GT(o.guard_fraction, 0.0);
+          EXPECT_LT(o.guard_fraction, 1.0);
+        }
+      }
+    }
+    EXPECT_GT(guarded, 100) << "the walk must reach the workspace boundary";
+    if (guard == robossis::WorkspaceGuardMode::kBoundary) {
+      EXPECT_GT(boundary, 0);
+    } else {
+      EXPECT_EQ(boundary, 0);
+    }
+  }
+}
+
+TEST(TeleopMapper, RefusesBadStepsAndHolds) {
+  TeleopMapper m(1.0, 1.0);
+  EXPECT_EQ(m.step(Vector3d::Zero(), Matrix3d::Identity(), 1e-3).status, MapperStatus::kNotReset);
+  m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  for (double dt : {0.0, -1e-3, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    const MapperOutput o = m.step(Vector3d(1e-4, 0, 0), Matrix3d::Identity(), dt);
+    EXPECT_EQ(o.status, MapperStatus::kInvalidDt) << dt;
+    EXPECT_EQ(o.robot_position, Vector3d(0, 0, 0.25));
+  }
+  EXPECT_EQ(m.step(Vector3d(NAN, 0, 0), Matrix3d::Identity(), 1e-3).status, MapperStatus::kInvalidInput);
+  EXPECT_EQ(m.step(Vector3d::Zero(), Matrix3d(2.0 * Matrix3d::Identity()), 1e-3).status, MapperStatus::kInvalidInput);
+  // After the refusals the next good step is measured from the last accepted sample.
+  const MapperOutput o = m.step(Vector3d(1e-4, 0, 0), Matrix3d::Identity(), 1e-3);
+  EXPECT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_position - Vector3d(1e-4, 0, 0.25)).norm(), 1e-15);
+}
+
+TEST(TeleopMapper, BoundaryChecksAndForceMapping) {
+  EXPECT_THROW(TeleopMapper(0.0, 1.0), robossis::InvalidArgument);
+  EXPECT_THROW(TeleopMapper(1.0, -1.0), robossis::InvalidArgument);
+  EXPECT_THROW(TeleopMapper(1.0, 1.0, 0.0), robossis::InvalidArgument);
+  EXPECT_THROW(TeleopMapper(1.0, 1.0, 1.0, "euler"), robossis::InvalidArgument);
+  const double inf = std::numeric_limits<double>::infinity();
+  TeleopMapper m(inf, inf);  // no caps
+  EXPECT_THROW(m.set_registration(Matrix3d(2.0 * Matrix3d::Identity())), robossis::InvalidArgument);
+  EXPECT_THROW(m.reset(Vector3d::Zero(), Matrix3d::Zero(), Vector3d::Zero(), Matrix3d::Identity()),
+               robossis::InvalidArgument);
+  const robossis::RobossisModel model = robossis::make_robossis_model<double>();
+  m.set_workspace_guard(model, robossis::WorkspaceGuardMode::kHold);
+  EXPECT_THROW(m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 1.0), Matrix3d::Identity()),
+               robossis::InvalidArgument);
+  Rng rng(15);
+  const Matrix3d R_FD = robossis::test::uniform_rotation(rng);
+  m.set_registration(R_FD);
+  const Vector3d f(1.0, -2.0, 3.0);
+  EXPECT_LT((m.to_device(f) - R_FD.transpose() * f).norm(), 1e-15);
+  EXPECT_LT((m.to_robot(m.to_device(f)) - f).norm(), 1e-14);
+}
+
+}  // namespace
