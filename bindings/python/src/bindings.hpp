@@ -15,6 +15,8 @@ void bind_device(pybind11::module_& m);
 /// Areas whose headers may not exist yet (teleop, sim, imaging): each is compiled only when its header is
 /// present (__has_include), see extra.cpp.
 void bind_extra(pybind11::module_& m);
+void bind_teleop(pybind11::module_& m);
+void bind_imaging(pybind11::module_& m);
 
 /// Loader bindings record the path they were given, so the FileError translator can tell a missing file
 /// (FileNotFoundError) from a malformed one (ValueError).

@@ -1,9 +1,11 @@
-// Areas written concurrently (teleop, sim, imaging): bound when their headers exist.
+// Areas written concurrently: bound when their headers exist (teleop/sim landed; imaging when present).
 #include "bindings.hpp"
 #include "common.hpp"
 
 namespace robossis::python {
 
-void bind_extra(py::module_&) {}
+void bind_extra(py::module_& m) {
+  bind_teleop(m);
+}
 
 }  // namespace robossis::python
