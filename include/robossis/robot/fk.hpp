@@ -119,7 +119,7 @@ struct FkResultT {
   Vector3<S> position = Vector3<S>::Zero();         ///< P [m]
   Matrix3<S> rotation = Matrix3<S>::Identity();     ///< R
   Vector3<S> passive_angles = Vector3<S>::Zero();   ///< psi_i [rad], wrapped to (-pi, pi]
-  std::array<Vector3<S>, 3> spherical_centers{};    ///< B_i in {F}
+  std::array<Vector3<S>, 3> spherical_centers{Vector3<S>::Zero(), Vector3<S>::Zero(), Vector3<S>::Zero()};    ///< B_i in {F}
   std::array<LegStatusT<S>, 3> legs{};              ///< limit status per leg (when check_limits)
   int iterations = 0;                               ///< accepted Newton / LM steps
   S residual = S(0);  ///< max_ij | |B_i - B_j| - l_ij | [m] at the returned pose

@@ -88,9 +88,9 @@ struct IkResultT {
   Vector3<S> angles = Vector3<S>::Zero();          ///< theta_i [rad] (actuated)
   Vector3<S> passive_angles = Vector3<S>::Zero();  ///< psi_i [rad]
   Vector3<S> cone_angles = Vector3<S>::Zero();     ///< kappa_i [rad]
-  std::array<Vector3<S>, 3> spherical_centers{};   ///< B_i in {F} [m]
-  std::array<Matrix3<S>, 3> leg_rotations{};       ///< R_leg,i (z = leg axis u_i, y = passive axis y'_i)
-  std::array<Matrix3<S>, 3> spherical_rotations{}; ///< R_S,i = R_leg,i^T R C_i
+  std::array<Vector3<S>, 3> spherical_centers{Vector3<S>::Zero(), Vector3<S>::Zero(), Vector3<S>::Zero()};   ///< B_i in {F} [m]
+  std::array<Matrix3<S>, 3> leg_rotations{Matrix3<S>::Identity(), Matrix3<S>::Identity(), Matrix3<S>::Identity()};       ///< R_leg,i (z = leg axis u_i, y = passive axis y'_i)
+  std::array<Matrix3<S>, 3> spherical_rotations{Matrix3<S>::Identity(), Matrix3<S>::Identity(), Matrix3<S>::Identity()}; ///< R_S,i = R_leg,i^T R C_i
   std::array<LegStatusT<S>, 3> legs{};
   Vector3<S> position = Vector3<S>::Zero();         ///< the input P
   Matrix3<S> rotation = Matrix3<S>::Identity();     ///< the input R
