@@ -269,6 +269,62 @@ ROBOSSIS_C_EXPORT robossis_status robossis_device_write(robossis_device* device,
 ROBOSSIS_C_EXPORT int robossis_device_state(const robossis_device* device);
 ROBOSSIS_C_EXPORT int robossis_device_fault_reason(const robossis_device* device);
 
+/* ---------------------------------------------------------------- the haptic loop (sim/haptic_loop.hpp) */
+
+/** Configuration of robossis::HapticLoop plus its TeleopMapper (paper eq. 1-2, 6-7). */
+typedef struct robossis_haptic_loop_config {
+  double max_linear_velocity;  /**< [m/s] at the robot, eq. 2 (default 0.025); may be INFINITY */
+  double max_angular_velocity; /**< [rad/s] at the robot (default 0.3); may be INFINITY */
+  double motion_scale;         /**< robot translation = scale * device translation (default 1) */
+  double registration_FD[9];   /**< R_FD: device frame axes in {F}, row-major (default identity) */
+  double stiffness;            /**< k [N/m], eq. 6 (default 1000) */
+  double damping;              /**< c [N*s/m], eq. 7 (default 10) */
+  double force_gain;           /**< device force = gain * R_FD^T F_F (default 1) */
+  double torque_gain;          /**< device torque gain (default 0: force only, as the paper) */
+  double command_lifetime;     /**< [s] command expiry after the sample time (default 0.005) */
+  int clutch_button;           /**< device button engaging the clutch, -1 = none (default 0) */
+  int ideal_drives;            /**< 1: joints equal their targets; 0: PD drives from the URDF ratings (default 0) */
+} robossis_haptic_loop_config;
+
+ROBOSSIS_C_EXPORT robossis_haptic_loop_config robossis_haptic_loop_config_default(void);
+
+/** What one tick computed (a subset of robossis::HapticSnapshot). */
+typedef struct robossis_haptic_snapshot {
+  uint64_t tick;
+  double time;                   /**< [s] loop time */
+  int status;                    /**< robossis::LoopStatus as an integer (0 = ok) */
+  int clutched;
+  double position_FM_command[3]; /**< mapper target of {M} in {F} */
+  double rotation_FM_command[9];
+  double position_FM[3];         /**< achieved (FK of the driven joints) */
+  double rotation_FM[9];
+  double q[6];                   /**< (d1, theta1, d2, theta2, d3, theta3) */
+  int contact_count;
+  double max_depth;              /**< [m] */
+  double wrench_F[6];            /**< eq. 7 on the distal fragment, {F}, torque about the ring centre */
+  double force_D[3];             /**< [N] written to the device (after saturation) */
+  double torque_D[3];            /**< [N*m] written to the device */
+  int force_saturated, torque_saturated;
+} robossis_haptic_snapshot;
+
+typedef struct robossis_haptic_loop robossis_haptic_loop; /**< opaque: a robossis::HapticLoop */
+
+/** A loop driving `robot` from `device` (both must outlive the loop); `config` NULL = the defaults. */
+ROBOSSIS_C_EXPORT robossis_status robossis_haptic_loop_create(const robossis_robot* robot, robossis_device* device,
+                                                              const robossis_haptic_loop_config* config,
+                                                              robossis_haptic_loop** out);
+ROBOSSIS_C_EXPORT void robossis_haptic_loop_free(robossis_haptic_loop* loop);
+/** Open the device if needed, enable forces, anchor the mapper at the first sample, robot at home.
+ * Not real-time. */
+ROBOSSIS_C_EXPORT robossis_status robossis_haptic_loop_start(robossis_haptic_loop* loop);
+/** One haptic cycle of dt [s] (no allocation). Returns ROBOSSIS_OK when the tick's status is ok; otherwise
+ * ROBOSSIS_ERROR_DEVICE (device error, stale or non-finite data: zero force was written),
+ * ROBOSSIS_ERROR_UNREACHABLE (IK refused: last targets kept), ROBOSSIS_ERROR_NOT_CONVERGED (FK failed) or
+ * ROBOSSIS_ERROR_INVALID_ARGUMENT (bad dt or not started). `out` may be NULL. No message is stored on
+ * this path (it would allocate): read `out->status`. */
+ROBOSSIS_C_EXPORT robossis_status robossis_haptic_loop_tick(robossis_haptic_loop* loop, double dt,
+                                                            robossis_haptic_snapshot* out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -19,6 +19,8 @@
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/sigma7/device_state.hpp"
+#include "robossis/sim/haptic_loop.hpp"
+#include "robossis/teleop/mapper.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "robossis/version.hpp"
 
@@ -35,6 +37,10 @@ struct robossis_bone_contact {
 };
 struct robossis_device {
   robossis::c_api_detail::CallbackDevice device;
+};
+
+struct robossis_haptic_loop {
+  robossis::HapticLoop loop;
 };
 
 namespace {
@@ -527,6 +533,93 @@ int robossis_device_state(const robossis_device* device) {
 
 int robossis_device_fault_reason(const robossis_device* device) {
   return device == nullptr ? ROBOSSIS_FAULT_NONE : static_cast<int>(device->device.fault_reason());
+}
+
+/* ----------------------------------------------------------------- haptic loop */
+
+robossis_haptic_loop_config robossis_haptic_loop_config_default(void) {
+  const robossis::HapticLoopConfig c;
+  robossis_haptic_loop_config out{};
+  out.max_linear_velocity = 0.025;
+  out.max_angular_velocity = 0.3;
+  out.motion_scale = 1.0;
+  put9(Matrix3d::Identity(), out.registration_FD);
+  out.stiffness = c.penalty.stiffness;
+  out.damping = c.penalty.damping;
+  out.force_gain = c.force_gain;
+  out.torque_gain = c.torque_gain;
+  out.command_lifetime = c.command_lifetime;
+  out.clutch_button = c.clutch_button;
+  out.ideal_drives = 0;
+  return out;
+}
+
+robossis_status robossis_haptic_loop_create(const robossis_robot* robot, robossis_device* device,
+                                            const robossis_haptic_loop_config* config, robossis_haptic_loop** out) {
+  return guard(__func__, [&]() -> robossis_status {
+    ROBOSSIS_C_REQUIRE(robot);
+    ROBOSSIS_C_REQUIRE(device);
+    ROBOSSIS_C_REQUIRE(out);
+    *out = nullptr;
+    const robossis_haptic_loop_config c = config != nullptr ? *config : robossis_haptic_loop_config_default();
+    robossis::TeleopMapper mapper(c.max_linear_velocity, c.max_angular_velocity, c.motion_scale);
+    mapper.set_registration(checked_rotation(c.registration_FD, "config.registration_FD"));
+    robossis::HapticLoopConfig lc;
+    lc.penalty = robossis::PenaltyParameters::checked(c.stiffness, c.damping);
+    lc.drive = robossis::JointDriveParameters::for_model(robot->model);
+    if (c.ideal_drives) lc.drive.mode = robossis::DriveMode::kIdeal;
+    lc.force_gain = c.force_gain;
+    lc.torque_gain = c.torque_gain;
+    lc.command_lifetime = c.command_lifetime;
+    lc.clutch_button = c.clutch_button;
+    *out = new robossis_haptic_loop{robossis::HapticLoop(robot->model, device->device, mapper, lc)};
+    return ROBOSSIS_OK;
+  });
+}
+
+void robossis_haptic_loop_free(robossis_haptic_loop* loop) { delete loop; }
+
+robossis_status robossis_haptic_loop_start(robossis_haptic_loop* loop) {
+  return guard(__func__, [&]() -> robossis_status {
+    ROBOSSIS_C_REQUIRE(loop);
+    loop->loop.start();
+    return ROBOSSIS_OK;
+  });
+}
+
+robossis_status robossis_haptic_loop_tick(robossis_haptic_loop* loop, double dt, robossis_haptic_snapshot* out) {
+  if (loop == nullptr) return fail(ROBOSSIS_ERROR_NULL_ARGUMENT, "robossis_haptic_loop_tick: loop is NULL");
+  // HapticLoop::tick is noexcept and allocation-free; nothing here throws.
+  const robossis::HapticSnapshot& s = loop->loop.tick(dt);
+  if (out != nullptr) {
+    out->tick = s.tick;
+    out->time = s.time;
+    out->status = static_cast<int>(s.status);
+    out->clutched = s.clutched ? 1 : 0;
+    put3(s.X_FM_command.position, out->position_FM_command);
+    put9(s.X_FM_command.rotation, out->rotation_FM_command);
+    put3(s.X_FM.position, out->position_FM);
+    put9(s.X_FM.rotation, out->rotation_FM);
+    for (int i = 0; i < 6; ++i) out->q[i] = s.q[i];
+    out->contact_count = s.contact_count;
+    out->max_depth = s.max_depth;
+    put3(s.wrench_F.force, out->wrench_F);
+    put3(s.wrench_F.torque, out->wrench_F + 3);
+    put3(s.command.force_D, out->force_D);
+    put3(s.command.torque_D, out->torque_D);
+    out->force_saturated = s.force_saturated ? 1 : 0;
+    out->torque_saturated = s.torque_saturated ? 1 : 0;
+  }
+  using robossis::LoopStatus;
+  switch (s.status) {
+    case LoopStatus::kOk: return ROBOSSIS_OK;
+    case LoopStatus::kDeviceError:
+    case LoopStatus::kStaleData:
+    case LoopStatus::kNonFiniteData: return ROBOSSIS_ERROR_DEVICE;
+    case LoopStatus::kIkRefused: return ROBOSSIS_ERROR_UNREACHABLE;
+    case LoopStatus::kFkFailed: return ROBOSSIS_ERROR_NOT_CONVERGED;
+    default: return ROBOSSIS_ERROR_INVALID_ARGUMENT;
+  }
 }
 
 }  // extern "C"

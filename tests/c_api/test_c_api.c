@@ -208,6 +208,8 @@ typedef struct fake_device {
   int opened, closed, enabled, reads, writes;
   int fail_write; /* the next write fails */
   int nan_read;
+  int freeze;  /* repeat the last sequence number (stale data) */
+  double dx;   /* x advances by dx [m] per read */
   robossis_device_command last;
   char message[64];
 } fake_device;
@@ -217,10 +219,10 @@ static void fake_close(void* u) { ((fake_device*)u)->closed++; }
 static int fake_enable(void* u, int on) { ((fake_device*)u)->enabled = on; return ROBOSSIS_DEVICE_RESULT_OK; }
 static int fake_read(void* u, robossis_device_reading* r) {
   fake_device* d = (fake_device*)u;
-  d->reads++;
+  if (!d->freeze) d->reads++;
   r->sequence = (uint64_t)d->reads;
   r->time = 0.001 * d->reads;
-  r->position[0] = 0.01; r->position[1] = -0.02; r->position[2] = d->nan_read ? NAN : 0.03;
+  r->position[0] = 0.01 + d->dx * d->reads; r->position[1] = -0.02; r->position[2] = d->nan_read ? NAN : 0.03;
   memcpy(r->rotation, kIdentity, sizeof kIdentity);
   r->gripper_angle = 0.25;
   r->buttons = 1u;
@@ -324,6 +326,60 @@ static void test_thread_local_error(void) {
   CHECK(strstr(robossis_last_error_message(), "x.urdf") != NULL);
 }
 
+/* The paper's loop from C: a device moving at 10 mm/s along x (below the 25 mm/s cap) moves the ring by
+ * the same displacement (identity registration, scale 1, ideal drives); stale data writes zero force. */
+static void test_haptic_loop(void) {
+  fake_device fd;
+  robossis_device_callbacks cb;
+  robossis_device* dev = NULL;
+  robossis_robot* robot = NULL;
+  robossis_haptic_loop* loop = NULL;
+  robossis_haptic_loop_config cfg = robossis_haptic_loop_config_default();
+  robossis_haptic_snapshot snap;
+  double P0[3], R0[9];
+  int k, ok = 1;
+  memset(&fd, 0, sizeof fd);
+  memset(&cb, 0, sizeof cb);
+  fd.dx = 1e-5;
+  cb.user = &fd;
+  cb.open = fake_open;
+  cb.close = fake_close;
+  cb.enable_forces = fake_enable;
+  cb.read = fake_read;
+  cb.write = fake_write;
+  CHECK(robossis_robot_load(NULL, &robot) == ROBOSSIS_OK);
+  CHECK(robossis_device_from_callbacks(&cb, NULL, &dev) == ROBOSSIS_OK);
+  if (robot == NULL || dev == NULL) return;
+  CHECK(robossis_robot_home(robot, P0, R0) == ROBOSSIS_OK);
+  cfg.ideal_drives = 1;
+  cfg.clutch_button = -1;
+  CHECK(robossis_haptic_loop_tick(NULL, 0.001, &snap) == ROBOSSIS_ERROR_NULL_ARGUMENT);
+  cfg.motion_scale = -1;
+  CHECK(robossis_haptic_loop_create(robot, dev, &cfg, &loop) == ROBOSSIS_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(robossis_last_error_message(), "scale") != NULL);
+  cfg.motion_scale = 1;
+  CHECK(robossis_haptic_loop_create(robot, dev, &cfg, &loop) == ROBOSSIS_OK);
+  if (loop == NULL) return;
+  CHECK(robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_ERROR_INVALID_ARGUMENT); /* not started */
+  CHECK(robossis_haptic_loop_start(loop) == ROBOSSIS_OK);
+  CHECK(fd.opened == 1 && fd.enabled == 1);
+  for (k = 0; k < 50; ++k) ok = ok && robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_OK;
+  CHECK(ok);
+  CHECK(snap.tick == 50);
+  CHECK_NEAR(snap.position_FM[0] - P0[0], 50 * 1e-5, 1e-9);
+  CHECK_NEAR(snap.position_FM[1] - P0[1], 0.0, 1e-9);
+  CHECK_NEAR(snap.position_FM[2] - P0[2], 0.0, 1e-9);
+  for (k = 0; k < 3; ++k) CHECK(isfinite(snap.force_D[k]));
+  /* Stale data: a device error and an exactly zero force in the same tick. */
+  fd.freeze = 1;
+  CHECK(robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_ERROR_DEVICE);
+  CHECK(snap.force_D[0] == 0.0 && snap.force_D[1] == 0.0 && snap.force_D[2] == 0.0);
+  CHECK(fd.last.force[0] == 0.0 && fd.last.force[1] == 0.0 && fd.last.force[2] == 0.0);
+  robossis_haptic_loop_free(loop);
+  robossis_device_free(dev);
+  robossis_robot_free(robot);
+}
+
 int main(void) {
   test_basics();
   test_contact();
@@ -332,6 +388,7 @@ int main(void) {
   test_bone_contact();
   test_device();
   test_thread_local_error();
+  test_haptic_loop();
   if (failures == 0) printf("test_c_api: all checks passed\n");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
