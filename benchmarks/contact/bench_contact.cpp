@@ -144,6 +144,19 @@ void BM_SatOverlapMixed(benchmark::State& state) {
 }
 BENCHMARK(BM_SatOverlapMixed);
 
+/// sat_contact on the same separated-heavy traffic: the separating axis and gap instead of the contact.
+void BM_SatContactMixed(benchmark::State& state) {
+  const auto& pairs = pool(Family::kMixed);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const BoxPair& p = pairs[k++ & (kPool - 1)];
+    robossis::Contact c = robossis::sat_contact(p.a, p.b, robossis::SatOutput::kDepthNormal);
+    benchmark::DoNotOptimize(c);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SatContactMixed);
+
 void BM_FclObbOverlapMixed(benchmark::State& state) {
   const FclPool fp(pool(Family::kMixed));
   std::size_t k = 0;
