@@ -1,0 +1,7 @@
+# ForceDimensionDevice tested against a stand-in of the DHD API written here (fake_sdk/dhdc.h,
+# fake_dhd.cpp): the adapter's own source is compiled against it, so this runs without the SDK.
+robossis_add_test(test_force_dimension
+  SOURCES test_force_dimension.cpp fake_dhd.cpp "${PROJECT_SOURCE_DIR}/src/force_dimension/force_dimension_device.cpp"
+  LIBS GTest::gmock)
+target_include_directories(test_force_dimension PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/fake_sdk"
+  "${CMAKE_CURRENT_SOURCE_DIR}")
