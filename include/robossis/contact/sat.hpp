@@ -54,6 +54,9 @@
 #if ROBOSSIS_SAT_SSE2
 #include <emmintrin.h>
 #endif
+#if defined(_MSC_VER) && !defined(__clang__)
+#include <intrin.h>  // _BitScanForward
+#endif
 
 namespace robossis {
 
@@ -178,6 +181,10 @@ enum class SatCoreMode {
 [[nodiscard]] ROBOSSIS_SAT_INLINE int lowest_bit(unsigned m) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
   return __builtin_ctz(m);
+#elif defined(_MSC_VER)
+  unsigned long k;
+  _BitScanForward(&k, m);
+  return static_cast<int>(k);
 #else
   int k = 0;
   while (!(m & 1u)) {
@@ -593,9 +600,9 @@ template <class S>
     uv2[m] = (m & 2) ? _mm_add_pd(uv1[m & 1], UV[1]) : _mm_sub_pd(uv1[m & 1], UV[1]);
   }
   // pen = e_k - s * p_k (s = +-1: a sign flip), w = max(0, pen), (u, v) clamped into the face.
-  const __m128d flip = _mm_and_pd(_mm_set1_pd(s), _mm_castsi128_pd(_mm_set1_epi64x(static_cast<long long>(0x8000000000000000ULL))));
+  const __m128d flip = _mm_and_pd(_mm_set1_pd(s), _mm_set1_pd(-0.0));
   const __m128d ek = _mm_set1_pd(e_ref[k]), euv = _mm_set_pd(e_ref[k2], e_ref[k1]);
-  const __m128d neg_euv = _mm_xor_pd(euv, _mm_castsi128_pd(_mm_set1_epi64x(static_cast<long long>(0x8000000000000000ULL))));
+  const __m128d neg_euv = _mm_xor_pd(euv, _mm_set1_pd(-0.0));
   const __m128d zero = _mm_setzero_pd();
   __m128d w_sum = zero, uv_sum = zero;
   for (int m = 0; m < 8; ++m) {
