@@ -1,0 +1,296 @@
+/// @file
+/// The X-ray scene of the Robossis surgical setting (issue 9; paper section IV.C: the scene capture shows
+/// "the patient's thigh, proximal and distal bone, and the RSR"). World frame {W} = {F}, the fixed ring.
+///
+/// Contents (every size an ASSUMPTION, scaled from the model where the model has the number):
+/// - Thigh: soft-tissue cylinder along the proximal shaft axis, radius `thigh_radius`, from
+///   `thigh_margin` beyond the hip end to `thigh_margin` beyond the knee end of the femur at home. Fixed.
+/// - Bone (better than the contact boxes): each fragment's shaft is the most elongated of its contact
+///   boxes, drawn as a flat-ended cylinder (a transverse fracture) of radius = the smaller cross half
+///   extent r, same length and pose. The far end carries anatomy sized by r, with the box's x axis taken
+///   as lateral:
+///     proximal: metaphysis ellipsoid (1.9 r, 1.5 r, 2.2 r) centred 1.2 r beyond the shaft end, greater
+///               trochanter ellipsoid (1.1 r, 1.1 r, 1.5 r) at 3 r beyond and 1.2 r lateral, neck capsule
+///               (radius 0.9 r, core length 3 r) from 2.4 r beyond the end at the 130 deg neck-shaft angle
+///               toward medial, femoral head sphere of radius 1.7 r at the neck's end;
+///     distal:   metaphysis ellipsoid (2.5 r, 1.8 r, 2.5 r) at 0.5 r beyond the shaft end, two condyle
+///               ellipsoids (1.2 r, 1.9 r, 1.5 r) at 2.2 r beyond and +-1.3 r lateral.
+///   Overlapping bone primitives add (slightly denser where they overlap, as metaphyseal bone is).
+///   Proximal shapes are fixed in {F}; distal shapes are fixed in {M} and follow X_FM.
+/// - Robot (metal): the fixed ring (z = 0 of {F}) and the moving ring (z = 0 of {M}) as arcs of
+///   `ring_segments` capsules of tube radius `ring_tube_radius` on the anchor circle (mean |A_i|, mean
+///   |b_i|), from `ring_arc_begin` to `ring_arc_end` about the ring axis (legs at 0/90/180 deg: the ring is
+///   open toward -y); per ring two Schanz pins at `pin_angles`, each on a post parallel to the ring axis
+///   (`fixed_pin_offset` / `moving_pin_offset` toward the fracture) then radially through the bone to
+///   `pin_overshoot` past the ring axis. The legs from the IK of X_FM: lower actuator cylinder (radius
+///   0.02 m, 0.15 m from A_i along u_i) and upper rod (radius 0.012 m, 0.12 m back from B_i), as the URDF's
+///   <visual> shapes, both hollow aluminium (mu = materials.actuator: they overlay the bone in the AP and
+///   lateral views and must not hide it).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "robossis/core/pose.hpp"
+#include "robossis/imaging/attenuation.hpp"
+#include "robossis/imaging/carm.hpp"
+#include "robossis/imaging/xray_scene.hpp"
+#include "robossis/robot/ik.hpp"
+#include "robossis/robot/model.hpp"
+
+namespace robossis {
+
+struct RobossisXrayOptions {
+  XrayMaterials materials;
+  double thigh_radius = 0.08;             ///< [m] (160 mm thigh)
+  double thigh_margin = 0.06;             ///< soft tissue beyond the femur's ends [m]
+  bool robot = true;                      ///< draw rings, pins and legs
+  double ring_tube_radius = 0.008;        ///< [m]
+  double ring_arc_begin = -0.5235987755982988;  ///< -30 deg
+  double ring_arc_end = 3.6651914291880923;     ///< 210 deg
+  int ring_segments = 12;
+  double pin_radius = 0.0025;             ///< 5 mm Schanz pin [m]
+  double post_radius = 0.006;             ///< pin post [m]
+  std::array<double, 2> pin_angles{0.7853981633974483, 2.356194490192345};  ///< 45, 135 deg
+  double fixed_pin_offset = 0.08;         ///< [m] from the fixed ring toward the fracture
+  double moving_pin_offset = 0.05;        ///< [m] from the moving ring toward the fracture
+  double pin_overshoot = 0.015;           ///< [m] past the ring axis
+};
+
+/// A shaft derived from a fragment's contact boxes (in the fragment's frame).
+struct XrayShaft {
+  Vector3d fracture_end = Vector3d::Zero();
+  Vector3d far_end = Vector3d::Zero();
+  Vector3d axis = Vector3d::UnitZ();     ///< unit, fracture end -> far end
+  Vector3d lateral = Vector3d::UnitX();  ///< unit, perpendicular to axis
+  double radius = 0.014;
+};
+
+namespace imaging_detail {
+
+/// Most elongated box (largest ratio of the largest to the middle half extent); the end nearer to
+/// `toward` is the fracture end.
+inline XrayShaft shaft_from_boxes(const std::vector<Obb>& boxes, const Vector3d& toward) {
+  ROBOSSIS_THROW_UNLESS(!boxes.empty(), "bone fragment has 0 boxes; expected >= 1 to build the X-ray scene");
+  std::size_t best = 0;
+  double best_ratio = -1;
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    Vector3d h = boxes[b].half_extents;
+    std::sort(h.data(), h.data() + 3);
+    const double ratio = h[2] / h[1];
+    if (ratio > best_ratio) {
+      best_ratio = ratio;
+      best = b;
+    }
+  }
+  const Obb& box = boxes[best];
+  int k = 0;
+  box.half_extents.maxCoeff(&k);
+  const int i1 = (k + 1) % 3, i2 = (k + 2) % 3;
+  XrayShaft s;
+  s.radius = std::min(box.half_extents[i1], box.half_extents[i2]);
+  const Vector3d a = box.rotation.col(k);
+  const Vector3d e1 = box.center + box.half_extents[k] * a, e2 = box.center - box.half_extents[k] * a;
+  const bool first_is_fracture = (e1 - toward).norm() <= (e2 - toward).norm();
+  s.fracture_end = first_is_fracture ? e1 : e2;
+  s.far_end = first_is_fracture ? e2 : e1;
+  s.axis = first_is_fracture ? Vector3d(-a) : a;
+  // Lateral: the box's x axis unless x is the shaft axis (then y).
+  s.lateral = box.rotation.col(k == 0 ? 1 : 0);
+  return s;
+}
+
+inline Matrix3d frame_with_axis(const Vector3d& z, const Vector3d& x_hint) {
+  const Vector3d zz = z.normalized();
+  Vector3d x = x_hint - x_hint.dot(zz) * zz;
+  if (x.norm() < 1e-9) return rotation_with_z_axis(zz);
+  x.normalize();
+  Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = zz.cross(x);
+  R.col(2) = zz;
+  return R;
+}
+
+}  // namespace imaging_detail
+
+/// The scene with the distal fragment, moving ring, its pins and the legs following X_FM. Building
+/// allocates; set_pose() only moves primitives (no allocation).
+class RobossisXrayScene {
+ public:
+  explicit RobossisXrayScene(const RobossisModel& model, const RobossisXrayOptions& options = {})
+      : model_(model), opt_(options) {
+    model_.validate();
+    ROBOSSIS_THROW_UNLESS(opt_.thigh_radius > 0 && std::isfinite(opt_.thigh_radius),
+                          "thigh_radius = " << opt_.thigh_radius << " m; expected finite > 0");
+    ROBOSSIS_THROW_UNLESS(opt_.ring_segments >= 1 && opt_.ring_segments <= 1000,
+                          "ring_segments = " << opt_.ring_segments << "; expected 1..1000");
+    const Pose home = model_.home();
+    const Vector3d distal_center_F = home.transform_point(model_.bones.distal_M.front().center);
+    const Vector3d proximal_center_M = home.inverse().transform_point(model_.bones.proximal_F.front().center);
+    prox_ = imaging_detail::shaft_from_boxes(model_.bones.proximal_F, distal_center_F);
+    dist_ = imaging_detail::shaft_from_boxes(model_.bones.distal_M, proximal_center_M);
+    fracture_F_ = 0.5 * (prox_.fracture_end + home.transform_point(dist_.fracture_end));
+    const XrayMaterials& m = opt_.materials;
+
+    // Thigh (fixed).
+    const Vector3d top = prox_.far_end + opt_.thigh_margin * prox_.axis;
+    const Vector3d bottom = home.transform_point(dist_.far_end + opt_.thigh_margin * dist_.axis);
+    scene_.add_cylinder_between(top, bottom, opt_.thigh_radius, m.soft_tissue);
+
+    // Bones: proximal in {F}, distal in {M} (recorded for set_pose).
+    add_proximal_bone(m.bone);
+    add_distal_bone(m.bone);
+
+    if (opt_.robot) {
+      add_ring(model_.base_anchors(), false);
+      add_ring(model_.platform_anchors(), true);
+      add_pins(model_.base_anchors(), opt_.fixed_pin_offset * sign_toward_moving(), false);
+      add_pins(model_.platform_anchors(), -opt_.moving_pin_offset * sign_toward_moving(), true);
+      const double mu_leg = m.actuator;
+      for (std::size_t i = 0; i < 3; ++i) {
+        const Vector3d A = model_.legs[i].base_anchor;
+        legs_[2 * i] = scene_.add_cylinder(A, Matrix3d::Identity(), 0.02, 0.075, mu_leg);
+        legs_[2 * i + 1] = scene_.add_cylinder(A, Matrix3d::Identity(), 0.012, 0.06, mu_leg);
+      }
+    }
+    set_pose(home);
+  }
+
+  /// Move the distal fragment, the moving ring and its pins to X_FM and the legs to its IK. Throws
+  /// InvalidArgument for a non-finite pose or a rotation that is not one. A leg whose IK is degenerate
+  /// keeps its previous pose (ik_status() says so).
+  void set_pose(const Pose& X_FM) {
+    const Pose X = Pose::checked(X_FM.position, X_FM.rotation, "X_FM");
+    pose_ = X;
+    for (const Attached& a : moving_)
+      scene_.set_pose(a.index, X.transform_point(a.center_M), X.rotation * a.rotation_M);
+    if (!opt_.robot) return;
+    ik(model_, X.position, X.rotation, ik_);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Vector3d A = model_.legs[i].base_anchor;
+      const Vector3d B = ik_.spherical_centers[i];
+      const double d = (B - A).norm();
+      if (!(d > 1e-9)) continue;
+      const Vector3d u = (B - A) / d;
+      const Matrix3d R = rotation_with_z_axis(u);
+      scene_.set_pose(legs_[2 * i], A + 0.075 * u, R);
+      scene_.set_pose(legs_[2 * i + 1], B - 0.06 * u, R);
+    }
+  }
+
+  [[nodiscard]] const XrayScene& scene() const noexcept { return scene_; }
+  [[nodiscard]] const Pose& pose() const noexcept { return pose_; }
+  /// IK status of the last pose (kOk also when the robot is not drawn).
+  [[nodiscard]] IkStatus ik_status() const noexcept { return opt_.robot ? ik_.status : IkStatus::kOk; }
+  /// Midpoint of the two fracture ends at the home pose, in {F}: the default isocenter.
+  [[nodiscard]] const Vector3d& fracture_site() const noexcept { return fracture_F_; }
+  [[nodiscard]] const XrayShaft& proximal_shaft() const noexcept { return prox_; }
+  [[nodiscard]] const XrayShaft& distal_shaft() const noexcept { return dist_; }
+  [[nodiscard]] const RobossisModel& model() const noexcept { return model_; }
+
+  /// Default C-arm (1.0 m / 0.6 m / 0.3 m / `pixels`) centred on the fracture site, in `view`.
+  [[nodiscard]] CArm make_carm(CArmView view = CArmView::kAp, int pixels = 512) const {
+    CArm c(1.0, 0.6, 0.3, pixels, fracture_F_);
+    c.set_view(view);
+    return c;
+  }
+
+ private:
+  struct Attached {
+    std::size_t index;
+    Vector3d center_M;
+    Matrix3d rotation_M;
+  };
+
+  double sign_toward_moving() const { return model_.home_position.z() >= 0 ? 1.0 : -1.0; }
+
+  void attach(std::size_t index, bool moving) {
+    if (!moving) return;
+    const XrayPrimitive& p = scene_.primitive(index);
+    moving_.push_back({index, p.center, p.rotation});
+  }
+
+  void add_proximal_bone(double mu) {
+    const XrayShaft& s = prox_;
+    const double r = s.radius;
+    const Vector3d a = s.axis, lat = s.lateral, med = -s.lateral;
+    const Matrix3d R = imaging_detail::frame_with_axis(a, lat);
+    const double half = 0.5 * (s.far_end - s.fracture_end).norm();
+    scene_.add_cylinder(0.5 * (s.far_end + s.fracture_end), R, r, half, mu);
+    const Vector3d E = s.far_end;
+    scene_.add_ellipsoid(E + 1.2 * r * a, R, Vector3d(1.9 * r, 1.5 * r, 2.2 * r), mu);
+    scene_.add_ellipsoid(E + 3.0 * r * a + 1.2 * r * lat, R, Vector3d(1.1 * r, 1.1 * r, 1.5 * r), mu);
+    // Neck: 130 deg from the distal shaft direction (-a), toward medial.
+    const double ang = 50.0 * EIGEN_PI / 180.0;
+    const Vector3d n = std::cos(ang) * a + std::sin(ang) * med;
+    const Vector3d n0 = E + 2.4 * r * a;
+    const double core = 3.0 * r;
+    scene_.add_capsule(n0 + 0.5 * core * n, rotation_with_z_axis(n), 0.9 * r, 0.5 * core, mu);
+    scene_.add_ellipsoid(n0 + (core + 0.9 * r) * n, R, Vector3d::Constant(1.7 * r), mu);
+  }
+
+  void add_distal_bone(double mu) {
+    const XrayShaft& s = dist_;
+    const double r = s.radius;
+    const Vector3d a = s.axis, lat = s.lateral;
+    const Matrix3d R = imaging_detail::frame_with_axis(a, lat);
+    const double half = 0.5 * (s.far_end - s.fracture_end).norm();
+    attach(scene_.add_cylinder(0.5 * (s.far_end + s.fracture_end), R, r, half, mu), true);
+    const Vector3d E = s.far_end;
+    attach(scene_.add_ellipsoid(E + 0.5 * r * a, R, Vector3d(2.5 * r, 1.8 * r, 2.5 * r), mu), true);
+    for (const double side : {1.0, -1.0})
+      attach(scene_.add_ellipsoid(E + 2.2 * r * a + side * 1.3 * r * lat, R, Vector3d(1.2 * r, 1.9 * r, 1.5 * r), mu),
+             true);
+  }
+
+  /// Ring arc in the z = 0 plane of its frame (F or M), on the mean anchor radius.
+  void add_ring(const Matrix3d& anchors, bool moving) {
+    double radius = 0;
+    for (int i = 0; i < 3; ++i) radius += anchors.row(i).head<2>().norm() / 3.0;
+    const int n = opt_.ring_segments;
+    auto point = [&](int k) {
+      const double phi = opt_.ring_arc_begin + (opt_.ring_arc_end - opt_.ring_arc_begin) * k / n;
+      return Vector3d(radius * std::cos(phi), radius * std::sin(phi), 0.0);
+    };
+    for (int k = 0; k < n; ++k)
+      attach(scene_.add_capsule_between(point(k), point(k + 1), opt_.ring_tube_radius, opt_.materials.metal), moving);
+  }
+
+  void add_pins(const Matrix3d& anchors, double offset, bool moving) {
+    double radius = 0;
+    for (int i = 0; i < 3; ++i) radius += anchors.row(i).head<2>().norm() / 3.0;
+    for (const double phi : opt_.pin_angles) {
+      const Vector3d radial(std::cos(phi), std::sin(phi), 0.0);
+      const Vector3d on_ring = radius * radial;
+      const Vector3d top = on_ring + Vector3d(0, 0, offset);
+      attach(scene_.add_cylinder_between(on_ring, top, opt_.post_radius, opt_.materials.metal), moving);
+      attach(scene_.add_cylinder_between(top, Vector3d(0, 0, offset) - opt_.pin_overshoot * radial, opt_.pin_radius,
+                                         opt_.materials.metal),
+             moving);
+    }
+  }
+
+  RobossisModel model_;
+  RobossisXrayOptions opt_;
+  XrayScene scene_;
+  XrayShaft prox_, dist_;
+  Vector3d fracture_F_ = Vector3d::Zero();
+  std::vector<Attached> moving_;
+  std::array<std::size_t, 6> legs_{};
+  IkResult ik_{};
+  Pose pose_{};
+};
+
+/// One-shot scene for a pose (Python helper `robossis_xray_scene(model, X_FM)`).
+[[nodiscard]] inline XrayScene build_robossis_xray_scene(const RobossisModel& model, const Pose& X_FM,
+                                                         const RobossisXrayOptions& options = {}) {
+  RobossisXrayScene s(model, options);
+  s.set_pose(X_FM);
+  return s.scene();
+}
+
+}  // namespace robossis

@@ -1,0 +1,167 @@
+/// @file
+/// XrayScene: the solids an X-ray passes through, each a primitive of xray_primitives.hpp with a linear
+/// attenuation coefficient mu [1/m]. Overlapping primitives add their mu (Beer-Lambert over the sum),
+/// so a solid inside another carries its excess attenuation.
+/// Building a scene allocates; moving a primitive (set_pose) and rendering do not.
+/// Python: `XrayScene()`, `add_box(center, rotation, half_extents, mu)`, `add_ellipsoid(center, rotation,
+/// radii, mu)`, `add_cylinder(center, rotation, radius, half_length, mu)`, `add_capsule(...)`.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "robossis/core/check.hpp"
+#include "robossis/core/pose.hpp"
+#include "robossis/core/rotation.hpp"
+#include "robossis/imaging/xray_primitives.hpp"
+
+namespace robossis {
+
+enum class XrayShape : std::uint8_t { kBox, kEllipsoid, kCylinder, kCapsule };
+
+[[nodiscard]] inline const char* to_string(XrayShape s) noexcept {
+  switch (s) {
+    case XrayShape::kBox: return "box";
+    case XrayShape::kEllipsoid: return "ellipsoid";
+    case XrayShape::kCylinder: return "cylinder";
+    case XrayShape::kCapsule: return "capsule";
+  }
+  return "unknown";
+}
+
+/// One solid. `size`: box half extents; ellipsoid radii; cylinder and capsule (radius, radius, half_length).
+struct XrayPrimitive {
+  XrayShape shape = XrayShape::kBox;
+  Vector3d center = Vector3d::Zero();
+  Matrix3d rotation = Matrix3d::Identity();
+  Vector3d size = Vector3d::Constant(0.01);
+  double mu = 0;  ///< [1/m]
+
+  /// Half extents of the bounding box in the local frame [m].
+  [[nodiscard]] Vector3d bounding_half_extents() const noexcept {
+    return shape == XrayShape::kCapsule ? Vector3d(size.x(), size.y(), size.z() + size.x()) : size;
+  }
+  /// Exact chord length [m] of a ray through this primitive.
+  [[nodiscard]] double chord(const Ray& ray) const noexcept {
+    switch (shape) {
+      case XrayShape::kBox: return chord_length(XrayBox{center, rotation, size}, ray);
+      case XrayShape::kEllipsoid: return chord_length(XrayEllipsoid{center, rotation, size}, ray);
+      case XrayShape::kCylinder: return chord_length(XrayCylinder{center, rotation, size.x(), size.z()}, ray);
+      case XrayShape::kCapsule: return chord_length(XrayCapsule{center, rotation, size.x(), size.z()}, ray);
+    }
+    return 0;
+  }
+};
+
+/// Rotation whose z column is the unit vector `axis` (any x, y completing a right-handed frame).
+[[nodiscard]] inline Matrix3d rotation_with_z_axis(const Vector3d& axis) noexcept {
+  return Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), axis).toRotationMatrix();
+}
+
+class XrayScene {
+ public:
+  XrayScene() = default;
+
+  /// Each add_* validates (finite centre, rotation matrix, sizes finite > 0, mu finite >= 0; throws
+  /// InvalidArgument naming the value) and returns the primitive's index.
+  std::size_t add_box(const Vector3d& center, const Matrix3d& rotation, const Vector3d& half_extents, double mu) {
+    return add({XrayShape::kBox, center, rotation, half_extents, mu});
+  }
+  std::size_t add_ellipsoid(const Vector3d& center, const Matrix3d& rotation, const Vector3d& radii, double mu) {
+    return add({XrayShape::kEllipsoid, center, rotation, radii, mu});
+  }
+  /// Cylinder with axis rotation.col(2), flat caps at +-half_length.
+  std::size_t add_cylinder(const Vector3d& center, const Matrix3d& rotation, double radius, double half_length,
+                           double mu) {
+    return add({XrayShape::kCylinder, center, rotation, Vector3d(radius, radius, half_length), mu});
+  }
+  /// Capsule: points within `radius` of the segment center +- half_length rotation.col(2).
+  std::size_t add_capsule(const Vector3d& center, const Matrix3d& rotation, double radius, double half_length,
+                          double mu) {
+    return add({XrayShape::kCapsule, center, rotation, Vector3d(radius, radius, half_length), mu});
+  }
+  /// Cylinder or capsule between two points (a rod); the points must differ by more than 1e-9 m.
+  std::size_t add_cylinder_between(const Vector3d& p0, const Vector3d& p1, double radius, double mu) {
+    return add_between(XrayShape::kCylinder, p0, p1, radius, mu);
+  }
+  std::size_t add_capsule_between(const Vector3d& p0, const Vector3d& p1, double radius, double mu) {
+    return add_between(XrayShape::kCapsule, p0, p1, radius, mu);
+  }
+  /// Append a primitive (validated as above).
+  std::size_t add(const XrayPrimitive& p) {
+    validate(p, "primitive " + std::to_string(prims_.size()) + " (" + to_string(p.shape) + ")");
+    if (p.shape == XrayShape::kCapsule) {
+      ROBOSSIS_THROW_UNLESS(p.size.z() >= 0, "capsule half_length = " << p.size.z() << " m; expected >= 0");
+    }
+    prims_.push_back(p);
+    return prims_.size() - 1;
+  }
+
+  /// Move primitive `index` (validated; throws InvalidArgument for a bad index or pose).
+  void set_pose(std::size_t index, const Vector3d& center, const Matrix3d& rotation) {
+    check_index(index);
+    ROBOSSIS_THROW_UNLESS(center.allFinite(), "primitive " << index << " center = [" << center.transpose()
+                                                           << "]; expected finite values in m");
+    if (!is_rotation(rotation, 1e-6)) validate_rotation(rotation, "primitive " + std::to_string(index) + " rotation", 1e-6);
+    prims_[index].center = center;
+    prims_[index].rotation = rotation;
+  }
+  /// Change a primitive's mu (finite >= 0; 0 hides it).
+  void set_mu(std::size_t index, double mu) {
+    check_index(index);
+    ROBOSSIS_THROW_UNLESS(std::isfinite(mu) && mu >= 0, "primitive " << index << " mu = " << mu
+                                                                     << " 1/m; expected finite >= 0");
+    prims_[index].mu = mu;
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return prims_.size(); }
+  [[nodiscard]] bool empty() const noexcept { return prims_.empty(); }
+  [[nodiscard]] const XrayPrimitive& primitive(std::size_t i) const {
+    check_index(i);
+    return prims_[i];
+  }
+  [[nodiscard]] const std::vector<XrayPrimitive>& primitives() const noexcept { return prims_; }
+  void clear() noexcept { prims_.clear(); }
+  void reserve(std::size_t n) { prims_.reserve(n); }
+
+  /// Optical depth sum_i mu_i l_i along a ray (the reference the renderer is tested against).
+  [[nodiscard]] double optical_depth(const Ray& ray) const noexcept {
+    double s = 0;
+    for (const auto& p : prims_)
+      if (p.mu > 0) s += p.mu * p.chord(ray);
+    return s;
+  }
+
+ private:
+  void check_index(std::size_t i) const {
+    ROBOSSIS_THROW_UNLESS(i < prims_.size(), "primitive index " << i << "; expected < " << prims_.size());
+  }
+  static void validate(const XrayPrimitive& p, const std::string& what) {
+    ROBOSSIS_THROW_UNLESS(p.center.allFinite(), what << " center = [" << p.center.transpose()
+                                                     << "]; expected finite values in m");
+    validate_rotation(p.rotation, what + " rotation", 1e-6);
+    const bool capsule = p.shape == XrayShape::kCapsule;
+    ROBOSSIS_THROW_UNLESS(p.size.allFinite() && p.size.x() > 0 && p.size.y() > 0 && (capsule || p.size.z() > 0),
+                          what << " size = [" << p.size.transpose()
+                               << "] m; expected finite values > 0 (half extents, radii or radius/half_length)");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(p.mu) && p.mu >= 0, what << " mu = " << p.mu << " 1/m; expected finite >= 0");
+  }
+  std::size_t add_between(XrayShape shape, const Vector3d& p0, const Vector3d& p1, double radius, double mu) {
+    ROBOSSIS_THROW_UNLESS(p0.allFinite() && p1.allFinite(), "rod end points [" << p0.transpose() << "], ["
+                                                                               << p1.transpose()
+                                                                               << "]; expected finite values in m");
+    const Vector3d a = p1 - p0;
+    const double len = a.norm();
+    ROBOSSIS_THROW_UNLESS(len > 1e-9, "rod end points coincide (|p1 - p0| = " << len << " m); expected > 1e-9 m");
+    return add({shape, 0.5 * (p0 + p1), rotation_with_z_axis(a / len), Vector3d(radius, radius, 0.5 * len), mu});
+  }
+
+  std::vector<XrayPrimitive> prims_;
+};
+
+}  // namespace robossis

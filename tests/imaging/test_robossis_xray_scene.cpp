@@ -1,0 +1,110 @@
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "robossis/imaging/fluoroscopy_views.hpp"
+#include "robossis/imaging/robossis_xray_scene.hpp"
+#include "robossis/robot/ik.hpp"
+
+namespace {
+using robossis::Pose;
+using robossis::Vector3d;
+
+TEST(RobossisXrayScene, DefaultModelGeometry) {
+  const auto model = robossis::make_robossis_model<double>();
+  const robossis::RobossisXrayScene s(model);
+  // Shafts from the contact boxes: proximal z in [-0.05, 0.15] (fracture at 0.15), distal z_M in
+  // [-0.095, 0.055] (fracture at -0.095, i.e. 0.155 in {F} at home).
+  EXPECT_NEAR((s.proximal_shaft().fracture_end - Vector3d(0, 0, 0.15)).norm(), 0, 1e-12);
+  EXPECT_NEAR((s.proximal_shaft().far_end - Vector3d(0, 0, -0.05)).norm(), 0, 1e-12);
+  EXPECT_NEAR((s.distal_shaft().fracture_end - Vector3d(0, 0, -0.095)).norm(), 0, 1e-12);
+  EXPECT_NEAR(s.proximal_shaft().radius, 0.014, 1e-15);
+  EXPECT_NEAR((s.fracture_site() - Vector3d(0, 0, 0.1525)).norm(), 0, 1e-12);
+  EXPECT_EQ(s.ik_status(), robossis::IkStatus::kOk);
+  EXPECT_GT(s.scene().size(), 30u);
+}
+
+TEST(RobossisXrayScene, DistalPartsAndLegsFollowThePose) {
+  const auto model = robossis::make_robossis_model<double>();
+  robossis::RobossisXrayScene s(model);
+  const robossis::XrayScene before = s.scene();
+  Pose X = model.home();
+  X.position += Vector3d(0.004, -0.003, 0.006);
+  X.rotation = Eigen::AngleAxisd(0.08, Vector3d(1, 0.5, 0).normalized()).toRotationMatrix();
+  s.set_pose(X);
+  const robossis::XrayScene& after = s.scene();
+  const Pose home_inv = model.home().inverse();
+  int moved = 0, fixed = 0, legs = 0;
+  const auto ikr = robossis::ik(model, X);
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    const auto& a = before.primitive(k);
+    const auto& b = after.primitive(k);
+    if ((a.center - b.center).norm() < 1e-15 && (a.rotation - b.rotation).norm() < 1e-15) {
+      ++fixed;
+      continue;
+    }
+    // Either a rigidly attached distal part (b = X * X_home^-1 * a) or a leg along u_i.
+    const Vector3d expect = X.transform_point(home_inv.transform_point(a.center));
+    if ((b.center - expect).norm() < 1e-12) {
+      ++moved;
+      EXPECT_NEAR((b.rotation - X.rotation * a.rotation).norm(), 0, 1e-12);
+    } else {
+      bool is_leg = false;
+      for (int i = 0; i < 3; ++i) {
+        const Vector3d u = ikr.leg_direction(i);
+        const Vector3d A = model.legs[static_cast<std::size_t>(i)].base_anchor;
+        if ((b.rotation.col(2) - u).norm() < 1e-9 && (b.center - A).cross(u).norm() < 1e-9) is_leg = true;
+      }
+      EXPECT_TRUE(is_leg) << "primitive " << k;
+      ++legs;
+    }
+  }
+  EXPECT_EQ(legs, 6);
+  EXPECT_GE(moved, 4 + 12 + 4);  // 4 bone shapes, the ring's 12 segments, 2 posts + 2 pins
+  EXPECT_GE(fixed, 1 + 5 + 12 + 4);
+  EXPECT_THROW(s.set_pose(Pose{Vector3d(NAN, 0, 0), Eigen::Matrix3d::Identity()}), robossis::InvalidArgument);
+}
+
+TEST(RobossisXrayScene, ImageShowsBoneDarkerThanThighAndMatchesReference) {
+  const auto model = robossis::make_robossis_model<double>();
+  const robossis::RobossisXrayScene s(model);
+  robossis::CArm c = s.make_carm(robossis::CArmView::kLateral, 128);
+  const auto img = robossis::render_fluoroscopy(s.scene(), c);
+  // A shaft point and a thigh-only point (lateral view: beam along -x, so offset along y).
+  const auto bone = c.project(Vector3d(0, 0, 0.12));
+  const auto thigh = c.project(Vector3d(0, 0.05, 0.12));
+  const auto px = [&](const robossis::Projection& p) { return img(static_cast<int>(p.v), static_cast<int>(p.u)); };
+  EXPECT_LT(px(bone), px(thigh));
+  EXPECT_LT(px(thigh), 1.0f);
+  for (int i = 0; i < 128; i += 9)
+    for (int j = 0; j < 128; j += 7)
+      ASSERT_NEAR(-std::log(static_cast<double>(img(i, j))), s.scene().optical_depth(c.pixel_ray(j + 0.5, i + 0.5)),
+                  1e-5 * (1 + std::abs(std::log(static_cast<double>(img(i, j))))));
+  // The thigh alone (160 mm) transmits about 0.9 (the paper's opacity 0.1).
+  const auto edge = c.project(Vector3d(0, 0.06, 0.12));
+  (void)edge;
+  robossis::XrayScene thigh_only;
+  const auto& t = s.scene().primitive(0);
+  thigh_only.add(t);
+  robossis::CArm ap = s.make_carm(robossis::CArmView::kAp, 129);
+  const auto timg = robossis::render_fluoroscopy(thigh_only, ap);
+  EXPECT_NEAR(timg(64, 64), 0.9, 0.005);
+}
+
+TEST(RobossisXrayScene, WritesViews) {
+  const auto model = robossis::make_robossis_model<double>();
+  const auto dir = std::filesystem::temp_directory_path() / "robossis_test_views";
+  const auto files = robossis::write_fluoroscopy_views(model, model.home(), dir.string(), "home", {}, 64);
+  const auto ap = robossis::read_png(files.ap);
+  const auto lat = robossis::read_png(files.lateral);
+  EXPECT_EQ(ap.rows, 64u);
+  EXPECT_EQ(lat.cols, 64u);
+  EXPECT_GT(files.render_seconds, 0.0);
+  EXPECT_NE(ap.samples, lat.samples);
+  EXPECT_THROW(robossis::write_fluoroscopy_views(model, model.home(), dir.string(), "a/b"), robossis::InvalidArgument);
+}
+
+}  // namespace
