@@ -55,6 +55,7 @@ int run() {
                        Eigen::AngleAxisd(malrotation, Vector3d::UnitZ()).toRotationMatrix() * robot.home_rotation};
   HapticLoop loop(robot, device, mapper, config);
   loop.start();
+  const RenderedImpedance imp = rendered_impedance(config, mapper, device.capabilities(), 1000.0);
 
   const double dt = 1e-3;
   const auto ticks = static_cast<std::size_t>(std::ceil((path->duration() + 0.5) / dt));
@@ -84,6 +85,8 @@ int run() {
 
   std::printf("robossis fracture-reduction session (simulated sigma.7, %s mapper, scale %.2f, k = %.0f N/m, c = %.0f N s/m)\n",
               to_string(mapper.mode()), scale, config.penalty.stiffness, config.penalty.damping);
+  std::printf("  rendered at the hand  %.0f N/m, %.1f N s/m (limits %.0f N/m, %.1f N s/m: %s)\n", imp.stiffness,
+              imp.damping, imp.stiffness_limit, imp.damping_limit, imp.ok() ? "ok" : "TOO STIFF");
   std::printf("  ticks                 %zu at %.0f Hz (%.3f s simulated, %.3f s wall)\n", sum.ticks, 1.0 / dt,
               sum.duration, wall);
   std::printf("  tracking error        max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (robot vs scaled device motion)\n",
@@ -105,6 +108,7 @@ int run() {
     std::fprintf(stderr, "session_demo: FAILED: %s\n", why);
     ok = false;
   };
+  if (!imp.ok()) fail("rendered impedance above the device limits");
   if (sum.contact_time <= 0.0) fail("the fragments never came into contact");
   if (!(sum.max_penetration < 0.010)) fail("penetration above 10 mm");
   if (!(sum.peak_device_force > 0.1) || !std::isfinite(sum.peak_device_force)) fail("no force reached the hand");

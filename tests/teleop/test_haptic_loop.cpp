@@ -255,3 +255,56 @@ TEST(SessionRecorder, WritesOneRowPerTickAndDropsWhenFull) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace robossis;
+
+TEST(HapticLoop, ForceRisesAfterStartAndAfterRecovery) {
+  HapticLoopConfig c;
+  c.drive.mode = DriveMode::kIdeal;
+  c.force_rise_time = 0.5;
+  TeleopMapper m(1.0, 10.0, 0.5);
+  m.set_registration(robossis::test::test_registration());
+  robossis::test::LoopSetup L(robossis::test::push_script(0.03, 0.05), m, c);  // into contact at once
+  const HapticSnapshot& s = L.run(100);
+  EXPECT_NEAR(s.force_ramp, 0.2, 1e-9);
+  EXPECT_LT((s.command.force_D - 0.2 * s.force_D_request).norm(), 1e-12);
+  L.run(500);
+  EXPECT_EQ(L.loop->snapshot().force_ramp, 1.0);
+  L.device->inject_fault(SimulatedFault::kFreeze);
+  L.run(5);
+  EXPECT_EQ(L.loop->snapshot().force_ramp, 0.0);
+  L.device->clear_fault();
+  L.run(51);  // re-anchor tick + 50 ms
+  EXPECT_NEAR(L.loop->snapshot().force_ramp, 0.1, 1e-9);
+}
+
+TEST(TeleopMapper, JumpThresholdRejectsDiscontinuities) {
+  TeleopMapper m(1.0, 1.0);
+  m.set_jump_threshold(2.0);  // 2 mm per ms
+  m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  MapperOutput o = m.step(Vector3d(0.01, 0, 0), Matrix3d::Identity(), 1e-3);  // 10 m/s: a jump
+  EXPECT_EQ(o.status, MapperStatus::kJumpRejected);
+  EXPECT_EQ(o.robot_position, Vector3d(0, 0, 0.25));
+  o = m.step(Vector3d(0.0105, 0, 0), Matrix3d::Identity(), 1e-3);  // resumes from the new anchor
+  EXPECT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_position - Vector3d(0.0005, 0, 0.25)).norm(), 1e-15);
+  EXPECT_THROW(m.set_jump_threshold(0.0), InvalidArgument);
+}
+
+TEST(HapticLoop, RenderedImpedanceAgainstTheDeviceLimits) {
+  HapticLoopConfig c;  // k = 1000 N/m, c = 10 N s/m
+  TeleopMapper m(1.0, 1.0, 0.5);
+  const DeviceCapabilities caps;  // sigma.7: 4000 N/m and 30 N s/m at 4 kHz
+  const RenderedImpedance r = rendered_impedance(c, m, caps, 1000.0);
+  EXPECT_DOUBLE_EQ(r.stiffness, 500.0);
+  EXPECT_DOUBLE_EQ(r.damping, 5.0);
+  EXPECT_DOUBLE_EQ(r.stiffness_limit, 500.0);  // 0.5 x 4000 x (1000 / 4000)
+  EXPECT_TRUE(r.ok());
+  c.penalty.stiffness = 2000.0;
+  EXPECT_FALSE(rendered_impedance(c, m, caps, 1000.0).ok());
+  EXPECT_TRUE(rendered_impedance(c, m, caps, 4000.0).ok());
+}
+
+}  // namespace

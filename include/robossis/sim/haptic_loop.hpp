@@ -6,7 +6,7 @@
 /// kept, with a status) -> write, with an expiry. HapticLoop::tick() is noexcept and allocates nothing
 /// (buffers are made in the constructor); every quantity of the cycle is in the HapticSnapshot.
 ///
-/// Safety behaviour (each tick, before anything moves):
+/// Safety behaviour (each tick, before anything moves; also a force rise after start and recoveries):
 /// - the device read fails or reports a fault, the sequence number did not advance (stale), or the data is
 ///   non-finite / not a rotation: the force written is zero in that same tick, the robot target holds
 ///   (the drives settle on the last target) and the mapper is re-anchored when good data returns (no jump);
@@ -67,6 +67,9 @@ struct HapticLoopConfig {
   double force_gain = 1.0;                ///< device force = gain * R_FD^T F_F
   double torque_gain = 0.0;               ///< device torque = gain * R_FD^T tau_F (0: force only, as the paper)
   double command_lifetime = 0.005;        ///< [s] expiry = sample time + lifetime
+  /// [s] the force rises linearly from 0 over this time after start() and after every recovery from bad
+  /// data (CHAI3D's force rise; no force step into the hand). 0: off.
+  double force_rise_time = 0.1;
   int clutch_button = 0;                  ///< button that engages the clutch; -1: none
   bool start_pose_is_home = true;         ///< robot starts at the model's home pose, else at `start_pose`
   Pose start_pose{};
@@ -78,9 +81,31 @@ struct HapticLoopConfig {
     ROBOSSIS_THROW_UNLESS(std::isfinite(torque_gain) && torque_gain >= 0, "torque_gain = " << torque_gain << "; expected >= 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(command_lifetime) && command_lifetime > 0,
                           "command_lifetime = " << command_lifetime << " s; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(force_rise_time) && force_rise_time >= 0,
+                          "force_rise_time = " << force_rise_time << " s; expected >= 0");
     ROBOSSIS_THROW_UNLESS(clutch_button >= -1 && clutch_button < 32, "clutch_button = " << clutch_button << "; expected -1..31");
   }
 };
+
+/// The impedance the hand feels from the penalty law through the motion scale and the force gain,
+/// k_dev = g s k and c_dev = g s c (anchors.md 3.4), against half the device's limits (CHAI3D's margin),
+/// the limits scaled to the loop rate (a stiffness limit quoted at rated_rate_hz scales with the rate).
+struct RenderedImpedance {
+  double stiffness = 0.0, damping = 0.0;          ///< [N/m], [N*s/m] at the hand
+  double stiffness_limit = 0.0, damping_limit = 0.0;  ///< 0.5 x device limits at the loop rate
+  [[nodiscard]] bool ok() const noexcept { return stiffness <= stiffness_limit && damping <= damping_limit; }
+};
+
+[[nodiscard]] inline RenderedImpedance rendered_impedance(const HapticLoopConfig& c, const TeleopMapper& m,
+                                                          const DeviceCapabilities& caps, double rate_hz = 1000.0) noexcept {
+  RenderedImpedance r;
+  r.stiffness = c.force_gain * m.scale() * c.penalty.stiffness;
+  r.damping = c.force_gain * m.scale() * c.penalty.damping;
+  const double f = caps.rated_rate_hz > 0 ? std::min(1.0, rate_hz / caps.rated_rate_hz) : 1.0;
+  r.stiffness_limit = 0.5 * caps.max_linear_stiffness * f;
+  r.damping_limit = 0.5 * caps.max_linear_damping;
+  return r;
+}
 
 inline constexpr int kSnapshotMaxPairs = 8;
 
@@ -103,6 +128,7 @@ struct LoopCounters {
   std::uint64_t stale = 0, non_finite = 0, device_errors = 0, fk_failures = 0;
   std::uint64_t force_saturated = 0, torque_saturated = 0;
   std::uint64_t contact = 0;          ///< ticks with at least one pair in contact
+  std::uint64_t jumps = 0;            ///< device jumps rejected by the mapper
 };
 
 /// Everything one tick computed (trivially copyable Eigen fixed-size members only).
@@ -140,6 +166,7 @@ struct HapticSnapshot {
   Vector3d force_D_request = Vector3d::Zero(), torque_D_request = Vector3d::Zero();  ///< before saturation
   DeviceCommand command{};             ///< what was written (saturated)
   bool force_saturated = false, torque_saturated = false;
+  double force_ramp = 1.0;             ///< factor of the force rise (1 once risen)
   DeviceResult write_result = DeviceResult::kNotOpen;
   LoopCounters counters{};
 };
@@ -188,6 +215,7 @@ class HapticLoop {
     last_sequence_ = r.sequence;
     last_time_ = r.time;
     time_ = 0.0;
+    good_since_ = 0.0;
     reanchor_ = false;
     started_ = true;
     write_zero(r.time);
@@ -244,6 +272,7 @@ class HapticLoop {
       if (reanchor_) {
         mapper_.reanchor(r.X_DH.position, r.X_DH.rotation);
         reanchor_ = false;
+        good_since_ = time_;
         s.mapper = MapperOutput{};
         s.mapper.robot_position = mapper_.robot_position();
         s.mapper.robot_rotation = mapper_.robot_rotation();
@@ -257,6 +286,7 @@ class HapticLoop {
       if (s.mapper.linear_capped) ++counters_.linear_capped;
       if (s.mapper.angular_capped) ++counters_.angular_capped;
       if (s.mapper.linear_capped || s.mapper.angular_capped) ++counters_.capped;
+      if (s.mapper.status == MapperStatus::kJumpRejected) ++counters_.jumps;
       if (s.mapper.guarded()) {
         ++counters_.guard;
         ++counters_.ik_refusals;
@@ -330,9 +360,13 @@ class HapticLoop {
         s.force_saturated = saturate(c.force_D, max_force_);
         s.torque_saturated = saturate(c.torque_D, max_torque_);
       }
+      s.force_ramp = config_.force_rise_time > 0 ? std::min(1.0, (time_ - good_since_) / config_.force_rise_time) : 1.0;
+      c.force_D *= s.force_ramp;
+      c.torque_D *= s.force_ramp;
       c.expiry = r.time + config_.command_lifetime;
     } else {
       c.expiry = s.reading.time;  // zero force; expires at once
+      s.force_ramp = 0.0;
     }
     if (s.force_saturated) ++counters_.force_saturated;
     if (s.torque_saturated) ++counters_.torque_saturated;
@@ -383,7 +417,7 @@ class HapticLoop {
   LoopCounters counters_{};
   double max_force_ = 0.0, max_torque_ = 0.0;
   std::uint64_t last_sequence_ = 0;
-  double last_time_ = 0.0, time_ = 0.0;
+  double last_time_ = 0.0, time_ = 0.0, good_since_ = 0.0;
   bool reanchor_ = false, started_ = false;
 };
 

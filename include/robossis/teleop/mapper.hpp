@@ -31,6 +31,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -68,6 +69,7 @@ enum class MapperStatus : std::uint8_t {
   kInvalidInput,   ///< device pose (or twist) non-finite or not a rotation: refused, target held
   kGuardHeld,      ///< the target was unreachable (IK): the last reachable target is held
   kGuardBoundary,  ///< the target was unreachable: moved to the reachable boundary along the increment
+  kJumpRejected,   ///< the device moved faster than the jump threshold (a tracking jump): re-anchored, held
 };
 
 [[nodiscard]] inline const char* to_string(MapperStatus s) noexcept {
@@ -79,6 +81,7 @@ enum class MapperStatus : std::uint8_t {
     case MapperStatus::kInvalidInput: return "invalid device input";
     case MapperStatus::kGuardHeld: return "unreachable: held";
     case MapperStatus::kGuardBoundary: return "unreachable: boundary";
+    case MapperStatus::kJumpRejected: return "device jump rejected";
   }
   return "?";
 }
@@ -171,6 +174,14 @@ class TeleopMapper {
     R_FD_ = R_FD;
     if (reset_) reanchor(prev_device_position_, prev_device_rotation_);  // paper mode keeps registered rpy
   }
+  /// Reject band (anchors.md 3.8): a device increment faster than `speed` [m/s, device side] is taken as a
+  /// discontinuity (tracking jump, resume after a dropout): the robot holds and the mapper re-anchors
+  /// (kJumpRejected). Default +inf (off).
+  void set_jump_threshold(double speed) {
+    ROBOSSIS_THROW_UNLESS(speed > 0 && !std::isnan(speed), "jump threshold = " << speed << " m/s; expected > 0 (inf: off)");
+    jump_speed_ = speed;
+  }
+  [[nodiscard]] double jump_threshold() const noexcept { return jump_speed_; }
   /// Bit mask of AxisLock values (components in {F}).
   void set_locks(std::uint8_t mask) noexcept { locks_ = static_cast<std::uint8_t>(mask & 0x3F); }
   /// Workspace guard with the robot's IK (the model is copied). kOff disables it.
@@ -287,6 +298,11 @@ class TeleopMapper {
       out.status = MapperStatus::kClutched;
       return out;
     }
+    if ((p - prev_device_position_).norm() > jump_speed_ * dt) {
+      reanchor(p, R);
+      out.status = MapperStatus::kJumpRejected;
+      return out;
+    }
     Vector3d dp = scale_ * (R_FD_ * (p - prev_device_position_));
     Vector3d dang;
     Vector3d device_rpy = Vector3d::Zero();
@@ -359,6 +375,7 @@ class TeleopMapper {
   }
 
   double max_v_ = 0.0, max_w_ = 0.0, scale_ = 1.0, rotation_scale_ = 1.0;
+  double jump_speed_ = std::numeric_limits<double>::infinity();
   MapperMode mode_ = MapperMode::kSo3;
   Matrix3d R_FD_ = Matrix3d::Identity();
   std::uint8_t locks_ = kLockNone;
