@@ -167,3 +167,20 @@ inline py::array_t<double> to_numpy(const Eigen::Matrix<double, N, 1>& v) {
 }
 
 }  // namespace robossis::python
+
+namespace robossis::python {
+
+/// A filesystem path argument (str or os.PathLike) as a string; anything else raises ValueError.
+inline std::string path_string(const py::handle& obj, const char* name) {
+  if (py::isinstance<py::str>(obj)) return obj.cast<std::string>();
+  py::object os = py::module_::import("os");
+  if (py::isinstance(obj, os.attr("PathLike"))) {
+    py::object s = os.attr("fspath")(obj);
+    if (py::isinstance<py::str>(s)) return s.cast<std::string>();
+  }
+  ROBOSSIS_THROW_UNLESS(false, name << ": expected a str or os.PathLike file path, got "
+                                    << py::str(py::type::of(obj)).cast<std::string>());
+  return {};
+}
+
+}  // namespace robossis::python

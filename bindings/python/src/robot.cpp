@@ -38,9 +38,7 @@ py::array_t<double> range_array(const RobossisModel& m, JointRange Leg::*member)
 
 std::string path_arg(const py::object& path) {
   if (path.is_none()) return default_robossis_urdf_path();
-  py::object s = py::module_::import("os").attr("fspath")(path);
-  ROBOSSIS_THROW_UNLESS(py::isinstance<py::str>(s), "path: expected a str or os.PathLike naming a URDF file");
-  return s.cast<std::string>();
+  return path_string(path, "path");
 }
 
 }  // namespace

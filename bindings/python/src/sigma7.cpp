@@ -12,9 +12,7 @@ namespace {
 
 std::string path_arg(const py::object& path) {
   if (path.is_none()) return default_sigma7_urdf_path();
-  py::object s = py::module_::import("os").attr("fspath")(path);
-  ROBOSSIS_THROW_UNLESS(py::isinstance<py::str>(s), "path: expected a str or os.PathLike naming a URDF file");
-  return s.cast<std::string>();
+  return path_string(path, "path");
 }
 
 std::string hand(Handedness h) { return to_string(h); }

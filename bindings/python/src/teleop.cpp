@@ -295,7 +295,7 @@ void bind_teleop(py::module_& m) {
   py::class_<CsvReplayScript, DeviceScript, std::shared_ptr<CsvReplayScript>>(
       m, "CsvReplayScript", "Replay of a recorded session CSV (columns time, dev_x..dev_z, dev_qw..dev_qz, gripper, buttons).")
       .def(py::init([](const py::object& path) {
-             const std::string p = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+             const std::string p = path_string(path, "path");
              set_last_path(p);
              auto s = std::make_shared<CsvReplayScript>(p);
              set_last_path("");
@@ -445,7 +445,7 @@ void bind_teleop(py::module_& m) {
            },
            "dict column name -> numpy (N,) float64 (same names and values as the CSV; positions [m], angles [rad], forces [N]).")
       .def("write_csv", [](const SessionRecorder& r, const py::object& path) {
-             const std::string p = py::module_::import("os").attr("fspath")(path).cast<std::string>();
+             const std::string p = path_string(path, "path");
              r.write_csv(p);
            }, "path"_a, "Write the CSV (header + one row per tick).")
       .def("summary", [](const SessionRecorder& r) {

@@ -1,0 +1,129 @@
+import numpy as np
+import pytest
+
+import robossis as rb
+
+
+class ScriptedPythonDevice(rb.HapticDevice):
+    """A device implemented in Python: follows a straight line in {D} and records every command."""
+
+    def __init__(self, velocity=(0.0, 0.0, -0.01), fail_at=None, period=0.001):
+        super().__init__()
+        self.n = 0
+        self.velocity = np.asarray(velocity, dtype=float)
+        self.fail_at = fail_at
+        self.period = period
+        self.commands = []
+
+    def capabilities(self):
+        c = rb.DeviceCapabilities()
+        c.name = "python-line"
+        c.max_force = 5.0
+        return c
+
+    def read(self):
+        self.n += 1
+        if self.fail_at is not None and self.n == self.fail_at:
+            raise RuntimeError("sensor unplugged")
+        t = self.n * self.period
+        return rb.DeviceReading(sequence=self.n, time=t, position=self.velocity * t, rotation=np.eye(3),
+                                linear_velocity=self.velocity)
+
+    def write(self, command):
+        self.commands.append(command.force.copy())
+        return rb.DeviceResult.OK
+
+
+def test_null_device():
+    d = rb.NullDevice()
+    assert d.read() == rb.DeviceResult.NOT_OPEN
+    assert d.open() == rb.DeviceResult.OK
+    r = d.read()
+    assert isinstance(r, rb.DeviceReading) and r.sequence == 1
+    np.testing.assert_array_equal(r.position, 0)
+    out = rb.poll_device(d, 4)
+    np.testing.assert_array_equal(out["sequences"], [2, 3, 4, 5])
+    assert np.all(out["read_results"] == int(rb.DeviceResult.OK))
+
+
+def test_cpp_polls_python_device_and_maps_exceptions_to_fault():
+    d = ScriptedPythonDevice(fail_at=3)
+    assert d.open() == rb.DeviceResult.OK and d.state() == rb.DeviceState.DISABLED
+    out = rb.poll_device(d, 5, rb.DeviceCommand(force=[1, 2, 3]))
+    np.testing.assert_array_equal(out["read_results"], [0, 0, int(rb.DeviceResult.FAULT), 0, 0])
+    np.testing.assert_array_equal(out["sequences"], [1, 2, 0, 4, 5])
+    np.testing.assert_allclose(out["positions"][1], d.velocity * 0.002)
+    assert len(d.commands) == 5 and np.all(np.array(d.commands) == [1, 2, 3])
+    assert d.state() == rb.DeviceState.FAULT and d.fault_reason() == rb.FaultReason.OTHER
+    assert "sensor unplugged" in d.fault_message()
+    assert d.enable_forces(True) == rb.DeviceResult.OK and d.fault_reason() == rb.FaultReason.NONE
+
+
+def test_wrong_return_type_is_a_fault_not_a_crash():
+    class Bad(rb.HapticDevice):
+        def read(self):
+            return 42
+
+        def write(self, command):
+            return "nope"
+
+    d = Bad()
+    d.open()
+    out = rb.poll_device(d, 2)
+    assert np.all(out["read_results"] == int(rb.DeviceResult.FAULT))
+    assert np.all(out["write_results"] == int(rb.DeviceResult.FAULT))
+    assert "expected" in d.fault_message()
+
+
+def test_python_device_drives_the_cpp_loop(robot):
+    # The hand moves the distal fragment toward the proximal one (-z at 10 mm/s); the C++ loop reads the Python
+    # device, maps, drives the robot and writes forces back through write().
+    d = ScriptedPythonDevice(velocity=(0, 0, -0.01))
+    mapper = rb.TeleopMapper(0.05, 1.0, 1.0)
+    loop = rb.HapticLoop(robot, d, mapper, drive="ideal", stiffness=1000.0, damping=0.0)
+    loop.start()
+    rec = rb.SessionRecorder(2000)
+    last = loop.run(1000, 0.001, rec)
+    assert last.status == "ok" and last.counters["ticks"] == 1000
+    a = rec.arrays()
+    # Ideal drive: the achieved robot z follows the device z (scale 1, identity registration).
+    dz = a["dev_z"] - a["dev_z"][0]
+    np.testing.assert_allclose(a["rob_z"] - a["rob_z"][0], dz, atol=1e-9)
+    # After 7 mm the 5 mm gap closes: contact force on the distal fragment along +z, in the device too.
+    assert a["contacts"].max() >= 1
+    k = np.argmax(a["max_depth"])
+    assert a["fz"][k] > 0 and a["dev_fz"][k] > 0
+    assert len(d.commands) >= 1000
+    np.testing.assert_allclose(d.commands[-1], [a["dev_fx"][-1], a["dev_fy"][-1], a["dev_fz"][-1]], atol=1e-12)
+
+
+def test_loop_zero_force_when_python_device_faults(robot):
+    d = ScriptedPythonDevice(velocity=(0, 0, -0.01), fail_at=900)
+    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop.start()
+    loop.run(897, 0.001)
+    s = loop.tick(0.001)
+    assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0
+    s = loop.tick(0.001)  # read raises inside the C++ loop
+    assert s.status == "device error"
+    np.testing.assert_array_equal(s.command.force, 0)
+    assert d.state() == rb.DeviceState.FAULT
+
+
+def test_simulated_sigma7_faults(sigma7):
+    script = rb.LineScript(rb.Pose(), rb.Pose([0.01, 0, 0], np.eye(3)), 1.0)
+    d = rb.SimulatedSigma7(sigma7, script)
+    d.open()
+    d.enable_forces(True)
+    r1 = d.read()
+    j = sigma7.joints_from_state(r1.position, r1.rotation)
+    np.testing.assert_allclose(np.r_[r1.delta_joints, r1.wrist_joints], j.joints[:6], atol=1e-9)
+    d.inject_fault("freeze")
+    assert d.read().sequence == d.read().sequence
+    d.inject_fault("nan")
+    assert np.isnan(d.read().position).all()
+    d.inject_fault("disconnect")
+    assert d.read() == rb.DeviceResult.FAULT and d.fault_reason() == rb.FaultReason.DISCONNECTED
+    d.clear_fault()
+    assert d.enable_forces(True) == rb.DeviceResult.OK
+    assert isinstance(d.read(), rb.DeviceReading)

@@ -1,0 +1,104 @@
+import csv
+
+import numpy as np
+import pytest
+
+import robossis as rb
+from conftest import rodrigues
+
+
+def test_mapper_below_caps_follows_scaled_increments(rng):
+    m = rb.TeleopMapper(1.0, 10.0, scale=0.5)
+    P0 = np.array([0, 0, 0.25])
+    m.reset(np.zeros(3), np.eye(3), P0, np.eye(3))
+    p, R = np.zeros(3), np.eye(3)
+    Pr, Rr = P0.copy(), np.eye(3)
+    for _ in range(50):
+        dp = rng.uniform(-1e-4, 1e-4, size=3)
+        dR = rodrigues(rng.uniform(-1e-3, 1e-3, size=3))
+        p, R = p + dp, dR @ R
+        Pr, Rr = Pr + 0.5 * dp, dR @ Rr
+        out_p, out_R = m.step(p, R, 0.001)
+        np.testing.assert_allclose(out_p, Pr, atol=1e-12)
+        np.testing.assert_allclose(out_R, Rr, atol=1e-12)
+
+
+def test_mapper_cap_limits_speed():
+    m = rb.TeleopMapper(0.01, 1.0)
+    m.reset(np.zeros(3), np.eye(3), np.zeros(3), np.eye(3))
+    out = m.step_detailed([0.001, 0, 0], np.eye(3), 0.001)  # 1 m/s requested
+    assert out.linear_capped and out.status == "ok"
+    assert np.linalg.norm(out.linear_increment) / 0.001 == pytest.approx(0.01, abs=1e-12)
+
+
+def test_mapper_clutch_holds():
+    m = rb.TeleopMapper(1.0, 1.0)
+    m.reset(np.zeros(3), np.eye(3), np.zeros(3), np.eye(3))
+    m.set_clutch(True)
+    p, _ = m.step([0.0005, 0, 0], np.eye(3), 0.001)
+    np.testing.assert_array_equal(p, 0)
+    m.set_clutch(False)
+    p, _ = m.step([0.0006, 0, 0], np.eye(3), 0.001)  # no jump: only the increment after re-engaging
+    np.testing.assert_allclose(p, [0.0001, 0, 0], atol=1e-15)
+
+
+def run_session(robot, sigma7, seconds=None):
+    R_FD = rb.so3_exp([0, 0, np.pi / 2])
+    script = rb.fracture_reduction_script(femur_axis=R_FD.T @ [0, 0, 1], lateral_direction=R_FD.T @ [0, 1, 0],
+                                          derotation=0.14, lateral=-0.004)
+    dev = rb.SimulatedSigma7(sigma7, script)
+    mapper = rb.TeleopMapper(0.025, 0.3, 0.5)
+    mapper.set_registration(R_FD)
+    mapper.set_workspace_guard(robot, "boundary")
+    start = rb.Pose(robot.home_position + [0, 0.002, 0], rb.so3_exp([0, 0, -0.14]))
+    loop = rb.HapticLoop(robot, dev, mapper, start_pose=start)
+    loop.start()
+    n = int((seconds or script.duration + 0.5) / 0.001)
+    rec = rb.SessionRecorder(n)
+    loop.run(n, 0.001, rec)
+    return rec, loop
+
+
+def test_recording_arrays_agree_with_csv(robot, sigma7, out_dir):
+    rec, loop = run_session(robot, sigma7)
+    path = out_dir / "pytest_session.csv"
+    rec.write_csv(path)
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], np.array(rows[1:], dtype=float)
+    assert header == rb.SessionRecorder.columns
+    a = rec.arrays()
+    assert body.shape == (len(rec), len(header))
+    for j, name in enumerate(header):
+        # The CSV prints 6-12 significant digits; compare at that precision.
+        np.testing.assert_allclose(body[:, j], a[name], rtol=6e-6, atol=1e-8, err_msg=name)
+    np.testing.assert_array_equal(rec.array(), np.column_stack([a[c] for c in header]))
+    s = rec.summary()
+    assert s["ticks"] == len(rec) and s["contact_time"] > 0 and s["max_penetration"] < 0.01
+    assert s["peak_force"] == pytest.approx(np.max(np.linalg.norm(np.column_stack([a["fx"], a["fy"], a["fz"]]), axis=1)), rel=1e-9)
+    e = rec.tracking_error()
+    err = a["err_trans"] * 1e3
+    assert e["max_translation_mm"] == pytest.approx(err.max(), rel=1e-9)
+    assert e["rms_translation_mm"] == pytest.approx(np.sqrt(np.mean(err ** 2)), rel=1e-9)
+    # The replay script reads the recorded device motion back.
+    replay = rb.CsvReplayScript(path)
+    assert len(replay) == len(rec)
+    p, R, g, b = replay.sample(a["time"][100] - a["time"][0])
+    np.testing.assert_allclose(p, [a["dev_x"][100], a["dev_y"][100], a["dev_z"][100]], atol=1e-8)
+
+
+def test_tick_by_tick_equals_run(robot, sigma7):
+    rec1, _ = run_session(robot, sigma7, seconds=0.3)
+    R_FD = rb.so3_exp([0, 0, np.pi / 2])
+    script = rb.fracture_reduction_script(femur_axis=R_FD.T @ [0, 0, 1], lateral_direction=R_FD.T @ [0, 1, 0],
+                                          derotation=0.14, lateral=-0.004)
+    dev = rb.SimulatedSigma7(sigma7, script)
+    mapper = rb.TeleopMapper(0.025, 0.3, 0.5)
+    mapper.set_registration(R_FD)
+    mapper.set_workspace_guard(robot, "boundary")
+    loop = rb.HapticLoop(robot, dev, mapper, start_pose=rb.Pose(robot.home_position + [0, 0.002, 0], rb.so3_exp([0, 0, -0.14])))
+    loop.start()
+    rec2 = rb.SessionRecorder(300)
+    for _ in range(300):
+        rec2.record(loop.tick(0.001))
+    np.testing.assert_array_equal(rec1.array(), rec2.array())
