@@ -133,11 +133,23 @@ function(robossis_finalize_install)
 
   # pkg-config. The compiled components are static by default, so what they link (urdfdom) is a public
   # Requires, not Requires.private. ${pcfiledir} keeps the file relocatable like the CMake package.
-  set(ROBOSSIS_PC_LIBS "${_pc_libs}")
+  # pkg-config names of the CMake packages the components need (unknown ones are left to the user).
   set(ROBOSSIS_PC_REQUIRES "eigen3")
-  if(TARGET robossis_urdf)
-    string(APPEND ROBOSSIS_PC_REQUIRES " urdfdom")
+  set(_pc_name_urdfdom "urdfdom tinyxml")  # urdf_reader.cpp calls tinyxml itself; urdfdom.pc omits it
+  set(_pc_name_PNG libpng)
+  set(_pc_name_fcl fcl)
+  foreach(_dep IN LISTS _deps)
+    string(REGEX REPLACE " .*" "" _pkg "${_dep}")
+    if(DEFINED _pc_name_${_pkg})
+      string(APPEND ROBOSSIS_PC_REQUIRES " ${_pc_name_${_pkg}}")
+    elseif(_pkg STREQUAL "Threads")
+      string(APPEND _pc_libs " -pthread")
+    endif()
+  endforeach()
+  if(TARGET robossis_urdf AND CMAKE_DL_LIBS)
+    string(APPEND _pc_libs " -l${CMAKE_DL_LIBS}")  # dladdr() for the data directory lookup
   endif()
+  set(ROBOSSIS_PC_LIBS "${_pc_libs}")
   file(RELATIVE_PATH ROBOSSIS_PC_TO_PREFIX "/_p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/_p")
   string(REGEX REPLACE "/$" "" ROBOSSIS_PC_TO_PREFIX "${ROBOSSIS_PC_TO_PREFIX}")
   set(ROBOSSIS_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")

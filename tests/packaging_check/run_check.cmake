@@ -46,22 +46,30 @@ if(MODE STREQUAL "find_package")
   # pkg-config: build the C consumer from robossis_c.pc alone and run it (from the build dir, so the
   # rpath points at <prefix>/lib and the library's own location finds the data).
   find_program(PKG_CONFIG pkg-config)
+  set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
   if(PKG_CONFIG AND C_COMPILER)
-    set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
     execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs robossis_c OUTPUT_VARIABLE pc_flags
                     RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "pkg-config robossis_c failed")
-    endif()
-    execute_process(COMMAND "${PKG_CONFIG}" --cflags robossis OUTPUT_VARIABLE pc_cxx RESULT_VARIABLE rc)
-    if(NOT rc EQUAL 0 OR NOT pc_cxx MATCHES "include")
-      message(FATAL_ERROR "pkg-config robossis failed: ${pc_cxx}")
     endif()
     separate_arguments(pc_list UNIX_COMMAND "${pc_flags}")
     run("${C_COMPILER}" -std=c99 -Wall -Werror "${ROBOSSIS_SOURCE_DIR}/tests/packaging/consumer_c.c" ${pc_list}
         "-DROBOSSIS_EXPECTED_DATA_DIR=\"${prefix}/share/robossis/urdf\"" "-Wl,-rpath,${prefix}/lib" -lm
         -o "${WORK_DIR}/consumer_c_pkgconfig")
     run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${WORK_DIR}/consumer_c_pkgconfig")
+  endif()
+  # The C++ program from robossis.pc alone (static components and their dependencies through Requires).
+  if(PKG_CONFIG)
+    execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs robossis OUTPUT_VARIABLE pc_flags
+                    RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "pkg-config robossis failed")
+    endif()
+    separate_arguments(pc_list UNIX_COMMAND "${pc_flags}")
+    run("${CXX_COMPILER}" -std=c++17 -O1 "${ROBOSSIS_SOURCE_DIR}/tests/packaging/main.cpp" ${pc_list}
+        "-DROBOSSIS_EXPECTED_DATA_DIR=\"${prefix}/share/robossis/urdf\"" -o "${prefix}/bin/consumer_pkgconfig")
+    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${prefix}/bin/consumer_pkgconfig")
   endif()
 elseif(MODE STREQUAL "add_subdirectory")
   # A prefix that does not exist, so the build tree must fall back to the source tree's urdf/.
