@@ -53,11 +53,17 @@ endforeach()
 add_custom_target(robossis_python_files ALL DEPENDS ${_robossis_py_copied})
 add_dependencies(robossis_python robossis_python_files)
 
+# Type stubs of the extension, generated from its pybind11 signatures after every build.
+add_custom_command(TARGET robossis_python POST_BUILD
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/tools/gen_stubs.py" "${PROJECT_BINARY_DIR}/python"
+          "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi"
+  COMMENT "robossis python: _robossis.pyi" VERBATIM)
+
 # Installation into the interpreter's platform site-packages (Python3_SITEARCH), overridable.
 set(ROBOSSIS_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
   "Where `cmake --install` puts the robossis Python package (default: the interpreter's site-packages)")
 install(TARGETS robossis_python LIBRARY DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
-install(FILES ${_robossis_py_package_files} DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
+install(FILES ${_robossis_py_package_files} "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi" DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
 
 if(ROBOSSIS_BUILD_TESTS)
   add_test(NAME python.pytest
