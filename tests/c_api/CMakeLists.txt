@@ -17,9 +17,15 @@ add_test(NAME c_api.header_c99
   COMMAND ${CMAKE_C_COMPILER} -std=c99 -Wall -Wextra -Wpedantic -Werror -fsyntax-only
           -I${PROJECT_SOURCE_DIR}/include -x c ${PROJECT_SOURCE_DIR}/include/robossis/c_api.h)
 
+# No allocation on the haptic-rate calls (counting operator new in the test program).
+robossis_add_test(test_c_api_noalloc SOURCES test_c_api_noalloc.cpp LIBS robossis::c)
+
 set(_robossis_python "${Python3_EXECUTABLE}")
 if(NOT _robossis_python)
-  set(_robossis_python /usr/bin/python3)
+  # No allocation on the haptic-rate calls (counting operator new in the test program).
+robossis_add_test(test_c_api_noalloc SOURCES test_c_api_noalloc.cpp LIBS robossis::c)
+
+set(_robossis_python /usr/bin/python3)
 endif()
 add_test(NAME c_api.python_ctypes
   COMMAND "${_robossis_python}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/test_c_api_ctypes.py")

@@ -1,0 +1,84 @@
+// The C API's haptic-rate calls allocate nothing (a counting global operator new; the shared library's
+// allocations go through it too, by symbol interposition): the haptic loop tick, the bone-model force,
+// OBB contact and IK/FK on valid input.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "robossis/c_api.h"
+#include "support/allocation_counter.hpp"
+
+namespace {
+
+struct Line {
+  unsigned long n = 0;
+};
+
+int line_read(void* user, robossis_device_reading* r) {
+  auto* d = static_cast<Line*>(user);
+  ++d->n;
+  r->sequence = d->n;
+  r->time = 1e-3 * static_cast<double>(d->n);
+  r->position[0] = 1e-5 * static_cast<double>(d->n);
+  r->position[2] = -2e-5 * static_cast<double>(d->n);  // toward the proximal fragment
+  const double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::memcpy(r->rotation, I, sizeof I);
+  return 0;
+}
+int line_write(void*, const robossis_device_command*) { return 0; }
+
+TEST(CApiNoAlloc, HapticRateCallsDoNotAllocate) {
+  robossis_robot* robot = nullptr;
+  ASSERT_EQ(robossis_robot_load(nullptr, &robot), ROBOSSIS_OK);
+  robossis_bone_contact* bones = nullptr;
+  ASSERT_EQ(robossis_bone_contact_create(robot, nullptr, &bones), ROBOSSIS_OK);
+  Line line;
+  robossis_device_callbacks cb{};
+  cb.user = &line;
+  cb.read = line_read;
+  cb.write = line_write;
+  robossis_device* dev = nullptr;
+  ASSERT_EQ(robossis_device_from_callbacks(&cb, nullptr, &dev), ROBOSSIS_OK);
+  robossis_haptic_loop_config cfg = robossis_haptic_loop_config_default();
+  cfg.clutch_button = -1;
+  robossis_haptic_loop* loop = nullptr;
+  ASSERT_EQ(robossis_haptic_loop_create(robot, dev, &cfg, &loop), ROBOSSIS_OK);
+  ASSERT_EQ(robossis_haptic_loop_start(loop), ROBOSSIS_OK);
+
+  double P[3], R[9], wrench[6];
+  ASSERT_EQ(robossis_robot_home(robot, P, R), ROBOSSIS_OK);
+  robossis_haptic_snapshot snap;
+  robossis_ik_result ik;
+  robossis_fk_result fk;
+  robossis_obb a{{0, 0, 0}, {1, 0, 0, 0, 1, 0, 0, 0, 1}, {0.01, 0.01, 0.01}};
+  robossis_obb b{{0, 0.005, 0.019}, {1, 0, 0, 0, 1, 0, 0, 0, 1}, {0.01, 0.01, 0.01}};
+  robossis_contact c;
+  int ok = 0;
+  const long n = robossis::test::count_allocations([&] {
+    for (int k = 0; k < 300; ++k) {
+      ok += robossis_haptic_loop_tick(loop, 1e-3, &snap) == ROBOSSIS_OK;
+      ok += robossis_bone_contact_compute(bones, snap.position_FM, snap.rotation_FM, nullptr, wrench, nullptr,
+                                          nullptr) == ROBOSSIS_OK;
+      ok += robossis_obb_contact(&a, &b, &c) == ROBOSSIS_OK;
+      ok += robossis_robot_ik(robot, P, R, &ik) == ROBOSSIS_OK;
+      ok += robossis_robot_fk(robot, ik.lengths, ik.angles, ik.passive_angles, &fk) == ROBOSSIS_OK;
+    }
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_EQ(ok, 5 * 300);
+  EXPECT_GT(snap.tick, 0u);
+  // The test would see allocations: a failing call (message) allocates.
+  const long m = robossis::test::count_allocations([&] {
+    robossis_obb bad = a;
+    bad.half_extents[0] = -1;
+    (void)robossis_obb_contact(&bad, &b, &c);
+  });
+  EXPECT_GT(m, 0);
+
+  robossis_haptic_loop_free(loop);
+  robossis_device_free(dev);
+  robossis_bone_contact_free(bones);
+  robossis_robot_free(robot);
+}
+
+}  // namespace
