@@ -308,3 +308,26 @@ TEST(HapticLoop, RenderedImpedanceAgainstTheDeviceLimits) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace robossis;
+
+TEST(HapticLoop, ReusingTheGuardIkGivesTheSameJointTargets) {
+  HapticLoopConfig c;
+  TeleopMapper plain(0.05, 0.5, 0.5);
+  plain.set_registration(robossis::test::test_registration());
+  TeleopMapper guarded = plain;
+  guarded.set_workspace_guard(make_robossis_model<double>(), WorkspaceGuardMode::kBoundary);
+  robossis::test::LoopSetup a(robossis::test::push_script(0.03), plain, c);
+  robossis::test::LoopSetup b(robossis::test::push_script(0.03), guarded, c);
+  for (int k = 0; k < 2000; ++k) {
+    const HapticSnapshot& sa = a.loop->tick(1e-3);
+    const HapticSnapshot& sb = b.loop->tick(1e-3);
+    ASSERT_EQ(sa.q_target, sb.q_target) << k;
+    ASSERT_EQ(sa.command.force_D, sb.command.force_D) << k;
+  }
+  EXPECT_GT(a.loop->snapshot().contact_count, 0);
+}
+
+}  // namespace

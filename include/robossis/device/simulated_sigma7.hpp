@@ -172,13 +172,11 @@ class SimulatedSigma7 final : public HapticDevice {
     buttons_ = target.buttons;
     const double gripper = target.gripper_angle;
     if (opt_.hand_model) {
-      ScriptSample a, b;
-      const double h = 1e-4;
-      script_->sample(time_ - h, a);
-      script_->sample(time_ + h, b);
+      // Intended velocity: backward difference of the script over this step.
       Twist Vt;
-      Vt.linear = (b.X_DH.position - a.X_DH.position) / (2 * h);
-      Vt.angular = so3_log(Matrix3d(b.X_DH.rotation * a.X_DH.rotation.transpose())) / (2 * h);
+      Vt.linear = (target.X_DH.position - target_.position) / dt;
+      Vt.angular = so3_log(Matrix3d(target.X_DH.rotation * target_.rotation.transpose())) / dt;
+      target_ = target.X_DH;
       step_hand(opt_.hand, target.X_DH, Vt, applied_force_, applied_torque_, dt, hand_);
     } else {
       const Pose prev = hand_.X_DH;
@@ -216,6 +214,7 @@ class SimulatedSigma7 final : public HapticDevice {
     script_->sample(0.0, s0);
     hand_.X_DH = s0.X_DH;
     hand_.V_D = Twist{};
+    target_ = s0.X_DH;
     const Sigma7JointsResult j = joints_from_state(model_, hand_.X_DH, s0.gripper_angle);
     ROBOSSIS_THROW_UNLESS(j.ok() && hand_.X_DH.position.norm() <= radius_,
                           "SimulatedSigma7: the script's start pose (position [" << hand_.X_DH.position.transpose()
@@ -272,6 +271,7 @@ class SimulatedSigma7 final : public HapticDevice {
   FaultReason reason_ = FaultReason::kNone;
   SimulatedFault fault_ = SimulatedFault::kNone;
   HandState hand_{};
+  Pose target_{};  // last scripted pose
   Pose reported_{};
   Sigma7Joints joints_ = Sigma7Joints::Zero();
   std::uint32_t buttons_ = 0;

@@ -181,6 +181,7 @@ class HapticLoop {
     const DeviceCapabilities caps = device_.capabilities();
     max_force_ = caps.max_force;
     max_torque_ = caps.max_torque;
+    update_guard_model_check();
   }
 
   /// Open the device if needed, enable forces, read a first sample and anchor the mapper there with the
@@ -294,7 +295,14 @@ class HapticLoop {
       s.X_FM_command = {s.mapper.robot_position, s.mapper.robot_rotation};
       // 3. IK (line 17)
       if (!s.mapper.refused()) {
-        ik(model_, s.X_FM_command.position, s.X_FM_command.rotation, ik_);
+        // The guard already solved the IK of this very target when it accepted it (same model).
+        if (mapper_.guard_version() != guard_version_) update_guard_model_check();
+        const IkResult* g = mapper_.last_target_ik();
+        if (g != nullptr && guard_model_is_ours_) {
+          ik_ = *g;
+        } else {
+          ik(model_, s.X_FM_command.position, s.X_FM_command.rotation, ik_);
+        }
         s.ik_status = ik_.status;
         if (ik_.ok()) {
           s.q_target = ik_.q();
@@ -387,6 +395,22 @@ class HapticLoop {
   [[nodiscard]] bool started() const noexcept { return started_; }
 
  private:
+  void update_guard_model_check() noexcept {
+    guard_version_ = mapper_.guard_version();
+    guard_model_is_ours_ = same_legs(mapper_.guard_model(), model_);
+  }
+  static bool same_legs(const RobossisModel& a, const RobossisModel& b) noexcept {
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Leg& x = a.legs[i];
+      const Leg& y = b.legs[i];
+      if (x.base_anchor != y.base_anchor || x.platform_anchor != y.platform_anchor || x.frame != y.frame ||
+          x.socket_rotation != y.socket_rotation || x.length.lower != y.length.lower || x.length.upper != y.length.upper ||
+          x.active.lower != y.active.lower || x.active.upper != y.active.upper || x.passive.lower != y.passive.lower ||
+          x.passive.upper != y.passive.upper || x.cone_limit != y.cone_limit)
+        return false;
+    }
+    return true;
+  }
   static bool valid(const DeviceReading& r) noexcept {
     return r.X_DH.position.allFinite() && is_rotation(r.X_DH.rotation, 1e-6) && r.V_D.is_finite();
   }
@@ -416,9 +440,9 @@ class HapticLoop {
   HapticSnapshot snap_{};
   LoopCounters counters_{};
   double max_force_ = 0.0, max_torque_ = 0.0;
-  std::uint64_t last_sequence_ = 0;
+  std::uint64_t last_sequence_ = 0, guard_version_ = 0;
   double last_time_ = 0.0, time_ = 0.0, good_since_ = 0.0;
-  bool reanchor_ = false, started_ = false;
+  bool reanchor_ = false, started_ = false, guard_model_is_ours_ = false;
 };
 
 }  // namespace robossis

@@ -189,6 +189,7 @@ class TeleopMapper {
     model.validate();
     guard_model_ = model;
     guard_ = mode;
+    ++guard_version_;
   }
   void disable_workspace_guard() noexcept { guard_ = WorkspaceGuardMode::kOff; }
 
@@ -251,7 +252,14 @@ class TeleopMapper {
   [[nodiscard]] MapperMode mode() const noexcept { return mode_; }
   [[nodiscard]] std::uint8_t locks() const noexcept { return locks_; }
   [[nodiscard]] WorkspaceGuardMode workspace_guard() const noexcept { return guard_; }
+  /// The model the guard checks against (meaningful when workspace_guard() != kOff).
+  [[nodiscard]] const RobossisModel& guard_model() const noexcept { return guard_model_; }
+  /// Incremented by every set_workspace_guard (lets a caller cache facts about guard_model()).
+  [[nodiscard]] std::uint64_t guard_version() const noexcept { return guard_version_; }
   [[nodiscard]] bool is_reset() const noexcept { return reset_; }
+  /// The guard's IK of the target returned by the last step(), or nullptr when the guard is off or the
+  /// target was not the one checked last (saves the caller a second IK).
+  [[nodiscard]] const IkResult* last_target_ik() const noexcept { return guard_ik_valid_ ? &guard_ik_ : nullptr; }
   /// Device force [N] / torque [N*m] for a robot-frame one: R_FD^T f_F.
   [[nodiscard]] Vector3d to_device(const Vector3d& v_F) const noexcept { return R_FD_.transpose() * v_F; }
   [[nodiscard]] Vector3d to_robot(const Vector3d& v_D) const noexcept { return R_FD_ * v_D; }
@@ -281,6 +289,7 @@ class TeleopMapper {
   }
 
   MapperOutput step_impl(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt) noexcept {
+    guard_ik_valid_ = false;
     MapperOutput out;
     out.robot_position = robot_position_;
     out.robot_rotation = robot_rotation_;
@@ -330,9 +339,11 @@ class TeleopMapper {
     Matrix3d Rt;
     candidate(1.0, dp, dang, P, Rt, rpy);
     out.status = MapperStatus::kOk;
+    guard_ik_valid_ = false;
     if (guard_ != WorkspaceGuardMode::kOff) {
-      IkResult r;
+      IkResult& r = guard_ik_;
       ik(guard_model_, P, Rt, r);
+      guard_ik_valid_ = r.ok();  // the IK of the returned target, reusable by the caller
       if (!r.ok()) {
         out.guard_ik = r.status;
         double lo = 0.0, hi = 1.0;
@@ -381,6 +392,9 @@ class TeleopMapper {
   std::uint8_t locks_ = kLockNone;
   WorkspaceGuardMode guard_ = WorkspaceGuardMode::kOff;
   RobossisModel guard_model_{};
+  IkResult guard_ik_{};
+  bool guard_ik_valid_ = false;
+  std::uint64_t guard_version_ = 0;
   bool reset_ = false, clutch_ = false;
   Vector3d robot_position_ = Vector3d::Zero();
   Matrix3d robot_rotation_ = Matrix3d::Identity();
