@@ -111,6 +111,26 @@ TEST(Chord, CapsuleClosedForms) {
   EXPECT_NEAR(chord_length(ball, ray(c + 0.005 * n2 - n1, n1)), 2 * std::sqrt(r * r - 0.005 * 0.005), 1e-13);
 }
 
+TEST(Chord, TubeClosedForms) {
+  const Matrix3d R = some_rotation(-0.6, 0.5, 0.2);
+  const Vector3d c(0.02, -0.01, 0.1);
+  const double ro = 0.014, ri = 0.008, h = 0.07;
+  const robossis::XrayTube tube{c, R, ro, ri, h};
+  const Vector3d ax = R.col(2), n1 = R.col(0), n2 = R.col(1);
+  for (const double b : {0.0, 0.004, 0.0079}) {  // through the bore: 2 (sqrt(ro^2 - b^2) - sqrt(ri^2 - b^2))
+    EXPECT_NEAR(chord_length(tube, ray(c - n1 + b * n2, n1)),
+                2 * (std::sqrt(ro * ro - b * b) - std::sqrt(ri * ri - b * b)), 1e-13);
+  }
+  for (const double b : {0.0081, 0.012}) {  // wall only: the outer chord
+    EXPECT_NEAR(chord_length(tube, ray(c - n1 + b * n2, n1)), 2 * std::sqrt(ro * ro - b * b), 1e-13);
+  }
+  EXPECT_NEAR(chord_length(tube, ray(c + 0.011 * n1 - ax, ax)), 2 * h, 1e-14);  // along the axis in the wall
+  EXPECT_EQ(chord_length(tube, ray(c + 0.005 * n1 - ax, ax)), 0.0);            // along the axis in the bore
+  EXPECT_EQ(chord_length(tube, ray(c + 0.0701 * ax - n1, n1)), 0.0);            // beyond the end
+  EXPECT_NEAR(chord_length(tube, ray(c, n1)), ro - ri, 1e-14);                  // from the axis outward
+  EXPECT_NEAR(chord_length(tube, ray(c - n1 + ro * n2, n1)), 0.0, 1e-12);       // tangent
+}
+
 // Brute force: sample the ray densely and count points inside (an independent reference).
 bool inside(const robossis::XrayPrimitive& p, const Vector3d& x) {
   const Vector3d l = p.rotation.transpose() * (x - p.center);
@@ -122,6 +142,10 @@ bool inside(const robossis::XrayPrimitive& p, const Vector3d& x) {
       const double z = std::clamp(l.z(), -p.size.z(), p.size.z());
       return (l - Vector3d(0, 0, z)).norm() <= p.size.x();
     }
+    case robossis::XrayShape::kTube: {
+      const double q = l.head<2>().norm();
+      return q <= p.size.x() && q >= p.size.y() && std::abs(l.z()) <= p.size.z();
+    }
   }
   return false;
 }
@@ -130,14 +154,15 @@ TEST(Chord, AgreesWithDenseSamplingOnRandomCases) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1, 1), S(0.01, 0.05);
   int hits = 0;
-  for (int shape = 0; shape < 4; ++shape) {
+  for (int shape = 0; shape < 5; ++shape) {
     for (int k = 0; k < 25; ++k) {
       robossis::XrayPrimitive p;
       p.shape = static_cast<robossis::XrayShape>(shape);
       p.center = 0.02 * Vector3d(U(rng), U(rng), U(rng));
       p.rotation = some_rotation(3 * U(rng), 3 * U(rng), 3 * U(rng));
       p.size = Vector3d(S(rng), S(rng), S(rng));
-      if (shape >= 2) p.size.y() = p.size.x();
+      if (shape == 2 || shape == 3) p.size.y() = p.size.x();
+      if (shape == 4) p.size.y() = 0.6 * p.size.x();
       const Vector3d o = 0.15 * Vector3d(U(rng), U(rng), U(rng)).normalized();
       const Vector3d target = 0.03 * Vector3d(U(rng), U(rng), U(rng));
       const Ray r{o, 2.0 * (target - o), 1.0};
@@ -150,7 +175,7 @@ TEST(Chord, AgreesWithDenseSamplingOnRandomCases) {
       hits += in > 0;
     }
   }
-  EXPECT_GT(hits, 60);  // most rays hit: the comparison is not vacuous
+  EXPECT_GT(hits, 75);  // most rays hit: the comparison is not vacuous
 }
 
 TEST(Chord, IndependentOfDirectionScale) {
@@ -168,6 +193,8 @@ TEST(XrayScene, RejectsBadInput) {
   EXPECT_THROW(s.add_ellipsoid(Vector3d::Zero(), I, Vector3d::Constant(0.01), -1), robossis::InvalidArgument);
   EXPECT_THROW(s.add_cylinder(Vector3d::Zero(), I, 0.01, INFINITY, 1), robossis::InvalidArgument);
   EXPECT_THROW(s.add_capsule(Vector3d::Zero(), I, 0.01, -0.01, 1), robossis::InvalidArgument);
+  EXPECT_THROW(s.add_tube(Vector3d::Zero(), I, 0.01, 0.01, 0.05, 1), robossis::InvalidArgument);
+  EXPECT_THROW(s.add_tube(Vector3d::Zero(), I, 0.01, 0.0, 0.05, 1), robossis::InvalidArgument);
   EXPECT_THROW(s.add_cylinder_between(Vector3d::Zero(), Vector3d::Zero(), 0.01, 1), robossis::InvalidArgument);
   EXPECT_EQ(s.size(), 0u);
   try {

@@ -69,6 +69,7 @@ XrayScene mixed_scene() {
   s.add_cylinder(Vector3d(0.0, 0.0, 0.04), R(0.2, 1.3), 0.006, 0.07, 300);
   s.add_capsule_between(Vector3d(-0.08, 0.03, -0.06), Vector3d(0.07, -0.02, 0.05), 0.004, 600);
   s.add_capsule(Vector3d(0.03, 0.05, 0.05), R(1.0, 0.4), 0.01, 0.0, 100);  // a ball
+  s.add_tube(Vector3d(-0.01, 0.0, -0.02), R(0.3, 0.2), 0.014, 0.008, 0.06, 120);
   return s;
 }
 

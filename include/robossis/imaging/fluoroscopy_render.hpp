@@ -52,7 +52,7 @@ struct UnitRays {
   double ax, ay, az;        // direction of pixel (0, 0)
   double ux, uy, uz;        // + one column
   double vx, vy, vz;        // + one row
-  double L;                 // capsule: core half length / radius
+  double L;                 // capsule: core half length / radius; tube: (inner / outer radius)^2
   float mu;
 };
 
@@ -64,8 +64,10 @@ inline double unit_chord(const UnitRays& r, double dx, double dy, double dz) noe
     return unit_sphere(r.ox, r.oy, r.oz, dx, dy, dz, 0.0, 1.0);
   } else if constexpr (K == XrayShape::kCylinder) {
     return unit_cylinder(r.ox, r.oy, r.oz, dx, dy, dz, 0.0, 1.0);
-  } else {
+  } else if constexpr (K == XrayShape::kCapsule) {
     return unit_capsule(r.ox, r.oy, r.oz, dx, dy, dz, r.L, 0.0, 1.0);
+  } else {
+    return unit_hollow(r.ox, r.oy, r.oz, dx, dy, dz, r.L, 0.0, 1.0);
   }
 }
 
@@ -127,6 +129,9 @@ inline void draw_primitive(const XrayPrimitive& p, const CArm& carm, float* acc,
   } else if constexpr (K == XrayShape::kCapsule) {
     inv = Vector3d::Constant(1 / p.size.x());
     L = p.size.z() / p.size.x();
+  } else if constexpr (K == XrayShape::kTube) {
+    inv = Vector3d(1 / p.size.x(), 1 / p.size.x(), 1 / p.size.z());
+    L = (p.size.y() / p.size.x()) * (p.size.y() / p.size.x());
   } else {
     inv = p.size.cwiseInverse();
   }
@@ -196,6 +201,7 @@ inline RenderStats render_fluoroscopy_unchecked(const XrayScene& scene, const CA
       case XrayShape::kEllipsoid: draw_primitive<XrayShape::kEllipsoid>(p, carm, data, st); break;
       case XrayShape::kCylinder: draw_primitive<XrayShape::kCylinder>(p, carm, data, st); break;
       case XrayShape::kCapsule: draw_primitive<XrayShape::kCapsule>(p, carm, data, st); break;
+      case XrayShape::kTube: draw_primitive<XrayShape::kTube>(p, carm, data, st); break;
     }
   }
   // Accumulated: sum mu dt; optical depth = that times |D| = |source -> pixel centre on the detector|.

@@ -6,9 +6,9 @@
 /// - Thigh: soft-tissue cylinder along the proximal shaft axis, radius `thigh_radius`, from
 ///   `thigh_margin` beyond the hip end to `thigh_margin` beyond the knee end of the femur at home. Fixed.
 /// - Bone (better than the contact boxes): each fragment's shaft is the most elongated of its contact
-///   boxes, drawn as a flat-ended cylinder (a transverse fracture) of radius = the smaller cross half
-///   extent r, same length and pose. The far end carries anatomy sized by r, with the box's x axis taken
-///   as lateral:
+///   boxes, drawn as a flat-ended tube (a transverse fracture; cortex around a medullary canal of radius
+///   `canal_ratio` r) of outer radius = the smaller cross half extent r, same length and pose. The far
+///   end carries anatomy sized by r, with the box's x axis taken as lateral:
 ///     proximal: metaphysis ellipsoid (1.9 r, 1.5 r, 2.2 r) centred 1.2 r beyond the shaft end, greater
 ///               trochanter ellipsoid (1.1 r, 1.1 r, 1.5 r) at 3 r beyond and 1.2 r lateral, neck capsule
 ///               (radius 0.9 r, core length 3 r) from 2.4 r beyond the end at the 130 deg neck-shaft angle
@@ -47,6 +47,9 @@ struct RobossisXrayOptions {
   XrayMaterials materials;
   double thigh_radius = 0.08;             ///< [m] (160 mm thigh)
   double thigh_margin = 0.06;             ///< soft tissue beyond the femur's ends [m]
+  /// Medullary canal radius / shaft radius (0: solid shaft). The cortex gets mu = bone / (1 - ratio), so
+  /// a ray through the shaft's axis keeps the bone's opacity (0.8 over the diameter).
+  double canal_ratio = 0.55;
   bool robot = true;                      ///< draw rings, pins and legs
   double ring_tube_radius = 0.008;        ///< [m]
   double ring_arc_begin = -0.5235987755982988;  ///< -30 deg
@@ -126,6 +129,8 @@ class RobossisXrayScene {
     model_.validate();
     ROBOSSIS_THROW_UNLESS(opt_.thigh_radius > 0 && std::isfinite(opt_.thigh_radius),
                           "thigh_radius = " << opt_.thigh_radius << " m; expected finite > 0");
+    ROBOSSIS_THROW_UNLESS(opt_.canal_ratio >= 0 && opt_.canal_ratio < 0.95,
+                          "canal_ratio = " << opt_.canal_ratio << "; expected in [0, 0.95)");
     ROBOSSIS_THROW_UNLESS(opt_.ring_segments >= 1 && opt_.ring_segments <= 1000,
                           "ring_segments = " << opt_.ring_segments << "; expected 1..1000");
     const Pose home = model_.home();
@@ -214,13 +219,24 @@ class RobossisXrayScene {
     moving_.push_back({index, p.center, p.rotation});
   }
 
+  /// Shaft: a tube (cortex around the medullary canal) whose central chord keeps the bone's opacity, or a
+  /// solid cylinder when canal_ratio = 0.
+  void add_shaft(const Vector3d& center, const Matrix3d& R, double r, double half, double mu, bool moving) {
+    const double k = opt_.canal_ratio;
+    if (k > 0) {
+      attach(scene_.add_tube(center, R, r, k * r, half, mu / (1 - k)), moving);
+    } else {
+      attach(scene_.add_cylinder(center, R, r, half, mu), moving);
+    }
+  }
+
   void add_proximal_bone(double mu) {
     const XrayShaft& s = prox_;
     const double r = s.radius;
     const Vector3d a = s.axis, lat = s.lateral, med = -s.lateral;
     const Matrix3d R = imaging_detail::frame_with_axis(a, lat);
     const double half = 0.5 * (s.far_end - s.fracture_end).norm();
-    scene_.add_cylinder(0.5 * (s.far_end + s.fracture_end), R, r, half, mu);
+    add_shaft(0.5 * (s.far_end + s.fracture_end), R, r, half, mu, false);
     const Vector3d E = s.far_end;
     scene_.add_ellipsoid(E + 1.2 * r * a, R, Vector3d(1.9 * r, 1.5 * r, 2.2 * r), mu);
     scene_.add_ellipsoid(E + 3.0 * r * a + 1.2 * r * lat, R, Vector3d(1.1 * r, 1.1 * r, 1.5 * r), mu);
@@ -239,7 +255,7 @@ class RobossisXrayScene {
     const Vector3d a = s.axis, lat = s.lateral;
     const Matrix3d R = imaging_detail::frame_with_axis(a, lat);
     const double half = 0.5 * (s.far_end - s.fracture_end).norm();
-    attach(scene_.add_cylinder(0.5 * (s.far_end + s.fracture_end), R, r, half, mu), true);
+    add_shaft(0.5 * (s.far_end + s.fracture_end), R, r, half, mu, true);
     const Vector3d E = s.far_end;
     attach(scene_.add_ellipsoid(E + 0.5 * r * a, R, Vector3d(2.5 * r, 1.8 * r, 2.5 * r), mu), true);
     for (const double side : {1.0, -1.0})

@@ -9,6 +9,8 @@
 ///   ellipsoid  sum_k (x_k / r_k)^2 <= 1                       (radii r)
 ///   cylinder   x^2 + y^2 <= r^2, |z| <= h                     (axis = local z, flat caps, half length h)
 ///   capsule    distance to the segment z in [-h, h] <= r      (axis = local z; total length 2 (h + r))
+///   tube       r_in^2 <= x^2 + y^2 <= r^2, |z| <= h           (a cylinder minus its coaxial bore: the
+///              cortical shaft of a long bone; chord = outer cylinder's chord - bore's chord)
 /// The intersection is done in the primitive's unit frame (box -> [-1, 1]^3, ellipsoid -> unit sphere,
 /// cylinder -> unit radius and half length, capsule -> unit radius): t is invariant under that affine map,
 /// so no square root or normalisation of the direction is needed until the final length.
@@ -58,11 +60,22 @@ struct XrayCapsuleT {
   S half_length = S(0.01);  ///< half length of the core segment (caps excluded) [m]
 };
 
+/// Hollow cylinder: outer radius, bore radius (0 < inner_radius < radius), flat ends.
+template <class S>
+struct XrayTubeT {
+  Vector3<S> center = Vector3<S>::Zero();
+  Matrix3<S> rotation = Matrix3<S>::Identity();  ///< axis = rotation.col(2)
+  S radius = S(0.014);       ///< outer radius [m]
+  S inner_radius = S(0.007); ///< bore radius [m]
+  S half_length = S(0.01);   ///< [m]
+};
+
 using Ray = RayT<double>;
 using XrayBox = XrayBoxT<double>;
 using XrayEllipsoid = XrayEllipsoidT<double>;
 using XrayCylinder = XrayCylinderT<double>;
 using XrayCapsule = XrayCapsuleT<double>;
+using XrayTube = XrayTubeT<double>;
 
 namespace imaging_detail {
 
@@ -112,13 +125,13 @@ template <class S>
   return x > e ? x - e : S(0);
 }
 
-/// Interval of the infinite unit cylinder x^2 + y^2 <= 1; false on a miss. Parallel to the axis: the
-/// whole line when inside.
+/// Interval of the infinite cylinder x^2 + y^2 <= r2 (1 by default); false on a miss. Parallel to the
+/// axis: the whole line when inside.
 template <class S>
-inline bool unit_tube_interval(S ox, S oy, S dx, S dy, S& enter, S& exit) noexcept {
+inline bool unit_tube_interval(S ox, S oy, S dx, S dy, S& enter, S& exit, S r2 = S(1)) noexcept {
   const S a = dx * dx + dy * dy;
   const S b = ox * dx + oy * dy;
-  const S c = ox * ox + oy * oy - S(1);
+  const S c = ox * ox + oy * oy - r2;
   if (!(a > S(0))) {
     if (c > S(0)) return false;
     enter = -std::numeric_limits<S>::infinity();
@@ -143,6 +156,23 @@ template <class S>
   t1 = x < t1 ? x : t1;
   slab(oz, dz, t0, t1);
   return t1 > t0 ? t1 - t0 : S(0);
+}
+
+/// Tube in the unit frame of its outer cylinder; k2 = (inner / outer radius)^2. The bore is inside the
+/// outer cylinder, so its clipped interval is inside the outer one and the lengths subtract exactly.
+template <class S>
+[[nodiscard]] inline S unit_hollow(S ox, S oy, S oz, S dx, S dy, S dz, S k2, S t0, S t1) noexcept {
+  S e, x;
+  if (!unit_tube_interval(ox, oy, dx, dy, e, x)) return S(0);
+  S a0 = e > t0 ? e : t0, a1 = x < t1 ? x : t1;
+  slab(oz, dz, a0, a1);
+  if (!(a1 > a0)) return S(0);
+  S outer = a1 - a0;
+  if (unit_tube_interval(ox, oy, dx, dy, e, x, k2)) {
+    S b0 = e > a0 ? e : a0, b1 = x < a1 ? x : a1;
+    if (b1 > b0) outer -= b1 - b0;
+  }
+  return outer > S(0) ? outer : S(0);
 }
 
 /// Unit-radius capsule with core segment z in [-L, L]: union of the capped tube and the two end spheres.
@@ -219,6 +249,16 @@ template <class S>
   imaging_detail::to_unit_frame(ray, c.center, c.rotation, inv, o, d);
   const S dt = imaging_detail::unit_capsule(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), c.half_length / c.radius,
                                             S(0), ray.t_max);
+  return dt > S(0) ? dt * ray.direction.norm() : S(0);
+}
+
+template <class S>
+[[nodiscard]] S chord_length(const XrayTubeT<S>& c, const RayT<S>& ray) noexcept {
+  Vector3<S> o, d;
+  const Vector3<S> inv(S(1) / c.radius, S(1) / c.radius, S(1) / c.half_length);
+  imaging_detail::to_unit_frame(ray, c.center, c.rotation, inv, o, d);
+  const S k = c.inner_radius / c.radius;
+  const S dt = imaging_detail::unit_hollow(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), k * k, S(0), ray.t_max);
   return dt > S(0) ? dt * ray.direction.norm() : S(0);
 }
 

@@ -22,7 +22,7 @@
 
 namespace robossis {
 
-enum class XrayShape : std::uint8_t { kBox, kEllipsoid, kCylinder, kCapsule };
+enum class XrayShape : std::uint8_t { kBox, kEllipsoid, kCylinder, kCapsule, kTube };
 
 [[nodiscard]] inline const char* to_string(XrayShape s) noexcept {
   switch (s) {
@@ -30,11 +30,13 @@ enum class XrayShape : std::uint8_t { kBox, kEllipsoid, kCylinder, kCapsule };
     case XrayShape::kEllipsoid: return "ellipsoid";
     case XrayShape::kCylinder: return "cylinder";
     case XrayShape::kCapsule: return "capsule";
+    case XrayShape::kTube: return "tube";
   }
   return "unknown";
 }
 
-/// One solid. `size`: box half extents; ellipsoid radii; cylinder and capsule (radius, radius, half_length).
+/// One solid. `size`: box half extents; ellipsoid radii; cylinder and capsule (radius, radius, half_length);
+/// tube (radius, inner_radius, half_length).
 struct XrayPrimitive {
   XrayShape shape = XrayShape::kBox;
   Vector3d center = Vector3d::Zero();
@@ -44,7 +46,9 @@ struct XrayPrimitive {
 
   /// Half extents of the bounding box in the local frame [m].
   [[nodiscard]] Vector3d bounding_half_extents() const noexcept {
-    return shape == XrayShape::kCapsule ? Vector3d(size.x(), size.y(), size.z() + size.x()) : size;
+    if (shape == XrayShape::kCapsule) return Vector3d(size.x(), size.x(), size.z() + size.x());
+    if (shape == XrayShape::kTube) return Vector3d(size.x(), size.x(), size.z());
+    return size;
   }
   /// Exact chord length [m] of a ray through this primitive.
   [[nodiscard]] double chord(const Ray& ray) const noexcept {
@@ -53,6 +57,7 @@ struct XrayPrimitive {
       case XrayShape::kEllipsoid: return chord_length(XrayEllipsoid{center, rotation, size}, ray);
       case XrayShape::kCylinder: return chord_length(XrayCylinder{center, rotation, size.x(), size.z()}, ray);
       case XrayShape::kCapsule: return chord_length(XrayCapsule{center, rotation, size.x(), size.z()}, ray);
+      case XrayShape::kTube: return chord_length(XrayTube{center, rotation, size.x(), size.y(), size.z()}, ray);
     }
     return 0;
   }
@@ -85,6 +90,11 @@ class XrayScene {
                           double mu) {
     return add({XrayShape::kCapsule, center, rotation, Vector3d(radius, radius, half_length), mu});
   }
+  /// Tube (hollow cylinder, axis rotation.col(2)): 0 < inner_radius < radius.
+  std::size_t add_tube(const Vector3d& center, const Matrix3d& rotation, double radius, double inner_radius,
+                       double half_length, double mu) {
+    return add({XrayShape::kTube, center, rotation, Vector3d(radius, inner_radius, half_length), mu});
+  }
   /// Cylinder or capsule between two points (a rod); the points must differ by more than 1e-9 m.
   std::size_t add_cylinder_between(const Vector3d& p0, const Vector3d& p1, double radius, double mu) {
     return add_between(XrayShape::kCylinder, p0, p1, radius, mu);
@@ -97,6 +107,10 @@ class XrayScene {
     validate(p, "primitive " + std::to_string(prims_.size()) + " (" + to_string(p.shape) + ")");
     if (p.shape == XrayShape::kCapsule) {
       ROBOSSIS_THROW_UNLESS(p.size.z() >= 0, "capsule half_length = " << p.size.z() << " m; expected >= 0");
+    }
+    if (p.shape == XrayShape::kTube) {
+      ROBOSSIS_THROW_UNLESS(p.size.y() < p.size.x(), "tube inner_radius = " << p.size.y() << " m; expected < radius = "
+                                                                             << p.size.x() << " m");
     }
     prims_.push_back(p);
     return prims_.size() - 1;
@@ -145,7 +159,7 @@ class XrayScene {
     ROBOSSIS_THROW_UNLESS(p.center.allFinite(), what << " center = [" << p.center.transpose()
                                                      << "]; expected finite values in m");
     validate_rotation(p.rotation, what + " rotation", 1e-6);
-    const bool capsule = p.shape == XrayShape::kCapsule;
+    const bool capsule = p.shape == XrayShape::kCapsule;  // half_length 0 is a sphere
     ROBOSSIS_THROW_UNLESS(p.size.allFinite() && p.size.x() > 0 && p.size.y() > 0 && (capsule || p.size.z() > 0),
                           what << " size = [" << p.size.transpose()
                                << "] m; expected finite values > 0 (half extents, radii or radius/half_length)");
