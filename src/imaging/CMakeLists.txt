@@ -9,3 +9,4 @@ target_link_libraries(robossis_imaging PUBLIC robossis::core PRIVATE PNG::PNG)
 robossis_target_warnings(robossis_imaging)
 
 target_link_libraries(robossis_robossis INTERFACE robossis_imaging)
+robossis_install_component(robossis_imaging FIND_DEPENDENCY PNG)
