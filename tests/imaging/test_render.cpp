@@ -97,6 +97,22 @@ TEST(Render, PrimitiveAroundTheSourceUsesTheFullImage) {
   EXPECT_NEAR(img(20, 20), std::exp(-10 * 0.05 - 50 * 0.04), 1e-6);
 }
 
+TEST(Render, ThinDiagonalRodVisitsOnlyItsOwnPixels) {
+  // A 4 mm rod across the whole field from corner to corner: its bounding rectangle is the whole image,
+  // the per-row spans cover a few percent of it.
+  CArm c(1.0, 0.6, 0.3, 256);
+  XrayScene s;
+  s.add_cylinder_between(Vector3d(-0.1, 0, -0.1), Vector3d(0.1, 0, 0.1), 0.002, 500);
+  robossis::FluoroImage img;
+  const auto st = robossis::render_fluoroscopy(s, c, img);
+  std::size_t dark = 0;
+  for (Eigen::Index k = 0; k < img.size(); ++k) dark += img.data()[k] < 1.0f;
+  EXPECT_GT(dark, 1000u);
+  EXPECT_GE(st.pixel_visits, dark);
+  EXPECT_LT(st.pixel_visits, 2 * dark + 4 * 256u);  // spans hug the rod: at most a few pixels of slack per row
+  EXPECT_EQ(st.primitives_drawn, 1u);
+}
+
 TEST(Render, ChecksTheBufferSize) {
   CArm c(1.0, 0.6, 0.3, 8);
   XrayScene s;
