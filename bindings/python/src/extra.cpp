@@ -1,4 +1,4 @@
-// Areas written concurrently: bound when their headers exist (teleop/sim landed; imaging when present).
+// Areas written concurrently: bound when their headers exist (teleop, sim, imaging).
 #include "bindings.hpp"
 #include "common.hpp"
 
@@ -6,6 +6,7 @@ namespace robossis::python {
 
 void bind_extra(py::module_& m) {
   bind_teleop(m);
+  bind_imaging(m);
 }
 
 }  // namespace robossis::python
