@@ -267,6 +267,22 @@ TEST(SatInput, NonFiniteInputIsAStatusNotANaN) {
   }
 }
 
+TEST(SatInput, OverflowFromJunkMatricesIsAStatusNotANaN) {
+  // Found by fuzz_sat: a finite matrix that is not a rotation, with huge entries, overflows inside the
+  // edge-axis arithmetic. The precondition (rotations) is broken, but the result must still be NaN-free.
+  Obb a{Vector3d::Zero(), I, Vector3d(1e-300, 1e-300, 1e-300)};
+  a.rotation << 0, 0, -1.2e216, -3e-31, 0, -9e61, 0, 4e-62, 0;
+  const Obb b{Vector3d::Zero(), I, Vector3d(1e-300, 1e-300, 1e-300)};
+  const Contact c = robossis::sat_contact(a, b);
+  EXPECT_TRUE(std::isfinite(c.depth));
+  EXPECT_TRUE(c.normal.allFinite());
+  EXPECT_TRUE(c.point.allFinite());
+  if (c.status != robossis::ContactStatus::kOk) {
+    EXPECT_FALSE(c.colliding);
+    EXPECT_EQ(c.depth, 0.0);
+  }
+}
+
 TEST(ObbChecked, RejectsEachBadValueWithItsName) {
   const auto expect_message = [](auto&& make, const std::string& fragment) {
     try {

@@ -79,6 +79,8 @@ enum class SatAxisKind : std::uint8_t {
 enum class ContactStatus : std::uint8_t {
   kOk,               ///< result valid
   kNonFiniteInput,   ///< a centre, rotation or extent was NaN/Inf: not colliding, zero normal
+  kDegenerateInput,  ///< finite input whose result overflowed (e.g. a matrix that is not a rotation, or
+                     ///< values near the double range): not colliding, zero outputs. Never a NaN.
 };
 
 /// Result of sat_contact. All vectors are in the frame the two boxes are expressed in.
@@ -732,6 +734,14 @@ template <class S>
   out.axis = axis;
   out.depth = c.depth;
   out.normal = Vector3<S>(c.normal[0], c.normal[1], c.normal[2]);
+  // Finite rotations always give finite results; junk matrices (the precondition broken) can overflow.
+  // One check keeps a NaN from ever reaching a force.
+  const auto degenerate = [&out] {
+    out = ContactT<S>{};
+    out.status = ContactStatus::kDegenerateInput;
+    return out;
+  };
+  if (!std::isfinite(out.depth + out.normal.sum())) return degenerate();
   if (output == SatOutput::kDepthNormal) return out;
 
   if (axis < 6) {
@@ -750,6 +760,7 @@ template <class S>
     out.point = a.center + a.rotation * detail::edge_point(c.R, c.t, best_len2, a.half_extents.data(),
                                                            b.half_extents.data(), (axis - 6) / 3, (axis - 6) % 3, c.n);
   }
+  if (!out.point.allFinite()) return degenerate();
   return out;
 }
 

@@ -1,0 +1,25 @@
+# libFuzzer targets (clang only). scripts/fuzz configures a separate clang build with
+# -DROBOSSIS_BUILD_FUZZERS=ON, builds these and runs each for a given time on a copy of corpus/.
+option(ROBOSSIS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang and libclang-rt)" OFF)
+if(NOT ROBOSSIS_BUILD_FUZZERS)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "ROBOSSIS_BUILD_FUZZERS needs clang (got ${CMAKE_CXX_COMPILER_ID})")
+endif()
+
+# robossis_add_fuzzer(<name> SOURCES <files...> [LIBS <targets...>])
+function(robossis_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE robossis::core ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/fuzz")
+endfunction()
+
+robossis_add_fuzzer(fuzz_urdf SOURCES fuzz_urdf.cpp LIBS robossis::urdf)
+robossis_add_fuzzer(fuzz_sat SOURCES fuzz_sat.cpp)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_mapper.cpp")
+  robossis_add_fuzzer(fuzz_mapper SOURCES fuzz_mapper.cpp)
+endif()
