@@ -1,0 +1,17 @@
+/// @file
+/// Umbrella of the teleoperation layer (docs/teleoperation.md): mapper, simulated sigma.7 with its scripts
+/// and hand model, joint drives, haptic loop, fixed-rate runner (std::thread) and session recorder.
+/// Header-only; the URDF loaders (robot/load_robossis.hpp, sigma7/load_sigma7.hpp) link robossis::urdf.
+#pragma once
+
+#include "robossis/device/device_script.hpp"
+#include "robossis/device/hand_model.hpp"
+#include "robossis/device/haptic_device.hpp"
+#include "robossis/device/simulated_sigma7.hpp"
+#include "robossis/sim/haptic_loop.hpp"
+#include "robossis/sim/joint_drive.hpp"
+#include "robossis/sim/latency_histogram.hpp"
+#include "robossis/sim/loop_runner.hpp"
+#include "robossis/sim/session_recorder.hpp"
+#include "robossis/teleop/euler.hpp"
+#include "robossis/teleop/mapper.hpp"
