@@ -45,8 +45,10 @@ TEST(Chord, BoxClosedForms) {
   // Starting inside at the centre: h_x. Ray segment ending inside (t_max): the part up to t_max.
   EXPECT_NEAR(chord_length(box, ray(c, R.col(0))), 0.02, 1e-14);
   EXPECT_NEAR(chord_length(box, ray(c - R.col(0), R.col(0), 1.0)), 0.02, 1e-14);
-  // Behind the origin: nothing.
+  // Behind the origin: nothing. A zero direction: nothing (not NaN), even from inside.
   EXPECT_EQ(chord_length(box, ray(c + R.col(0), R.col(0))), 0.0);
+  EXPECT_EQ(chord_length(box, ray(c, Vector3d::Zero())), 0.0);
+  EXPECT_EQ(chord_length(robossis::XrayTube{c, R, 0.02, 0.01, 0.05}, ray(c + 0.015 * R.col(0), Vector3d::Zero())), 0.0);
 }
 
 TEST(Chord, EllipsoidClosedForms) {

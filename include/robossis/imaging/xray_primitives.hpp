@@ -219,6 +219,7 @@ inline void to_unit_frame(const RayT<S>& ray, const Vector3<S>& center, const Ma
 /// starts inside counts from its origin. Noexcept; 0 for a zero direction.
 template <class S>
 [[nodiscard]] S chord_length(const XrayBoxT<S>& box, const RayT<S>& ray) noexcept {
+  if (!(ray.direction.squaredNorm() > S(0))) return S(0);
   Vector3<S> o, d;
   imaging_detail::to_unit_frame(ray, box.center, box.rotation, Vector3<S>(box.half_extents.cwiseInverse()), o, d);
   const S dt = imaging_detail::unit_box(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), S(0), ray.t_max);
@@ -227,6 +228,7 @@ template <class S>
 
 template <class S>
 [[nodiscard]] S chord_length(const XrayEllipsoidT<S>& e, const RayT<S>& ray) noexcept {
+  if (!(ray.direction.squaredNorm() > S(0))) return S(0);
   Vector3<S> o, d;
   imaging_detail::to_unit_frame(ray, e.center, e.rotation, Vector3<S>(e.radii.cwiseInverse()), o, d);
   const S dt = imaging_detail::unit_sphere(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), S(0), ray.t_max);
@@ -235,6 +237,7 @@ template <class S>
 
 template <class S>
 [[nodiscard]] S chord_length(const XrayCylinderT<S>& c, const RayT<S>& ray) noexcept {
+  if (!(ray.direction.squaredNorm() > S(0))) return S(0);
   Vector3<S> o, d;
   const Vector3<S> inv(S(1) / c.radius, S(1) / c.radius, S(1) / c.half_length);
   imaging_detail::to_unit_frame(ray, c.center, c.rotation, inv, o, d);
@@ -244,6 +247,7 @@ template <class S>
 
 template <class S>
 [[nodiscard]] S chord_length(const XrayCapsuleT<S>& c, const RayT<S>& ray) noexcept {
+  if (!(ray.direction.squaredNorm() > S(0))) return S(0);
   Vector3<S> o, d;
   const Vector3<S> inv = Vector3<S>::Constant(S(1) / c.radius);
   imaging_detail::to_unit_frame(ray, c.center, c.rotation, inv, o, d);
@@ -254,6 +258,7 @@ template <class S>
 
 template <class S>
 [[nodiscard]] S chord_length(const XrayTubeT<S>& c, const RayT<S>& ray) noexcept {
+  if (!(ray.direction.squaredNorm() > S(0))) return S(0);
   Vector3<S> o, d;
   const Vector3<S> inv(S(1) / c.radius, S(1) / c.radius, S(1) / c.half_length);
   imaging_detail::to_unit_frame(ray, c.center, c.rotation, inv, o, d);
