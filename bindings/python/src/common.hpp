@@ -57,30 +57,31 @@ inline std::string pattern_string(const std::vector<py::ssize_t>& shape) {
 /// `finite`: also require every entry finite.
 inline py::array_t<double, py::array::c_style> as_array(const py::handle& obj, const char* name,
                                                          const std::vector<py::ssize_t>& shape, bool finite = true) {
-  const std::string expected = std::string("a float64 array of shape ") + pattern_string(shape);
+  // Built only for an error message: the happy path must stay cheap (per-call overhead).
+  const auto expected = [&shape] { return std::string("a float64 array of shape ") + pattern_string(shape); };
   py::array a;
   if (py::isinstance<py::array>(obj)) {
     a = py::reinterpret_borrow<py::array>(obj);
     if (!a.dtype().is(py::dtype::of<double>())) {
-      ROBOSSIS_THROW_UNLESS(false, name << ": expected " << expected << ", got " << dtype_string(a) << " "
+      ROBOSSIS_THROW_UNLESS(false, name << ": expected " << expected() << ", got " << dtype_string(a) << " "
                                         << shape_string(a));
     }
   } else {
     if (obj.is_none() || py::isinstance<py::str>(obj) || !(py::isinstance<py::sequence>(obj) || py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj))) {
-      ROBOSSIS_THROW_UNLESS(false, name << ": expected " << expected << ", got "
+      ROBOSSIS_THROW_UNLESS(false, name << ": expected " << expected() << ", got "
                                         << py::str(py::type::of(obj)).cast<std::string>());
     }
     try {
       a = py::module_::import("numpy").attr("asarray")(obj, "dtype"_a = "float64");
     } catch (py::error_already_set& e) {
-      ROBOSSIS_THROW_UNLESS(false, name << ": expected " << expected << " (or a nested list of numbers), got "
+      ROBOSSIS_THROW_UNLESS(false, name << ": expected " << expected() << " (or a nested list of numbers), got "
                                         << py::str(py::type::of(obj)).cast<std::string>()
                                         << " that numpy cannot convert: " << e.what());
     }
   }
   bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
   for (std::size_t k = 0; ok && k < shape.size(); ++k) ok = shape[k] < 0 || a.shape(static_cast<py::ssize_t>(k)) == shape[k];
-  ROBOSSIS_THROW_UNLESS(ok, name << ": expected " << expected << ", got " << dtype_string(a) << " " << shape_string(a));
+  ROBOSSIS_THROW_UNLESS(ok, name << ": expected " << expected() << ", got " << dtype_string(a) << " " << shape_string(a));
   ROBOSSIS_THROW_UNLESS((a.flags() & py::array::c_style) != 0,
                         name << ": expected a C-contiguous float64 array of shape " << pattern_string(shape)
                              << ", got a non-contiguous array " << shape_string(a)
