@@ -1,4 +1,4 @@
-# Example programs. robossis_demo is the README's main demo. Every example also runs as the ctest
+# Example programs. session_demo is the README's main demo (scripts/quickstart demo runs it and plots). Every example also runs as the ctest
 # `example.<name>` (it must exit 0), so the tests keep the examples working.
 # robossis_add_example(<name> SOURCES <files...> [LIBS <targets...>])
 function(robossis_add_example name)
@@ -13,7 +13,7 @@ function(robossis_add_example name)
   endif()
 endfunction()
 
-robossis_add_example(robossis_demo SOURCES contact_demo.cpp)
+robossis_add_example(contact_demo SOURCES contact_demo.cpp)
 robossis_add_example(sat_example SOURCES sat_example.cpp)
 robossis_add_example(robossis_workspace SOURCES robossis_workspace.cpp)
 robossis_add_example(sigma7_example SOURCES sigma7_example.cpp)

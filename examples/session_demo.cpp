@@ -3,8 +3,10 @@
 // (paper Fig. 1, Algorithm 1 + 2). The distal fragment starts malrotated (-8 deg about the femur axis) and
 // laterally offset (2 mm); the hand pulls traction, derotates, corrects the offset and pushes the fragments
 // together; the contact force comes back to the hand, which yields. Models come from the bundled URDFs.
-// Prints a summary, writes demo-output/session.csv (relative to the working directory) and exits non-zero
-// if the session did not work (no contact, excessive penetration, reduction not achieved, faults).
+// Prints a summary, writes demo-output/session.csv and AP + lateral fluoroscopy images before and after
+// the reduction (demo-output/{before,after}_{ap,lateral}.png, relative to the working directory), and
+// exits non-zero if the session did not work (no contact, excessive penetration, reduction not achieved,
+// faults). scripts/plot_session.py turns the CSV into the Fig. 5 / Fig. 6 style plots.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include <memory>
 
 #include "robossis/device/simulated_sigma7.hpp"
+#include "robossis/imaging/fluoroscopy_views.hpp"
 #include "robossis/robossis.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
@@ -77,6 +80,8 @@ int run() {
   const SessionSummary sum = recorder.summary();
   const TrackingErrorSummary err = recorder.tracking_error();
   const HapticSnapshot& last = loop.snapshot();
+  const FluoroscopyViewFiles before = write_fluoroscopy_views(robot, config.start_pose, "demo-output", "before");
+  const FluoroscopyViewFiles after = write_fluoroscopy_views(robot, last.X_FM, "demo-output", "after");
   const Matrix3d R_rel = robot.home_rotation.transpose() * last.X_FM.rotation;
   const double residual_rotation = std::abs(so3_log(R_rel).z()) * rad2deg;
   const double residual_lateral = 1e3 * std::hypot(last.X_FM.position.x() - robot.home_position.x(),
@@ -102,6 +107,8 @@ int run() {
   std::printf("  reduction             residual malrotation %.3f deg (from %.1f), lateral offset %.3f mm (from %.1f)\n",
               residual_rotation, std::abs(malrotation) * rad2deg, residual_lateral, 1e3 * malposition.norm());
   std::printf("  output                demo-output/session.csv (%zu rows)\n", recorder.rows().size());
+  std::printf("  fluoroscopy           %s, %s, %s, %s (%.1f ms per view)\n", before.ap.c_str(), before.lateral.c_str(),
+              after.ap.c_str(), after.lateral.c_str(), 1e3 * (before.render_seconds + after.render_seconds) / 4);
 
   bool ok = true;
   auto fail = [&](const char* why) {
