@@ -12,6 +12,7 @@
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/sim/haptic_loop.hpp"
+#include "robossis/sim/loop_runner.hpp"
 #include "robossis/sim/session_recorder.hpp"
 #include "robossis/teleop/mapper.hpp"
 
@@ -123,6 +124,21 @@ struct PyHapticLoop {
   std::shared_ptr<const RobossisModel> model;
   std::shared_ptr<HapticDevice> device;
   std::unique_ptr<HapticLoop> loop;
+};
+
+// The fixed-rate runner; destroyed (thread joined) with the GIL released, so a Python device called from the
+// runner thread can finish its tick.
+struct PyLoopRunner {
+  std::unique_ptr<LoopRunner> runner;
+  PyLoopRunner() = default;
+  PyLoopRunner(PyLoopRunner&&) = default;
+  PyLoopRunner& operator=(PyLoopRunner&&) = default;
+  ~PyLoopRunner() {
+    if (runner && runner->running()) {
+      py::gil_scoped_release release;
+      runner->stop();
+    }
+  }
 };
 
 }  // namespace
@@ -550,6 +566,42 @@ void bind_teleop(py::module_& m) {
           << ", time=" << s.time << ")";
         return o.str();
       });
+
+  py::class_<PyLoopRunner>(m, "LoopRunner",
+                           "Runs a started HapticLoop on its own C++ thread at a fixed rate (1 kHz default, up to 4 kHz), "
+                           "with statistics; latest() reads the newest snapshot without blocking the loop. Do not call "
+                           "the loop's tick/run while the runner is running.")
+      .def(py::init([](PyHapticLoop& loop, double rate_hz) {
+             PyLoopRunner r;
+             r.runner = std::make_unique<LoopRunner>(*loop.loop, rate_hz);
+             return r;
+           }),
+           "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(), "LoopRunner(loop: HapticLoop (started), rate_hz in (0, 4000]).")
+      .def("start", [](PyLoopRunner& r) { r.runner->start(); }, "Start the thread (ValueError if the loop was not started).")
+      .def("stop", [](PyLoopRunner& r) {
+             py::gil_scoped_release release;
+             r.runner->stop();
+           }, "Stop and join the thread (GIL released while joining).")
+      .def_property_readonly("running", [](const PyLoopRunner& r) { return r.runner->running(); })
+      .def("latest", [](const PyLoopRunner& r) -> py::object {
+             HapticSnapshot s;
+             if (!r.runner->latest(s)) return py::none();
+             return py::cast(s);
+           }, "Newest HapticSnapshot published by the thread, or None before the first tick.")
+      .def("statistics", [](const PyLoopRunner& r) {
+             const RunnerStatistics st = r.runner->statistics();
+             py::dict d;
+             d["ticks"] = st.ticks;
+             d["elapsed"] = st.elapsed;
+             d["achieved_rate"] = st.achieved_rate;
+             d["latency_p50"] = st.latency_p50;
+             d["latency_p99"] = st.latency_p99;
+             d["latency_max"] = st.latency_max;
+             d["latency_mean"] = st.latency_mean;
+             d["overruns"] = st.overruns;
+             d["period"] = st.period;
+             return d;
+           }, "dict: ticks, elapsed [s], achieved_rate [Hz], latency_p50/p99/max/mean [s] of tick(), overruns, period [s].");
 }
 
 }  // namespace robossis::python

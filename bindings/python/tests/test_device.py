@@ -127,3 +127,17 @@ def test_simulated_sigma7_faults(sigma7):
     d.clear_fault()
     assert d.enable_forces(True) == rb.DeviceResult.OK
     assert isinstance(d.read(), rb.DeviceReading)
+
+
+def test_python_device_on_the_runner_thread(robot):
+    # The C++ runner thread calls the Python device, taking the GIL per call; the main thread sleeps meanwhile.
+    import time
+    d = ScriptedPythonDevice(velocity=(0, 0, -0.001))
+    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop.start()
+    runner = rb.LoopRunner(loop, rate_hz=500.0)
+    runner.start()
+    time.sleep(0.3)
+    del runner  # joins with the GIL released (the thread may be waiting for it inside read())
+    assert d.n > 20 and len(d.commands) > 20
+    assert loop.snapshot.status == "ok"

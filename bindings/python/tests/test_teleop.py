@@ -102,3 +102,24 @@ def test_tick_by_tick_equals_run(robot, sigma7):
     for _ in range(300):
         rec2.record(loop.tick(0.001))
     np.testing.assert_array_equal(rec1.array(), rec2.array())
+
+
+def test_loop_runner_smoke(robot, sigma7):
+    # Smoke test only (not a benchmark): the thread runs, publishes snapshots and stops.
+    import time
+    script = rb.SineScript(None, [0.005, 0, 0, 0, 0, 0], [0.5] * 6, None, 10.0)
+    dev = rb.SimulatedSigma7(sigma7, script)
+    loop = rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0))
+    loop.start()
+    runner = rb.LoopRunner(loop, rate_hz=1000.0)
+    assert runner.latest() is None
+    runner.start()
+    time.sleep(0.3)
+    runner.stop()
+    st = runner.statistics()
+    assert not runner.running and st["ticks"] > 50
+    assert st["latency_p50"] > 0 and st["period"] == pytest.approx(1e-3)
+    snap = runner.latest()
+    assert snap is not None and snap.tick == st["ticks"]
+    with pytest.raises(ValueError, match="rate"):
+        rb.LoopRunner(loop, rate_hz=1e5)
