@@ -59,8 +59,15 @@ add_custom_command(TARGET robossis_python POST_BUILD
           "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi"
   COMMENT "robossis python: _robossis.pyi" VERBATIM)
 
-# Installation into the interpreter's platform site-packages (Python3_SITEARCH), overridable.
-set(ROBOSSIS_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
+# Installation into the interpreter's platform site-packages, overridable. sysconfig's platlib is the
+# directory `pip install` would use (Debian: /usr/local/lib/python3.X/dist-packages, on sys.path and outside the
+# distribution's own /usr/lib/python3/dist-packages); Python3_SITEARCH is the fallback.
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+  RESULT_VARIABLE _robossis_platlib_rc OUTPUT_VARIABLE _robossis_platlib ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT _robossis_platlib_rc EQUAL 0 OR _robossis_platlib STREQUAL "")
+  set(_robossis_platlib "${Python3_SITEARCH}")
+endif()
+set(ROBOSSIS_PYTHON_INSTALL_DIR "${_robossis_platlib}" CACHE PATH
   "Where `cmake --install` puts the robossis Python package (default: the interpreter's site-packages)")
 install(TARGETS robossis_python LIBRARY DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
 install(FILES ${_robossis_py_package_files} "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi" DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
