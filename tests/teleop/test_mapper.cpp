@@ -285,4 +285,21 @@ TEST(TeleopMapper, BoundaryChecksAndForceMapping) {
   EXPECT_LT((m.to_robot(m.to_device(f)) - f).norm(), 1e-14);
 }
 
+TEST(MapperInput, OverflowingIncrementIsRefusedNotNaN) {
+  // Found by fuzz_mapper: a finite but absurd device position (1.8e308 m) made the scaled increment
+  // infinite, and the cap (Max_v / inf = 0) turned it into NaN with status kOk.
+  for (MapperMode mode : {MapperMode::kSo3, MapperMode::kPaper}) {
+    TeleopMapper m(1e-4, 10.0, 10.0, mode);
+    const Vector3d robot0(0, 0, 0.25);
+    m.reset(Vector3d::Zero(), Matrix3d::Identity(), robot0, Matrix3d::Identity());
+    const MapperOutput out = m.step(Vector3d(-1.7825240091221519e308, 0, 0), Matrix3d::Identity(), 32.5);
+    EXPECT_EQ(out.status, MapperStatus::kInvalidInput);
+    EXPECT_TRUE(out.robot_position.allFinite());
+    EXPECT_EQ(out.robot_position, robot0);
+    // The mapper keeps working afterwards.
+    const MapperOutput next = m.step(Vector3d(1e-6, 0, 0), Matrix3d::Identity(), 1e-3);
+    EXPECT_TRUE(next.robot_position.allFinite());
+  }
+}
+
 }  // namespace

@@ -322,6 +322,10 @@ class TeleopMapper {
       for (int i = 0; i < 3; ++i) dang[i] = rotation_scale_ * wrap_to_pi(device_rpy[i] - prev_device_rpy_[i]);
     }
     apply_locks(dp, dang);
+    if (!dp.allFinite() || !dang.allFinite()) {  // finite poses whose scaled increment overflows (found by fuzz_mapper)
+      out.status = MapperStatus::kInvalidInput;
+      return out;
+    }
     // Eq. 2: speeds of the (scaled) motion; paper mode reads them from the device twist when given.
     double v = dp.norm() / dt, w = dang.norm() / dt;
     if (mode_ == MapperMode::kPaper && twist != nullptr) {

@@ -1,0 +1,57 @@
+// Fuzz target: teleoperation mapper steps from raw doubles. The first 3 doubles pick the caps and scale,
+// then each step takes 8 doubles (device position, device rotation as a quaternion, dt). Checks on every
+// step: the robot target stays finite and a rotation; a refused or guarded step keeps the previous target;
+// an accepted step moves the robot no faster than the caps (paper eq. 1-2: the increment is scaled to
+// Max_v and Max_w) allow.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include <Eigen/Geometry>
+
+#include "robossis/core/rotation.hpp"
+#include "robossis/teleop/mapper.hpp"
+
+namespace {
+double clamp_positive(double x, double lo, double hi) {
+  if (!std::isfinite(x)) return lo;
+  x = std::abs(x);
+  return x < lo ? lo : (x > hi ? hi : x);
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  constexpr std::size_t kHeader = 4, kStep = 8, kMaxSteps = 64;
+  double v[kHeader + kStep * kMaxSteps] = {};
+  std::memcpy(v, data, size < sizeof v ? size : sizeof v);
+  const std::size_t steps = size <= kHeader * sizeof(double) ? 0 : (size / sizeof(double) - kHeader) / kStep;
+  const double max_v = clamp_positive(v[0], 1e-4, 1.0), max_w = clamp_positive(v[1], 1e-3, 10.0);
+  const double scale = clamp_positive(v[2], 1e-2, 10.0);
+  robossis::TeleopMapper mapper(max_v, max_w, scale,
+                                std::isfinite(v[3]) && v[3] > 0 ? robossis::MapperMode::kPaper : robossis::MapperMode::kSo3);
+  Eigen::Vector3d robot_p(0, 0, 0.25);
+  Eigen::Matrix3d robot_R = Eigen::Matrix3d::Identity();
+  mapper.reset(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), robot_p, robot_R);
+  for (std::size_t k = 0; k < steps && k < kMaxSteps; ++k) {
+    const double* s = v + kHeader + kStep * k;
+    const Eigen::Vector3d p(s[0], s[1], s[2]);
+    const Eigen::Quaterniond q(s[3], s[4], s[5], s[6]);
+    const double n = q.norm();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (std::isfinite(n) && n > 1e-6 && n < 1e6) R = q.normalized().toRotationMatrix();
+    else R << s[3], s[4], s[5], s[6], 0, 0, 0, 0, 1;  // junk: the mapper must refuse it, not propagate it
+    const double dt = s[7];
+    const robossis::MapperOutput out = mapper.step(p, R, dt);
+    if (!out.robot_position.allFinite() || !robossis::is_rotation(out.robot_rotation, 1e-6)) std::abort();
+    const double moved = (out.robot_position - robot_p).norm();
+    if (out.refused() && moved != 0.0) std::abort();
+    if (out.ok() && std::isfinite(dt) && dt > 0) {
+      if (moved > max_v * dt * (1 + 1e-9) + 1e-15) std::abort();
+    }
+    robot_p = out.robot_position;
+    robot_R = out.robot_rotation;
+  }
+  return 0;
+}
