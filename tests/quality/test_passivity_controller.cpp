@@ -1,0 +1,68 @@
+// Hannaford-Ryu passivity observer/controller: an active sequence is made passive, a passive one untouched.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "robossis/sim/passivity_controller.hpp"
+
+namespace {
+
+using namespace robossis;
+
+TEST(PassivityController, PassiveDamperUntouched) {
+  PassivityController pc;
+  const double B = 5.0, dt = 1e-3;
+  double e = 0;
+  for (int n = 0; n < 1000; ++n) {
+    const Vector3d v(0.1 * std::sin(0.01 * n), 0.05, 0.0);
+    const PassivityOutput o = pc.step(-B * v, v, dt);
+    e += dt * B * v.squaredNorm();
+    EXPECT_EQ(o.status, PassivityStatus::kPassive);
+    EXPECT_EQ((o.force + B * v).norm(), 0.0);
+  }
+  EXPECT_NEAR(pc.energy(), e, 1e-12);
+}
+
+// A wall with one tick of delay: f(n) = -k x(n-1), x = A (1 - cos w t) >= 0. Over a cycle the delayed spring
+// returns more energy than it takes (active); with the controller the observed energy never goes below 0.
+TEST(PassivityController, DelayedWallMadePassive) {
+  const double k = 2000.0, A = 0.005, w = 2 * EIGEN_PI * 5, dt = 1e-3;
+  PassivityControllerParameters p;
+  p.max_damping = 1e9;  // no cap: exact Hannaford-Ryu
+  p.velocity_floor = 1e-9;
+  PassivityController pc(p);
+  double e_raw = 0, x_prev = 0, e_min = 0;
+  for (int n = 1; n <= 2000; ++n) {
+    const double x = A * (1 - std::cos(w * n * dt)), v = (x - x_prev) / dt;
+    const Vector3d f(-k * x_prev, 0, 0), vel(v, 0, 0);
+    e_raw -= dt * f.dot(vel);
+    const PassivityOutput o = pc.step(f, vel, dt);
+    e_min = std::min(e_min, o.energy);
+    if (o.status == PassivityStatus::kDamped) {
+      EXPECT_NEAR(o.energy, 0.0, 1e-15);  // exactly the negative energy was dissipated
+      EXPECT_NEAR(o.force.x(), f.x() - o.alpha * v, 1e-12);
+    }
+    x_prev = x;
+  }
+  EXPECT_LT(e_raw, -1e-3);  // the raw delayed wall injected energy into the hand
+  EXPECT_GE(e_min, 0.0);
+  EXPECT_GT(pc.dissipated(), -e_raw * 0.99);
+}
+
+TEST(PassivityController, SaturationAndInvalidInput) {
+  PassivityControllerParameters p;
+  p.max_damping = 1.0;
+  PassivityController pc(p);
+  // f . v = 10 N * 1 m/s for 1 ms: E = -0.01 J; alpha needed = 0.01 / (1e-3 * 1) = 10 -> capped at 1,
+  // which dissipates 1e-3 J: E = -0.009 J, force 10 - 1 = 9 N.
+  const PassivityOutput o = pc.step(Vector3d(10, 0, 0), Vector3d(1, 0, 0), 1e-3);
+  EXPECT_EQ(o.status, PassivityStatus::kSaturated);
+  EXPECT_DOUBLE_EQ(o.alpha, 1.0);
+  EXPECT_NEAR(o.energy, -0.009, 1e-15);
+  EXPECT_NEAR(o.force.x(), 9.0, 1e-15);
+  const PassivityOutput bad = pc.step(Vector3d(NAN, 0, 0), Vector3d::Zero(), 1e-3);
+  EXPECT_EQ(bad.status, PassivityStatus::kInvalidInput);
+  EXPECT_EQ(bad.force.norm(), 0.0);
+}
+
+}  // namespace
