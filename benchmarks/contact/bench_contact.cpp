@@ -38,6 +38,27 @@ void BM_SatContact(benchmark::State& state) {
 }
 BENCHMARK(BM_SatContact);
 
+/// The same call on each implementation (same bits; see sat.hpp): what the run-time AVX2 choice buys.
+void BM_SatContactPath(benchmark::State& state) {
+  const auto path = static_cast<robossis::detail::SatPath>(state.range(0));
+  if (!robossis::detail::sat_path_available(path)) {
+    state.SkipWithError("path not available on this CPU");
+    return;
+  }
+  const auto& pairs = pool(Family::kShallow);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const BoxPair& p = pairs[k++ & (kPool - 1)];
+    robossis::Contact c = robossis::detail::sat_contact_on(path, p.a, p.b, robossis::SatOutput::kDepthNormal);
+    benchmark::DoNotOptimize(c);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(path == robossis::detail::SatPath::kScalar ? "scalar"
+                 : path == robossis::detail::SatPath::kSse2 ? "sse2"
+                                                            : "avx2");
+}
+BENCHMARK(BM_SatContactPath)->DenseRange(0, 2);
+
 /// The default call: depth, normal and the contact point estimate (used for torques).
 void BM_SatContactWithPoint(benchmark::State& state) {
   const auto& pairs = pool(Family::kShallow);
@@ -198,4 +219,11 @@ void BM_BoneModelForce(benchmark::State& state) {
 BENCHMARK(BM_BoneModelForce);
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("sat_simd_path", robossis::sat_simd_path());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

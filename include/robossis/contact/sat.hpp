@@ -23,12 +23,21 @@
 /// - The overlaps of edge axes are computed from the actual cross product (not from cofactors of the
 ///   relative rotation), so they stay accurate when |a_i x b_j| is small and when the rotations are only
 ///   orthonormal to the 1e-9 validation tolerance.
+///
+/// Three implementations of the same arithmetic: portable C++ (the reference), SSE2 (x86-64 baseline) and
+/// AVX2 (detail/sat_core_avx2.hpp, compiled with a function-level target attribute and chosen once at run
+/// time when the CPU has it, so no -mavx2 is needed and FCL-facing code keeps the default flags). They
+/// perform the same IEEE operations in the same order, without fused multiply-add, and give the same bits
+/// (tests/contact/test_sat_paths.cpp), so a result does not depend on the machine. That holds at the
+/// default floating-point flags: -ffast-math, or -mfma with contraction of the portable code, can change
+/// the last bits of the portable path. sat_simd_path() names the path in use.
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "robossis/contact/obb.hpp"
 #include "robossis/core/types.hpp"
@@ -56,6 +65,14 @@
 #endif
 #if defined(_MSC_VER) && !defined(__clang__)
 #include <intrin.h>  // _BitScanForward
+#endif
+// AVX2 core, chosen at run time (GCC/Clang on x86; define ROBOSSIS_SAT_AVX2 to 0 to leave it out).
+#ifndef ROBOSSIS_SAT_AVX2
+#if ROBOSSIS_SAT_SSE2 && (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
+#define ROBOSSIS_SAT_AVX2 1
+#else
+#define ROBOSSIS_SAT_AVX2 0
+#endif
 #endif
 
 namespace robossis {
@@ -170,6 +187,9 @@ struct SatCore {
   S depth, n[3], s, len2;
   S normal[3];  ///< R_a n: the normal in the boxes' frame
   int state = kColliding;
+
+  /// Where edge k = 3 i + j (axis 6 + k) is stored in eo, ep, el.
+  [[nodiscard]] static constexpr int edge_index(int k) noexcept { return kEdgeSlot[k]; }
 };
 
 /// How far sat_core goes.
@@ -197,11 +217,13 @@ enum class SatCoreMode {
 #endif
 }
 
-/// True when NaN or Inf appears anywhere in the inputs: every entry of R, t, tb and both extents enters
-/// the six face overlaps, so their sum is non-finite exactly then (edge overlaps derive from the same).
+/// True when one of the six face overlaps is NaN or Inf. Every entry of R, t, tb and both extents enters
+/// them, so this catches NaN/Inf anywhere in the inputs (and overflow); edge overlaps derive from the same.
 template <class S>
 [[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_non_finite(S f0, S f1, S f2, S f3, S f4, S f5) noexcept {
-  return !std::isfinite(f0 + f1 + f2 + f3 + f4 + f5);
+  // x - x is 0 for finite x and NaN for NaN and Inf; NaN propagates through the sum.
+  const S z = (f0 - f0) + (f1 - f1) + (f2 - f2) + (f3 - f3) + (f4 - f4) + (f5 - f5);
+  return !(z == S(0));
 }
 
 /// Generic (reference) version. The minimum-overlap search, for colliding pairs (all overlaps >= 0):
@@ -302,6 +324,49 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
 }
 
 #if ROBOSSIS_SAT_SSE2
+/// The last step of the SIMD cores (SSE2 and AVX2), colliding pairs: the face winner fk with overlap fo,
+/// the edge winner ek (stored at `slot` of c's edge arrays; has_edge false when no edge was tested).
+/// Both candidates are finished, then one is picked with a mask: the edge wins when
+/// o_e^2 < o_f^2 |L_e|^2, as the generic code (ties keep the face, the lower index). Same operations as
+/// the generic code, so the same bits. A = Ra column-major. Core = SatCore<double> or SatCoreAvx2.
+template <class Core>
+ROBOSSIS_SAT_INLINE void sat_simd_finish(const double* A, int fk, double fo, int ek, int slot, bool has_edge,
+                                         Core& c) noexcept {
+  c.R[9] = 0.0;
+  c.R[10] = 1.0;
+  const double sf = sign_of(c.t[fk]);
+  const signed char* fidx = kAxisIndex[fk];  // unit vector or column of R, by table (no branch)
+  const int eaxis = 6 + ek;
+  const double eo = c.eo[slot], el2 = c.el[slot];
+  const double se = sign_of(c.ep[slot]);
+  const __m128d le = _mm_sqrt_pd(_mm_set1_pd(el2));
+  const signed char* idx = kAxisIndex[eaxis];
+  const double* sgn = kAxisSign[eaxis];
+  const __m128d e01 = _mm_mul_pd(_mm_set1_pd(se), _mm_div_pd(_mm_set_pd(sgn[1] * c.R[idx[1]], sgn[0] * c.R[idx[0]]), le));
+  const __m128d e2d = _mm_div_pd(_mm_set_pd(eo, sgn[2] * c.R[idx[2]]), le);  // (L_2 / l, depth)
+  const __m128d SF = _mm_set1_pd(sf);
+  const __m128d f01 = _mm_mul_pd(SF, _mm_set_pd(c.R[fidx[1]], c.R[fidx[0]]));
+  const __m128d f2d = _mm_set_pd(fo, sf * c.R[fidx[2]]);
+  const bool edge_wins = has_edge & (eo * eo * 1.0 < fo * fo * el2);
+  const __m128d m = _mm_castsi128_pd(_mm_set1_epi64x(-static_cast<long long>(edge_wins)));
+  const __m128d n01 = _mm_or_pd(_mm_and_pd(m, e01), _mm_andnot_pd(m, f01));
+  const __m128d e2s = _mm_move_sd(e2d, _mm_mul_sd(_mm_set_sd(se), e2d));
+  const __m128d n2d = _mm_or_pd(_mm_and_pd(m, e2s), _mm_andnot_pd(m, f2d));
+  const __m128d sl = _mm_or_pd(_mm_and_pd(m, _mm_set_pd(el2, se)), _mm_andnot_pd(m, _mm_set_pd(1.0, sf)));
+  _mm_storeu_pd(c.n, n01);
+  c.n[2] = _mm_cvtsd_f64(n2d);
+  // normal = R_a n, in Eigen's order for a 3x3 times 3 product with SSE2 (rows 0-1 as a packet, row 2 as
+  // Ra(2, 0) n0 + (Ra(2, 1) n1 + Ra(2, 2) n2)), so the result matches Ra * n computed by Eigen.
+  const __m128d N0 = _mm_unpacklo_pd(n01, n01), N1 = _mm_unpackhi_pd(n01, n01), N2 = _mm_unpacklo_pd(n2d, n2d);
+  _mm_storeu_pd(c.normal, _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(A), N0), _mm_mul_pd(_mm_loadu_pd(A + 3), N1)),
+                                     _mm_mul_pd(_mm_loadu_pd(A + 6), N2)));
+  c.normal[2] = A[2] * _mm_cvtsd_f64(N0) + (A[5] * _mm_cvtsd_f64(N1) + A[8] * _mm_cvtsd_f64(N2));
+  c.depth = _mm_cvtsd_f64(_mm_unpackhi_pd(n2d, n2d));
+  c.s = _mm_cvtsd_f64(sl);
+  c.len2 = _mm_cvtsd_f64(_mm_unpackhi_pd(sl, sl));
+  c.axis = edge_wins ? eaxis : fk;
+}
+
 /// SSE2 version for double: two lanes per register, the same operations in the same order per lane.
 template <SatCoreMode kMode>
 ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, SatCore<double>& c) noexcept {
@@ -370,7 +435,8 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const __m128d zero = _mm_setzero_pd();
   const __m128d F25 = _mm_set_pd(fb2, fa2);
   if (kMode != SatCoreMode::kAll) {
-    if (sat_non_finite(lo(FA), hi(FA), fa2, lo(FB), hi(FB), fb2)) {
+    // x - x is NaN exactly for NaN and Inf.
+    if (_mm_movemask_pd(_mm_cmpunord_pd(sub(FA, FA), sub(FB, FB))) | _mm_movemask_pd(_mm_cmpunord_pd(sub(F25, F25), F25))) {
       c.state = SatCore<double>::kNonFinite;
       return;
     }
@@ -467,43 +533,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const int ek = kSlotEdge[slot];
   const bool has_edge = _mm_comilt_sd(em, inf);
 
-  // Finish both candidates, then pick one with a mask: the edge wins when o_e^2 < o_f^2 |L_e|^2 (as the
-  // generic code; ties keep the face, the lower index).
-  c.R[9] = 0.0;
-  c.R[10] = 1.0;
-  const double fo = _mm_cvtsd_f64(fm);
-  const double sf = sign_of(c.t[fk]);
-  const signed char* fidx = kAxisIndex[fk];  // unit vector or column of R, by table (no branch)
-  const int eaxis = 6 + ek;
-  const double eo = c.eo[slot], el2 = c.el[slot];
-  const double se = sign_of(c.ep[slot]);
-  const __m128d le = _mm_sqrt_pd(_mm_set1_pd(el2));
-  const signed char* idx = kAxisIndex[eaxis];
-  const double* sgn = kAxisSign[eaxis];
-  const __m128d e01 = _mm_mul_pd(_mm_set1_pd(se), _mm_div_pd(_mm_set_pd(sgn[1] * c.R[idx[1]], sgn[0] * c.R[idx[0]]), le));
-  const __m128d e2d = _mm_div_pd(_mm_set_pd(eo, sgn[2] * c.R[idx[2]]), le);  // (L_2 / l, depth)
-  const __m128d SF = _mm_set1_pd(sf);
-  const __m128d f01 = _mm_mul_pd(SF, _mm_set_pd(c.R[fidx[1]], c.R[fidx[0]]));
-  const __m128d f2d = _mm_set_pd(fo, sf * c.R[fidx[2]]);
-  const bool edge_wins = has_edge & (eo * eo * 1.0 < fo * fo * el2);
-  const __m128d m = _mm_castsi128_pd(_mm_set1_epi64x(-static_cast<long long>(edge_wins)));
-  const auto pick = [&](__m128d e, __m128d f) { return _mm_or_pd(_mm_and_pd(m, e), _mm_andnot_pd(m, f)); };
-  const __m128d n01 = pick(e01, f01);
-  const __m128d n2d = pick(_mm_move_sd(e2d, _mm_mul_sd(_mm_set_sd(se), e2d)), f2d);
-  const __m128d sl = pick(_mm_set_pd(el2, se), _mm_set_pd(1.0, sf));
-  _mm_storeu_pd(c.n, n01);
-  c.n[2] = _mm_cvtsd_f64(n2d);
-  // normal = R_a n, in Eigen's order for a 3x3 times 3 product with SSE2 (rows 0-1 as a packet, row 2 as
-  // Ra(2, 0) n0 + (Ra(2, 1) n1 + Ra(2, 2) n2)), so the result matches Ra * n computed by Eigen.
-  {
-    const __m128d N0 = _mm_unpacklo_pd(n01, n01), N1 = _mm_unpackhi_pd(n01, n01), N2 = _mm_unpacklo_pd(n2d, n2d);
-    _mm_storeu_pd(c.normal, add(add(mul(_mm_loadu_pd(A), N0), mul(_mm_loadu_pd(A + 3), N1)), mul(_mm_loadu_pd(A + 6), N2)));
-    c.normal[2] = A[2] * lo(N0) + (A[5] * lo(N1) + A[8] * lo(N2));
-  }
-  c.depth = _mm_cvtsd_f64(_mm_unpackhi_pd(n2d, n2d));
-  c.s = _mm_cvtsd_f64(sl);
-  c.len2 = _mm_cvtsd_f64(_mm_unpackhi_pd(sl, sl));
-  c.axis = edge_wins ? eaxis : fk;
+  sat_simd_finish(A, fk, _mm_cvtsd_f64(fm), ek, slot, has_edge, c);
 }
 #endif
 
@@ -677,7 +707,17 @@ template <class S>
   return p;
 }
 
+// The layout the AVX2 core relies on: center, rotation, half_extents contiguous, no padding.
+static_assert(sizeof(ObbT<double>) == 15 * sizeof(double), "Obb must hold 15 contiguous doubles");
+
 }  // namespace detail
+}  // namespace robossis
+
+#if ROBOSSIS_SAT_AVX2
+#include "robossis/contact/detail/sat_core_avx2.hpp"
+#endif
+
+namespace robossis {
 
 /// What sat_contact computes besides the flag, depth, normal and axis.
 enum class SatOutput : std::uint8_t {
@@ -685,26 +725,13 @@ enum class SatOutput : std::uint8_t {
   kDepthNormal,  ///< skip the contact point (point stays zero): depth and normal only
 };
 
-/// Boolean overlap test with early exit after the face axes; touching counts as overlapping.
-/// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding.
-/// Returns false for non-finite input. Noexcept, no heap.
-template <class S>
-[[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
-  detail::SatCore<S> c;
-  detail::sat_core<detail::SatCoreMode::kOverlap>(a, b, c);
-  return c.state == detail::SatCore<S>::kColliding;
-}
+namespace detail {
 
-/// Full SAT contact between boxes a and b (both expressed in the same frame): colliding flag, depth,
-/// normal from a toward b, winning axis and (unless `output` is kDepthNormal) a contact point estimate.
-/// Ties keep the lower axis index (as FCL). Noexcept, no heap, no loops over data: O(1).
-template <class S>
-[[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
-                                      SatOutput output = SatOutput::kWithPoint) noexcept {
-  using Core = detail::SatCore<S>;
+/// sat_contact's result from a core computed by any path (Core = SatCore<S> or SatCoreAvx2).
+template <class S, class Core>
+ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const ObbT<S>& b, const Core& c,
+                                                      SatOutput output) noexcept {
   ContactT<S> out;
-  Core c;
-  detail::sat_core<detail::SatCoreMode::kContact>(a, b, c);
   if (c.state != Core::kColliding) {
     if (c.state == Core::kNonFinite) {
       out.status = ContactStatus::kNonFiniteInput;
@@ -717,8 +744,8 @@ template <class S>
         }
       }
       for (int k = 0; k < 9; ++k) {
-        const int slot = detail::kEdgeSlot[k];
-        if (c.eo[slot] < S(0) && c.el[slot] >= S(detail::kParallelEdgeEpsilon2)) {
+        const int slot = Core::edge_index(k);
+        if (c.eo[slot] < S(0) && c.el[slot] >= S(kParallelEdgeEpsilon2)) {
           out.axis = 6 + k;
           out.separation = -c.eo[slot] / std::sqrt(c.el[slot]);
           return out;
@@ -752,16 +779,141 @@ template <class S>
     const S* ea = a.half_extents.data();
     const S* eb = b.half_extents.data();
     const ObbT<S>& ref = ref_a ? a : b;
-    const Vector3<S> local = detail::face_point(ref_a ? c.t : minus_tb, c.R, ref_a ? 1 : 3, ref_a ? 3 : 1,
+    const Vector3<S> local = face_point(ref_a ? c.t : minus_tb, c.R, ref_a ? 1 : 3, ref_a ? 3 : 1,
                                                 ref_a ? ea : eb, ref_a ? eb : ea, ref_a ? axis : axis - 3,
                                                 ref_a ? s : -s, out.depth);
     out.point = ref.center + ref.rotation * local;
   } else {
-    out.point = a.center + a.rotation * detail::edge_point(c.R, c.t, best_len2, a.half_extents.data(),
+    out.point = a.center + a.rotation * edge_point(c.R, c.t, best_len2, a.half_extents.data(),
                                                            b.half_extents.data(), (axis - 6) / 3, (axis - 6) % 3, c.n);
   }
   if (!out.point.allFinite()) return degenerate();
   return out;
+}
+
+/// The paths, for tests and reports; all give the same bits (same operations in the same order).
+enum class SatPath : std::uint8_t {
+  kScalar,  ///< portable C++
+  kSse2,    ///< SSE2 (x86-64 baseline); the scalar code where SSE2 is not compiled in
+  kAvx2,    ///< AVX2, chosen at run time when the CPU has it (GCC/Clang on x86)
+};
+
+template <class S>
+ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_scalar(const ObbT<S>& a, const ObbT<S>& b, SatOutput output) noexcept {
+  SatCore<S> c;
+  sat_core<SatCoreMode::kContact, S>(a, b, c);  // explicit S: the generic template, never the SSE2 overload
+  return sat_contact_from_core(a, b, c, output);
+}
+template <class S>
+ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_sse2(const ObbT<S>& a, const ObbT<S>& b, SatOutput output) noexcept {
+  SatCore<S> c;
+  sat_core<SatCoreMode::kContact>(a, b, c);  // the SSE2 overload for double when compiled in
+  return sat_contact_from_core(a, b, c, output);
+}
+template <class S>
+ROBOSSIS_SAT_INLINE bool sat_overlap_scalar(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  SatCore<S> c;
+  sat_core<SatCoreMode::kOverlap, S>(a, b, c);
+  return c.state == SatCore<S>::kColliding;
+}
+template <class S>
+ROBOSSIS_SAT_INLINE bool sat_overlap_sse2(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  SatCore<S> c;
+  sat_core<SatCoreMode::kOverlap>(a, b, c);
+  return c.state == SatCore<S>::kColliding;
+}
+
+#if ROBOSSIS_SAT_AVX2
+/// True when the CPU (and OS) support AVX2; asked once.
+[[nodiscard]] inline bool sat_avx2_available() noexcept {
+#if defined(__AVX2__)
+  return true;
+#else
+  static const bool available = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return available;
+#endif
+}
+// Out of line: a target("avx2") function cannot be inlined into code built for the baseline.
+[[nodiscard]] inline __attribute__((target("avx2"))) Contact sat_contact_avx2(const Obb& a, const Obb& b,
+                                                                              SatOutput output) noexcept {
+  SatCoreAvx2 c;
+  sat_core_avx2<SatCoreMode::kContact>(a, b, c);
+  return sat_contact_from_core(a, b, c, output);
+}
+[[nodiscard]] inline __attribute__((target("avx2"))) bool sat_overlap_avx2(const Obb& a, const Obb& b) noexcept {
+  SatCoreAvx2 c;
+  sat_core_avx2<SatCoreMode::kOverlap>(a, b, c);
+  return c.state == SatCoreAvx2::kColliding;
+}
+#else
+[[nodiscard]] constexpr bool sat_avx2_available() noexcept { return false; }
+#endif
+
+/// Whether `path` can run here (kScalar and kSse2 always can: kSse2 falls back to the scalar code).
+[[nodiscard]] inline bool sat_path_available(SatPath path) noexcept {
+  return path != SatPath::kAvx2 || sat_avx2_available();
+}
+
+/// sat_contact on a given path (tests compare the paths bit for bit). `path` must be available.
+template <class S>
+[[nodiscard]] ContactT<S> sat_contact_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b,
+                                         SatOutput output = SatOutput::kWithPoint) noexcept {
+#if ROBOSSIS_SAT_AVX2
+  if constexpr (std::is_same_v<S, double>) {
+    if (path == SatPath::kAvx2) return sat_contact_avx2(a, b, output);
+  }
+#endif
+  return path == SatPath::kScalar ? sat_contact_scalar(a, b, output) : sat_contact_sse2(a, b, output);
+}
+template <class S>
+[[nodiscard]] bool sat_overlap_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b) noexcept {
+#if ROBOSSIS_SAT_AVX2
+  if constexpr (std::is_same_v<S, double>) {
+    if (path == SatPath::kAvx2) return sat_overlap_avx2(a, b);
+  }
+#endif
+  return path == SatPath::kScalar ? sat_overlap_scalar(a, b) : sat_overlap_sse2(a, b);
+}
+
+}  // namespace detail
+
+/// The instruction set sat_contact and sat_overlap use on this machine: "avx2", "sse2" or "scalar"
+/// (for reports; every path gives the same bits).
+[[nodiscard]] inline const char* sat_simd_path() noexcept {
+  if (detail::sat_avx2_available()) return "avx2";
+  return ROBOSSIS_SAT_SSE2 ? "sse2" : "scalar";
+}
+
+/// Boolean overlap test with early exit after the face axes; touching counts as overlapping.
+/// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding.
+/// Returns false for non-finite input. Noexcept, no heap.
+template <class S>
+[[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+#if ROBOSSIS_SAT_AVX2
+  if constexpr (std::is_same_v<S, double>) {
+    if (detail::sat_avx2_available()) return detail::sat_overlap_avx2(a, b);
+  }
+#endif
+  return detail::sat_overlap_sse2(a, b);
+}
+
+/// Full SAT contact between boxes a and b (both expressed in the same frame): colliding flag, depth,
+/// normal from a toward b, winning axis and (unless `output` is kDepthNormal) a contact point estimate.
+/// Ties keep the lower axis index (as FCL). Noexcept, no heap, no loops over data: O(1).
+/// For double on x86 with GCC/Clang it runs the AVX2 core when the CPU has AVX2 (chosen once at run
+/// time; same bits as the SSE2 and scalar cores).
+template <class S>
+[[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
+                                      SatOutput output = SatOutput::kWithPoint) noexcept {
+#if ROBOSSIS_SAT_AVX2
+  if constexpr (std::is_same_v<S, double>) {
+    if (detail::sat_avx2_available()) return detail::sat_contact_avx2(a, b, output);
+  }
+#endif
+  return detail::sat_contact_sse2(a, b, output);
 }
 
 /// Overlaps of all 15 axes (unit axes; +infinity for a skipped near-parallel edge pair), in the axis

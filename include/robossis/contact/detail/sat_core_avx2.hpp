@@ -1,0 +1,190 @@
+/// @file
+/// AVX2 version of the SAT core for double (included by sat.hpp; not a public header).
+///
+/// Four lanes per register: the face axes of a (lanes i) and of b (lanes j) are one register each, and the
+/// nine edge axes a_i x b_j are three registers, one per i with lanes j (so lane order is edge order
+/// k = 3 i + j). Every value is computed with the same operations in the same order as the generic code in
+/// sat.hpp (no fused multiply-add: the target is "avx2" only), so all three paths give the same bits; the
+/// tests check that.
+///
+/// The functions carry __attribute__((target("avx2"))) instead of needing -mavx2 for the whole program:
+/// code that includes FCL must keep Debian's default flags (object layout), and a binary built for
+/// x86-64 baseline still gets the wide path on machines that have it. sat.hpp picks the path once, at run
+/// time (sat_avx2_available()). Lane 3 of every register holds a copy of some input value (or a value
+/// derived from them) and is masked out of every decision.
+#pragma once
+
+#include <immintrin.h>
+
+#include <limits>
+
+namespace robossis::detail {
+
+#define ROBOSSIS_AVX2_FN inline __attribute__((target("avx2"), always_inline))
+
+/// SAT core state of the AVX2 path. Same members and meaning as SatCore<double>, except that edge k is
+/// stored at index 4 (k / 3) + k % 3 (edge_index) and the arrays have room for a fourth lane.
+struct SatCoreAvx2 {
+  enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
+  double R[12];                    ///< column-major R(i, j) = R[3 j + i]; R[9] = 0, R[10] = 1 (kAxisIndex)
+  double t[7];                     ///< t (0-2), tb (3-5)
+  double face[7];                  ///< overlaps of axes 0-5
+  double eo[12], ep[12], el[12];   ///< edge overlap, projection and |L|^2 by edge_index
+  int axis = -1;
+  double depth, n[3], s, len2;
+  double normal[3];
+  int state = kColliding;
+
+  [[nodiscard]] static constexpr int edge_index(int k) noexcept { return 4 * (k / 3) + k % 3; }
+};
+
+ROBOSSIS_AVX2_FN __m256d avx2_abs(__m256d x) noexcept {
+  return _mm256_and_pd(x, _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL)));
+}
+/// Lane i <- lane (i + 1) % 3 (lane 3 kept).
+ROBOSSIS_AVX2_FN __m256d avx2_next(__m256d x) noexcept { return _mm256_permute4x64_pd(x, _MM_SHUFFLE(3, 0, 2, 1)); }
+/// Lane i <- lane (i + 2) % 3 (lane 3 kept).
+ROBOSSIS_AVX2_FN __m256d avx2_prev(__m256d x) noexcept { return _mm256_permute4x64_pd(x, _MM_SHUFFLE(3, 1, 0, 2)); }
+/// Minimum of lanes 0-2, in every lane.
+ROBOSSIS_AVX2_FN __m256d avx2_min3(__m256d x) noexcept {
+  x = _mm256_blend_pd(x, _mm256_set1_pd(std::numeric_limits<double>::infinity()), 0x8);
+  x = _mm256_min_pd(x, _mm256_permute2f128_pd(x, x, 0x01));
+  return _mm256_min_pd(x, _mm256_permute_pd(x, 0x5));
+}
+/// Rows of the 3x3 matrix with columns x0, x1, x2 (lanes 0-2).
+ROBOSSIS_AVX2_FN void avx2_transpose3(__m256d x0, __m256d x1, __m256d x2, __m256d& r0, __m256d& r1,
+                                      __m256d& r2) noexcept {
+  const __m256d lo = _mm256_unpacklo_pd(x0, x1);  // (x0[0], x1[0], x0[2], x1[2])
+  const __m256d hi = _mm256_unpackhi_pd(x0, x1);  // (x0[1], x1[1], x0[3], x1[3])
+  const __m128d x2lo = _mm256_castpd256_pd128(x2);
+  r0 = _mm256_insertf128_pd(lo, x2lo, 1);                           // (x0[0], x1[0], x2[0], x2[1])
+  r1 = _mm256_insertf128_pd(hi, _mm_unpackhi_pd(x2lo, x2lo), 1);   // (x0[1], x1[1], x2[1], x2[1])
+  r2 = _mm256_permute2f128_pd(lo, x2, 0x31);                        // (x0[2], x1[2], x2[2], x2[3])
+}
+
+/// Column j of R = Ra^T Rb from the rows RA_m of Ra and column b_j of Rb:
+/// R(., j) = (RA_0 Rb(0, j) + RA_1 Rb(1, j)) + RA_2 Rb(2, j) (the generic code's order).
+ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const double* bj) noexcept {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r0, _mm256_broadcast_sd(bj)), _mm256_mul_pd(r1, _mm256_broadcast_sd(bj + 1))),
+                       _mm256_mul_pd(r2, _mm256_broadcast_sd(bj + 2)));
+}
+/// Edges a_i x b_j of one i, lanes j: w1 = R(i1, .), w2 = R(i2, .) (aw*: their absolute values, aw: of
+/// R(i, .)), t1 = t_i1, t2 = t_i2, ea1/ea2 = ea_i1/ea_i2 (broadcast), s1 = w1^2, s2 = w2^2,
+/// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2, accumulates the separation
+/// sign bits of tested lanes into sep and returns the key o^2 / |L|^2 (+inf on untested lanes).
+ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
+                                       __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
+                                       __m256d ebp, double* eo, double* ep, double* el, __m256d& sep) noexcept {
+  const __m256d proj = _mm256_sub_pd(_mm256_mul_pd(t2, w1), _mm256_mul_pd(t1, w2));
+  const __m256d ra = _mm256_add_pd(_mm256_mul_pd(ea1, aw2), _mm256_mul_pd(ea2, aw1));
+  const __m256d rb = _mm256_add_pd(_mm256_mul_pd(ebn, avx2_prev(aw)), _mm256_mul_pd(ebp, avx2_next(aw)));
+  const __m256d ov = _mm256_sub_pd(_mm256_add_pd(ra, rb), avx2_abs(proj));
+  const __m256d len2 = _mm256_add_pd(s1, s2);
+  const __m256d untested = _mm256_cmp_pd(len2, _mm256_set1_pd(kParallelEdgeEpsilon2), _CMP_LT_OQ);
+  sep = _mm256_or_pd(sep, _mm256_andnot_pd(untested, ov));
+  _mm256_storeu_pd(eo, ov);
+  _mm256_storeu_pd(ep, proj);
+  _mm256_storeu_pd(el, len2);
+  // max with +inf also replaces a 0/0 NaN on untested lanes (maxpd returns its second operand then).
+  return _mm256_max_pd(_mm256_div_pd(_mm256_mul_pd(ov, ov), len2),
+                       _mm256_and_pd(untested, _mm256_set1_pd(std::numeric_limits<double>::infinity())));
+}
+
+/// The SAT core (modes kOverlap and kContact). Reads four doubles from the columns of the rotations and
+/// from the centres and one double before the extents, all inside the Obb (center, rotation,
+/// half_extents are contiguous: static_assert in sat.hpp).
+template <SatCoreMode kMode>
+ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b, SatCoreAvx2& c) noexcept {
+  static_assert(kMode != SatCoreMode::kAll, "kAll uses the SSE2/generic core");
+  const double* A = a.rotation.data();  // column-major: A[3 i + m] = Ra(m, i)
+  const double* B = b.rotation.data();
+  const double* ea = a.half_extents.data();
+  const double* eb = b.half_extents.data();
+  const __m256d inf = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+
+  // Rows of the rotations: RA_m = (Ra(m, 0), Ra(m, 1), Ra(m, 2)).
+  __m256d RA0, RA1, RA2, RB0, RB1, RB2;
+  avx2_transpose3(_mm256_loadu_pd(A), _mm256_loadu_pd(A + 3), _mm256_loadu_pd(A + 6), RA0, RA1, RA2);
+  avx2_transpose3(_mm256_loadu_pd(B), _mm256_loadu_pd(B + 3), _mm256_loadu_pd(B + 6), RB0, RB1, RB2);
+  // Columns of R = Ra^T Rb: C_j = Ra(0, .) Rb(0, j) + Ra(1, .) Rb(1, j) + Ra(2, .) Rb(2, j).
+  const __m256d C0 = avx2_column(RA0, RA1, RA2, B), C1 = avx2_column(RA0, RA1, RA2, B + 3),
+                C2 = avx2_column(RA0, RA1, RA2, B + 6);
+  const __m256d d = _mm256_sub_pd(_mm256_loadu_pd(b.center.data()), _mm256_loadu_pd(a.center.data()));
+  const __m256d D0 = _mm256_permute4x64_pd(d, 0x00), D1 = _mm256_permute4x64_pd(d, 0x55),
+                D2 = _mm256_permute4x64_pd(d, 0xAA);
+  const __m256d T = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RA0, D0), _mm256_mul_pd(RA1, D1)), _mm256_mul_pd(RA2, D2));
+  const __m256d TB = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RB0, D0), _mm256_mul_pd(RB1, D1)), _mm256_mul_pd(RB2, D2));
+  // Rows of R: W_i = (R(i, 0), R(i, 1), R(i, 2)).
+  __m256d W0, W1, W2;
+  avx2_transpose3(C0, C1, C2, W0, W1, W2);
+  const __m256d aC0 = avx2_abs(C0), aC1 = avx2_abs(C1), aC2 = avx2_abs(C2);
+  const __m256d aW0 = avx2_abs(W0), aW1 = avx2_abs(W1), aW2 = avx2_abs(W2);
+
+  // Extents: (e0, e1, e2, e2) from the double before them (the last entry of the rotation).
+  const __m256d EA = _mm256_permute4x64_pd(_mm256_loadu_pd(ea - 1), _MM_SHUFFLE(3, 3, 2, 1));
+  const __m256d EB = _mm256_permute4x64_pd(_mm256_loadu_pd(eb - 1), _MM_SHUFFLE(3, 3, 2, 1));
+  const __m256d EA0 = _mm256_broadcast_sd(ea), EA1 = _mm256_broadcast_sd(ea + 1), EA2 = _mm256_broadcast_sd(ea + 2);
+  const __m256d EB0 = _mm256_broadcast_sd(eb), EB1 = _mm256_broadcast_sd(eb + 1), EB2 = _mm256_broadcast_sd(eb + 2);
+  // face a_i: ea_i + sum_j |R(i, j)| eb_j - |t_i|;  face b_j: eb_j + sum_i |R(i, j)| ea_i - |tb_j|.
+  const __m256d FA = _mm256_sub_pd(
+      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EA, _mm256_mul_pd(aC0, EB0)), _mm256_mul_pd(aC1, EB1)), _mm256_mul_pd(aC2, EB2)),
+      avx2_abs(T));
+  const __m256d FB = _mm256_sub_pd(
+      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EB, _mm256_mul_pd(aW0, EA0)), _mm256_mul_pd(aW1, EA1)), _mm256_mul_pd(aW2, EA2)),
+      avx2_abs(TB));
+
+  _mm256_storeu_pd(c.R, C0);  // overlapping stores, in order: lane 3 of each is overwritten by the next
+  _mm256_storeu_pd(c.R + 3, C1);
+  _mm256_storeu_pd(c.R + 6, C2);
+  _mm256_storeu_pd(c.t, T);
+  _mm256_storeu_pd(c.t + 3, TB);
+  _mm256_storeu_pd(c.face, FA);
+  _mm256_storeu_pd(c.face + 3, FB);
+
+  // NaN/Inf in any face overlap (x - x is NaN exactly for NaN and Inf); then separation by a sign bit
+  // (an overlap is never -0, see sat.hpp).
+  if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(FA, FA), _mm256_sub_pd(FB, FB), _CMP_UNORD_Q)) & 7) {
+    c.state = SatCoreAvx2::kNonFinite;
+    return;
+  }
+  if (_mm256_movemask_pd(_mm256_or_pd(FA, FB)) & 7) {
+    c.state = SatCoreAvx2::kFaceSeparated;
+    return;
+  }
+
+  // Edges a_i x b_j, lanes j: r1 = R(i1, j) = W_i1, r2 = R(i2, j) = W_i2;
+  //   proj = t_i2 r1 - t_i1 r2, E_a = ea_i1 |r2| + ea_i2 |r1|, E_b = eb_j1 |R(i, j2)| + eb_j2 |R(i, j1)|.
+  const __m256d T0 = _mm256_permute4x64_pd(T, 0x00), T1 = _mm256_permute4x64_pd(T, 0x55),
+                T2 = _mm256_permute4x64_pd(T, 0xAA);
+  const __m256d EBn = avx2_next(EB), EBp = avx2_prev(EB);  // eb_j1, eb_j2
+  const __m256d S0 = _mm256_mul_pd(W0, W0), S1 = _mm256_mul_pd(W1, W1), S2 = _mm256_mul_pd(W2, W2);
+  __m256d sep = _mm256_setzero_pd();
+  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.eo, c.ep, c.el, sep);
+  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.eo + 4, c.ep + 4, c.el + 4, sep);
+  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.eo + 8, c.ep + 8, c.el + 8, sep);
+  if (_mm256_movemask_pd(sep) & 7) {
+    c.state = SatCoreAvx2::kEdgeSeparated;
+    return;
+  }
+  if (kMode != SatCoreMode::kContact) return;
+
+  // Faces: the minimum, then the lowest axis holding it. Edges: the same over the keys, in edge order.
+  const __m256d fm = avx2_min3(_mm256_min_pd(FA, FB));
+  const unsigned ma = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(FA, fm, _CMP_EQ_OQ))) & 7u,
+                 mb = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(FB, fm, _CMP_EQ_OQ))) & 7u;
+  const int fk = lowest_bit(ma | mb << 3);
+  const __m256d em = avx2_min3(_mm256_min_pd(_mm256_min_pd(q0, q1), q2));
+  const unsigned m0 = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(q0, em, _CMP_EQ_OQ))) & 7u,
+                 m1 = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(q1, em, _CMP_EQ_OQ))) & 7u,
+                 m2 = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(q2, em, _CMP_EQ_OQ))) & 7u;
+  // Bit edge_index(k) for edge k (4 bits per row), so the lowest bit is the lowest k and gives the storage
+  // index without arithmetic; bit 10 (edge 8) keeps the index valid if no lane matched (then !has_edge).
+  const int slot = lowest_bit(m0 | m1 << 4 | m2 << 8 | 1u << 10);
+  const int ek = 3 * (slot >> 2) + (slot & 3);
+  const __m128d em_lo = _mm256_castpd256_pd128(em);
+  const bool has_edge = _mm_comilt_sd(em_lo, _mm256_castpd256_pd128(inf));
+
+  sat_simd_finish(A, fk, _mm_cvtsd_f64(_mm256_castpd256_pd128(fm)), ek, slot, has_edge, c);
+}
+
+}  // namespace robossis::detail

@@ -1,0 +1,141 @@
+// The three SAT cores (portable scalar, SSE2, AVX2 chosen at run time) must give the same bits on every
+// output, so results do not depend on the machine a simulation runs on. Checked on all box families, on
+// separated, touching and degenerate (non-finite, overflowing, non-rotation) input.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "robossis/contact/sat.hpp"
+#include "support/box_families.hpp"
+
+namespace {
+using robossis::Contact;
+using robossis::Obb;
+using robossis::SatOutput;
+using robossis::detail::SatPath;
+using robossis::test::Family;
+
+std::uint64_t bits(double x) {
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+/// Empty when equal bit for bit, else the first differing field.
+std::string compare(const Contact& x, const Contact& y) {
+  if (x.colliding != y.colliding) return "colliding";
+  if (x.axis != y.axis) return "axis " + std::to_string(x.axis) + " vs " + std::to_string(y.axis);
+  if (x.status != y.status) return "status";
+  if (bits(x.depth) != bits(y.depth)) return "depth";
+  if (bits(x.separation) != bits(y.separation)) return "separation";
+  for (int m = 0; m < 3; ++m) {
+    if (bits(x.normal[m]) != bits(y.normal[m])) return "normal[" + std::to_string(m) + "]";
+    if (bits(x.point[m]) != bits(y.point[m])) return "point[" + std::to_string(m) + "]";
+  }
+  return {};
+}
+
+std::vector<SatPath> available_paths() {
+  std::vector<SatPath> paths{SatPath::kScalar, SatPath::kSse2};
+  if (robossis::detail::sat_path_available(SatPath::kAvx2)) paths.push_back(SatPath::kAvx2);
+  return paths;
+}
+
+/// Every available path against the scalar one; returns the number of pairs compared.
+std::size_t expect_same_bits(const Obb& a, const Obb& b, const std::string& where) {
+  for (const SatOutput out : {SatOutput::kWithPoint, SatOutput::kDepthNormal}) {
+    const Contact ref = robossis::detail::sat_contact_on(SatPath::kScalar, a, b, out);
+    const bool ref_hit = robossis::detail::sat_overlap_on(SatPath::kScalar, a, b);
+    EXPECT_EQ(ref_hit, ref.colliding) << where;
+    for (const SatPath p : available_paths()) {
+      const std::string diff = compare(robossis::detail::sat_contact_on(p, a, b, out), ref);
+      EXPECT_TRUE(diff.empty()) << where << ": path " << static_cast<int>(p) << " differs from scalar in " << diff;
+      EXPECT_EQ(robossis::detail::sat_overlap_on(p, a, b), ref_hit) << where << ": path " << static_cast<int>(p);
+      if (!diff.empty()) return 0;
+    }
+  }
+  // The public entry points run one of the paths.
+  EXPECT_TRUE(compare(robossis::sat_contact(a, b), robossis::detail::sat_contact_on(SatPath::kScalar, a, b)).empty())
+      << where;
+  return 1;
+}
+
+TEST(SatPaths, ReportsThePathInUse) {
+  const std::string path = robossis::sat_simd_path();
+  EXPECT_TRUE(path == "avx2" || path == "sse2" || path == "scalar") << path;
+  EXPECT_EQ(path == "avx2", robossis::detail::sat_path_available(SatPath::kAvx2));
+  if (!robossis::detail::sat_path_available(SatPath::kAvx2)) GTEST_LOG_(INFO) << "no AVX2 here: only scalar vs SSE2";
+}
+
+TEST(SatPaths, SameBitsOnEveryFamily) {
+  std::size_t compared = 0, colliding = 0, edge_wins = 0;
+  for (const Family f : {Family::kGeneral, Family::kShallow, Family::kAligned, Family::kTouching,
+                         Family::kParallelEdges, Family::kMixed}) {
+    const auto pairs = robossis::test::make_pairs(f, 4000, 1234);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const std::string where = robossis::test::family_name(f) + " pair " + std::to_string(k);
+      compared += expect_same_bits(pairs[k].a, pairs[k].b, where);
+      compared += expect_same_bits(pairs[k].b, pairs[k].a, where + " (swapped)");
+      const Contact c = robossis::sat_contact(pairs[k].a, pairs[k].b);
+      colliding += c.colliding;
+      edge_wins += c.colliding && c.axis >= 6;
+    }
+  }
+  EXPECT_EQ(compared, 6u * 2u * 4000u);
+  // The families exercise both outcomes and both axis kinds (else the comparison proves little).
+  EXPECT_GT(colliding, 5000u);
+  EXPECT_GT(edge_wins, 100u);
+}
+
+TEST(SatPaths, SameBitsOnDegenerateInput) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::size_t compared = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    Obb a, b;
+    a.center = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
+    b.center = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
+    a.rotation = Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    b.rotation = Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    a.half_extents = Eigen::Vector3d(0.06, 0.02, 0.03);
+    b.half_extents = Eigen::Vector3d(0.05, 0.04, 0.01);
+    // Corrupt one of the 30 values with NaN, +-Inf, a huge or a tiny value, or scale a rotation (not a
+    // rotation any more).
+    Obb& x = trial % 2 ? a : b;
+    const int k = (trial / 2) % 15;
+    double* v = k < 3 ? &x.center[k] : k < 12 ? x.rotation.data() + (k - 3) : &x.half_extents[k - 12];
+    switch (trial % 6) {
+      case 0: *v = nan; break;
+      case 1: *v = inf; break;
+      case 2: *v = -inf; break;
+      case 3: *v = 1e300; break;
+      case 4: *v = 1e-300; break;
+      default: x.rotation *= 1e155; break;
+    }
+    compared += expect_same_bits(a, b, "degenerate trial " + std::to_string(trial));
+    const Contact c = robossis::sat_contact(a, b);
+    EXPECT_TRUE(std::isfinite(c.depth) && c.normal.allFinite() && c.point.allFinite()) << "trial " << trial;
+  }
+  EXPECT_EQ(compared, 3000u);
+}
+
+TEST(SatPaths, NonFiniteInputIsReportedOnEveryPath) {
+  Obb a, b;
+  b.center << 1.5, 0.0, 0.0;
+  b.half_extents[1] = std::numeric_limits<double>::quiet_NaN();
+  for (const SatPath p : available_paths()) {
+    const Contact c = robossis::detail::sat_contact_on(p, a, b);
+    EXPECT_EQ(c.status, robossis::ContactStatus::kNonFiniteInput) << static_cast<int>(p);
+    EXPECT_FALSE(c.colliding);
+    EXPECT_FALSE(robossis::detail::sat_overlap_on(p, a, b));
+  }
+}
+
+}  // namespace
