@@ -124,7 +124,6 @@ inline constexpr double kParallelEdgeEpsilon2 = kParallelEdgeEpsilon * kParallel
 /// Edge k = 3 i + j (axis 6 + k) is stored at slot kEdgeSlot[k]; slot order (0, 3, 1, 4, 2, 5, 6, 7, 8)
 /// is the order in which the SSE2 code produces the edges (pairs (i = 0, 1) per column j, then i = 2).
 inline constexpr signed char kEdgeSlot[9] = {0, 2, 4, 1, 3, 5, 6, 7, 8};
-inline constexpr signed char kSlotEdge[9] = {0, 3, 1, 4, 2, 5, 6, 7, 8};
 
 /// +1 for x >= 0 (a zero projection orients the axis as +L, as FCL does), -1 for x < 0; branch-free
 /// (x + 0 turns -0 into +0). Finite x only.
@@ -146,7 +145,7 @@ template <class S>
 #endif
 
 /// Component tables of the (unnormalised) axes in a's axes: component c of axis k is
-/// kAxisSign[k][c] * R[kAxisIndex[k][c]] with SatCore::R = {R column-major (0-8), 0 (9), 1 (10)}. Faces of a:
+/// kAxisSign[k][c] * R[kAxisIndex[k][c]] with R column-major (0-8), 0 (index 9), 1 (index 10). Faces of a:
 /// unit vectors; faces of b: columns of R; edge a_i x b_j: L_i = 0, L_i1 = -R(i2, j), L_i2 = R(i1, j).
 inline constexpr signed char kAxisIndex[15][3] = {
     {10, 9, 9}, {9, 10, 9}, {9, 9, 10},  // a_0, a_1, a_2
@@ -159,9 +158,6 @@ inline constexpr double kAxisSign[15][3] = {
     {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, 1, 1},  {1, -1, 1}, {1, -1, 1},
     {1, -1, 1}, {1, 1, -1}, {1, 1, -1}, {1, 1, -1}, {-1, 1, 1}, {-1, 1, 1}, {-1, 1, 1},
 };
-
-/// Face axes of a in a's axes.
-inline constexpr double kUnitAxes[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 
 /// Everything the SAT needs about a pair, computed by sat_core:
 ///   R = R_a^T R_b (R(i, j) = a_i . b_j), t = R_a^T (c_b - c_a), tb = R_b^T (c_b - c_a)
@@ -177,19 +173,21 @@ inline constexpr double kUnitAxes[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 template <class S>
 struct SatCore {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
-  S R[11];  ///< column-major: R[3 j + i] = R(i, j); then 0 and 1 (for kAxisIndex)
+  S R[9];  ///< column-major: R[3 j + i] = R(i, j)
   S t[6];  ///< t (0-2), then tb (3-5): the projections of the face axes
   S face[6];                      ///< overlaps of axes 0-5 (lengths)
   S eo[9], ep[9], el[9];          ///< edge overlap, projection and |L|^2 by slot (see kEdgeSlot)
-  // kContact, colliding: the winner (see sat_core) with its unit axis n in a's axes, oriented from a
-  // toward b, the sign s that oriented it and |L|^2 (1 for faces).
+  // kContact, colliding: the winner (sat_finish), the sign s that oriented its axis from a toward b and
+  // |L|^2 (1 for faces).
   int axis = -1;
-  S depth, n[3], s, len2;
-  S normal[3];  ///< R_a n: the normal in the boxes' frame
+  S depth, s, len2;
+  S normal[3];  ///< unit, in the boxes' frame
   int state = kColliding;
 
   /// Where edge k = 3 i + j (axis 6 + k) is stored in eo, ep, el.
   [[nodiscard]] static constexpr int edge_index(int k) noexcept { return kEdgeSlot[k]; }
+  [[nodiscard]] const S* edge_o() const noexcept { return eo; }  ///< edge overlaps by edge_index
+  [[nodiscard]] const S* edge_l() const noexcept { return el; }  ///< |L|^2 by edge_index
 };
 
 /// How far sat_core goes.
@@ -224,6 +222,42 @@ template <class S>
   // x - x is 0 for finite x and NaN for NaN and Inf; NaN propagates through the sum.
   const S z = (f0 - f0) + (f1 - f1) + (f2 - f2) + (f3 - f3) + (f4 - f4) + (f5 - f5);
   return !(z == S(0));
+}
+
+/// Keys of the minimum search (colliding pairs: every tested overlap >= 0). A face's key is its overlap
+/// squared, an edge's the squared overlap per unit length o^2 / |L|^2; +inf for an untested edge (and for
+/// a NaN, which only overflow can make). The winner is the lowest axis with the smallest key: faces before
+/// edges on a tie, as FCL.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S sat_face_key(S o) noexcept {
+  return o * o;
+}
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S sat_edge_key(S o, S len2) noexcept {
+  const S q = o * o / len2;
+  return (len2 >= S(kParallelEdgeEpsilon2)) && (q == q) ? q : std::numeric_limits<S>::infinity();
+}
+
+/// Depth and normal of the winning axis w, from its overlap o, projection p (its sign orients the axis
+/// from a toward b) and |L|^2 (1 for faces): depth = o / |L|, normal = L sign(p) / |L| with L taken from
+/// the inputs (a column of R_a or R_b, or the cross product a_i x b_j), so a face normal is exactly a
+/// column of the input rotation. A, B: the rotations, column-major. The AVX2 core does the same
+/// operations in vector registers.
+template <class S, class Core>
+ROBOSSIS_SAT_INLINE void sat_finish(const S* A, const S* B, int w, S o, S p, S len2, Core& c) noexcept {
+  const S l = sat_sqrt(len2);
+  const S sgn = sign_of(p);
+  const S f = sgn / l;
+  const S* col = (w < 3 ? A : B) + 3 * (w % 3);  // the face axis (valid memory for any w)
+  const int i = w < 6 ? 0 : (w - 6) / 3, j = w < 6 ? 0 : (w - 6) % 3;
+  const S* ai = A + 3 * i;
+  const S* bj = B + 3 * j;
+  const S cross[3] = {ai[1] * bj[2] - ai[2] * bj[1], ai[2] * bj[0] - ai[0] * bj[2], ai[0] * bj[1] - ai[1] * bj[0]};
+  for (int m = 0; m < 3; ++m) c.normal[m] = (w < 6 ? col[m] : cross[m]) * f;
+  c.axis = w;
+  c.depth = o / l;
+  c.s = sgn;
+  c.len2 = len2;
 }
 
 /// Generic (reference) version. The minimum-overlap search, for colliding pairs (all overlaps >= 0):
@@ -279,7 +313,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
       c.eo[slot] = ra + rb - std::abs(proj);
       c.ep[slot] = proj;
       c.el[slot] = r1 * r1 + r2 * r2;
-      sep |= (c.el[slot] >= S(kParallelEdgeEpsilon2)) & (c.eo[slot] < S(0));
+      sep |= (c.el[slot] >= S(kParallelEdgeEpsilon2)) & std::signbit(c.eo[slot]);
     }
   }
   if (kMode == SatCoreMode::kAll) return;
@@ -288,83 +322,36 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
     return;
   }
   if (kMode != SatCoreMode::kContact) return;
-  int fk = 0;
-  for (int k = 1; k < 6; ++k) fk = c.face[k] < c.face[fk] ? k : fk;
-  S best = std::numeric_limits<S>::infinity();
-  int ek = -1;
-  for (int k = 0; k < 9; ++k) {
-    const int slot = kEdgeSlot[k];
-    const S q = c.el[slot] >= S(kParallelEdgeEpsilon2) ? c.eo[slot] * c.eo[slot] / c.el[slot]
-                                                        : std::numeric_limits<S>::infinity();
-    if (q < best) {
-      best = q;
-      ek = k;
+  // The winner: the lowest axis with the smallest key (a "strictly smaller replaces" scan in axis order).
+  int w = 0;
+  S best = sat_face_key(c.face[0]);
+  for (int k = 1; k < 6; ++k) {
+    const S key = sat_face_key(c.face[k]);
+    if (key < best) {
+      best = key;
+      w = k;
     }
   }
-  c.R[9] = S(0);
-  c.R[10] = S(1);
-  const S fo = c.face[fk];
-  const int slot = kEdgeSlot[ek < 0 ? 0 : ek];
-  const S eo = c.eo[slot], el2 = c.el[slot];
-  if (ek >= 0 && eo * eo * S(1) < fo * fo * el2) {
-    const S l = sat_sqrt(el2);
-    c.axis = 6 + ek;
-    c.depth = eo / l;
-    c.s = sign_of(c.ep[slot]);
-    c.len2 = el2;
-    for (int m = 0; m < 3; ++m) c.n[m] = c.s * (S(kAxisSign[c.axis][m]) * c.R[kAxisIndex[c.axis][m]] / l);
-  } else {
-    c.axis = fk;
-    c.depth = fo;
-    c.s = sign_of(c.t[fk]);
-    c.len2 = S(1);
-    for (int m = 0; m < 3; ++m) c.n[m] = c.s * (fk < 3 ? S(kUnitAxes[fk][m]) : c.R[3 * (fk - 3) + m]);
+  for (int k = 0; k < 9; ++k) {
+    const int slot = kEdgeSlot[k];
+    const S key = sat_edge_key(c.eo[slot], c.el[slot]);
+    if (key < best) {
+      best = key;
+      w = 6 + k;
+    }
   }
-  Eigen::Map<Vector3<S>>(c.normal).noalias() = a.rotation * Eigen::Map<const Vector3<S>>(c.n);
+  const int slot = kEdgeSlot[w < 6 ? 0 : w - 6];
+  const bool face = w < 6;
+  sat_finish(a.rotation.data(), b.rotation.data(), w, face ? c.face[w] : c.eo[slot], face ? c.t[w] : c.ep[slot],
+             face ? S(1) : c.el[slot], c);
 }
 
 #if ROBOSSIS_SAT_SSE2
-/// The last step of the SIMD cores (SSE2 and AVX2), colliding pairs: the face winner fk with overlap fo,
-/// the edge winner ek (stored at `slot` of c's edge arrays; has_edge false when no edge was tested).
-/// Both candidates are finished, then one is picked with a mask: the edge wins when
-/// o_e^2 < o_f^2 |L_e|^2, as the generic code (ties keep the face, the lower index). Same operations as
-/// the generic code, so the same bits. A = Ra column-major. Core = SatCore<double> or SatCoreAvx2.
-template <class Core>
-ROBOSSIS_SAT_INLINE void sat_simd_finish(const double* A, int fk, double fo, int ek, int slot, bool has_edge,
-                                         Core& c) noexcept {
-  c.R[9] = 0.0;
-  c.R[10] = 1.0;
-  const double sf = sign_of(c.t[fk]);
-  const signed char* fidx = kAxisIndex[fk];  // unit vector or column of R, by table (no branch)
-  const int eaxis = 6 + ek;
-  const double eo = c.eo[slot], el2 = c.el[slot];
-  const double se = sign_of(c.ep[slot]);
-  const __m128d le = _mm_sqrt_pd(_mm_set1_pd(el2));
-  const signed char* idx = kAxisIndex[eaxis];
-  const double* sgn = kAxisSign[eaxis];
-  const __m128d e01 = _mm_mul_pd(_mm_set1_pd(se), _mm_div_pd(_mm_set_pd(sgn[1] * c.R[idx[1]], sgn[0] * c.R[idx[0]]), le));
-  const __m128d e2d = _mm_div_pd(_mm_set_pd(eo, sgn[2] * c.R[idx[2]]), le);  // (L_2 / l, depth)
-  const __m128d SF = _mm_set1_pd(sf);
-  const __m128d f01 = _mm_mul_pd(SF, _mm_set_pd(c.R[fidx[1]], c.R[fidx[0]]));
-  const __m128d f2d = _mm_set_pd(fo, sf * c.R[fidx[2]]);
-  const bool edge_wins = has_edge & (eo * eo * 1.0 < fo * fo * el2);
-  const __m128d m = _mm_castsi128_pd(_mm_set1_epi64x(-static_cast<long long>(edge_wins)));
-  const __m128d n01 = _mm_or_pd(_mm_and_pd(m, e01), _mm_andnot_pd(m, f01));
-  const __m128d e2s = _mm_move_sd(e2d, _mm_mul_sd(_mm_set_sd(se), e2d));
-  const __m128d n2d = _mm_or_pd(_mm_and_pd(m, e2s), _mm_andnot_pd(m, f2d));
-  const __m128d sl = _mm_or_pd(_mm_and_pd(m, _mm_set_pd(el2, se)), _mm_andnot_pd(m, _mm_set_pd(1.0, sf)));
-  _mm_storeu_pd(c.n, n01);
-  c.n[2] = _mm_cvtsd_f64(n2d);
-  // normal = R_a n, in Eigen's order for a 3x3 times 3 product with SSE2 (rows 0-1 as a packet, row 2 as
-  // Ra(2, 0) n0 + (Ra(2, 1) n1 + Ra(2, 2) n2)), so the result matches Ra * n computed by Eigen.
-  const __m128d N0 = _mm_unpacklo_pd(n01, n01), N1 = _mm_unpackhi_pd(n01, n01), N2 = _mm_unpacklo_pd(n2d, n2d);
-  _mm_storeu_pd(c.normal, _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_loadu_pd(A), N0), _mm_mul_pd(_mm_loadu_pd(A + 3), N1)),
-                                     _mm_mul_pd(_mm_loadu_pd(A + 6), N2)));
-  c.normal[2] = A[2] * _mm_cvtsd_f64(N0) + (A[5] * _mm_cvtsd_f64(N1) + A[8] * _mm_cvtsd_f64(N2));
-  c.depth = _mm_cvtsd_f64(_mm_unpackhi_pd(n2d, n2d));
-  c.s = _mm_cvtsd_f64(sl);
-  c.len2 = _mm_cvtsd_f64(_mm_unpackhi_pd(sl, sl));
-  c.axis = edge_wins ? eaxis : fk;
+/// sat_edge_key on two lanes (untested: the mask of lanes with |L|^2 < epsilon^2).
+[[nodiscard]] ROBOSSIS_SAT_INLINE __m128d sse2_edge_key(__m128d o, __m128d len2, __m128d untested, __m128d inf) noexcept {
+  const __m128d q = _mm_div_pd(_mm_mul_pd(o, o), len2);
+  const __m128d valid = _mm_andnot_pd(untested, _mm_cmpord_pd(q, q));
+  return _mm_or_pd(_mm_and_pd(valid, q), _mm_andnot_pd(valid, inf));
 }
 
 /// SSE2 version for double: two lanes per register, the same operations in the same order per lane.
@@ -455,8 +442,8 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   // Separation: a tested edge with overlap < 0, read from the sign bit (an overlap is never -0: it is
   // (E_a + E_b) - |p| with E_a + E_b >= +0, and x - x = +0).
   __m128d sep = zero;
-  // Key for the minimum search (kContact): q = o^2 / len2 on tested lanes, +inf on the others (max with
-  // +inf also replaces a 0/0 NaN). Unused (and removed by the compiler) in the other modes.
+  // Key for the minimum search (kContact, sse2_edge_key). Unused (and removed by the compiler) in the
+  // other modes.
   const auto edge_pair = [&](__m128d r1, __m128d r2, __m128d t_i1, __m128d t_i2, __m128d ea_i1, __m128d ea_i2,
                              __m128d eb_j1, __m128d ar_j2, __m128d eb_j2, __m128d ar_j1, int slot) {
     const __m128d proj = sub(mul(t_i2, r1), mul(t_i1, r2));
@@ -469,7 +456,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
     _mm_storeu_pd(c.eo + slot, ov);
     _mm_storeu_pd(c.ep + slot, proj);
     _mm_storeu_pd(c.el + slot, len2);
-    return _mm_max_pd(_mm_div_pd(mul(ov, ov), len2), _mm_and_pd(untested, inf));
+    return sse2_edge_key(ov, len2, untested, inf);
   };
   const __m128d X0 = R2, X1 = dup_hi(R2), X2 = _mm_set_sd(r22);  // R(2, j) in the low lane
   const __m128d q0 =
@@ -506,34 +493,23 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   }
   if (kMode != SatCoreMode::kContact) return;
 
-  // Faces: minimum, then the lowest index holding it.
-  __m128d fm = _mm_min_pd(_mm_min_pd(FA, FB), F25);
-  fm = _mm_min_pd(fm, _mm_shuffle_pd(fm, fm, 1));
-  const unsigned ma = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(FA, fm))),
-                 mb = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(FB, fm))),
-                 m25 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(F25, fm)));
-  const int fk = lowest_bit(ma | (m25 & 1u) << 2 | mb << 3 | (m25 & 2u) << 4);
-  const __m128d q8 = _mm_max_pd(_mm_div_pd(mul(o8, o8), l8), _mm_and_pd(untested8, inf));
-  __m128d em = _mm_min_pd(_mm_min_pd(_mm_min_pd(q0, q1), _mm_min_pd(q2, q3)), q8);
-  em = _mm_min_pd(em, _mm_shuffle_pd(em, em, 1));
-  const unsigned m0 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q0, em))),
-                 m1 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q1, em))),
-                 m2 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q2, em))),
-                 m3 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q3, em))),
-                 m8 = unsigned(_mm_movemask_pd(_mm_cmpeq_pd(q8, em)));
-  // Lowest slot holding the minimum; slot order differs from k order only on ties (rare), which map the
-  // lanes back to edge indices k = 3 i + j (slot pair j holds k = j and k = 3 + j).
-  const unsigned sbits = m0 | m1 << 2 | m2 << 4 | m3 << 6 | (m8 & 1u) << 8;  // != 0: em is one of the lanes
-  int slot = lowest_bit(sbits);
-  if (sbits & (sbits - 1u)) {
-    const unsigned kbits = (m0 & 1u) | (m1 & 1u) << 1 | (m2 & 1u) << 2 | (m0 & 2u) << 2 | (m1 & 2u) << 3 |
-                           (m2 & 2u) << 4 | m3 << 6 | (m8 & 1u) << 8;
-    slot = kEdgeSlot[lowest_bit(kbits)];
-  }
-  const int ek = kSlotEdge[slot];
-  const bool has_edge = _mm_comilt_sd(em, inf);
-
-  sat_simd_finish(A, fk, _mm_cvtsd_f64(fm), ek, slot, has_edge, c);
+  // Keys (see sat_face_key, sat_edge_key), their minimum, then the lowest axis holding it.
+  const __m128d q8 = sse2_edge_key(o8, l8, untested8, inf);
+  const __m128d KA = mul(FA, FA), KB = mul(FB, FB), K25 = mul(F25, F25);
+  __m128d km = _mm_min_pd(_mm_min_pd(_mm_min_pd(KA, KB), _mm_min_pd(K25, q8)),
+                          _mm_min_pd(_mm_min_pd(q0, q1), _mm_min_pd(q2, q3)));
+  km = _mm_min_pd(km, _mm_shuffle_pd(km, km, 1));
+  const auto hits = [&](__m128d k) { return unsigned(_mm_movemask_pd(_mm_cmpeq_pd(k, km))); };
+  const unsigned ma = hits(KA), mb = hits(KB), m25 = hits(K25);
+  const unsigned m0 = hits(q0), m1 = hits(q1), m2 = hits(q2), m3 = hits(q3), m8 = hits(q8) & 1u;
+  // Axis order: faces 0-5, then edge k = 3 i + j at 6 + k (slot pair j holds k = j and k = 3 + j).
+  const unsigned ebits = (m0 & 1u) | (m1 & 1u) << 1 | (m2 & 1u) << 2 | (m0 & 2u) << 2 | (m1 & 2u) << 3 |
+                         (m2 & 2u) << 4 | m3 << 6 | m8 << 8;
+  const unsigned bits = ma | (m25 & 1u) << 2 | mb << 3 | (m25 & 2u) << 4 | ebits << 6;
+  const int w = lowest_bit(bits | 1u << 14);  // bits != 0 (km is one of the keys); the guard keeps w valid
+  const bool face = w < 6;
+  const int slot = kEdgeSlot[face ? 0 : w - 6];
+  sat_finish(A, B, w, face ? c.face[w] : c.eo[slot], face ? c.t[w] : c.ep[slot], face ? 1.0 : c.el[slot], c);
 }
 #endif
 
@@ -745,9 +721,9 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
       }
       for (int k = 0; k < 9; ++k) {
         const int slot = Core::edge_index(k);
-        if (c.eo[slot] < S(0) && c.el[slot] >= S(kParallelEdgeEpsilon2)) {
+        if (c.edge_o()[slot] < S(0) && c.edge_l()[slot] >= S(kParallelEdgeEpsilon2)) {
           out.axis = 6 + k;
-          out.separation = -c.eo[slot] / std::sqrt(c.el[slot]);
+          out.separation = -c.edge_o()[slot] / std::sqrt(c.edge_l()[slot]);
           return out;
         }
       }
@@ -755,7 +731,6 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
     return out;
   }
   const int axis = c.axis;
-  const Vector3<S> n_a(c.n[0], c.n[1], c.n[2]);
   const S s = c.s, best_len2 = c.len2;
   out.colliding = true;
   out.axis = axis;
@@ -784,8 +759,15 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
                                                 ref_a ? s : -s, out.depth);
     out.point = ref.center + ref.rotation * local;
   } else {
-    out.point = a.center + a.rotation * edge_point(c.R, c.t, best_len2, a.half_extents.data(),
-                                                           b.half_extents.data(), (axis - 6) / 3, (axis - 6) % 3, c.n);
+    // The unit axis in a's axes (edge_point works there): s L / |L| with L from R by table (R[9] = 0).
+    S n_a[3];
+    const S l = sat_sqrt(best_len2);
+    for (int m = 0; m < 3; ++m) {
+      const int idx = kAxisIndex[axis][m];
+      n_a[m] = s * (S(kAxisSign[axis][m]) * (idx == 9 ? S(0) : c.R[idx]) / l);
+    }
+    out.point = a.center + a.rotation * edge_point(c.R, c.t, best_len2, a.half_extents.data(), b.half_extents.data(),
+                                                   (axis - 6) / 3, (axis - 6) % 3, n_a);
   }
   if (!out.point.allFinite()) return degenerate();
   return out;

@@ -26,16 +26,19 @@ namespace robossis::detail {
 /// stored at index 4 (k / 3) + k % 3 (edge_index) and the arrays have room for a fourth lane.
 struct SatCoreAvx2 {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
-  double R[12];                    ///< column-major R(i, j) = R[3 j + i]; R[9] = 0, R[10] = 1 (kAxisIndex)
+  double R[12];                    ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-9)
   double t[7];                     ///< t (0-2), tb (3-5)
   double face[7];                  ///< overlaps of axes 0-5
   double eo[12], ep[12], el[12];   ///< edge overlap, projection and |L|^2 by edge_index
   int axis = -1;
-  double depth, n[3], s, len2;
-  double normal[3];
+  double depth, s, len2;
+  double normal[4];  ///< 0-2; 3 is scratch (vector store)
   int state = kColliding;
 
+  /// Where edge k = 3 i + j (axis 6 + k) is stored in edge_o(), edge_l().
   [[nodiscard]] static constexpr int edge_index(int k) noexcept { return 4 * (k / 3) + k % 3; }
+  [[nodiscard]] const double* edge_o() const noexcept { return eo; }
+  [[nodiscard]] const double* edge_l() const noexcept { return el; }
 };
 
 ROBOSSIS_AVX2_FN __m256d avx2_abs(__m256d x) noexcept {
@@ -50,6 +53,10 @@ ROBOSSIS_AVX2_FN __m256d avx2_min3(__m256d x) noexcept {
   x = _mm256_blend_pd(x, _mm256_set1_pd(std::numeric_limits<double>::infinity()), 0x8);
   x = _mm256_min_pd(x, _mm256_permute2f128_pd(x, x, 0x01));
   return _mm256_min_pd(x, _mm256_permute_pd(x, 0x5));
+}
+/// Bit mask of lanes 0-2 of k equal to m.
+ROBOSSIS_AVX2_FN unsigned avx2_hits(__m256d k, __m256d m) noexcept {
+  return unsigned(_mm256_movemask_pd(_mm256_cmp_pd(k, m, _CMP_EQ_OQ))) & 7u;
 }
 /// Rows of the 3x3 matrix with columns x0, x1, x2 (lanes 0-2).
 ROBOSSIS_AVX2_FN void avx2_transpose3(__m256d x0, __m256d x1, __m256d x2, __m256d& r0, __m256d& r1,
@@ -71,7 +78,7 @@ ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const d
 /// Edges a_i x b_j of one i, lanes j: w1 = R(i1, .), w2 = R(i2, .) (aw*: their absolute values, aw: of
 /// R(i, .)), t1 = t_i1, t2 = t_i2, ea1/ea2 = ea_i1/ea_i2 (broadcast), s1 = w1^2, s2 = w2^2,
 /// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2, accumulates the separation
-/// sign bits of tested lanes into sep and returns the key o^2 / |L|^2 (+inf on untested lanes).
+/// sign bits of tested lanes into sep and returns the keys (sat_edge_key).
 ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
                                        __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
                                        __m256d ebp, double* eo, double* ep, double* el, __m256d& sep) noexcept {
@@ -85,9 +92,10 @@ ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m25
   _mm256_storeu_pd(eo, ov);
   _mm256_storeu_pd(ep, proj);
   _mm256_storeu_pd(el, len2);
-  // max with +inf also replaces a 0/0 NaN on untested lanes (maxpd returns its second operand then).
-  return _mm256_max_pd(_mm256_div_pd(_mm256_mul_pd(ov, ov), len2),
-                       _mm256_and_pd(untested, _mm256_set1_pd(std::numeric_limits<double>::infinity())));
+  // sat_edge_key: o^2 / len2 on tested lanes where it is a number, +inf elsewhere.
+  const __m256d q = _mm256_div_pd(_mm256_mul_pd(ov, ov), len2);
+  const __m256d valid = _mm256_andnot_pd(untested, _mm256_cmp_pd(q, q, _CMP_ORD_Q));
+  return _mm256_blendv_pd(_mm256_set1_pd(std::numeric_limits<double>::infinity()), q, valid);
 }
 
 /// The SAT core (modes kOverlap and kContact). Reads four doubles from the columns of the rotations and
@@ -100,7 +108,6 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const double* B = b.rotation.data();
   const double* ea = a.half_extents.data();
   const double* eb = b.half_extents.data();
-  const __m256d inf = _mm256_set1_pd(std::numeric_limits<double>::infinity());
 
   // Rows of the rotations: RA_m = (Ra(m, 0), Ra(m, 1), Ra(m, 2)).
   __m256d RA0, RA1, RA2, RB0, RB1, RB2;
@@ -168,23 +175,31 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   }
   if (kMode != SatCoreMode::kContact) return;
 
-  // Faces: the minimum, then the lowest axis holding it. Edges: the same over the keys, in edge order.
-  const __m256d fm = avx2_min3(_mm256_min_pd(FA, FB));
-  const unsigned ma = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(FA, fm, _CMP_EQ_OQ))) & 7u,
-                 mb = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(FB, fm, _CMP_EQ_OQ))) & 7u;
-  const int fk = lowest_bit(ma | mb << 3);
-  const __m256d em = avx2_min3(_mm256_min_pd(_mm256_min_pd(q0, q1), q2));
-  const unsigned m0 = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(q0, em, _CMP_EQ_OQ))) & 7u,
-                 m1 = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(q1, em, _CMP_EQ_OQ))) & 7u,
-                 m2 = unsigned(_mm256_movemask_pd(_mm256_cmp_pd(q2, em, _CMP_EQ_OQ))) & 7u;
-  // Bit edge_index(k) for edge k (4 bits per row), so the lowest bit is the lowest k and gives the storage
-  // index without arithmetic; bit 10 (edge 8) keeps the index valid if no lane matched (then !has_edge).
-  const int slot = lowest_bit(m0 | m1 << 4 | m2 << 8 | 1u << 10);
-  const int ek = 3 * (slot >> 2) + (slot & 3);
-  const __m128d em_lo = _mm256_castpd256_pd128(em);
-  const bool has_edge = _mm_comilt_sd(em_lo, _mm256_castpd256_pd128(inf));
+  // Keys (sat_face_key, sat_edge_key), their minimum, then the lowest axis holding it: bit 4 r + lane of
+  // register r (FA, FB, edge rows 0-2) is set where the key equals the minimum, so the lowest bit is the
+  // lowest axis, axis = bit - bit / 4.
+  const __m256d KA = _mm256_mul_pd(FA, FA), KB = _mm256_mul_pd(FB, FB);
+  const __m256d km = avx2_min3(_mm256_min_pd(_mm256_min_pd(_mm256_min_pd(KA, KB), _mm256_min_pd(q0, q1)), q2));
+  const unsigned bits = avx2_hits(KA, km) | avx2_hits(KB, km) << 4 | avx2_hits(q0, km) << 8 | avx2_hits(q1, km) << 12 | avx2_hits(q2, km) << 16;
+  const int bit = lowest_bit(bits | 1u << 18);  // bits != 0 (km is one of the keys); the guard keeps it valid
+  const int w = bit - (bit >> 2);
+  const bool face = w < 6;
+  const int e = face ? 0 : bit - 8;  // edge storage index 4 i + j
+  const double o = face ? c.face[w] : c.eo[e], p = face ? c.t[w] : c.ep[e], len2 = face ? 1.0 : c.el[e];
 
-  sat_simd_finish(A, fk, _mm_cvtsd_f64(_mm256_castpd256_pd128(fm)), ek, slot, has_edge, c);
+  // sat_finish in vector registers: depth = o / l, normal = L sign(p) / l.
+  const double l = sat_sqrt(len2), sgn = sign_of(p);
+  const __m128d df = _mm_div_pd(_mm_set_pd(sgn, o), _mm_set1_pd(l));  // (depth, f)
+  const int i = face ? 0 : e >> 2, j = e & 3;
+  const __m256d ai = _mm256_loadu_pd(A + 3 * i), bj = _mm256_loadu_pd(B + 3 * j);
+  const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
+  const __m256d col = _mm256_loadu_pd((w < 3 ? A : B) + 3 * (w % 3));
+  const __m256d L = _mm256_blendv_pd(cross, col, _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<long long>(face))));
+  _mm256_storeu_pd(c.normal, _mm256_mul_pd(L, _mm256_permute4x64_pd(_mm256_castpd128_pd256(df), 0x55)));
+  c.axis = w;
+  c.depth = _mm_cvtsd_f64(df);
+  c.s = sgn;
+  c.len2 = len2;
 }
 
 }  // namespace robossis::detail
