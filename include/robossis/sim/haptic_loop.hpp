@@ -2,16 +2,28 @@
 /// One haptic-rate cycle of the teleoperated Robossis (paper Fig. 1; Algorithm 1 lines 7-21 then
 /// Algorithm 2): read the device -> mapper (eq. 1-2) -> Robossis IK -> joint drives -> FK of the driven
 /// joints -> distal boxes from the achieved pose -> SAT contact and penalty force (eq. 6-7) -> back to the
-/// device frame through the registration (R_FD^T) -> saturation to the device capabilities (direction
-/// kept, with a status) -> write, with an expiry. HapticLoop::tick() is noexcept and allocates nothing
-/// (buffers are made in the constructor); every quantity of the cycle is in the HapticSnapshot.
+/// device frame through the registration (R_FD^T) -> [passivity controller] -> saturation to the device
+/// capabilities (direction kept, with a status) -> force rise -> force-rate (slew) limit -> write, with an
+/// expiry. HapticLoop::tick() is noexcept and allocates nothing (buffers are made in the constructor); every
+/// quantity of the cycle is in the HapticSnapshot.
+///
+/// Quality layer (issue 8, each configured in HapticLoopConfig and reported in the snapshot):
+/// - contact: SAT axis coherence and the pop-through guard (on by default), optional Hunt-Crossley damping
+///   (contact/contact_coherence.hpp); the per-pair memory is kept across ticks and reset by start();
+/// - passivity controller on the device port (opt-in; sim/passivity_controller.hpp, step_delayed: the
+///   observer integrates the force actually written over the handle displacement it produced);
+/// - stability guard (sim/stability_guard.hpp) at construction, at start() and whenever the mapper's
+///   motion scale or velocity cap changes (set_motion_scale(), or a change through mapper() detected in
+///   tick): reported always, applied only with StabilityAction::kClamp, refused with kRefuse;
+/// - force/torque-rate limit on what is written, after saturation and the force rise.
 ///
 /// Safety behaviour (each tick, before anything moves; also a force rise after start and recoveries):
 /// - the device read fails or reports a fault, the sequence number did not advance (stale), or the data is
 ///   non-finite / not a rotation: the force written is zero in that same tick, the robot target holds
 ///   (the drives settle on the last target) and the mapper is re-anchored when good data returns (no jump);
 /// - an IK-refused target (guard off) keeps the last reachable joint targets;
-/// - dt <= 0 or non-finite: nothing moves, zero force.
+/// - dt <= 0 or non-finite: nothing moves, zero force (the snapshot's command is that zero);
+/// - these zero writes bypass the slew limit: safety beats smoothness.
 /// Departure from the paper: the force is rendered from the pose the driven joints actually reach (FK),
 /// not from the commanded pose, and the torque of the contact can be rendered too (torque_gain, 0 by
 /// default as in the paper, whose Algorithm 2 line 27 sets a force only).
@@ -22,6 +34,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "robossis/contact/contact_coherence.hpp"
 #include "robossis/contact/penalty_force.hpp"
 #include "robossis/core/check.hpp"
 #include "robossis/core/pose.hpp"
@@ -32,6 +45,8 @@
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
 #include "robossis/sim/joint_drive.hpp"
+#include "robossis/sim/passivity_controller.hpp"
+#include "robossis/sim/stability_guard.hpp"
 #include "robossis/teleop/mapper.hpp"
 
 namespace robossis {
@@ -45,6 +60,9 @@ enum class LoopStatus : std::uint8_t {
   kNonFiniteData,  ///< NaN/Inf pose or twist, or a non-rotation
   kIkRefused,      ///< the commanded pose has no valid IK (guard off): last joint targets kept
   kFkFailed,       ///< FK of the driven joints did not converge: last achieved pose kept
+  /// StabilityAction::kRefuse and the guard refuses the current motion scale (changed through mapper()):
+  /// zero force until the scale is acceptable again (use set_motion_scale() to be refused at the call)
+  kStabilityRefused,
 };
 
 [[nodiscard]] inline const char* to_string(LoopStatus s) noexcept {
@@ -57,9 +75,52 @@ enum class LoopStatus : std::uint8_t {
     case LoopStatus::kNonFiniteData: return "non-finite data";
     case LoopStatus::kIkRefused: return "IK refused";
     case LoopStatus::kFkFailed: return "FK failed";
+    case LoopStatus::kStabilityRefused: return "stability refused";
   }
   return "?";
 }
+
+/// What the loop does when the stability guard's bounds do not hold (the result is always in the snapshot).
+enum class StabilityAction : std::uint8_t {
+  kWarn,    ///< report it (snapshot.stability, counters.stability_warnings); the configured k, c are used
+  kClamp,   ///< use the guard's clamped k, c (snapshot.penalty, snapshot.stability_clamped)
+  kRefuse,  ///< the constructor, start() and set_motion_scale() throw InvalidArgument naming the values
+};
+
+[[nodiscard]] inline const char* to_string(StabilityAction a) noexcept {
+  switch (a) {
+    case StabilityAction::kWarn: return "warn";
+    case StabilityAction::kClamp: return "clamp";
+    case StabilityAction::kRefuse: return "refuse";
+  }
+  return "?";
+}
+
+/// Inputs of the stability guard that the loop cannot know by itself (see StabilityGuardInput).
+struct LoopStabilitySettings {
+  /// Default kWarn: the paper's k = 1000 N/m, c = 10 N s/m at s = 0.5 already fail the sampled-data bound
+  /// against the sigma.7's estimated physical damping (|B_dev| = 5 > b = 0.5 N s/m), so clamping by default
+  /// would silently change the paper's force law; the loop reports it instead.
+  StabilityAction action = StabilityAction::kWarn;
+  double rate_hz = 1000.0;          ///< nominal loop rate for the bounds (T = 1 / rate)
+  double delay = 0.0;               ///< [s] extra pure delay t_d between the sample and the force
+  double physical_damping = -1.0;   ///< b [N s/m]; < 0: estimated from the device capabilities
+  double safety = 0.9;              ///< clamped values are safety x the limit
+  double tunnelling_fraction = 0.1; ///< v_max T must stay below this fraction of the smallest half extent
+
+  void validate() const {
+    ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz > 0, "stability.rate_hz = " << rate_hz << " Hz; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(delay) && delay >= 0, "stability.delay = " << delay << " s; expected >= 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(physical_damping),
+                          "stability.physical_damping = " << physical_damping << " N s/m; expected finite (< 0: estimated)");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(safety) && safety > 0 && safety <= 1,
+                          "stability.safety = " << safety << "; expected 0 < safety <= 1");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(tunnelling_fraction) && tunnelling_fraction > 0 && tunnelling_fraction <= 1,
+                          "stability.tunnelling_fraction = " << tunnelling_fraction << "; expected 0 < value <= 1");
+    ROBOSSIS_THROW_UNLESS(action == StabilityAction::kWarn || action == StabilityAction::kClamp || action == StabilityAction::kRefuse,
+                          "stability.action = " << static_cast<int>(action) << "; expected warn, clamp or refuse");
+  }
+};
 
 struct HapticLoopConfig {
   PenaltyParameters penalty{};           ///< k, c of eq. 6-7 (paper: 1000 N/m, 10 N s/m)
@@ -70,6 +131,25 @@ struct HapticLoopConfig {
   /// [s] the force rises linearly from 0 over this time after start() and after every recovery from bad
   /// data (CHAI3D's force rise; no force step into the hand). 0: off.
   double force_rise_time = 0.1;
+  /// [N/s] largest change of the written force per second, |F(n) - F(n-1)| <= rate dt (after saturation
+  /// and the force rise; zero-force writes on faults bypass it). 0: off. Default 4000 N/s = 4 N per 1 ms
+  /// tick, about OpenHaptics' software force-impulse limit (~4 N, anchors.md 1): it only catches kicks.
+  /// Contact at the velocity cap changes the force by k v dt + c v at onset, well under 1 N per tick with
+  /// the paper's values, and the force rise is 12 N / 0.1 s = 120 N/s, so normal rendering is untouched.
+  double force_rate_limit = 4000.0;
+  /// [N m/s] the same for the torque. Default 70 N m/s: the force limit scaled by the sigma.7's
+  /// torque / force ratio (0.2 N m / 12 N). 0: off.
+  double torque_rate_limit = 70.0;
+  /// Contact quality (contact/contact_coherence.hpp). Default: coherence and the pop-through guard on,
+  /// Hunt-Crossley off. Coherence only acts on ticks where plain SAT's winning axis changes (else the force
+  /// is bit for bit eq. 6-7) and the guard only beyond half a box deep, where plain SAT pushes the fragment
+  /// through; both remove normal flips (haptic_quality_report) and leave the paper's force law as it is.
+  ContactQualityOptions contact_quality = ContactQualityOptions::coherent();
+  /// Passivity observer/controller on the device port (translation; opt-in because it changes the force
+  /// whenever the observed energy goes negative).
+  bool passivity_control = false;
+  PassivityControllerParameters passivity{};
+  LoopStabilitySettings stability{};
   int clutch_button = 0;                  ///< button that engages the clutch; -1: none
   bool start_pose_is_home = true;         ///< robot starts at the model's home pose, else at `start_pose`
   Pose start_pose{};
@@ -83,6 +163,13 @@ struct HapticLoopConfig {
                           "command_lifetime = " << command_lifetime << " s; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(force_rise_time) && force_rise_time >= 0,
                           "force_rise_time = " << force_rise_time << " s; expected >= 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(force_rate_limit) && force_rate_limit >= 0,
+                          "force_rate_limit = " << force_rate_limit << " N/s; expected >= 0 (0: off)");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(torque_rate_limit) && torque_rate_limit >= 0,
+                          "torque_rate_limit = " << torque_rate_limit << " N m/s; expected >= 0 (0: off)");
+    contact_quality.validate();
+    passivity.validate();
+    stability.validate();
     ROBOSSIS_THROW_UNLESS(clutch_button >= -1 && clutch_button < 32, "clutch_button = " << clutch_button << "; expected -1..31");
   }
 };
@@ -116,6 +203,9 @@ struct SnapshotPair {
   double depth = 0.0;                     ///< [m]
   Vector3d normal = Vector3d::Zero();     ///< proximal -> distal, {F}
   Vector3d point = Vector3d::Zero();      ///< contact point estimate, {F}
+  std::int8_t axis = -1;                  ///< winning SAT axis (0-14), -1: no contact
+  bool kept = false;                      ///< coherence kept the previous axis over plain SAT's argmin
+  bool guarded = false;                   ///< the pop-through guard kept the previous normal
 };
 
 /// Running totals since start().
@@ -129,6 +219,11 @@ struct LoopCounters {
   std::uint64_t force_saturated = 0, torque_saturated = 0;
   std::uint64_t contact = 0;          ///< ticks with at least one pair in contact
   std::uint64_t jumps = 0;            ///< device jumps rejected by the mapper
+  std::uint64_t force_slew_limited = 0, torque_slew_limited = 0;  ///< ticks the rate limit changed the output
+  std::uint64_t coherence_kept = 0, pop_through_guarded = 0;      ///< ticks with a pair kept / guarded
+  std::uint64_t passivity_damped = 0;  ///< ticks the passivity controller added damping
+  std::uint64_t stability_checks = 0;  ///< runs of the stability guard (start() and every scale/cap change)
+  std::uint64_t stability_warnings = 0;  ///< runs whose bounds (or the tunnelling check) did not hold
 };
 
 /// Everything one tick computed (trivially copyable Eigen fixed-size members only).
@@ -166,27 +261,54 @@ struct HapticSnapshot {
   Vector3d force_D_request = Vector3d::Zero(), torque_D_request = Vector3d::Zero();  ///< before saturation
   DeviceCommand command{};             ///< what was written (saturated)
   bool force_saturated = false, torque_saturated = false;
+  bool force_slew_limited = false, torque_slew_limited = false;  ///< the rate limit changed the output
   double force_ramp = 1.0;             ///< factor of the force rise (1 once risen)
+  // passivity controller (zeros when off)
+  double passivity_energy = 0.0;       ///< observed energy E [J] into the environment (< 0: it was active)
+  double passivity_dissipated = 0.0;   ///< energy the controller's damping took out since start() [J]
+  double passivity_alpha = 0.0;        ///< damping added this tick [N s/m]
+  PassivityStatus passivity_status = PassivityStatus::kPassive;
+  // stability guard (last run) and the penalty parameters in use
+  StabilityGuardResult stability{};
+  TunnellingCheck tunnelling{};
+  double stability_scale = 0.0;        ///< motion scale the guard checked
+  bool stability_clamped = false;      ///< kClamp applied the guard's k, c
+  PenaltyParameters penalty{};         ///< k, c in use (config, or clamped)
   DeviceResult write_result = DeviceResult::kNotOpen;
   LoopCounters counters{};
 };
 
 class HapticLoop {
  public:
-  /// The model and device must outlive the loop. Throws InvalidArgument for a bad config.
+  /// The model and device must outlive the loop. Throws InvalidArgument for a bad config, or (stability
+  /// action kRefuse) when the stability guard refuses the configuration at the mapper's scale.
   HapticLoop(const RobossisModel& model, HapticDevice& device, const TeleopMapper& mapper, const HapticLoopConfig& config = {})
-      : model_(model), device_(device), mapper_(mapper), config_(config), drive_(config.drive), contact_(model.bones) {
+      : model_(model), device_(device), mapper_(mapper), config_(config), drive_(config.drive), contact_(model.bones),
+        coherence_(model.bones), passivity_(config.passivity) {
     config_.validate();
     model_.validate();
     const DeviceCapabilities caps = device_.capabilities();
     max_force_ = caps.max_force;
     max_torque_ = caps.max_torque;
+    const LoopStabilitySettings& st = config_.stability;
+    guard_input_.rate_hz = st.rate_hz;
+    guard_input_.stiffness = config_.penalty.stiffness;
+    guard_input_.damping = config_.penalty.damping;
+    guard_input_.force_gain = config_.force_gain;
+    guard_input_.delay = st.delay;
+    guard_input_.physical_damping = st.physical_damping;
+    guard_input_.capabilities = caps;  // copied once here: tick() must not copy the name string
+    guard_input_.safety = st.safety;
+    guard_input_.policy = StabilityPolicy::kClamp;  // always ask for the clamped values; the action decides
+    penalty_ = config_.penalty;
     update_guard_model_check();
+    run_stability_guard_or_throw("HapticLoop");
+    copy_guard_state(snap_);
   }
 
   /// Open the device if needed, enable forces, read a first sample and anchor the mapper there with the
   /// robot at its start pose. Throws InvalidArgument if the device gives no valid sample or the start pose
-  /// is unreachable. Not real-time.
+  /// is unreachable, or (kRefuse) if the stability guard refuses. Not real-time.
   void start() {
     if (device_.state() == DeviceState::kClosed) (void)device_.open();
     const DeviceResult e = device_.enable_forces(true);
@@ -200,10 +322,16 @@ class HapticLoop {
     ik(model_, X0.position, X0.rotation, ik_);
     ROBOSSIS_THROW_UNLESS(ik_.ok(), "HapticLoop::start: start pose [" << X0.position.transpose()
                                                                        << "] m is not reachable (IK " << to_string(ik_.status) << ")");
+    counters_ = LoopCounters{};
+    run_stability_guard_or_throw("HapticLoop::start");
     mapper_.set_clutch(false);
     mapper_.reset(r.X_DH.position, r.X_DH.rotation, X0.position, X0.rotation);
     drive_.reset(ik_.q());
     psi_ = ik_.passive_angles;
+    coherence_.reset();
+    passivity_.reset();
+    pc_position_ = r.X_DH.position;
+    pc_observable_ = true;
     snap_ = HapticSnapshot{};
     snap_.reading = r;
     snap_.read_result = rr;
@@ -212,14 +340,16 @@ class HapticLoop {
     snap_.q_target = ik_.q();
     snap_.q = ik_.q();
     snap_.status = LoopStatus::kOk;
-    counters_ = LoopCounters{};
     last_sequence_ = r.sequence;
     last_time_ = r.time;
     time_ = 0.0;
     good_since_ = 0.0;
     reanchor_ = false;
     started_ = true;
-    write_zero(r.time);
+    snap_.write_result = write_zero(r.time);
+    snap_.command = last_written_;
+    copy_guard_state(snap_);
+    snap_.counters = counters_;
   }
 
   /// One cycle. Noexcept, no heap allocation.
@@ -227,8 +357,11 @@ class HapticLoop {
     HapticSnapshot& s = snap_;
     s.dt = dt;
     s.force_saturated = s.torque_saturated = false;
+    s.force_slew_limited = s.torque_slew_limited = false;
     s.force_D_request.setZero();
     s.torque_D_request.setZero();
+    s.passivity_alpha = 0.0;
+    s.passivity_status = PassivityStatus::kPassive;
     if (!started_) {
       s.status = LoopStatus::kNotStarted;
       return s;
@@ -236,12 +369,17 @@ class HapticLoop {
     if (!(dt > 0.0) || !std::isfinite(dt)) {
       s.status = LoopStatus::kInvalidDt;
       s.write_result = write_zero(s.reading.time);
+      s.command = last_written_;  // what reached the device, not the previous tick's force
       return s;
     }
     ++s.tick;
     ++counters_.ticks;
     time_ += dt;
     s.time = time_;
+    // The scale (or the cap) was changed through mapper(): re-run the guard (a few flops, no heap).
+    if (mapper_.scale() != guard_input_.motion_scale || mapper_.max_linear_velocity() != guard_v_max_) {
+      (void)run_stability_guard();
+    }
 
     // 1. device (Algorithm 1 lines 8-9)
     DeviceReading r;
@@ -338,15 +476,22 @@ class HapticLoop {
     s.tracking_translation = (s.X_FM_command.position - s.X_FM.position).norm();
     s.tracking_rotation = so3_log(Matrix3d(s.X_FM_command.rotation.transpose() * s.X_FM.rotation)).norm();
 
-    // 5. contact and force (Algorithm 2, eq. 6-7)
-    compute_bone_contact(model_.bones, config_.penalty, s.X_FM, s.V_F, contact_);
+    // 5. contact and force (Algorithm 2, eq. 6-7) with the quality options; the per-pair axis memory
+    // carries over from the last tick (with all options off this is compute_bone_contact bit for bit).
+    compute_bone_contact(model_.bones, penalty_, config_.contact_quality, s.X_FM, s.V_F, contact_, coherence_);
     s.contact_count = static_cast<int>(contact_.contact_count);
     s.max_depth = contact_.max_depth;
     s.spring_F = contact_.spring_F;
     s.wrench_F = contact_.wrench_F;
     s.pair_count = static_cast<int>(std::min<std::size_t>(contact_.pairs.size(), kSnapshotMaxPairs));
+    bool kept = false, guarded = false;
+    for (const PairCoherence& pc : coherence_.pairs) {
+      kept = kept || pc.kept;
+      guarded = guarded || pc.guarded;
+    }
     for (int i = 0; i < s.pair_count; ++i) {
       const PairContact& pc = contact_.pairs[static_cast<std::size_t>(i)];
+      const PairCoherence& ps = coherence_.pairs[static_cast<std::size_t>(i)];
       SnapshotPair& sp = s.pairs[static_cast<std::size_t>(i)];
       sp.proximal = static_cast<std::int16_t>(pc.proximal);
       sp.distal = static_cast<std::int16_t>(pc.distal);
@@ -354,35 +499,94 @@ class HapticLoop {
       sp.depth = pc.contact.depth;
       sp.normal = pc.contact.normal;
       sp.point = pc.contact.point;
+      sp.axis = static_cast<std::int8_t>(pc.contact.colliding ? pc.contact.axis : -1);
+      sp.kept = ps.kept;
+      sp.guarded = ps.guarded;
     }
     if (s.contact_count > 0) ++counters_.contact;
+    if (kept) ++counters_.coherence_kept;
+    if (guarded) ++counters_.pop_through_guarded;
 
-    // 6. back to the device, saturate, write (line 27)
+    // 6. back to the device, [passivity controller], saturate, force rise, slew limit, write (line 27)
     DeviceCommand c;
     if (good) {
       s.force_D_request = config_.force_gain * mapper_.to_device(contact_.wrench_F.force);
       s.torque_D_request = config_.torque_gain * mapper_.to_device(contact_.wrench_F.torque);
-      if (s.force_D_request.allFinite() && s.torque_D_request.allFinite()) {
+      if (stability_blocked_) {
+        if (status == LoopStatus::kOk) status = LoopStatus::kStabilityRefused;  // zero force
+      } else if (s.force_D_request.allFinite() && s.torque_D_request.allFinite()) {
         c.force_D = s.force_D_request;
         c.torque_D = s.torque_D_request;
+        if (config_.passivity_control) {
+          // Energy of the last interval: the force written then, over the handle motion since (one tick of
+          // delay). Not observable right after bad data (the interval that ended in a bad sample is lost).
+          const Vector3d applied = pc_observable_ ? last_written_.force_D : Vector3d::Zero();
+          const Vector3d moved = pc_observable_ ? Vector3d(r.X_DH.position - pc_position_) : Vector3d::Zero();
+          const PassivityOutput po = passivity_.step_delayed(applied, moved, c.force_D, r.V_D.linear, dt);
+          c.force_D = po.force;
+          s.passivity_alpha = po.alpha;
+          s.passivity_status = po.status;
+          if (po.alpha > 0.0) ++counters_.passivity_damped;
+        }
         s.force_saturated = saturate(c.force_D, max_force_);
         s.torque_saturated = saturate(c.torque_D, max_torque_);
+      } else {  // cannot happen for finite poses; never a NaN to the device, and never silently
+        if (status == LoopStatus::kOk) status = LoopStatus::kNonFiniteData;
+        ++counters_.non_finite;
       }
+      pc_position_ = r.X_DH.position;
+      pc_observable_ = true;
       s.force_ramp = config_.force_rise_time > 0 ? std::min(1.0, (time_ - good_since_) / config_.force_rise_time) : 1.0;
       c.force_D *= s.force_ramp;
       c.torque_D *= s.force_ramp;
+      // Slew limit last, from what was written last tick: the bound |dF| <= rate dt holds on the output
+      // (a straight step toward a saturated target stays within the saturation ball).
+      if (config_.force_rate_limit > 0)
+        s.force_slew_limited = slew(c.force_D, last_written_.force_D, config_.force_rate_limit * dt);
+      if (config_.torque_rate_limit > 0)
+        s.torque_slew_limited = slew(c.torque_D, last_written_.torque_D, config_.torque_rate_limit * dt);
       c.expiry = r.time + config_.command_lifetime;
     } else {
+      // Zero at once, not slewed down: safety beats smoothness (a stale or NaN sample means the force is
+      // no longer grounded in where the hand is).
       c.expiry = s.reading.time;  // zero force; expires at once
       s.force_ramp = 0.0;
+      pc_observable_ = false;
     }
     if (s.force_saturated) ++counters_.force_saturated;
     if (s.torque_saturated) ++counters_.torque_saturated;
+    if (s.force_slew_limited) ++counters_.force_slew_limited;
+    if (s.torque_slew_limited) ++counters_.torque_slew_limited;
     s.command = c;
     s.write_result = device_.write(c);
+    last_written_ = c;
+    s.passivity_energy = passivity_.energy();
+    s.passivity_dissipated = passivity_.dissipated();
+    copy_guard_state(s);
     s.status = status;
     s.counters = counters_;
     return s;
+  }
+
+  /// Change the mapper's motion scale and re-run the stability guard at once. Not real-time. Throws
+  /// InvalidArgument for a bad scale, or (StabilityAction::kRefuse) for a scale the guard refuses, naming
+  /// the values; then the previous scale is kept. A scale set through mapper() is detected by the next
+  /// tick() instead (which cannot throw: under kRefuse it writes zero force, LoopStatus::kStabilityRefused).
+  const StabilityGuardResult& set_motion_scale(double scale) {
+    const double old = mapper_.scale();
+    mapper_.set_scale(scale);
+    if (!run_stability_guard() && config_.stability.action == StabilityAction::kRefuse) {
+      const StabilityGuardResult bad = stability_;
+      mapper_.set_scale(old);
+      (void)run_stability_guard();
+      ROBOSSIS_THROW_UNLESS(false, "HapticLoop::set_motion_scale: scale = "
+                                       << scale << " refused by the stability guard (hand stiffness " << bad.hand_stiffness
+                                       << " N/m, limit " << bad.stiffness_limit << "; passivity margin " << bad.passivity_margin
+                                       << " N s/m, expected > 0); scale kept at " << old);
+    }
+    copy_guard_state(snap_);
+    snap_.counters = counters_;
+    return stability_;
   }
 
   [[nodiscard]] const HapticSnapshot& snapshot() const noexcept { return snap_; }
@@ -393,8 +597,58 @@ class HapticLoop {
   [[nodiscard]] HapticDevice& device() noexcept { return device_; }
   [[nodiscard]] const BoneContactData& contact() const noexcept { return contact_; }
   [[nodiscard]] bool started() const noexcept { return started_; }
+  /// Last stability-guard result and tunnelling check (also in every snapshot).
+  [[nodiscard]] const StabilityGuardResult& stability() const noexcept { return stability_; }
+  [[nodiscard]] const TunnellingCheck& tunnelling() const noexcept { return tunnelling_; }
+  /// Penalty parameters in use (the config's, or the guard's clamp under StabilityAction::kClamp).
+  [[nodiscard]] const PenaltyParameters& penalty() const noexcept { return penalty_; }
+  [[nodiscard]] const PassivityController& passivity_controller() const noexcept { return passivity_; }
 
  private:
+  // Runs the guard and the tunnelling check for the mapper's current scale and cap; applies the action.
+  // Returns false when a bound does not hold. Noexcept, no heap (guard_input_ is prepared once).
+  bool run_stability_guard() noexcept {
+    guard_input_.motion_scale = mapper_.scale();
+    guard_v_max_ = mapper_.max_linear_velocity();
+    ++counters_.stability_checks;
+    if (config_.force_gain > 0.0) {
+      stability_ = evaluate_stability(guard_input_);
+    } else {  // nothing is rendered: nothing to bound
+      stability_ = StabilityGuardResult{};
+      stability_.stiffness = guard_input_.stiffness;
+      stability_.damping = guard_input_.damping;
+    }
+    tunnelling_ = evaluate_tunnelling(model_.bones, guard_v_max_, config_.stability.rate_hz, config_.stability.tunnelling_fraction);
+    const bool ok = stability_.status == StabilityStatus::kOk && tunnelling_.ok;
+    if (!ok) ++counters_.stability_warnings;
+    penalty_ = config_.penalty;
+    stability_clamped_ = false;
+    if (config_.stability.action == StabilityAction::kClamp && stability_.status == StabilityStatus::kClamped) {
+      penalty_.stiffness = stability_.stiffness;
+      penalty_.damping = stability_.damping;
+      stability_clamped_ = true;
+    }
+    stability_blocked_ = config_.stability.action == StabilityAction::kRefuse && !ok;
+    return ok;
+  }
+  void run_stability_guard_or_throw(const char* where) {
+    if (run_stability_guard() || config_.stability.action != StabilityAction::kRefuse) return;
+    const StabilityGuardResult& r = stability_;
+    ROBOSSIS_THROW_UNLESS(false, where << ": the stability guard refuses the configuration (stability.action = refuse): "
+                                       << "motion scale " << guard_input_.motion_scale << ", hand stiffness "
+                                       << r.hand_stiffness << " N/m (limit " << r.stiffness_limit << "), hand damping "
+                                       << r.hand_damping << " N s/m (limit " << r.damping_limit << "), passivity margin "
+                                       << r.passivity_margin << " N s/m (expected > 0); tunnelling step " << tunnelling_.step
+                                       << " m vs " << config_.stability.tunnelling_fraction << " x smallest half extent "
+                                       << tunnelling_.smallest_half_extent << " m");
+  }
+  void copy_guard_state(HapticSnapshot& s) const noexcept {
+    s.stability = stability_;
+    s.tunnelling = tunnelling_;
+    s.stability_scale = guard_input_.motion_scale;
+    s.stability_clamped = stability_clamped_;
+    s.penalty = penalty_;
+  }
   void update_guard_model_check() noexcept {
     guard_version_ = mapper_.guard_version();
     guard_model_is_ours_ = same_legs(mapper_.guard_model(), model_);
@@ -422,9 +676,20 @@ class HapticLoop {
     }
     return false;
   }
+  // |v - prev| <= max_step, moving from prev straight toward v. Returns true when it limited.
+  static bool slew(Vector3d& v, const Vector3d& prev, double max_step) noexcept {
+    const Vector3d d = v - prev;
+    const double n = d.norm();
+    if (n > max_step) {
+      v = prev + (max_step / n) * d;
+      return true;
+    }
+    return false;
+  }
   DeviceResult write_zero(double time) noexcept {
     DeviceCommand c;
     c.expiry = time;
+    last_written_ = c;
     return device_.write(c);
   }
 
@@ -434,15 +699,24 @@ class HapticLoop {
   HapticLoopConfig config_;
   JointDrive drive_;
   BoneContactData contact_;
+  ContactCoherenceState coherence_;
+  PassivityController passivity_;
+  StabilityGuardInput guard_input_{};
+  StabilityGuardResult stability_{};
+  TunnellingCheck tunnelling_{};
+  PenaltyParameters penalty_{};
+  DeviceCommand last_written_{};
+  Vector3d pc_position_ = Vector3d::Zero();  // handle position at the last good sample (passivity observer)
   IkResult ik_{};
   FkResult fk_{};
   Vector3d psi_ = Vector3d::Zero();
   HapticSnapshot snap_{};
   LoopCounters counters_{};
-  double max_force_ = 0.0, max_torque_ = 0.0;
+  double max_force_ = 0.0, max_torque_ = 0.0, guard_v_max_ = 0.0;
   std::uint64_t last_sequence_ = 0, guard_version_ = 0;
   double last_time_ = 0.0, time_ = 0.0, good_since_ = 0.0;
   bool reanchor_ = false, started_ = false, guard_model_is_ours_ = false;
+  bool stability_clamped_ = false, stability_blocked_ = false, pc_observable_ = false;
 };
 
 }  // namespace robossis

@@ -11,6 +11,14 @@
 /// clamped at `max_damping` (then the status says so and E stays negative by the remainder).
 /// Departure: Hannaford-Ryu apply alpha to the same sample's velocity; so does this (one-port, impedance
 /// causality). Noexcept, no heap.
+///
+/// step_delayed() is the variant HapticLoop uses: there the force decided at tick n acts on the hand until
+/// tick n+1 (one tick of delay, zero-order hold). Observing f(n) . v(n) would miss exactly the energy that
+/// delay injects (f(n) . v(n) of a delayed spring sums to ~0), so the observer integrates the force that was
+/// applied over the displacement it produced, E(n) = E(n-1) - f_applied(n-1) . (x(n) - x(n-1)), which also
+/// counts whatever shaped the force after the controller (saturation, slew limit, force rise). The damping
+/// alpha(n) v(n) it adds acts during the next interval and is measured at the next tick, not estimated now
+/// (nothing is counted twice; E may stay negative for that one tick).
 #pragma once
 
 #include <algorithm>
@@ -82,14 +90,54 @@ class PassivityController {
     o.energy = energy_;
     return o;
   }
+  /// One tick of the delayed port (see @file): `applied_force` [N] acted on the hand while it moved by
+  /// `displacement` [m] since the previous call; `force` is the new force, `velocity` the hand velocity now.
+  /// Non-finite input or dt <= 0: zero force, observer unchanged (kInvalidInput).
+  PassivityOutput step_delayed(const Vector3d& applied_force, const Vector3d& displacement, const Vector3d& force,
+                               const Vector3d& velocity, double dt) noexcept {
+    PassivityOutput o;
+    if (!(dt > 0.0) || !std::isfinite(dt) || !applied_force.allFinite() || !displacement.allFinite() || !force.allFinite() ||
+        !velocity.allFinite()) {
+      o.energy = energy_;
+      o.status = PassivityStatus::kInvalidInput;
+      pending_damping_.setZero();
+      return o;
+    }
+    energy_ -= applied_force.dot(displacement);
+    dissipated_ += pending_damping_.dot(displacement);  // the damper of the last tick, over the motion it saw
+    pending_damping_.setZero();
+    o.force = force;
+    if (energy_ < 0.0) {
+      const double v2 = velocity.squaredNorm();
+      if (v2 < p_.velocity_floor * p_.velocity_floor) {
+        o.status = PassivityStatus::kTooSlow;
+      } else {
+        o.alpha = -energy_ / (dt * v2);
+        o.status = PassivityStatus::kDamped;
+        if (o.alpha > p_.max_damping) {
+          o.alpha = p_.max_damping;
+          o.status = PassivityStatus::kSaturated;
+        }
+        pending_damping_ = o.alpha * velocity;
+        o.force = force - pending_damping_;
+      }
+    }
+    o.energy = energy_;
+    return o;
+  }
   [[nodiscard]] double energy() const noexcept { return energy_; }        ///< E [J] (>= 0: passive so far)
-  [[nodiscard]] double dissipated() const noexcept { return dissipated_; } ///< energy taken out by alpha [J]
-  void reset() noexcept { energy_ = dissipated_ = 0.0; }
+  /// Energy taken out by alpha [J] (step_delayed: measured as alpha v(n) . (x(n+1) - x(n)) of the commanded damper)
+  [[nodiscard]] double dissipated() const noexcept { return dissipated_; }
+  void reset() noexcept {
+    energy_ = dissipated_ = 0.0;
+    pending_damping_.setZero();
+  }
   [[nodiscard]] const PassivityControllerParameters& parameters() const noexcept { return p_; }
 
  private:
   PassivityControllerParameters p_;
   double energy_ = 0.0, dissipated_ = 0.0;
+  Vector3d pending_damping_ = Vector3d::Zero();  // alpha v added by the last step_delayed
 };
 
 }  // namespace robossis

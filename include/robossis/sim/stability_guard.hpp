@@ -7,7 +7,8 @@
 ///   - half the device's stiffness and damping limits at the loop rate (CHAI3D's margin, as
 ///     rendered_impedance in haptic_loop.hpp);
 /// and returns ok, clamped (with the values that satisfy both, never applied silently: the caller applies
-/// them) or refused. Re-run it whenever the motion scale changes.
+/// them) or refused. Re-run it whenever the motion scale changes: HapticLoop runs it at construction, at
+/// start() and whenever the mapper's scale changes (HapticLoopConfig::stability).
 /// Tunnelling check: the largest step per tick, v_max T, must stay below `fraction` x the smallest box half
 /// extent of the bone model (anchors.md 3.7, mitigation 3), else penetration can jump past half a box in
 /// one tick and the SAT normal pops through.
@@ -75,9 +76,9 @@ struct StabilityGuardResult {
   double stiffness = 0.0, damping = 0.0;  ///< environment-side k, c to use (= input when ok)
 };
 
-/// The check of the @file. Throws InvalidArgument for bad input (configuration time, not real-time).
-[[nodiscard]] inline StabilityGuardResult check_stability(const StabilityGuardInput& in) {
-  in.validate();
+/// The check of the @file for input that already passed validate(): noexcept, no heap, so that HapticLoop
+/// can re-run it inside tick() when the motion scale changes.
+[[nodiscard]] inline StabilityGuardResult evaluate_stability(const StabilityGuardInput& in) noexcept {
   const DeviceCapabilities& caps = in.capabilities;
   StabilityGuardResult r;
   const double T = 1.0 / in.rate_hz, Te = T + 2.0 * in.delay, gs = in.force_gain * in.motion_scale;
@@ -114,6 +115,12 @@ struct StabilityGuardResult {
   return r;
 }
 
+/// The check of the @file. Throws InvalidArgument for bad input (configuration time, not real-time).
+[[nodiscard]] inline StabilityGuardResult check_stability(const StabilityGuardInput& in) {
+  in.validate();
+  return evaluate_stability(in);
+}
+
 struct TunnellingCheck {
   bool ok = true;
   double step = 0.0;              ///< v_max T [m]
@@ -121,13 +128,10 @@ struct TunnellingCheck {
   double ratio = 0.0;             ///< step / smallest_half_extent
 };
 
-/// v_max T < fraction x the smallest half extent of any box of `model` (default fraction 0.1).
-[[nodiscard]] inline TunnellingCheck check_tunnelling(const BoneModel& model, double max_linear_velocity, double rate_hz,
-                                                      double fraction = 0.1) {
-  ROBOSSIS_THROW_UNLESS(max_linear_velocity > 0 && std::isfinite(max_linear_velocity),
-                        "max_linear_velocity = " << max_linear_velocity << " m/s; expected a finite value > 0");
-  ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz > 0, "rate_hz = " << rate_hz << "; expected > 0");
-  ROBOSSIS_THROW_UNLESS(std::isfinite(fraction) && fraction > 0 && fraction <= 1, "fraction = " << fraction << "; expected (0, 1]");
+/// check_tunnelling without the argument checks (noexcept, no heap): an infinite velocity cap (the mapper
+/// allows +inf: no cap) gives an infinite step and ok = false.
+[[nodiscard]] inline TunnellingCheck evaluate_tunnelling(const BoneModel& model, double max_linear_velocity, double rate_hz,
+                                                         double fraction = 0.1) noexcept {
   double e = std::numeric_limits<double>::infinity();
   for (const auto& o : model.proximal_F) e = std::min(e, o.half_extents.minCoeff());
   for (const auto& o : model.distal_M) e = std::min(e, o.half_extents.minCoeff());
@@ -137,6 +141,16 @@ struct TunnellingCheck {
   t.ratio = t.step / e;
   t.ok = t.step < fraction * e;
   return t;
+}
+
+/// v_max T < fraction x the smallest half extent of any box of `model` (default fraction 0.1).
+[[nodiscard]] inline TunnellingCheck check_tunnelling(const BoneModel& model, double max_linear_velocity, double rate_hz,
+                                                      double fraction = 0.1) {
+  ROBOSSIS_THROW_UNLESS(max_linear_velocity > 0 && std::isfinite(max_linear_velocity),
+                        "max_linear_velocity = " << max_linear_velocity << " m/s; expected a finite value > 0");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz > 0, "rate_hz = " << rate_hz << "; expected > 0");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(fraction) && fraction > 0 && fraction <= 1, "fraction = " << fraction << "; expected (0, 1]");
+  return evaluate_tunnelling(model, max_linear_velocity, rate_hz, fraction);
 }
 
 }  // namespace robossis
