@@ -3,6 +3,7 @@
 // and without the passivity controller, timing jitter during a motion into contact, the stability guard
 // re-run on a motion-scale change, the snapshot's command on an invalid dt, and the contact options.
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <random>

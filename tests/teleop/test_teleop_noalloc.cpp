@@ -1,5 +1,7 @@
 // Zero heap allocations per haptic tick (in contact, with the guard bisecting, faults, the recorder and
 // the runner's snapshot cell): a counting global operator new (tests/support/allocation_counter.hpp).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "loop_fixture.hpp"
@@ -40,6 +42,53 @@ TEST(TeleopNoAlloc, HapticTickInContactDoesNotAllocate) {
   EXPECT_EQ(n, 0);
   EXPECT_GT(copy.contact_count, 0);
   EXPECT_GT(copy.tick, 1500u);
+}
+
+TEST(TeleopNoAlloc, HapticTickWithEveryQualityFeatureDoesNotAllocate) {
+  // Coherence + pop-through guard + Hunt-Crossley, the passivity controller, the slew limit acting, the
+  // stability guard clamping and re-run by scale and cap changes made through mapper() inside tick(),
+  // jittered and invalid dt, faults and recovery.
+  TeleopMapper m(0.02, 0.3, 0.5);
+  m.set_registration(robossis::test::test_registration());
+  HapticLoopConfig c;
+  c.contact_quality.hunt_crossley = true;
+  c.contact_quality.hunt_crossley_damping = 1000.0;
+  c.passivity_control = true;
+  c.force_rate_limit = 50.0;  // low enough to act in this push
+  c.torque_gain = 1.0;
+  c.stability.action = StabilityAction::kClamp;
+  robossis::test::LoopSetup L(robossis::test::push_script(0.03), m, c);
+  L.device->set_timing_jitter(0.9);
+  L.run(1500);
+  ASSERT_GT(L.loop->snapshot().contact_count, 0);
+  SessionRecorder rec(5000);
+  const long n = count_allocations([&] {
+    for (int k = 0; k < 1000; ++k) rec.record(L.loop->tick(1e-3 * (1 + 0.5 * ((k % 7) - 3) / 3.0)));
+    L.loop->mapper().set_scale(2.0);  // detected and re-checked in tick
+    for (int k = 0; k < 200; ++k) L.loop->tick(1e-3);
+    L.loop->mapper().set_max_velocities(50.0, 0.3);
+    for (int k = 0; k < 200; ++k) L.loop->tick(1e-3);
+    L.loop->mapper().set_scale(0.5);
+    L.loop->mapper().set_max_velocities(0.02, 0.3);
+    (void)L.loop->tick(0.0);
+    (void)L.loop->tick(std::nan(""));
+    L.device->inject_fault(SimulatedFault::kFreeze);
+    for (int k = 0; k < 10; ++k) L.loop->tick(1e-3);
+    L.device->inject_fault(SimulatedFault::kNonFinite);
+    for (int k = 0; k < 10; ++k) L.loop->tick(1e-3);
+    L.device->clear_fault();
+    for (int k = 0; k < 300; ++k) L.loop->tick(1e-3);
+  });
+  EXPECT_EQ(n, 0);
+  const LoopCounters& cn = L.loop->snapshot().counters;
+  // Every feature really ran inside the counted region.
+  EXPECT_GT(cn.force_slew_limited, 0u);
+  EXPECT_GT(cn.passivity_damped + cn.contact, 0u);
+  EXPECT_EQ(cn.stability_checks, 4u);  // start, scale 2, cap 50, then scale and cap back before one tick
+  EXPECT_GT(cn.stability_warnings, 0u);
+  EXPECT_GT(cn.stale, 0u);
+  EXPECT_GT(cn.non_finite, 0u);
+  EXPECT_GT(L.loop->snapshot().contact_count, 0);
 }
 
 TEST(TeleopNoAlloc, GuardAtTheBoundaryDoesNotAllocate) {
