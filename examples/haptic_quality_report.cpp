@@ -5,10 +5,12 @@
 //     on ticks where no pair changed its winning axis (an axis change moves the normal, and the force by
 //     k d |n1 - n2|, which no Lipschitz bound covers; those ticks are counted and reported separately);
 //     normal flips (sign or > 45 deg between consecutive ticks of a pair) with plain SAT and with coherence.
-//  2. Energy: a cyclic push into the shaft contact with one tick of delay; energy injected into the hand
-//     without and with the passivity controller.
+//  2. Energy: a cyclic push into the shaft contact through HapticLoop and the simulated sigma.7 (one tick
+//     of delay); energy injected into the hand without and with the passivity controller.
 //  3. Fault matrix through HapticLoop with SimulatedSigma7: each case ends with a finite force within the
-//     device limit, no robot step larger than v_max dt, and the expected status.
+//     device limit, no robot step larger than v_max dt, and the expected status. The faults start during the
+//     push into contact; the jitter case (tick intervals uniform in (0, 10] ms, the device clock advanced by
+//     the same intervals) runs from the start, so the motion into contact happens under jitter.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -110,38 +112,68 @@ void sweeps(const BoneModel& m, int n_sweeps, double v_max, double w_max, double
   check(stat[1].switches <= stat[0].switches, "coherence switches axes more than plain SAT");
 }
 
-// 2. Cyclic push into the shaft end contact, force applied one tick late. The hand moves the fragment
-// (scale 1) by z(t) = -A (1 - cos w t) from touching; the force on the hand is the contact force of the
-// previous tick; energy into the hand = sum dt F . v.
-void energy(const BoneModel& m, double dt) {
-  const PenaltyParameters pp{};
-  BoneContactData data(m);
-  const double top = m.proximal_F[0].center.z() + m.proximal_F[0].half_extents.z();
-  const double bottom = m.distal_M[0].center.z() - m.distal_M[0].half_extents.z();
-  const double A = 0.003, w = 2 * EIGEN_PI * 2.0;
+// 2. Energy into the hand through HapticLoop + SimulatedSigma7 (hand model on): the hand target goes down
+// to 1 mm above the shaft contact, then cycles y = -A (1 - cos w t) into it (10 cycles at 2 Hz, up to 9 mm of
+// target past the contact); scale 1, k = 1000 N/m, c = 0 (spring only: the delay is what makes it active).
+// The force decided at tick n acts during the device step of tick n+1 (one tick of delay). Energy into the
+// hand = sum over device steps of applied force . handle displacement, measured at the simulated device;
+// reference without the controller: k/2 sum (Delta d)^2 - k d_end^2 / 2 (a spring sampled and held).
+class CyclicPushScript final : public DeviceScript {
+ public:
+  CyclicPushScript(double touch, double amplitude, double hz, double approach)
+      : touch_(touch), a_(amplitude), w_(2 * EIGEN_PI * hz), approach_(approach) {}
+  void sample(double t, ScriptSample& out) const noexcept override {
+    out = ScriptSample{};
+    const double y = t < approach_ ? -touch_ * t / approach_ : -touch_ - a_ * (1 - std::cos(w_ * (t - approach_)));
+    out.X_DH = Pose{Vector3d(0.0, y, 0.0), Matrix3d::Identity()};
+  }
+  [[nodiscard]] double duration() const noexcept override { return 1e9; }
+
+ private:
+  double touch_, a_, w_, approach_;
+};
+
+void energy(double dt) {
+  const RobossisModel robot = make_robossis_model<double>();
+  double e_without = 0.0;
   for (int with_pc = 0; with_pc < 2; ++with_pc) {
-    PassivityController pc;
-    Vector3d f_delayed = Vector3d::Zero();
-    Vector3d p_prev(0, 0, top - bottom);
-    double e_hand = 0.0, e_max = 0.0;
-    for (int n = 1; n <= 5000; ++n) {  // 10 cycles
-      const Vector3d p(0, 0, top - bottom - A * (1 - std::cos(w * n * dt)));
-      const Vector3d v = (p - p_prev) / dt;
-      Vector3d f = f_delayed;  // force computed last tick (spring only: the delay is what makes it active)
-      if (with_pc) f = pc.step(f, v, dt).force;
-      e_hand += dt * f.dot(v);
+    TeleopMapper mapper(1.0, 10.0, 1.0);
+    mapper.set_registration(Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitX()).toRotationMatrix());
+    HapticLoopConfig cfg;
+    cfg.drive.mode = DriveMode::kIdeal;
+    cfg.penalty.damping = 0.0;
+    cfg.passivity_control = with_pc != 0;
+    SimulatedSigma7 sim(Sigma7Model{}, std::make_shared<CyclicPushScript>(0.004, 0.005, 2.0, 0.3));
+    HapticLoop loop(robot, sim, mapper, cfg);
+    loop.start();
+    double e_hand = 0.0, e_max = 0.0, d_prev = 0.0, sum_dd2 = 0.0;
+    long contact = 0;
+    for (int n = 0; n < 5300; ++n) {
+      const Vector3d p0 = sim.hand().X_DH.position;
+      const HapticSnapshot& s = loop.tick(dt);
+      e_hand += sim.applied_force().dot(sim.hand().X_DH.position - p0);
       e_max = std::max(e_max, e_hand);
-      compute_bone_contact(m, PenaltyParameters{pp.stiffness, 0.0, 0.0}, Pose{p, Matrix3d::Identity()},
-                           Twist{v, Vector3d::Zero()}, data);
-      f_delayed = data.wrench_F.force;
-      p_prev = p;
+      sum_dd2 += (s.max_depth - d_prev) * (s.max_depth - d_prev);
+      d_prev = s.max_depth;
+      contact += s.contact_count > 0;
     }
-    std::printf("2. Energy into the hand, 10 cycles of a %.0f mm push at 2 Hz, 1 tick delay, k = %.0f N/m, %s passivity controller: "
-                "%.3e J (max running %.3e J)\n",
-                A * 1e3, pp.stiffness, with_pc ? "with   " : "without", e_hand, e_max);
-    // Residual: energy observed while |v| < velocity_floor (near the turning points) is carried, not dissipated.
-    if (with_pc) check(e_max <= 1e-6, "passivity controller let more than 1 uJ into the hand");
-    else check(e_hand > 0.0, "the delayed wall was expected to be active (report construction)");
+    const double k = cfg.penalty.stiffness, ref = 0.5 * k * sum_dd2 - 0.5 * k * d_prev * d_prev;
+    const HapticSnapshot& s = loop.snapshot();
+    std::printf("2. Energy into the hand through HapticLoop, 10 cycles at 2 Hz into the shaft contact, k = %.0f N/m, c = 0, "
+                "1 tick delay, %s passivity controller: %.3e J (max running %.3e J; sampled-spring closed form %.3e J; "
+                "%ld contact ticks)\n",
+                k, with_pc ? "with   " : "without", e_hand, e_max, ref, contact);
+    if (with_pc) {
+      std::printf("   controller: observed E %.3e J (= -energy into the hand), dissipated %.3e J, %llu damped ticks\n",
+                  s.passivity_energy, s.passivity_dissipated, static_cast<unsigned long long>(s.counters.passivity_damped));
+      check(e_hand <= 1e-6, "passivity controller let more than 1 uJ into the hand");
+      check(e_hand < 0.01 * e_without, "passivity controller did not remove 99 % of the injected energy");
+      check(std::abs(s.passivity_energy + e_hand) <= 1e-12, "observer differs from the port energy");
+    } else {
+      e_without = e_hand;
+      check(e_hand > 0.0, "the delayed wall was expected to be active (report construction)");
+      check(std::abs(e_hand - ref) <= 0.01 * ref, "energy without the controller differs from the closed form by > 1 %");
+    }
   }
 }
 
@@ -178,11 +210,8 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   HapticLoopConfig cfg;
   cfg.drive.mode = DriveMode::kIdeal;
   SimulatedSigma7Options opt;
-  double dt = 1e-3;
-  if (fc == Case::kJitter) {  // sample intervals uniform in [0, 10] ms
-    opt.sample_period = 0.005;
-    dt = 0.005;
-  }
+  const double dt = 1e-3;
+  if (fc == Case::kJitter) opt.auto_advance = false;  // the loop advances the device clock by its jittered dt
   std::shared_ptr<DeviceScript> script;
   if (fc == Case::kIkUnreachable) {  // move the handle 70 mm sideways at scale 8: the robot target leaves the workspace
     mapper.set_scale(8.0);
@@ -196,7 +225,8 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   HapticLoop loop(robot, dev, mapper, cfg);
   loop.start();
   const double max_force = sim.capabilities().max_force;
-  int good_ticks = fc == Case::kIkUnreachable ? 0 : 700;
+  // 0.7 s of good ticks: the faults hit during the push (contact from ~0.33 s, the script moves until 1 s).
+  const int good_ticks = fc == Case::kIkUnreachable || fc == Case::kJitter ? 0 : 700;
   for (int k = 0; k < good_ticks; ++k) loop.tick(dt);
   const int contact_before = loop.snapshot().contact_count;
   switch (fc) {
@@ -204,20 +234,30 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
     case Case::kDisconnect: sim.inject_fault(SimulatedFault::kDisconnect); break;
     case Case::kNanPose: sim.inject_fault(SimulatedFault::kNonFinite); break;
     case Case::kNanVelocity: dev.corrupt = true; break;
-    case Case::kJitter: sim.set_timing_jitter(1.0); break;
     default: break;
   }
   double max_f = 0.0, max_step_ratio = 0.0;
   bool finite = true, seen = false, all_expected = true, robot_held = true;
   Vector3d p_prev = loop.snapshot().X_FM.position;
-  const int n = fc == Case::kIkUnreachable ? 12000 : 300;
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> jitter_dt(1e-5, 0.010);
+  long contact_moving = 0;
+  double sim_time = 0.0;
+  const int n = fc == Case::kIkUnreachable ? 12000 : fc == Case::kJitter ? 400 : 300;
   for (int k = 0; k < n; ++k) {
-    const double tick_dt = fc == Case::kDtZero ? 0.0 : fc == Case::kDt50ms ? 0.05 : dt;
+    double tick_dt = fc == Case::kDtZero ? 0.0 : fc == Case::kDt50ms ? 0.05 : dt;
+    if (fc == Case::kJitter) {
+      tick_dt = jitter_dt(rng);
+      sim.advance(tick_dt);
+      sim_time += tick_dt;
+    }
     const HapticSnapshot& s = loop.tick(tick_dt);
-    // What reached the device (the snapshot's `command` is not refreshed by the zero writes of kInvalidDt).
+    if (fc == Case::kJitter && s.contact_count > 0 && sim_time < 1.0) ++contact_moving;  // script still moving
+    // What reached the device, and the snapshot says the same (also on the zero writes of kInvalidDt).
     const DeviceCommand& written = sim.last_command();
     const Vector3d& f = written.force_D;
     finite = finite && f.allFinite() && written.torque_D.allFinite();
+    check(s.command.force_D == f, "snapshot command differs from what was written");
     max_f = std::max(max_f, f.norm());
     const double step = (s.X_FM.position - p_prev).norm();
     // the mapper caps by the device's sample interval (it equals the loop dt except under jitter)
@@ -236,12 +276,42 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
               "max step / (v_max dt) %.3f\n",
               name, contact_before, to_string(s.status), to_string(expected), max_f, max_force, sim.last_command().force_D.norm(),
               max_step_ratio);
+  if (fc == Case::kJitter) {
+    std::printf("   %-15s %ld ticks in contact while the script still moved (device time %.3f s at the end)\n", "", contact_moving,
+                sim_time);
+    check(contact_moving > 10, "jitter case did not run during the motion into contact");
+  }
   check(finite, "non-finite force");
   check(max_f <= max_force + 1e-9, "force above the device limit");
   check(max_step_ratio <= 1.0, "robot step above v_max dt");
   check(seen && all_expected, "wrong fault reason");
   check(robot_held, "robot moved on an IK-refused tick");
   if (zero_expected) check(sim.last_command().force_D.norm() == 0.0, "force not zero under the fault");
+}
+
+// The stability guard as HapticLoop runs it: at construction/start and again when the motion scale changes.
+void loop_guard() {
+  const RobossisModel robot = make_robossis_model<double>();
+  TeleopMapper mapper(0.05, 1.0, 0.5);
+  SimulatedSigma7 sim(Sigma7Model{}, std::make_shared<LineScript>(Pose{}, Pose{}, 1.0));
+  for (int a = 0; a < 2; ++a) {
+    HapticLoopConfig cfg;
+    cfg.stability.action = a == 0 ? StabilityAction::kWarn : StabilityAction::kClamp;
+    HapticLoop loop(robot, sim, mapper, cfg);
+    loop.start();
+    const HapticSnapshot s0 = loop.tick(1e-3);
+    (void)loop.set_motion_scale(1.0);
+    const HapticSnapshot& s1 = loop.tick(1e-3);
+    std::printf("   HapticLoop guard (%s): s = 0.5 -> %s (margin %.2f N*s/m), s = 1 -> %s (margin %.2f N*s/m, hand k %.0f / %.0f N/m); "
+                "k, c in use %.1f N/m, %.2f N*s/m; checks %llu, warnings %llu\n",
+                to_string(cfg.stability.action), to_string(s0.stability.status), s0.stability.passivity_margin,
+                to_string(s1.stability.status), s1.stability.passivity_margin, s1.stability.hand_stiffness,
+                s1.stability.stiffness_limit, s1.penalty.stiffness, s1.penalty.damping,
+                static_cast<unsigned long long>(s1.counters.stability_checks),
+                static_cast<unsigned long long>(s1.counters.stability_warnings));
+    check(s1.counters.stability_checks == 2, "the scale change did not re-run the guard");
+    check(a == 0 ? s1.penalty.stiffness == cfg.penalty.stiffness : s1.stability_clamped, "guard action not applied as configured");
+  }
 }
 
 }  // namespace
@@ -262,7 +332,8 @@ int main() {
               sr.physical_damping, to_string(sr.status), sr.passivity_margin, sr.hand_stiffness, sr.stiffness_limit,
               sr.hand_damping, sr.damping_limit, sr.stiffness, sr.damping);
   sweeps(m, 1000, 0.05, 0.2, dt);
-  energy(m, dt);
+  energy(dt);
+  loop_guard();
   std::printf("3. Fault matrix (HapticLoop + SimulatedSigma7, ideal drives, v_max = 0.05 m/s):\n");
   fault_case(Case::kFreeze, "freeze", LoopStatus::kStaleData);
   fault_case(Case::kDisconnect, "disconnect", LoopStatus::kDeviceError);
