@@ -90,7 +90,48 @@ py::dict counters_dict(const LoopCounters& c) {
   d["force_saturated"] = c.force_saturated;
   d["torque_saturated"] = c.torque_saturated;
   d["contact"] = c.contact;
+  d["jumps"] = c.jumps;
+  d["force_slew_limited"] = c.force_slew_limited;
+  d["torque_slew_limited"] = c.torque_slew_limited;
+  d["coherence_kept"] = c.coherence_kept;
+  d["pop_through_guarded"] = c.pop_through_guarded;
+  d["passivity_damped"] = c.passivity_damped;
+  d["stability_checks"] = c.stability_checks;
+  d["stability_warnings"] = c.stability_warnings;
   return d;
+}
+
+// The loop's last stability-guard run (HapticSnapshot::stability, tunnelling, penalty in use).
+py::dict stability_dict(const HapticSnapshot& s) {
+  const StabilityGuardResult& r = s.stability;
+  py::dict d;
+  d["status"] = std::string(to_string(r.status));
+  d["passivity_ok"] = r.passivity_ok;
+  d["device_limits_ok"] = r.device_limits_ok;
+  d["physical_damping"] = r.physical_damping;
+  d["hand_stiffness"] = r.hand_stiffness;
+  d["hand_damping"] = r.hand_damping;
+  d["passivity_margin"] = r.passivity_margin;
+  d["stiffness_limit"] = r.stiffness_limit;
+  d["damping_limit"] = r.damping_limit;
+  d["clamp_stiffness"] = r.stiffness;
+  d["clamp_damping"] = r.damping;
+  d["scale"] = s.stability_scale;
+  d["clamped"] = s.stability_clamped;
+  d["stiffness_in_use"] = s.penalty.stiffness;
+  d["damping_in_use"] = s.penalty.damping;
+  d["tunnelling_ok"] = s.tunnelling.ok;
+  d["tunnelling_step"] = s.tunnelling.step;
+  d["tunnelling_ratio"] = s.tunnelling.ratio;
+  return d;
+}
+
+StabilityAction stability_action(const std::string& a) {
+  if (a == "warn") return StabilityAction::kWarn;
+  if (a == "clamp") return StabilityAction::kClamp;
+  if (a == "refuse") return StabilityAction::kRefuse;
+  ROBOSSIS_THROW_UNLESS(false, "stability = '" << a << "'; expected 'warn', 'clamp' or 'refuse'");
+  return StabilityAction::kWarn;
 }
 
 // The CSV columns of SessionRecorder::write_csv, in order; arrays() uses the same names.
@@ -416,6 +457,15 @@ void bind_teleop(py::module_& m) {
                              "Device force [N] before saturation.")
       .def_readonly("force_saturated", &HapticSnapshot::force_saturated)
       .def_readonly("torque_saturated", &HapticSnapshot::torque_saturated)
+      .def_readonly("force_slew_limited", &HapticSnapshot::force_slew_limited, "The force-rate limit changed the output.")
+      .def_readonly("torque_slew_limited", &HapticSnapshot::torque_slew_limited)
+      .def_readonly("force_ramp", &HapticSnapshot::force_ramp, "Factor of the force rise (1 once risen).")
+      .def_readonly("passivity_energy", &HapticSnapshot::passivity_energy,
+                    "Passivity observer E [J] (energy into the environment; 0 with the controller off).")
+      .def_readonly("passivity_dissipated", &HapticSnapshot::passivity_dissipated, "Energy the controller's damping took out [J].")
+      .def_readonly("passivity_alpha", &HapticSnapshot::passivity_alpha, "Damping the controller added this tick [N s/m].")
+      .def_property_readonly("stability", [](const HapticSnapshot& s) { return stability_dict(s); },
+                             "Last stability-guard run (dict): status, margins, limits, clamp values, k/c in use, tunnelling.")
       .def_property_readonly("counters", [](const HapticSnapshot& s) { return counters_dict(s.counters); }, "Running totals (dict).")
       .def("__repr__", [](const HapticSnapshot& s) {
         std::ostringstream o;
@@ -499,7 +549,9 @@ void bind_teleop(py::module_& m) {
                            "the GIL released (a Python HapticDevice is called back with the GIL re-acquired).")
       .def(py::init([](const RobossisModel& model, std::shared_ptr<HapticDevice> device, const TeleopMapper& mapper,
                        double stiffness, double damping, const std::string& drive, double force_gain, double torque_gain,
-                       double command_lifetime, int clutch_button, const py::object& start_pose) {
+                       double command_lifetime, int clutch_button, const py::object& start_pose, double force_rate_limit,
+                       double torque_rate_limit, bool coherence, bool passivity, const std::string& stability,
+                       double loop_rate_hz) {
              ROBOSSIS_THROW_UNLESS(device != nullptr, "device: expected a HapticDevice, got None");
              ROBOSSIS_THROW_UNLESS(drive == "dynamic" || drive == "ideal", "drive = '" << drive << "'; expected 'dynamic' or 'ideal'");
              HapticLoopConfig c;
@@ -510,6 +562,12 @@ void bind_teleop(py::module_& m) {
              c.torque_gain = torque_gain;
              c.command_lifetime = command_lifetime;
              c.clutch_button = clutch_button;
+             c.force_rate_limit = force_rate_limit;
+             c.torque_rate_limit = torque_rate_limit;
+             c.contact_quality.coherence = c.contact_quality.pop_through_guard = coherence;
+             c.passivity_control = passivity;
+             c.stability.action = stability_action(stability);
+             c.stability.rate_hz = loop_rate_hz;
              if (!start_pose.is_none()) {
                c.start_pose_is_home = false;
                c.start_pose = pose_arg(start_pose, "start_pose", Pose{});
@@ -522,10 +580,15 @@ void bind_teleop(py::module_& m) {
            }),
            "model"_a, "device"_a, "mapper"_a, "stiffness"_a = 1000.0, "damping"_a = 10.0, "drive"_a = "dynamic",
            "force_gain"_a = 1.0, "torque_gain"_a = 0.0, "command_lifetime"_a = 0.005, "clutch_button"_a = 0,
-           "start_pose"_a = py::none(),
+           "start_pose"_a = py::none(), "force_rate_limit"_a = HapticLoopConfig{}.force_rate_limit,
+           "torque_rate_limit"_a = HapticLoopConfig{}.torque_rate_limit, "coherence"_a = true, "passivity"_a = false,
+           "stability"_a = "warn", "loop_rate_hz"_a = HapticLoopConfig{}.stability.rate_hz,
            "HapticLoop(model: RobossisModel (copied), device: HapticDevice (kept alive), mapper: TeleopMapper (copied), "
            "stiffness k [N/m], damping c [N s/m], drive 'dynamic' | 'ideal', force_gain, torque_gain, command_lifetime "
-           "[s], clutch_button (-1 none), start_pose: Pose (default: home)).")
+           "[s], clutch_button (-1 none), start_pose: Pose (default: home), force_rate_limit [N/s] and torque_rate_limit "
+           "[N m/s] (0: off), coherence: SAT axis coherence + pop-through guard, passivity: passivity controller on the "
+           "device port, stability: 'warn' | 'clamp' | 'refuse' (what the stability guard does), loop_rate_hz: rate "
+           "the guard checks against).")
       .def("start", [](PyHapticLoop& l) {
              py::gil_scoped_release release;
              l.loop->start();
@@ -555,6 +618,12 @@ void bind_teleop(py::module_& m) {
            "Run `ticks` cycles of dt [s] in C++ with the GIL released, recording each into `recorder` if given; "
            "returns the last HapticSnapshot.")
       .def_property_readonly("snapshot", [](const PyHapticLoop& l) { return l.loop->snapshot(); }, "Last HapticSnapshot (copy).")
+      .def("set_motion_scale", [](PyHapticLoop& l, double scale) {
+             (void)l.loop->set_motion_scale(scale);
+             return stability_dict(l.loop->snapshot());
+           }, "scale"_a,
+           "Change the mapper's motion scale and re-run the stability guard; returns its result (dict). ValueError for a "
+           "bad scale or (stability='refuse') a refused one; then the scale is unchanged.")
       .def_property_readonly("mapper", [](const PyHapticLoop& l) { return l.loop->mapper(); }, "The loop's TeleopMapper (copy).")
       .def_property_readonly("started", [](const PyHapticLoop& l) { return l.loop->started(); })
       .def_property_readonly("device", [](const PyHapticLoop& l) { return l.device; })

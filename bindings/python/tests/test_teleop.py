@@ -123,3 +123,58 @@ def test_loop_runner_smoke(robot, sigma7):
     assert snap is not None and snap.tick == st["ticks"]
     with pytest.raises(ValueError, match="rate"):
         rb.LoopRunner(loop, rate_hz=1e5)
+
+
+def push_loop(robot, sigma7, **kwargs):
+    # The hand pushes along device -y (robot -z with this registration): into the shaft contact after 10 mm.
+    script = rb.LineScript(rb.Pose(), rb.Pose([0, -0.03, 0], np.eye(3)), 0.5)
+    mapper = rb.TeleopMapper(1.0, 10.0, 0.5)
+    mapper.set_registration(rodrigues([np.pi / 2, 0, 0]))
+    loop = rb.HapticLoop(robot, rb.SimulatedSigma7(sigma7, script), mapper, drive="ideal", **kwargs)
+    loop.start()
+    return loop
+
+
+def test_loop_slew_limit_and_invalid_dt(robot, sigma7):
+    rate, dt = 100.0, 0.001
+    loop = push_loop(robot, sigma7, force_rate_limit=rate)
+    f_prev, limited = np.zeros(3), 0
+    for _ in range(1500):
+        s = loop.tick(dt)
+        assert np.linalg.norm(s.command.force - f_prev) <= rate * dt + 1e-12
+        f_prev = s.command.force
+        limited += s.force_slew_limited
+    assert limited > 0 and s.counters["force_slew_limited"] == limited
+    assert np.linalg.norm(f_prev) > 0.5
+    s = loop.tick(0.0)  # invalid dt: zero written, and the snapshot says so
+    assert s.status == "invalid dt"
+    np.testing.assert_array_equal(s.command.force, 0.0)
+
+
+def test_loop_stability_guard_reruns_on_scale_change(robot, sigma7):
+    loop = push_loop(robot, sigma7)
+    st = loop.snapshot.stability
+    # paper k = 1000 N/m at s = 0.5: the hand feels 500 N/m = half the sigma.7's 4000 N/m scaled to 1 kHz
+    assert st["hand_stiffness"] == pytest.approx(500.0) and st["stiffness_limit"] == pytest.approx(500.0)
+    assert st["scale"] == 0.5 and loop.snapshot.counters["stability_checks"] == 1
+    st = loop.set_motion_scale(1.0)
+    assert st["scale"] == 1.0 and st["hand_stiffness"] == pytest.approx(1000.0) and not st["device_limits_ok"]
+    assert st["stiffness_in_use"] == 1000.0  # 'warn': reported, not applied
+    assert loop.snapshot.counters["stability_checks"] == 2
+    clamp = push_loop(robot, sigma7, stability="clamp")
+    assert clamp.snapshot.stability["clamped"] and clamp.snapshot.stability["stiffness_in_use"] < 1000.0
+    with pytest.raises(ValueError, match="stability guard"):
+        push_loop(robot, sigma7, stability="refuse")
+    with pytest.raises(ValueError, match="stability"):
+        push_loop(robot, sigma7, stability="sometimes")
+    with pytest.raises(ValueError, match="force_rate_limit"):
+        push_loop(robot, sigma7, force_rate_limit=-1.0)
+
+
+def test_loop_passivity_controller_reports_energy(robot, sigma7):
+    loop = push_loop(robot, sigma7, passivity=True, damping=0.0)
+    s = loop.run(1500, 0.001)
+    assert s.counters["contact"] > 0
+    assert np.isfinite(s.passivity_energy) and s.passivity_dissipated >= 0.0
+    off = push_loop(robot, sigma7, damping=0.0).run(1500, 0.001)
+    assert off.passivity_energy == 0.0 and off.counters["passivity_damped"] == 0
