@@ -1,4 +1,5 @@
 // Hannaford-Ryu passivity observer/controller: an active sequence is made passive, a passive one untouched.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -47,6 +48,44 @@ TEST(PassivityController, DelayedWallMadePassive) {
   EXPECT_LT(e_raw, -1e-3);  // the raw delayed wall injected energy into the hand
   EXPECT_GE(e_min, 0.0);
   EXPECT_GT(pc.dissipated(), -e_raw * 0.99);
+}
+
+// step_delayed on a held (zero-order hold) wall: the force decided at n acts while x goes to x(n+1). Raw, the
+// hand gets the closed form k/2 sum (Delta x)^2 - k x_end^2 / 2 (wall at x >= 0, f = -k x); the observer
+// equals minus the energy measured at the port, and the controller brings the net energy back to at most one
+// tick's excess k/2 max (Delta x)^2 (its damper is measured one tick after it acts).
+TEST(PassivityController, DelayedPortObservesTheAppliedForce) {
+  const double k = 2000.0, A = 0.005, w = 2 * EIGEN_PI * 5, dt = 1e-3;
+  double raw = 0.0;  // energy into the hand without the controller
+  for (int controlled = 0; controlled < 2; ++controlled) {
+    PassivityControllerParameters p;
+    p.max_damping = 1e9;
+    p.velocity_floor = 1e-9;
+    PassivityController pc(p);
+    Vector3d applied = Vector3d::Zero();
+    double x_prev = 0.0, e_hand = 0.0, sum_dx2 = 0.0, max_dx2 = 0.0, x = 0.0;
+    for (int n = 1; n <= 2000; ++n) {
+      x = A * (1 - std::cos(w * n * dt));
+      const Vector3d dx(x - x_prev, 0, 0);
+      e_hand += applied.dot(dx);  // the force held over this step, on the hand
+      sum_dx2 += dx.squaredNorm();
+      max_dx2 = std::max(max_dx2, dx.squaredNorm());
+      const Vector3d f(-k * x, 0, 0);
+      const PassivityOutput o = pc.step_delayed(applied, dx, f, dx / dt, dt);
+      ASSERT_NEAR(o.energy, -e_hand, 1e-15) << n;  // observer = port energy
+      applied = controlled ? o.force : f;
+      x_prev = x;
+    }
+    if (!controlled) {
+      raw = e_hand;
+      EXPECT_NEAR(e_hand, 0.5 * k * sum_dx2 - 0.5 * k * x * x, 1e-12);
+      EXPECT_GT(e_hand, 1e-3);
+    } else {
+      EXPECT_LE(e_hand, 0.5 * k * max_dx2);
+      EXPECT_LE(e_hand, 1e-3 * raw);
+      EXPECT_GT(pc.dissipated(), 0.99 * raw);
+    }
+  }
 }
 
 TEST(PassivityController, SaturationAndInvalidInput) {
