@@ -134,8 +134,9 @@ struct HapticLoopConfig {
   /// [N/s] largest change of the written force per second, |F(n) - F(n-1)| <= rate dt (after saturation
   /// and the force rise; zero-force writes on faults bypass it). 0: off. Default 4000 N/s = 4 N per 1 ms
   /// tick, about OpenHaptics' software force-impulse limit (~4 N, anchors.md 1): it only catches kicks.
-  /// Contact at the velocity cap changes the force by k v dt + c v at onset, well under 1 N per tick with
-  /// the paper's values, and the force rise is 12 N / 0.1 s = 120 N/s, so normal rendering is untouched.
+  /// Contact at the velocity cap changes the force by at most k v dt + c v per tick (the damping step at
+  /// onset): 0.05 + 0.5 N with the paper's k, c at 5 cm/s; the force rise adds at most 12 N / 0.1 s =
+  /// 0.12 N per tick. So normal rendering is untouched (every pre-existing loop test passes unchanged).
   double force_rate_limit = 4000.0;
   /// [N m/s] the same for the torque. Default 70 N m/s: the force limit scaled by the sigma.7's
   /// torque / force ratio (0.2 N m / 12 N). 0: off.
@@ -143,7 +144,8 @@ struct HapticLoopConfig {
   /// Contact quality (contact/contact_coherence.hpp). Default: coherence and the pop-through guard on,
   /// Hunt-Crossley off. Coherence only acts on ticks where plain SAT's winning axis changes (else the force
   /// is bit for bit eq. 6-7) and the guard only beyond half a box deep, where plain SAT pushes the fragment
-  /// through; both remove normal flips (haptic_quality_report) and leave the paper's force law as it is.
+  /// through; in haptic_quality_report's sweeps they cut axis changes 602 -> 31 and normal flips 15 -> 12,
+  /// and they leave the paper's force law as it is.
   ContactQualityOptions contact_quality = ContactQualityOptions::coherent();
   /// Passivity observer/controller on the device port (translation; opt-in because it changes the force
   /// whenever the observed energy goes negative).
