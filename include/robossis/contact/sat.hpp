@@ -260,15 +260,11 @@ ROBOSSIS_SAT_INLINE void sat_finish(const S* A, const S* B, int w, S o, S p, S l
   c.len2 = len2;
 }
 
-/// Generic (reference) version. The minimum-overlap search, for colliding pairs (all overlaps >= 0):
-///   faces: the lowest k in 0-5 with face[k] minimal (exact);
-///   edges: the lowest k in 0-8 with q_k = overlap_k^2 / len2_k minimal over the tested edges (squared
-///   overlap per unit length);
-///   then the edge wins only when o_e^2 < o_f^2 |L_e|^2 (strictly; ties keep the face, the lower index).
-/// This is the linear "strictly smaller replaces" scan of the 15 axes, except that comparisons between
-/// two edges use q (rounded once) instead of cross-multiplied squares: the axis can differ from the scan's
-/// only when two edge overlaps per unit length agree to rounding. The SSE2 version computes the minimum,
-/// then the first index holding it, without branches.
+/// Generic (reference) version. The minimum-overlap search, for colliding pairs (all overlaps >= 0): the
+/// lowest axis in 0-14 with the smallest key (sat_face_key, sat_edge_key), i.e. the linear "strictly
+/// smaller replaces" scan of the 15 axes on the squared overlap per unit length. Comparing the rounded
+/// keys instead of the overlaps can differ from comparing exact lengths only where two axes agree to about
+/// one ulp. The SIMD versions compute the minimum key, then the first axis holding it, without branches.
 template <SatCoreMode kMode, class S>
 ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>& c) noexcept {
   const Matrix3<S>& Ra = a.rotation;
