@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -195,6 +196,7 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
   }
   std::set<std::string> joints;
   std::set<std::string> children;
+  std::map<std::string, std::string> parent_of;  // child link -> parent link
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const char* name = j->Attribute("name");
     ROBOSSIS_THROW_UNLESS(name != nullptr && *name != '\0',
@@ -218,6 +220,7 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
     ROBOSSIS_THROW_UNLESS(children.insert(child).second, source << ":" << j->Row() << ": joint '" << name << "': link '"
                                                                 << child << "' is already the child of another "
                                                                             "joint; expected one parent per link");
+    parent_of[child] = j->FirstChildElement("parent")->Attribute("link");
     const std::string t(type);
     if (t == "revolute" || t == "prismatic") {
       const TiXmlElement* lim = j->FirstChildElement("limit");
@@ -238,6 +241,19 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
   }
   ROBOSSIS_THROW_UNLESS(n_roots == 1, source << ": " << (n_roots ? "links " + roots : std::string("no link"))
                                              << " without a parent joint; expected exactly one root link");
+  // One parent per link and one root still allow a cycle away from the root (a -> b -> a, or a joint
+  // whose parent is its child). urdfdom would link such links into a cycle of shared pointers (leaked; found
+  // by fuzz_urdf): every link must reach the root.
+  for (const auto& [link, first_parent] : parent_of) {
+    std::string at = first_parent;
+    std::size_t steps = 1;
+    for (auto up = parent_of.find(at); up != parent_of.end() && steps <= links.size(); up = parent_of.find(at)) {
+      at = up->second;
+      ++steps;
+    }
+    ROBOSSIS_THROW_UNLESS(steps <= links.size(), source << ": link '" << link << "' is in a cycle of joints (its "
+                                                        "parents never reach the root); expected a tree");
+  }
 }
 
 void check_raw(const std::string& xml, const std::string& source) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -48,7 +49,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const double moved = (out.robot_position - robot_p).norm();
     if (out.refused() && moved != 0.0) std::abort();
     if (out.ok() && std::isfinite(dt) && dt > 0) {
-      if (moved > max_v * dt * (1 + 1e-9) + 1e-15) std::abort();
+      // Rounding of robot_p + increment is relative to the positions: a huge earlier dt may have carried
+      // the target far out (e.g. 7e10 m, where one ulp is 1.5e-5 m), so allow a few ulps of them.
+      const double ulps = 4.0 * std::numeric_limits<double>::epsilon() * (robot_p.norm() + out.robot_position.norm());
+      if (moved > max_v * dt * (1 + 1e-9) + 1e-15 + ulps) std::abort();
     }
     robot_p = out.robot_position;
     robot_R = out.robot_rotation;

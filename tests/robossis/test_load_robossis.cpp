@@ -262,6 +262,11 @@ TEST(LoadRobossisRejects, InputUrdfdomOnlyLogsOrAccepts) {
                                    {"link 'proximal_bone'", "<box>", "missing attribute size"});
   expect_rejected<InvalidArgument>(replaced(bundled(), "<child link=\"ring_anchor3\"/>", "<child link=\"ring_anchor2\"/>"),
                                    {"joint 'ring_anchor3_mount'", "already the child of another joint"});
+  // A joint whose parent is its own child: one parent per link and one root still hold, but the link never
+  // reaches the root (urdfdom would build a shared-pointer cycle and leak it; found by fuzz_urdf).
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<parent link=\"moving_ring\"/>\n    <child link=\"ring_anchor3\"/>",
+                                            "<parent link=\"ring_anchor3\"/>\n    <child link=\"ring_anchor3\"/>"),
+                                   {"link 'ring_anchor3'", "cycle of joints"});
   expect_rejected<InvalidArgument>(replaced(bundled(), "<material name=\"bone\"/></visual>", "<material name=\"ivory\"/></visual>"),
                                    {"link 'proximal_bone'", "material 'ivory'"});
   expect_rejected<InvalidArgument>(replaced(bundled(), "type=\"prismatic\"", "type=\"telescopic\""),
