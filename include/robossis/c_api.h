@@ -318,7 +318,7 @@ ROBOSSIS_C_EXPORT void robossis_haptic_loop_free(robossis_haptic_loop* loop);
  * Not real-time. */
 ROBOSSIS_C_EXPORT robossis_status robossis_haptic_loop_start(robossis_haptic_loop* loop);
 /** One haptic cycle of dt [s] (no allocation). Returns ROBOSSIS_OK when the tick's status is ok; otherwise
- * ROBOSSIS_ERROR_DEVICE (device error, stale or non-finite data: zero force was written),
+ * ROBOSSIS_ERROR_DEVICE (device error, stale or non-finite data, or a latched loop fault: zero force was written),
  * ROBOSSIS_ERROR_UNREACHABLE (IK refused: last targets kept), ROBOSSIS_ERROR_NOT_CONVERGED (FK failed) or
  * ROBOSSIS_ERROR_INVALID_ARGUMENT (bad dt or not started). `out` may be NULL. No message is stored on
  * this path (it would allocate): read `out->status`. */

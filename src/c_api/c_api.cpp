@@ -615,7 +615,8 @@ robossis_status robossis_haptic_loop_tick(robossis_haptic_loop* loop, double dt,
     case LoopStatus::kOk: return ROBOSSIS_OK;
     case LoopStatus::kDeviceError:
     case LoopStatus::kStaleData:
-    case LoopStatus::kNonFiniteData: return ROBOSSIS_ERROR_DEVICE;
+    case LoopStatus::kNonFiniteData:
+    case LoopStatus::kFaultLatched: return ROBOSSIS_ERROR_DEVICE;
     case LoopStatus::kIkRefused: return ROBOSSIS_ERROR_UNREACHABLE;
     case LoopStatus::kFkFailed: return ROBOSSIS_ERROR_NOT_CONVERGED;
     default: return ROBOSSIS_ERROR_INVALID_ARGUMENT;

@@ -1,6 +1,7 @@
 // HapticLoop: contact force and penetration against the stiffness prediction, zero force without contact,
-// faults (stale, NaN, disconnect) zeroing the force within one tick while the robot holds, ideal-drive
-// tracking, clutch from a button, and the recorder's tracking-error analysis.
+// faults (stale, NaN, disconnect) zeroing the force within one tick while the robot holds (a disconnect
+// latches and needs reenable(); the latch and the enable wait are covered in test_haptic_loop_safety.cpp),
+// ideal-drive tracking, clutch from a button, and the recorder's tracking-error analysis.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -94,13 +95,18 @@ TEST(HapticLoop, NoContactGivesZeroForce) {
   }
 }
 
+// The force comes back in contact after the recovery only without the enable wait (threshold 0): with it,
+// the hand still pressing keeps the force at zero (test_haptic_loop_safety.cpp).
 void check_fault_zeroes_force(SimulatedFault fault, LoopStatus expected) {
-  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), ideal_config());
+  HapticLoopConfig c = ideal_config();
+  c.force_enable_threshold = 0.0;
+  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), c);
   const HapticSnapshot& before = L.run(2500);
   ASSERT_GT(before.command.force_D.norm(), 0.5);
   const Pose cmd = before.X_FM_command, achieved = before.X_FM;
   L.device->inject_fault(fault);
-  for (int k = 0; k < 20; ++k) {
+  // 15 ticks: a freeze shorter than the 20 ms stale_timeout does not latch (a disconnect latches at once).
+  for (int k = 0; k < 15; ++k) {
     const HapticSnapshot& s = L.loop->tick(1e-3);
     EXPECT_EQ(s.status, expected);
     EXPECT_EQ(s.command.force_D, Vector3d::Zero()) << "tick " << k;  // zero from the first faulty tick
@@ -113,11 +119,20 @@ void check_fault_zeroes_force(SimulatedFault fault, LoopStatus expected) {
   // Recovery: re-anchored, no jump.
   L.device->clear_fault();
   if (fault == SimulatedFault::kDisconnect) {
-    ASSERT_EQ(L.device->enable_forces(true), DeviceResult::kOk);
+    // Latched: the link being back changes nothing until reenable() (which also re-enables the device).
+    const HapticSnapshot& held = L.loop->tick(1e-3);
+    EXPECT_EQ(held.status, LoopStatus::kFaultLatched);
+    EXPECT_EQ(held.latched_fault, LoopFault::kDisconnected);
+    EXPECT_EQ(held.command.force_D, Vector3d::Zero());
+    L.loop->reenable();
   }
+  const Vector3d anchor = L.loop->snapshot().reading.X_DH.position;
   const HapticSnapshot& s = L.loop->tick(1e-3);
   EXPECT_EQ(s.status, LoopStatus::kOk);
-  EXPECT_LT((s.X_FM_command.position - cmd.position).norm(), 1e-15);
+  // Automatic recovery: this tick re-anchors (no motion). After reenable(), which anchored at its own read,
+  // it is one increment from there (scale 0.5), not the handle motion during the fault.
+  const double step = fault == SimulatedFault::kDisconnect ? 0.5 * (s.reading.X_DH.position - anchor).norm() : 0.0;
+  EXPECT_LE((s.X_FM_command.position - cmd.position).norm(), step + 1e-15);
   L.run(2000);
   EXPECT_GT(L.loop->snapshot().command.force_D.norm(), 0.5);  // forces back in contact
 }
@@ -129,7 +144,7 @@ TEST(HapticLoop, NanDeviceGivesZeroForceWithinOneTickAndTheRobotHolds) {
   check_fault_zeroes_force(SimulatedFault::kNonFinite, LoopStatus::kNonFiniteData);
 }
 TEST(HapticLoop, DisconnectGivesZeroForceAndTheRobotHolds) {
-  check_fault_zeroes_force(SimulatedFault::kDisconnect, LoopStatus::kDeviceError);
+  check_fault_zeroes_force(SimulatedFault::kDisconnect, LoopStatus::kFaultLatched);
 }
 
 TEST(HapticLoop, IdealDriveTracksTheMapperTarget) {
@@ -264,6 +279,7 @@ TEST(HapticLoop, ForceRisesAfterStartAndAfterRecovery) {
   HapticLoopConfig c;
   c.drive.mode = DriveMode::kIdeal;
   c.force_rise_time = 0.5;
+  c.force_enable_threshold = 0.0;  // the rise alone (the wait is in test_haptic_loop_safety.cpp)
   TeleopMapper m(1.0, 10.0, 0.5);
   m.set_registration(robossis::test::test_registration());
   robossis::test::LoopSetup L(robossis::test::push_script(0.03, 0.05), m, c);  // into contact at once

@@ -21,6 +21,14 @@
 /// - the device read fails or reports a fault, the sequence number did not advance (stale), or the data is
 ///   non-finite / not a rotation: the force written is zero in that same tick, the robot target holds
 ///   (the drives settle on the last target) and the mapper is re-anchored when good data returns (no jump);
+/// - latched loop fault (issue 8): a device error or fault (latch_device_faults, default on), or a sequence
+///   number that has not advanced for longer than stale_timeout, latches: every tick writes zero force, the
+///   robot holds, LoopStatus::kFaultLatched with the reason in snapshot.latched_fault, and it stays so when
+///   the device comes back, until reenable() (not real-time) re-anchors the mapper without moving the robot.
+///   A shorter freeze and non-finite data keep the automatic recovery above;
+/// - force enable wait (CHAI3D): after start(), reenable() and every automatic recovery, the force rise does
+///   not begin while the requested device force is above force_enable_threshold (zero is written meanwhile,
+///   snapshot.force_waiting), so enabling with the hand pressed into the bone gives no force step;
 /// - an IK-refused target (guard off) keeps the last reachable joint targets;
 /// - dt <= 0 or non-finite: nothing moves, zero force (the snapshot's command is that zero);
 /// - these zero writes bypass the slew limit: safety beats smoothness.
@@ -63,6 +71,8 @@ enum class LoopStatus : std::uint8_t {
   /// StabilityAction::kRefuse and the guard refuses the current motion scale (changed through mapper()):
   /// zero force until the scale is acceptable again (use set_motion_scale() to be refused at the call)
   kStabilityRefused,
+  /// A latched loop fault (snapshot.latched_fault): zero force, the robot holds, until reenable()
+  kFaultLatched,
 };
 
 [[nodiscard]] inline const char* to_string(LoopStatus s) noexcept {
@@ -76,6 +86,29 @@ enum class LoopStatus : std::uint8_t {
     case LoopStatus::kIkRefused: return "IK refused";
     case LoopStatus::kFkFailed: return "FK failed";
     case LoopStatus::kStabilityRefused: return "stability refused";
+    case LoopStatus::kFaultLatched: return "fault latched";
+  }
+  return "?";
+}
+
+/// Why a loop fault latched (HapticSnapshot::latched_fault). The device's own FaultReason at the latch is
+/// kept next to it (latched_device_reason). Not FaultReason itself: the loop must tell a device error (a
+/// read that failed without a fault state) from a device fault, and stale is the loop's own timeout.
+enum class LoopFault : std::uint8_t {
+  kNone,
+  kStale,         ///< the sequence number did not advance for longer than stale_timeout
+  kDeviceError,   ///< read() failed (e.g. not open) without the device reporting a fault
+  kDeviceFault,   ///< the device reports DeviceState::kFault (reason in latched_device_reason)
+  kDisconnected,  ///< the device reports FaultReason::kDisconnected
+};
+
+[[nodiscard]] inline const char* to_string(LoopFault f) noexcept {
+  switch (f) {
+    case LoopFault::kNone: return "none";
+    case LoopFault::kStale: return "stale";
+    case LoopFault::kDeviceError: return "device error";
+    case LoopFault::kDeviceFault: return "device fault";
+    case LoopFault::kDisconnected: return "disconnected";
   }
   return "?";
 }
@@ -131,6 +164,20 @@ struct HapticLoopConfig {
   /// [s] the force rises linearly from 0 over this time after start() and after every recovery from bad
   /// data (CHAI3D's force rise; no force step into the hand). 0: off.
   double force_rise_time = 0.1;
+  /// [N] force enable wait (CHAI3D's wait-for-small-force): after start(), reenable() and every automatic
+  /// recovery the rise begins only once |requested device force| <= this; until then zero is written
+  /// (snapshot.force_waiting). 0: no wait. Default 1 N: CHAI3D uses 0.2 N for a free-space tool; ours starts
+  /// with the fragment wherever the robot stands, and 1 N (1 mm into the paper's k = 1000 N/m at the hand)
+  /// is a touch, not a push, while a hand resting in contact at enable (several N) is kept waiting.
+  double force_enable_threshold = 1.0;
+  /// [s] a sequence number that has not advanced for longer than this latches the loop fault (LoopFault::
+  /// kStale; a shorter freeze zeroes those ticks and recovers on its own). Default 20 ms: 20 device periods
+  /// at 1 kHz, so a late USB frame or two never latches, and below the DHD watchdog figure CHAI3D sets
+  /// (~32 ms, anchors.md 1), so the loop notices a dead link before the device does. +inf: never latches.
+  double stale_timeout = 0.02;
+  /// A device error or fault (read fails, DeviceState::kFault, disconnect) latches the loop fault at once
+  /// (default; issue 8: recovery needs an explicit re-enable). false: zero that tick, recover on good data.
+  bool latch_device_faults = true;
   /// [N/s] largest change of the written force per second, |F(n) - F(n-1)| <= rate dt (after saturation
   /// and the force rise; zero-force writes on faults bypass it). 0: off. Default 4000 N/s = 4 N per 1 ms
   /// tick, about OpenHaptics' software force-impulse limit (~4 N, anchors.md 1): it only catches kicks.
@@ -165,6 +212,10 @@ struct HapticLoopConfig {
                           "command_lifetime = " << command_lifetime << " s; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(force_rise_time) && force_rise_time >= 0,
                           "force_rise_time = " << force_rise_time << " s; expected >= 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(force_enable_threshold) && force_enable_threshold >= 0,
+                          "force_enable_threshold = " << force_enable_threshold << " N; expected >= 0 (0: no wait)");
+    ROBOSSIS_THROW_UNLESS(!std::isnan(stale_timeout) && stale_timeout > 0,
+                          "stale_timeout = " << stale_timeout << " s; expected > 0 (inf: never latch)");
     ROBOSSIS_THROW_UNLESS(std::isfinite(force_rate_limit) && force_rate_limit >= 0,
                           "force_rate_limit = " << force_rate_limit << " N/s; expected >= 0 (0: off)");
     ROBOSSIS_THROW_UNLESS(std::isfinite(torque_rate_limit) && torque_rate_limit >= 0,
@@ -226,6 +277,10 @@ struct LoopCounters {
   std::uint64_t passivity_damped = 0;  ///< ticks the passivity controller added damping
   std::uint64_t stability_checks = 0;  ///< runs of the stability guard (start() and every scale/cap change)
   std::uint64_t stability_warnings = 0;  ///< runs whose bounds (or the tunnelling check) did not hold
+  std::uint64_t fault_latches = 0;   ///< times a loop fault latched
+  std::uint64_t latched_ticks = 0;   ///< ticks spent latched (the latching tick included)
+  std::uint64_t reenables = 0;       ///< successful reenable() calls
+  std::uint64_t force_wait_ticks = 0;  ///< ticks the force enable wait held the force at zero
 };
 
 /// Everything one tick computed (trivially copyable Eigen fixed-size members only).
@@ -265,6 +320,12 @@ struct HapticSnapshot {
   bool force_saturated = false, torque_saturated = false;
   bool force_slew_limited = false, torque_slew_limited = false;  ///< the rate limit changed the output
   double force_ramp = 1.0;             ///< factor of the force rise (1 once risen)
+  bool force_waiting = false;          ///< the enable wait held the force at zero (request above threshold)
+  // latched loop fault (cleared by reenable() only)
+  bool fault_latched = false;
+  LoopFault latched_fault = LoopFault::kNone;
+  FaultReason latched_device_reason = FaultReason::kNone;  ///< the device's reason when it latched
+  double stale_time = 0.0;             ///< [s] loop time since the last sample with a new sequence number
   // passivity controller (zeros when off)
   double passivity_energy = 0.0;       ///< observed energy E [J] into the environment (< 0: it was active)
   double passivity_dissipated = 0.0;   ///< energy the controller's damping took out since start() [J]
@@ -346,7 +407,12 @@ class HapticLoop {
     last_time_ = r.time;
     time_ = 0.0;
     good_since_ = 0.0;
+    last_fresh_time_ = 0.0;
     reanchor_ = false;
+    latched_ = false;
+    latched_fault_ = LoopFault::kNone;
+    latched_reason_ = FaultReason::kNone;
+    waiting_ = config_.force_enable_threshold > 0.0;
     started_ = true;
     snap_.write_result = write_zero(r.time);
     snap_.command = last_written_;
@@ -360,6 +426,7 @@ class HapticLoop {
     s.dt = dt;
     s.force_saturated = s.torque_saturated = false;
     s.force_slew_limited = s.torque_slew_limited = false;
+    s.force_waiting = false;
     s.force_D_request.setZero();
     s.torque_D_request.setZero();
     s.passivity_alpha = 0.0;
@@ -388,19 +455,41 @@ class HapticLoop {
     s.read_result = device_.read(r);
     LoopStatus status = LoopStatus::kOk;
     bool good = true;
-    if (s.read_result != DeviceResult::kOk || r.state == DeviceState::kFault) {
+    const bool answered = s.read_result == DeviceResult::kOk && r.state != DeviceState::kFault;
+    if (answered && r.sequence != last_sequence_) last_fresh_time_ = time_;
+    s.stale_time = time_ - last_fresh_time_;
+    if (latched_) {
+      // Only reenable() clears it; the sequence is still followed so that reenable() can tell a fresh sample.
+      good = false;
+      if (answered) last_sequence_ = r.sequence;
+    } else if (!answered) {
       status = LoopStatus::kDeviceError;
       ++counters_.device_errors;
       good = false;
+      if (config_.latch_device_faults) {
+        const FaultReason why = r.fault != FaultReason::kNone ? r.fault : device_.fault_reason();
+        const bool fault = s.read_result == DeviceResult::kFault || r.state == DeviceState::kFault;
+        latch(why == FaultReason::kDisconnected ? LoopFault::kDisconnected : fault ? LoopFault::kDeviceFault : LoopFault::kDeviceError,
+              why);
+      }
     } else if (r.sequence == last_sequence_) {
       status = LoopStatus::kStaleData;
       ++counters_.stale;
       good = false;
+      if (s.stale_time > config_.stale_timeout) latch(LoopFault::kStale, FaultReason::kStaleData);
     } else if (!valid(r)) {
       status = LoopStatus::kNonFiniteData;
       ++counters_.non_finite;
+      last_sequence_ = r.sequence;  // it did advance: a freeze right after is stale, not a new sample
       good = false;
     }
+    if (latched_) {
+      status = LoopStatus::kFaultLatched;
+      ++counters_.latched_ticks;
+    }
+    s.fault_latched = latched_;
+    s.latched_fault = latched_fault_;
+    s.latched_device_reason = latched_reason_;
     s.reading = r;
     s.mapper.status = MapperStatus::kOk;
     s.mapper.linear_capped = s.mapper.angular_capped = false;
@@ -414,6 +503,7 @@ class HapticLoop {
         mapper_.reanchor(r.X_DH.position, r.X_DH.rotation);
         reanchor_ = false;
         good_since_ = time_;
+        waiting_ = config_.force_enable_threshold > 0.0;
         s.mapper = MapperOutput{};
         s.mapper.robot_position = mapper_.robot_position();
         s.mapper.robot_rotation = mapper_.robot_rotation();
@@ -538,7 +628,20 @@ class HapticLoop {
       }
       pc_position_ = r.X_DH.position;
       pc_observable_ = true;
-      s.force_ramp = config_.force_rise_time > 0 ? std::min(1.0, (time_ - good_since_) / config_.force_rise_time) : 1.0;
+      // Enable wait: while the request is above the threshold the rise start moves along with the loop
+      // time, so the rise runs from the last zero tick (!(<=): a NaN request keeps waiting).
+      if (waiting_) {
+        if (!(s.force_D_request.norm() <= config_.force_enable_threshold)) {
+          good_since_ = time_;
+          s.force_waiting = true;
+          ++counters_.force_wait_ticks;
+        } else {
+          waiting_ = false;
+        }
+      }
+      s.force_ramp = s.force_waiting ? 0.0
+                     : config_.force_rise_time > 0 ? std::min(1.0, (time_ - good_since_) / config_.force_rise_time)
+                                                   : 1.0;
       c.force_D *= s.force_ramp;
       c.torque_D *= s.force_ramp;
       // Slew limit last, from what was written last tick: the bound |dF| <= rate dt holds on the output
@@ -590,6 +693,62 @@ class HapticLoop {
     snap_.counters = counters_;
     return stability_;
   }
+
+  /// Clear a latched loop fault (issue 8: recovery needs an explicit re-enable). Not real-time: call it
+  /// between ticks (not while a LoopRunner runs the loop). Enables the device forces if they are not on
+  /// (this clears a device-level fault where the device allows it), reads one sample, which must be valid
+  /// and newer than the last one a tick saw, and re-anchors the mapper there: the robot target stays where
+  /// it held. Then the force enable wait and the force rise start again, from zero. Without a latch it does
+  /// the same (a deliberate re-enable). Throws InvalidArgument naming the latched reason and what is still
+  /// wrong (enable refused, read failed, device in fault, sequence not advancing, non-finite data); then
+  /// the latch stays.
+  void reenable() {
+    ROBOSSIS_THROW_UNLESS(started_, "HapticLoop::reenable: the loop was not started; expected start() first");
+    const char* latched = latched_ ? to_string(latched_fault_) : "none";
+    if (device_.state() != DeviceState::kEnabled) {
+      const DeviceResult e = device_.enable_forces(true);
+      ROBOSSIS_THROW_UNLESS(e == DeviceResult::kOk, "HapticLoop::reenable: latched fault '"
+                                                        << latched << "'; enable_forces failed (device state "
+                                                        << to_string(device_.state()) << ", fault "
+                                                        << to_string(device_.fault_reason()) << "); expected a working device");
+    }
+    DeviceReading r;
+    const DeviceResult rr = device_.read(r);
+    ROBOSSIS_THROW_UNLESS(rr == DeviceResult::kOk && r.state != DeviceState::kFault,
+                          "HapticLoop::reenable: latched fault '" << latched << "'; the device read failed (state "
+                                                                  << to_string(device_.state()) << ", fault "
+                                                                  << to_string(device_.fault_reason())
+                                                                  << "); expected a valid fresh sample");
+    ROBOSSIS_THROW_UNLESS(r.sequence != last_sequence_, "HapticLoop::reenable: latched fault '"
+                                                            << latched << "'; the device is still stale (sequence " << r.sequence
+                                                            << " did not advance); expected a fresh sample");
+    ROBOSSIS_THROW_UNLESS(valid(r), "HapticLoop::reenable: latched fault '"
+                                        << latched << "'; the device sample is non-finite or not a rotation; expected a valid sample");
+    mapper_.reanchor(r.X_DH.position, r.X_DH.rotation);  // the robot target is not touched
+    reanchor_ = false;
+    last_sequence_ = r.sequence;
+    last_time_ = r.time;
+    last_fresh_time_ = time_;
+    latched_ = false;
+    latched_fault_ = LoopFault::kNone;
+    latched_reason_ = FaultReason::kNone;
+    good_since_ = time_;
+    waiting_ = config_.force_enable_threshold > 0.0;
+    pc_position_ = r.X_DH.position;
+    pc_observable_ = true;
+    ++counters_.reenables;
+    snap_.reading = r;
+    snap_.read_result = rr;
+    snap_.status = LoopStatus::kOk;
+    snap_.fault_latched = false;
+    snap_.latched_fault = LoopFault::kNone;
+    snap_.latched_device_reason = FaultReason::kNone;
+    snap_.stale_time = 0.0;
+    snap_.force_ramp = 0.0;
+    snap_.counters = counters_;
+  }
+  [[nodiscard]] bool fault_latched() const noexcept { return latched_; }
+  [[nodiscard]] LoopFault latched_fault() const noexcept { return latched_fault_; }
 
   [[nodiscard]] const HapticSnapshot& snapshot() const noexcept { return snap_; }
   [[nodiscard]] TeleopMapper& mapper() noexcept { return mapper_; }
@@ -688,6 +847,12 @@ class HapticLoop {
     }
     return false;
   }
+  void latch(LoopFault why, FaultReason device_reason) noexcept {
+    latched_ = true;
+    latched_fault_ = why;
+    latched_reason_ = device_reason;
+    ++counters_.fault_latches;
+  }
   DeviceResult write_zero(double time) noexcept {
     DeviceCommand c;
     c.expiry = time;
@@ -716,8 +881,10 @@ class HapticLoop {
   LoopCounters counters_{};
   double max_force_ = 0.0, max_torque_ = 0.0, guard_v_max_ = 0.0;
   std::uint64_t last_sequence_ = 0, guard_version_ = 0;
-  double last_time_ = 0.0, time_ = 0.0, good_since_ = 0.0;
-  bool reanchor_ = false, started_ = false, guard_model_is_ours_ = false;
+  double last_time_ = 0.0, time_ = 0.0, good_since_ = 0.0, last_fresh_time_ = 0.0;
+  LoopFault latched_fault_ = LoopFault::kNone;
+  FaultReason latched_reason_ = FaultReason::kNone;
+  bool reanchor_ = false, started_ = false, guard_model_is_ours_ = false, latched_ = false, waiting_ = false;
   bool stability_clamped_ = false, stability_blocked_ = false, pc_observable_ = false;
 };
 

@@ -171,7 +171,9 @@ class SessionRecorder {
       if (ms == MapperStatus::kGuardHeld || ms == MapperStatus::kGuardBoundary) ++s.guard_ticks;
       const auto ls = static_cast<LoopStatus>(r.loop_status);
       if (ms == MapperStatus::kGuardHeld || ms == MapperStatus::kGuardBoundary || ls == LoopStatus::kIkRefused) ++s.ik_refusals;
-      if (ls == LoopStatus::kDeviceError || ls == LoopStatus::kStaleData || ls == LoopStatus::kNonFiniteData) ++s.faulty_ticks;
+      if (ls == LoopStatus::kDeviceError || ls == LoopStatus::kStaleData || ls == LoopStatus::kNonFiniteData ||
+          ls == LoopStatus::kFaultLatched)
+        ++s.faulty_ticks;
     }
     s.duration = rows_.empty() ? 0.0 : rows_.back().time;
     return s;
