@@ -1,5 +1,6 @@
-// Zero heap allocations per haptic tick (in contact, with the guard bisecting, faults, the recorder and
-// the runner's snapshot cell): a counting global operator new (tests/support/allocation_counter.hpp).
+// Zero heap allocations per haptic tick (in contact, with the guard bisecting, faults, the latched fault and
+// the force enable wait, the recorder and the runner's snapshot cell): a counting global operator new
+// (tests/support/allocation_counter.hpp). reenable() is not real-time and runs outside the counted regions.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,28 @@ TEST(TeleopNoAlloc, HapticTickInContactDoesNotAllocate) {
   EXPECT_EQ(n, 0);
   EXPECT_GT(copy.contact_count, 0);
   EXPECT_GT(copy.tick, 1500u);
+  // Latched (a freeze past stale_timeout, then a disconnect), and after reenable() the enable wait: the hand
+  // still presses into the bone, so the request stays above the threshold.
+  const long latched = count_allocations([&] {
+    L.device->inject_fault(SimulatedFault::kFreeze);
+    for (int k = 0; k < 40; ++k) L.loop->tick(1e-3);
+    L.device->clear_fault();
+    for (int k = 0; k < 10; ++k) L.loop->tick(1e-3);
+  });
+  EXPECT_EQ(latched, 0);
+  EXPECT_EQ(L.loop->snapshot().latched_fault, LoopFault::kStale);
+  L.loop->reenable();
+  const long waiting = count_allocations([&] {
+    for (int k = 0; k < 100; ++k) L.loop->tick(1e-3);
+    L.device->inject_fault(SimulatedFault::kDisconnect);
+    for (int k = 0; k < 10; ++k) L.loop->tick(1e-3);
+  });
+  EXPECT_EQ(waiting, 0);
+  const LoopCounters& cn = L.loop->snapshot().counters;
+  EXPECT_EQ(cn.fault_latches, 2u);
+  EXPECT_GT(cn.latched_ticks, 20u);
+  EXPECT_GT(cn.force_wait_ticks, 50u);
+  EXPECT_EQ(L.loop->snapshot().latched_fault, LoopFault::kDisconnected);
 }
 
 TEST(TeleopNoAlloc, HapticTickWithEveryQualityFeatureDoesNotAllocate) {
