@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -153,8 +154,9 @@ TEST(HapticLoopSafety, LongFreezeLatchesStaysZeroAndReenableRecoversWithoutJump)
 }
 
 TEST(HapticLoopSafety, LatchTickFollowsTheTimeout) {
-  // The latch comes on the first stale tick past the timeout: ticks = floor(timeout / dt) + 1.
-  for (double timeout : {0.0005, 0.0025, 0.0199, 0.0301}) {
+  // The latch comes on the first stale tick past the timeout: n dt > timeout, also for whole periods.
+  const std::pair<double, int> cases[] = {{0.0005, 1}, {0.0025, 3}, {0.005, 6}, {0.0199, 20}, {0.02, 21}, {0.0301, 31}};
+  for (const auto& [timeout, ticks] : cases) {
     HapticLoopConfig c = ideal_config(0.0);
     c.stale_timeout = timeout;
     LoopSetup L(robossis::test::push_script(0.02), mapper_with(1.0), c);
@@ -162,7 +164,8 @@ TEST(HapticLoopSafety, LatchTickFollowsTheTimeout) {
     L.device->inject_fault(SimulatedFault::kFreeze);
     int n = 0;
     while (!L.loop->tick(1e-3).fault_latched && n < 1000) ++n;
-    EXPECT_EQ(n + 1, static_cast<int>(std::floor(timeout / 1e-3)) + 1) << timeout;
+    EXPECT_EQ(n + 1, ticks) << timeout;
+    EXPECT_NEAR(L.loop->snapshot().stale_time, ticks * 1e-3, 1e-12);
   }
   HapticLoopConfig never = ideal_config(0.0);
   never.stale_timeout = std::numeric_limits<double>::infinity();
@@ -328,7 +331,9 @@ TEST(HapticLoopSafety, StartInContactWaitsUntilTheRequestFallsBelowTheThreshold)
     const double req = s.force_D_request.norm();
     if (n_end < 0 && req <= thr) n_end = n;
     if (n_end < 0) {
-      if (n == 1) ASSERT_NEAR(req, 1000.0 * StartInContact::kStartDepth, 0.05);  // k d at the hand (g = 1)
+      if (n == 1) {
+        ASSERT_NEAR(req, 1000.0 * StartInContact::kStartDepth, 0.05);  // k d at the hand (g = 1)
+      }
       ASSERT_TRUE(s.force_waiting) << n;
       ASSERT_EQ(s.command.force_D, Vector3d::Zero()) << n;
       ASSERT_EQ(s.force_ramp, 0.0);
@@ -351,7 +356,9 @@ TEST(HapticLoopSafety, StartInContactWaitsUntilTheRequestFallsBelowTheThreshold)
   for (int k = 1; k <= 1500; ++k) {
     const HapticSnapshot& s = S.loop->tick(dt);
     ASSERT_LE((s.command.force_D - f_prev).norm(), 2.0 * dt + 1e-12) << k;
-    if (k < n_end) ASSERT_EQ(s.command.force_D, Vector3d::Zero()) << k;
+    if (k < n_end) {
+      ASSERT_EQ(s.command.force_D, Vector3d::Zero()) << k;
+    }
     slewed += s.force_slew_limited;
     f_prev = s.command.force_D;
   }

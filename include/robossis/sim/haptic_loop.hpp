@@ -407,7 +407,7 @@ class HapticLoop {
     last_time_ = r.time;
     time_ = 0.0;
     good_since_ = 0.0;
-    last_fresh_time_ = 0.0;
+    stale_for_ = 0.0;
     reanchor_ = false;
     latched_ = false;
     latched_fault_ = LoopFault::kNone;
@@ -456,8 +456,9 @@ class HapticLoop {
     LoopStatus status = LoopStatus::kOk;
     bool good = true;
     const bool answered = s.read_result == DeviceResult::kOk && r.state != DeviceState::kFault;
-    if (answered && r.sequence != last_sequence_) last_fresh_time_ = time_;
-    s.stale_time = time_ - last_fresh_time_;
+    // Summed per tick (not a difference of loop times) so that its rounding does not grow with the session.
+    stale_for_ = answered && r.sequence != last_sequence_ ? 0.0 : stale_for_ + dt;
+    s.stale_time = stale_for_;
     if (latched_) {
       // Only reenable() clears it; the sequence is still followed so that reenable() can tell a fresh sample.
       good = false;
@@ -476,7 +477,9 @@ class HapticLoop {
       status = LoopStatus::kStaleData;
       ++counters_.stale;
       good = false;
-      if (s.stale_time > config_.stale_timeout) latch(LoopFault::kStale, FaultReason::kStaleData);
+      // 1 ns of slack: a timeout of a whole number of periods latches on the first tick past it, not one early
+      // from the rounding of the sum.
+      if (stale_for_ > config_.stale_timeout + 1e-9) latch(LoopFault::kStale, FaultReason::kStaleData);
     } else if (!valid(r)) {
       status = LoopStatus::kNonFiniteData;
       ++counters_.non_finite;
@@ -728,7 +731,7 @@ class HapticLoop {
     reanchor_ = false;
     last_sequence_ = r.sequence;
     last_time_ = r.time;
-    last_fresh_time_ = time_;
+    stale_for_ = 0.0;
     latched_ = false;
     latched_fault_ = LoopFault::kNone;
     latched_reason_ = FaultReason::kNone;
@@ -881,7 +884,7 @@ class HapticLoop {
   LoopCounters counters_{};
   double max_force_ = 0.0, max_torque_ = 0.0, guard_v_max_ = 0.0;
   std::uint64_t last_sequence_ = 0, guard_version_ = 0;
-  double last_time_ = 0.0, time_ = 0.0, good_since_ = 0.0, last_fresh_time_ = 0.0;
+  double last_time_ = 0.0, time_ = 0.0, good_since_ = 0.0, stale_for_ = 0.0;
   LoopFault latched_fault_ = LoopFault::kNone;
   FaultReason latched_reason_ = FaultReason::kNone;
   bool reanchor_ = false, started_ = false, guard_model_is_ours_ = false, latched_ = false, waiting_ = false;
