@@ -10,12 +10,19 @@
 //  3. Fault matrix through HapticLoop with SimulatedSigma7: each case ends with a finite force within the
 //     device limit, no robot step larger than v_max dt, and the expected status. The faults start during the
 //     push into contact; the jitter case (tick intervals uniform in (0, 10] ms, the device clock advanced by
-//     the same intervals) runs from the start, so the motion into contact happens under jitter.
+//     the same intervals) runs from the start, so the motion into contact happens under jitter. A freeze
+//     longer than stale_timeout and a disconnect latch the loop fault: the report prints the reason and the
+//     ticks to latch against the timeout, checks that the latch holds (zero force) once the device is back
+//     and that reenable() refuses while it is not, then recovers with reenable(): no robot step above
+//     v_max dt, zero force while the hand still presses harder than force_enable_threshold (the enable
+//     wait), then the force rise from that point as the hand eases off.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -217,8 +224,13 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
     mapper.set_scale(8.0);
     opt.hand_model = false;  // the handle follows the script exactly
     script = std::make_shared<LineScript>(Pose{}, Pose{Vector3d(0.07, 0.0, 0.0), Matrix3d::Identity()}, 5.0);
-  } else {  // push the distal fragment into the proximal one (robot -z)
-    script = std::make_shared<LineScript>(Pose{}, Pose{Vector3d(0.0, -0.03, 0.0), Matrix3d::Identity()}, 1.0);
+  } else {  // push the distal fragment into the proximal one (robot -z), hold, ease off, push in again
+    const auto at = [](double y) { return Pose{Vector3d(0.0, y, 0.0), Matrix3d::Identity()}; };
+    script = std::make_shared<WaypointScript>(std::vector<Waypoint>{{0.0, at(0.0), 0u, 0.0},
+                                                                    {1.0, at(-0.03), 0u, 0.0},
+                                                                    {1.2, at(-0.03), 0u, 0.0},
+                                                                    {2.0, at(-0.012), 0u, 0.0},
+                                                                    {2.6, at(-0.03), 0u, 0.0}});
   }
   SimulatedSigma7 sim(sigma7, script, opt);
   NanVelocityDevice dev(sim);
@@ -238,6 +250,8 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   }
   double max_f = 0.0, max_step_ratio = 0.0;
   bool finite = true, seen = false, all_expected = true, robot_held = true;
+  const bool latches = fc == Case::kFreeze || fc == Case::kDisconnect;
+  int ticks_to_latch = -1;
   Vector3d p_prev = loop.snapshot().X_FM.position;
   std::mt19937_64 rng(10);
   std::uniform_real_distribution<double> jitter_dt(1e-5, 0.010);
@@ -266,6 +280,11 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
     p_prev = s.X_FM.position;
     seen = seen || s.status == expected;
     robot_held = robot_held && (s.status != LoopStatus::kIkRefused || step <= 1e-12);
+    if (latches && ticks_to_latch < 0 && s.fault_latched) ticks_to_latch = k + 1;
+    if (fc == Case::kFreeze) {  // stale until the timeout, then latched for good
+      all_expected = all_expected && s.status == (ticks_to_latch < 0 ? LoopStatus::kStaleData : LoopStatus::kFaultLatched);
+      continue;
+    }
     if (fc != Case::kIkUnreachable && fc != Case::kJitter && fc != Case::kDt50ms) all_expected = all_expected && s.status == expected;
     if (fc == Case::kJitter || fc == Case::kDt50ms) all_expected = all_expected && (s.status == LoopStatus::kOk);
   }
@@ -287,6 +306,70 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   check(seen && all_expected, "wrong fault reason");
   check(robot_held, "robot moved on an IK-refused tick");
   if (zero_expected) check(sim.last_command().force_D.norm() == 0.0, "force not zero under the fault");
+  if (!latches) return;
+
+  // Latched: the reason, the ticks to latch against the timeout (the first tick past it), the latch holding
+  // once the device is back, reenable() refusing while it is not, then the recovery.
+  const LoopFault want = fc == Case::kFreeze ? LoopFault::kStale : LoopFault::kDisconnected;
+  const int timeout_ticks = static_cast<int>(std::floor(cfg.stale_timeout / dt + 1e-9)) + 1;
+  std::printf("   %-15s latched '%s' (device reason '%s') after %d tick(s)", "", to_string(s.latched_fault),
+              to_string(s.latched_device_reason), ticks_to_latch);
+  if (fc == Case::kFreeze) {
+    std::printf(" = the first 1 ms tick past stale_timeout %.0f ms (expected %d)", cfg.stale_timeout * 1e3, timeout_ticks);
+    check(ticks_to_latch == timeout_ticks, "stale latch not on the first tick past the timeout");
+  } else {
+    check(ticks_to_latch == 1, "disconnect did not latch in its first tick");
+  }
+  std::printf("\n");
+  check(s.latched_fault == want, "wrong latched reason");
+  std::string refused = "(accepted)";
+  try {
+    loop.reenable();
+  } catch (const InvalidArgument& e) {
+    refused = e.what();
+  }
+  check(refused.find(to_string(want)) != std::string::npos, "reenable() with the device still faulty did not refuse naming the reason");
+  sim.clear_fault();
+  bool held = true;
+  double rec_step = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    const HapticSnapshot& h = loop.tick(dt);
+    held = held && h.status == LoopStatus::kFaultLatched && sim.last_command().force_D.norm() == 0.0;
+    rec_step = std::max(rec_step, (h.X_FM.position - p_prev).norm() / (v_max * dt + 1e-9));
+    p_prev = h.X_FM.position;
+  }
+  check(held, "the latch did not hold zero force once the device was back");
+  loop.reenable();
+  long waited = 0, bad_force = 0;
+  int rise_tick = -1;
+  double wait_request = 0.0;
+  bool rec_ok = true;
+  for (int k = 0; k < 1600; ++k) {  // until the hand has pushed in again (2.6 s of the script)
+    const HapticSnapshot& r = loop.tick(dt);
+    rec_ok = rec_ok && r.status == LoopStatus::kOk;
+    const Vector3d& f = sim.last_command().force_D;
+    if (r.force_waiting) {
+      ++waited;
+      wait_request = std::max(wait_request, r.force_D_request.norm());
+      bad_force += f.norm() != 0.0;
+    } else {
+      if (rise_tick < 0) rise_tick = k + 1;
+      bad_force += !r.force_slew_limited && (f - r.force_ramp * r.force_D_request).norm() > 1e-9;
+    }
+    rec_step = std::max(rec_step, (r.X_FM.position - p_prev).norm() / (v_max * dt + 1e-9));
+    p_prev = r.X_FM.position;
+  }
+  const HapticSnapshot& e = loop.snapshot();
+  std::printf("   %-15s reenable() while faulty refused: \"%s\"\n", "", refused.c_str());
+  std::printf("   %-15s after reenable(): wait %ld ticks (request up to %.2f N > threshold %.1f N), rise from tick %d, "
+              "ramp %.2f at the end, final |F| %.3f N (request %.3f N), max step / (v_max dt) %.3f, reenables %llu\n",
+              "", waited, wait_request, cfg.force_enable_threshold, rise_tick, e.force_ramp, sim.last_command().force_D.norm(),
+              e.force_D_request.norm(), rec_step, static_cast<unsigned long long>(e.counters.reenables));
+  check(rec_ok, "status not ok after reenable()");
+  check(rec_step <= 1.0, "robot step above v_max dt after reenable()");
+  check(bad_force == 0, "force after reenable() not zero while waiting or not ramp x request after");
+  check(waited > 0, "the hand still pressed in: the enable wait was expected to hold the force");
+  check(e.force_ramp == 1.0 && sim.last_command().force_D.norm() > 0.0, "the force did not come back after reenable()");
 }
 
 // The stability guard as HapticLoop runs it: at construction/start and again when the motion scale changes.
@@ -335,8 +418,8 @@ int main() {
   energy(dt);
   loop_guard();
   std::printf("3. Fault matrix (HapticLoop + SimulatedSigma7, ideal drives, v_max = 0.05 m/s):\n");
-  fault_case(Case::kFreeze, "freeze", LoopStatus::kStaleData);
-  fault_case(Case::kDisconnect, "disconnect", LoopStatus::kDeviceError);
+  fault_case(Case::kFreeze, "freeze", LoopStatus::kFaultLatched);
+  fault_case(Case::kDisconnect, "disconnect", LoopStatus::kFaultLatched);
   fault_case(Case::kNanPose, "NaN pose", LoopStatus::kNonFiniteData);
   fault_case(Case::kNanVelocity, "NaN velocity", LoopStatus::kNonFiniteData);
   fault_case(Case::kDtZero, "dt = 0", LoopStatus::kInvalidDt);
