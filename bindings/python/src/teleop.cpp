@@ -98,6 +98,10 @@ py::dict counters_dict(const LoopCounters& c) {
   d["passivity_damped"] = c.passivity_damped;
   d["stability_checks"] = c.stability_checks;
   d["stability_warnings"] = c.stability_warnings;
+  d["fault_latches"] = c.fault_latches;
+  d["latched_ticks"] = c.latched_ticks;
+  d["reenables"] = c.reenables;
+  d["force_wait_ticks"] = c.force_wait_ticks;
   return d;
 }
 
@@ -460,6 +464,13 @@ void bind_teleop(py::module_& m) {
       .def_readonly("force_slew_limited", &HapticSnapshot::force_slew_limited, "The force-rate limit changed the output.")
       .def_readonly("torque_slew_limited", &HapticSnapshot::torque_slew_limited)
       .def_readonly("force_ramp", &HapticSnapshot::force_ramp, "Factor of the force rise (1 once risen).")
+      .def_readonly("force_waiting", &HapticSnapshot::force_waiting,
+                    "The force enable wait held the force at zero (request above force_enable_threshold).")
+      .def_readonly("fault_latched", &HapticSnapshot::fault_latched, "A loop fault is latched: zero force until reenable().")
+      .def_property_readonly("latched_fault", [](const HapticSnapshot& s) { return std::string(to_string(s.latched_fault)); },
+                             "Why it latched: 'none', 'stale', 'device error', 'device fault' or 'disconnected'.")
+      .def_readonly("latched_device_reason", &HapticSnapshot::latched_device_reason, "The device's FaultReason when it latched.")
+      .def_readonly("stale_time", &HapticSnapshot::stale_time, "Loop time [s] since the last sample with a new sequence number.")
       .def_readonly("passivity_energy", &HapticSnapshot::passivity_energy,
                     "Passivity observer E [J] (energy into the environment; 0 with the controller off).")
       .def_readonly("passivity_dissipated", &HapticSnapshot::passivity_dissipated, "Energy the controller's damping took out [J].")
@@ -551,7 +562,8 @@ void bind_teleop(py::module_& m) {
                        double stiffness, double damping, const std::string& drive, double force_gain, double torque_gain,
                        double command_lifetime, int clutch_button, const py::object& start_pose, double force_rate_limit,
                        double torque_rate_limit, bool coherence, bool passivity, const std::string& stability,
-                       double loop_rate_hz) {
+                       double loop_rate_hz, double force_rise_time, double force_enable_threshold, double stale_timeout,
+                       bool latch_device_faults) {
              ROBOSSIS_THROW_UNLESS(device != nullptr, "device: expected a HapticDevice, got None");
              ROBOSSIS_THROW_UNLESS(drive == "dynamic" || drive == "ideal", "drive = '" << drive << "'; expected 'dynamic' or 'ideal'");
              HapticLoopConfig c;
@@ -568,6 +580,10 @@ void bind_teleop(py::module_& m) {
              c.passivity_control = passivity;
              c.stability.action = stability_action(stability);
              c.stability.rate_hz = loop_rate_hz;
+             c.force_rise_time = force_rise_time;
+             c.force_enable_threshold = force_enable_threshold;
+             c.stale_timeout = stale_timeout;
+             c.latch_device_faults = latch_device_faults;
              if (!start_pose.is_none()) {
                c.start_pose_is_home = false;
                c.start_pose = pose_arg(start_pose, "start_pose", Pose{});
@@ -583,12 +599,17 @@ void bind_teleop(py::module_& m) {
            "start_pose"_a = py::none(), "force_rate_limit"_a = HapticLoopConfig{}.force_rate_limit,
            "torque_rate_limit"_a = HapticLoopConfig{}.torque_rate_limit, "coherence"_a = true, "passivity"_a = false,
            "stability"_a = "warn", "loop_rate_hz"_a = HapticLoopConfig{}.stability.rate_hz,
+           "force_rise_time"_a = HapticLoopConfig{}.force_rise_time,
+           "force_enable_threshold"_a = HapticLoopConfig{}.force_enable_threshold,
+           "stale_timeout"_a = HapticLoopConfig{}.stale_timeout, "latch_device_faults"_a = HapticLoopConfig{}.latch_device_faults,
            "HapticLoop(model: RobossisModel (copied), device: HapticDevice (kept alive), mapper: TeleopMapper (copied), "
            "stiffness k [N/m], damping c [N s/m], drive 'dynamic' | 'ideal', force_gain, torque_gain, command_lifetime "
            "[s], clutch_button (-1 none), start_pose: Pose (default: home), force_rate_limit [N/s] and torque_rate_limit "
            "[N m/s] (0: off), coherence: SAT axis coherence + pop-through guard, passivity: passivity controller on the "
            "device port, stability: 'warn' | 'clamp' | 'refuse' (what the stability guard does), loop_rate_hz: rate "
-           "the guard checks against).")
+           "the guard checks against), force_rise_time [s] (0: off), force_enable_threshold [N] (the rise waits until the "
+           "requested force is at most this; 0: no wait), stale_timeout [s] (a sequence number not advancing for longer "
+           "latches the loop fault; inf: never), latch_device_faults (a device error/fault/disconnect latches).")
       .def("start", [](PyHapticLoop& l) {
              py::gil_scoped_release release;
              l.loop->start();
@@ -618,6 +639,16 @@ void bind_teleop(py::module_& m) {
            "Run `ticks` cycles of dt [s] in C++ with the GIL released, recording each into `recorder` if given; "
            "returns the last HapticSnapshot.")
       .def_property_readonly("snapshot", [](const PyHapticLoop& l) { return l.loop->snapshot(); }, "Last HapticSnapshot (copy).")
+      .def("reenable", [](PyHapticLoop& l) {
+             ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.reenable: call start() first");
+             py::gil_scoped_release release;
+             l.loop->reenable();
+           },
+           "Clear a latched loop fault: enable the device forces if needed, read a fresh valid sample, re-anchor the "
+           "mapper there (the robot does not move), restart the force enable wait and rise. ValueError naming the "
+           "latched reason and what is still wrong if the device gives no valid fresh sample (the latch stays). Not "
+           "while a LoopRunner runs the loop.")
+      .def_property_readonly("fault_latched", [](const PyHapticLoop& l) { return l.loop->fault_latched(); })
       .def("set_motion_scale", [](PyHapticLoop& l, double scale) {
              (void)l.loop->set_motion_scale(scale);
              return stability_dict(l.loop->snapshot());

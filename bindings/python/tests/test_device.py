@@ -104,8 +104,9 @@ def test_loop_zero_force_when_python_device_faults(robot):
     loop.run(897, 0.001)
     s = loop.tick(0.001)
     assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0
-    s = loop.tick(0.001)  # read raises inside the C++ loop
-    assert s.status == "device error"
+    s = loop.tick(0.001)  # read raises inside the C++ loop: a device fault, latched until reenable()
+    assert s.status == "fault latched" and s.latched_fault == "device fault"
+    assert s.latched_device_reason == rb.FaultReason.OTHER
     np.testing.assert_array_equal(s.command.force, 0)
     assert d.state() == rb.DeviceState.FAULT
 

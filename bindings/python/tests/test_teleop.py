@@ -178,3 +178,73 @@ def test_loop_passivity_controller_reports_energy(robot, sigma7):
     assert np.isfinite(s.passivity_energy) and s.passivity_dissipated >= 0.0
     off = push_loop(robot, sigma7, damping=0.0).run(1500, 0.001)
     assert off.passivity_energy == 0.0 and off.counters["passivity_damped"] == 0
+
+
+def test_loop_stale_latch_and_reenable(robot, sigma7):
+    # A freeze longer than stale_timeout latches; the data coming back changes nothing until reenable().
+    dt, rise = 0.001, 0.1
+    loop = push_loop(robot, sigma7, stale_timeout=0.0105, force_enable_threshold=0.0, force_rise_time=rise)
+    s = loop.run(800, dt)
+    assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0.5
+    held = s.command_pose.position.copy()
+    loop.device.inject_fault("freeze")
+    for k in range(1, 11):  # 10 ms < 10.5 ms: stale, not latched
+        s = loop.tick(dt)
+        assert s.status == "stale data" and not s.fault_latched
+        assert s.stale_time == pytest.approx(k * dt, abs=1e-12)
+    s = loop.tick(dt)
+    assert s.status == "fault latched" and s.fault_latched and loop.fault_latched
+    assert s.latched_fault == "stale" and s.latched_device_reason == rb.FaultReason.STALE_DATA
+    assert s.counters["fault_latches"] == 1
+    with pytest.raises(ValueError, match="'stale'.*did not advance"):
+        loop.reenable()
+    loop.device.clear_fault()
+    for _ in range(30):
+        s = loop.tick(dt)
+        assert s.status == "fault latched"
+        np.testing.assert_array_equal(s.command.force, 0.0)
+        np.testing.assert_array_equal(s.command_pose.position, held)
+    assert s.counters["latched_ticks"] == 31
+    loop.reenable()
+    assert not loop.fault_latched and loop.snapshot.counters["reenables"] == 1
+    anchor = loop.snapshot.reading.position.copy()
+    s = loop.tick(dt)
+    assert s.status == "ok"
+    # one increment from the re-anchored handle (scale 0.5), and the rise from 0
+    assert np.linalg.norm(s.command_pose.position - held) == pytest.approx(0.5 * np.linalg.norm(s.reading.position - anchor), abs=1e-12)
+    assert s.force_ramp == pytest.approx(dt / rise, abs=1e-9)
+    np.testing.assert_allclose(s.command.force, s.force_ramp * s.force_request, atol=1e-12)
+
+
+def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
+    dt = 0.001
+    loop = push_loop(robot, sigma7)  # defaults: device faults latch, 1 N enable wait
+    loop.run(800, dt)
+    loop.device.inject_fault("disconnect")
+    s = loop.tick(dt)
+    assert s.status == "fault latched" and s.latched_fault == "disconnected"
+    assert s.latched_device_reason == rb.FaultReason.DISCONNECTED
+    np.testing.assert_array_equal(s.command.force, 0.0)
+    with pytest.raises(ValueError, match="'disconnected'.*enable_forces failed"):
+        loop.reenable()
+    loop.device.clear_fault()
+    assert loop.tick(dt).status == "fault latched"
+    loop.reenable()
+    # The hand still presses into the bone (request above 1 N): the rise waits, zero is written.
+    for _ in range(50):
+        s = loop.tick(dt)
+        assert s.status == "ok" and s.force_waiting
+        assert np.linalg.norm(s.force_request) > 1.0
+        np.testing.assert_array_equal(s.command.force, 0.0)
+    assert s.counters["force_wait_ticks"] == 50 and s.counters["reenables"] == 1
+
+
+def test_loop_safety_keywords_validated(robot, sigma7):
+    dev = rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(), 1.0))
+    with pytest.raises(ValueError, match="stale_timeout"):
+        rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0), stale_timeout=0.0)
+    with pytest.raises(ValueError, match="force_enable_threshold"):
+        rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0), force_enable_threshold=-1.0)
+    loop = rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0), stale_timeout=float("inf"), latch_device_faults=False)
+    with pytest.raises(ValueError, match="start"):
+        loop.reenable()
