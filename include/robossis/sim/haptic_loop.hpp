@@ -161,8 +161,8 @@ struct HapticLoopConfig {
   double force_gain = 1.0;                ///< device force = gain * R_FD^T F_F
   double torque_gain = 0.0;               ///< device torque = gain * R_FD^T tau_F (0: force only, as the paper)
   double command_lifetime = 0.005;        ///< [s] expiry = sample time + lifetime
-  /// [s] the force rises linearly from 0 over this time after start() and after every recovery from bad
-  /// data (CHAI3D's force rise; no force step into the hand). 0: off.
+  /// [s] the force rises linearly from 0 over this time after start(), reenable() and every recovery from
+  /// bad data, once the enable wait below has ended (CHAI3D's force rise; no force step into the hand). 0: off.
   double force_rise_time = 0.1;
   /// [N] force enable wait (CHAI3D's wait-for-small-force): after start(), reenable() and every automatic
   /// recovery the rise begins only once |requested device force| <= this; until then zero is written
