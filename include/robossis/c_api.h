@@ -317,6 +317,13 @@ ROBOSSIS_C_EXPORT void robossis_haptic_loop_free(robossis_haptic_loop* loop);
 /** Open the device if needed, enable forces, anchor the mapper at the first sample, robot at home.
  * Not real-time. */
 ROBOSSIS_C_EXPORT robossis_status robossis_haptic_loop_start(robossis_haptic_loop* loop);
+/** After a latched loop fault (the device stale for longer than the loop's stale timeout, a device error or
+ * fault, a disconnect: tick then returns ROBOSSIS_ERROR_DEVICE with out->status = 9, "fault latched", and
+ * writes zero force until this call): re-enable the device forces if needed, read one fresh valid sample and
+ * re-anchor there without moving the robot; the force rises again from zero. Not real-time.
+ * ROBOSSIS_ERROR_INVALID_ARGUMENT, with a message naming the latched reason and what is still wrong, when
+ * the device is not back (the latch stays). Without a latch it only re-anchors. */
+ROBOSSIS_C_EXPORT robossis_status robossis_haptic_loop_reenable(robossis_haptic_loop* loop);
 /** One haptic cycle of dt [s] (no allocation). Returns ROBOSSIS_OK when the tick's status is ok; otherwise
  * ROBOSSIS_ERROR_DEVICE (device error, stale or non-finite data, or a latched loop fault: zero force was written),
  * ROBOSSIS_ERROR_UNREACHABLE (IK refused: last targets kept), ROBOSSIS_ERROR_NOT_CONVERGED (FK failed) or

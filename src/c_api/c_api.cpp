@@ -587,6 +587,14 @@ robossis_status robossis_haptic_loop_start(robossis_haptic_loop* loop) {
   });
 }
 
+robossis_status robossis_haptic_loop_reenable(robossis_haptic_loop* loop) {
+  return guard(__func__, [&]() -> robossis_status {
+    ROBOSSIS_C_REQUIRE(loop);
+    loop->loop.reenable();
+    return ROBOSSIS_OK;
+  });
+}
+
 robossis_status robossis_haptic_loop_tick(robossis_haptic_loop* loop, double dt, robossis_haptic_snapshot* out) {
   if (loop == nullptr) return fail(ROBOSSIS_ERROR_NULL_ARGUMENT, "robossis_haptic_loop_tick: loop is NULL");
   // HapticLoop::tick is noexcept and allocation-free; nothing here throws.

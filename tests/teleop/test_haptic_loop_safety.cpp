@@ -1,7 +1,7 @@
 // HapticLoop safety layer (issue 8): the latched loop fault (stale for longer than stale_timeout, device
 // error, device fault, disconnect) with its explicit reenable(), and the force enable wait (CHAI3D's
-// wait-for-small-force before the force rise) after start(), after reenable() and after an automatic
-// recovery. Closed forms: the latch tick from the timeout, the rise from the last zero tick of the wait.
+// wait-for-small-force before the force rise) after start() and reenable(), not after an automatic
+// recovery (only the rise). Closed forms: the latch tick from the timeout, the rise from the last zero tick.
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -395,9 +395,8 @@ TEST(HapticLoopSafety, ThresholdZeroIsTheRiseAloneBitForBit) {
   EXPECT_NE(what_of([&] { bad.validate(); }).find("force_enable_threshold"), std::string::npos);
 }
 
-// Hand pressed in, a fault, then the hand eases off: after the recovery (automatic for a 3-tick freeze, or
-// reenable() after a disconnect) the force stays zero while the request is above the threshold and then
-// rises from the last zero tick.
+// Hand pressed in, a fault, then the hand eases off: after reenable() (a disconnect latches) the force stays
+// zero while the request is above the threshold and then rises from the last zero tick.
 void check_wait_after_recovery(bool disconnect) {
   const double thr = 1.0, dt = 1e-3;
   std::vector<Waypoint> w;
@@ -444,7 +443,37 @@ void check_wait_after_recovery(bool disconnect) {
   EXPECT_GT(L.loop->snapshot().force_ramp, 0.5);
 }
 
-TEST(HapticLoopSafety, AutomaticRecoveryWaitsForASmallForce) { check_wait_after_recovery(false); }
 TEST(HapticLoopSafety, ReenableWaitsForASmallForce) { check_wait_after_recovery(true); }
+
+// A 3-tick freeze with the hand pressed in: the automatic recovery does not wait (the hand would sink into
+// the bone for as long as it presses); the force rises at once, ramp = (n - 1) dt / rise from the re-anchor
+// tick n = 1 (which reads ramp 0).
+TEST(HapticLoopSafety, AutomaticRecoveryRisesWithoutWaiting) {
+  const double dt = 1e-3;
+  std::vector<Waypoint> w;
+  const auto at = [](double y) { return Pose{Vector3d(0.0, y, 0.0), Matrix3d::Identity()}; };
+  w.push_back({0.0, at(0.0), 0u, 0.0});
+  w.push_back({0.5, at(-0.014), 0u, 0.0});
+  w.push_back({2.0, at(-0.014), 0u, 0.0});
+  SimulatedSigma7Options o;
+  o.hand_model = false;
+  LoopSetup L(std::make_shared<WaypointScript>(w), mapper_with(0.05), ideal_config(1.0), o);
+  L.run(700);
+  ASSERT_GT(L.loop->snapshot().force_D_request.norm(), 1.5);
+  L.device->inject_fault(SimulatedFault::kFreeze);
+  L.run(3);
+  EXPECT_EQ(L.loop->snapshot().command.force_D, Vector3d::Zero());
+  EXPECT_FALSE(L.loop->snapshot().fault_latched);
+  L.device->clear_fault();
+  const double rise = L.loop->config().force_rise_time;
+  for (int n = 1; n <= 200; ++n) {
+    const HapticSnapshot& s = L.loop->tick(dt);
+    ASSERT_EQ(s.status, LoopStatus::kOk) << n;
+    ASSERT_FALSE(s.force_waiting) << n;
+    ASSERT_GT(s.force_D_request.norm(), 1.0) << n;  // still pressing: a wait would have held zero
+    ASSERT_NEAR(s.force_ramp, std::min(1.0, (n - 1) * dt / rise), 1e-9) << n;
+    ASSERT_LT((s.command.force_D - s.force_ramp * s.force_D_request).norm(), 1e-12) << n;
+  }
+}
 
 }  // namespace

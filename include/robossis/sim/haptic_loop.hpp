@@ -26,9 +26,10 @@
 ///   robot holds, LoopStatus::kFaultLatched with the reason in snapshot.latched_fault, and it stays so when
 ///   the device comes back, until reenable() (not real-time) re-anchors the mapper without moving the robot.
 ///   A shorter freeze and non-finite data keep the automatic recovery above;
-/// - force enable wait (CHAI3D): after start(), reenable() and every automatic recovery, the force rise does
-///   not begin while the requested device force is above force_enable_threshold (zero is written meanwhile,
-///   snapshot.force_waiting), so enabling with the hand pressed into the bone gives no force step;
+/// - force enable wait (CHAI3D): after start() and reenable(), the force rise does not begin while the
+///   requested device force is above force_enable_threshold (zero is written meanwhile,
+///   snapshot.force_waiting), so enabling with the hand pressed into the bone gives no force step; an
+///   automatic recovery from a short glitch only rises again (no wait: the hand would sink into the bone);
 /// - an IK-refused target (guard off) keeps the last reachable joint targets;
 /// - dt <= 0 or non-finite: nothing moves, zero force (the snapshot's command is that zero);
 /// - these zero writes bypass the slew limit: safety beats smoothness.
@@ -164,8 +165,8 @@ struct HapticLoopConfig {
   /// [s] the force rises linearly from 0 over this time after start(), reenable() and every recovery from
   /// bad data, once the enable wait below has ended (CHAI3D's force rise; no force step into the hand). 0: off.
   double force_rise_time = 0.1;
-  /// [N] force enable wait (CHAI3D's wait-for-small-force): after start(), reenable() and every automatic
-  /// recovery the rise begins only once |requested device force| <= this; until then zero is written
+  /// [N] force enable wait (CHAI3D's wait-for-small-force): after start() and reenable() (not after an
+  /// automatic recovery) the rise begins only once |requested device force| <= this; until then zero is written
   /// (snapshot.force_waiting). 0: no wait. Default 1 N: CHAI3D uses 0.2 N for a free-space tool; ours starts
   /// with the fragment wherever the robot stands, and 1 N (1 mm into the paper's k = 1000 N/m at the hand)
   /// is a touch, not a push, while a hand resting in contact at enable (several N) is kept waiting.
@@ -506,7 +507,9 @@ class HapticLoop {
         mapper_.reanchor(r.X_DH.position, r.X_DH.rotation);
         reanchor_ = false;
         good_since_ = time_;
-        waiting_ = config_.force_enable_threshold > 0.0;
+        // No enable wait after an automatic recovery (only after start() and reenable()): a glitch of a
+        // few ticks while the hand presses into the bone must not take the force away for as long as the
+        // hand keeps pressing (the hand would sink into the bone); the rise alone re-applies it.
         s.mapper = MapperOutput{};
         s.mapper.robot_position = mapper_.robot_position();
         s.mapper.robot_rotation = mapper_.robot_rotation();
