@@ -168,8 +168,8 @@ inline constexpr double kAxisSign[15][3] = {
 ///     E_a = ea_i1 |R(i2, j)| + ea_i2 |R(i1, j)|,   E_b = eb_j1 |R(i, j2)| + eb_j2 |R(i, j1)|
 ///   (E_b uses the cofactor identity of a rotation, so the inputs must be rotations; see kRotationTolerance.)
 ///   Edge overlaps and projections are scaled by |L_ij|; divide by sqrt(len2) for lengths.
-/// Every quantity is evaluated in the same order by the generic and the SSE2 code, so both give the same
-/// bits.
+/// Every quantity is evaluated in the same order by the generic, SSE2 and AVX2 cores (SatCoreAvx2 is the
+/// AVX2 core's layout of the same quantities), so all give the same bits.
 template <class S>
 struct SatCore {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
