@@ -188,6 +188,9 @@ struct SatCore {
   [[nodiscard]] static constexpr int edge_index(int k) noexcept { return kEdgeSlot[k]; }
   [[nodiscard]] const S* edge_o() const noexcept { return eo; }  ///< edge overlaps by edge_index
   [[nodiscard]] const S* edge_l() const noexcept { return el; }  ///< |L|^2 by edge_index
+  [[nodiscard]] S face_overlap(int k) const noexcept { return face[k]; }  ///< overlap of axis k < 6
+  [[nodiscard]] const S* t_a() const noexcept { return t; }      ///< t (3 values)
+  [[nodiscard]] const S* t_b() const noexcept { return t + 3; }  ///< tb (3 values)
 };
 
 /// How far sat_core goes.
@@ -709,9 +712,9 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
       out.status = ContactStatus::kNonFiniteInput;
     } else {  // report the first separating axis and its gap
       for (int k = 0; k < 6; ++k) {
-        if (c.face[k] < S(0)) {
+        if (c.face_overlap(k) < S(0)) {
           out.axis = k;
-          out.separation = -c.face[k];
+          out.separation = -c.face_overlap(k);
           return out;
         }
       }
@@ -746,11 +749,11 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
     // Reference box a (axes 0-2): incident centre t, axes R. Reference box b (3-5): a's centre in b's axes
     // is -tb and a's axes are the columns of R^T; b's face that faces a has outward normal -s * e_k.
     const bool ref_a = axis < 3;
-    const S minus_tb[3] = {-c.t[3 + 0], -c.t[3 + 1], -c.t[3 + 2]};
+    const S minus_tb[3] = {-c.t_b()[0], -c.t_b()[1], -c.t_b()[2]};
     const S* ea = a.half_extents.data();
     const S* eb = b.half_extents.data();
     const ObbT<S>& ref = ref_a ? a : b;
-    const Vector3<S> local = face_point(ref_a ? c.t : minus_tb, c.R, ref_a ? 1 : 3, ref_a ? 3 : 1,
+    const Vector3<S> local = face_point(ref_a ? c.t_a() : minus_tb, c.R, ref_a ? 1 : 3, ref_a ? 3 : 1,
                                                 ref_a ? ea : eb, ref_a ? eb : ea, ref_a ? axis : axis - 3,
                                                 ref_a ? s : -s, out.depth);
     out.point = ref.center + ref.rotation * local;
@@ -762,7 +765,7 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
       const int idx = kAxisIndex[axis][m];
       n_a[m] = s * (S(kAxisSign[axis][m]) * (idx == 9 ? S(0) : c.R[idx]) / l);
     }
-    out.point = a.center + a.rotation * edge_point(c.R, c.t, best_len2, a.half_extents.data(), b.half_extents.data(),
+    out.point = a.center + a.rotation * edge_point(c.R, c.t_a(), best_len2, a.half_extents.data(), b.half_extents.data(),
                                                    (axis - 6) / 3, (axis - 6) % 3, n_a);
   }
   if (!out.point.allFinite()) return degenerate();
@@ -815,11 +818,16 @@ ROBOSSIS_SAT_INLINE bool sat_overlap_sse2(const ObbT<S>& a, const ObbT<S>& b) no
 #endif
 }
 // Out of line: a target("avx2") function cannot be inlined into code built for the baseline.
-[[nodiscard]] inline __attribute__((target("avx2"))) Contact sat_contact_avx2(const Obb& a, const Obb& b,
-                                                                              SatOutput output) noexcept {
+// One instance per output, so that the depth + normal call carries none of the contact point code.
+template <SatOutput kOutput>
+[[nodiscard]] __attribute__((target("avx2"))) Contact sat_contact_avx2(const Obb& a, const Obb& b) noexcept {
   SatCoreAvx2 c;
   sat_core_avx2<SatCoreMode::kContact>(a, b, c);
-  return sat_contact_from_core(a, b, c, output);
+  return sat_contact_from_core(a, b, c, kOutput);
+}
+[[nodiscard]] inline Contact sat_contact_avx2(const Obb& a, const Obb& b, SatOutput output) noexcept {
+  return output == SatOutput::kDepthNormal ? sat_contact_avx2<SatOutput::kDepthNormal>(a, b)
+                                           : sat_contact_avx2<SatOutput::kWithPoint>(a, b);
 }
 [[nodiscard]] inline __attribute__((target("avx2"))) bool sat_overlap_avx2(const Obb& a, const Obb& b) noexcept {
   SatCoreAvx2 c;

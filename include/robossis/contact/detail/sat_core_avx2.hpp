@@ -22,23 +22,27 @@ namespace robossis::detail {
 
 #define ROBOSSIS_AVX2_FN inline __attribute__((target("avx2"), always_inline))
 
-/// SAT core state of the AVX2 path. Same members and meaning as SatCore<double>, except that edge k is
-/// stored at index 4 (k / 3) + k % 3 (edge_index) and the arrays have room for a fourth lane.
+/// SAT core state of the AVX2 path. Same quantities as SatCore<double>, laid out by register: groups of
+/// four lanes for the faces of a, the faces of b and the edge rows i = 0, 1, 2 (lane j; lane 3 is
+/// scratch), so that bit 4 r + lane of the minimum search indexes ov, pr and l2 directly.
 struct SatCoreAvx2 {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
-  double R[12];                    ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-9)
-  double t[7];                     ///< t (0-2), tb (3-5)
-  double face[7];                  ///< overlaps of axes 0-5
-  double eo[12], ep[12], el[12];   ///< edge overlap, projection and |L|^2 by edge_index
+  double R[12];  ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-9)
+  double ov[20];  ///< overlaps: faces of a (0-2), of b (4-6), edge k = 3 i + j at edge_index(k)
+  double pr[20];  ///< projections on the (unnormalised) axes: t (0-2), tb (4-6), edges
+  double l2[20];  ///< |L|^2: 1 for the faces, then the edges
+  double lr[20];  ///< |L| (kContact, colliding only)
   int axis = -1;
   double depth, s, len2;
   double normal[4];  ///< 0-2; 3 is scratch (vector store)
   int state = kColliding;
 
-  /// Where edge k = 3 i + j (axis 6 + k) is stored in edge_o(), edge_l().
-  [[nodiscard]] static constexpr int edge_index(int k) noexcept { return 4 * (k / 3) + k % 3; }
-  [[nodiscard]] const double* edge_o() const noexcept { return eo; }
-  [[nodiscard]] const double* edge_l() const noexcept { return el; }
+  [[nodiscard]] static constexpr int edge_index(int k) noexcept { return 8 + 4 * (k / 3) + k % 3; }
+  [[nodiscard]] const double* edge_o() const noexcept { return ov; }
+  [[nodiscard]] const double* edge_l() const noexcept { return l2; }
+  [[nodiscard]] double face_overlap(int k) const noexcept { return ov[k + (k >= 3)]; }
+  [[nodiscard]] const double* t_a() const noexcept { return pr; }
+  [[nodiscard]] const double* t_b() const noexcept { return pr + 4; }
 };
 
 ROBOSSIS_AVX2_FN __m256d avx2_abs(__m256d x) noexcept {
@@ -53,6 +57,10 @@ ROBOSSIS_AVX2_FN __m256d avx2_min3(__m256d x) noexcept {
   x = _mm256_blend_pd(x, _mm256_set1_pd(std::numeric_limits<double>::infinity()), 0x8);
   x = _mm256_min_pd(x, _mm256_permute2f128_pd(x, x, 0x01));
   return _mm256_min_pd(x, _mm256_permute_pd(x, 0x5));
+}
+/// All lanes set when b, else clear.
+ROBOSSIS_AVX2_FN __m256d avx2_mask(bool b) noexcept {
+  return _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<long long>(b)));
 }
 /// Bit mask of lanes 0-2 of k equal to m.
 ROBOSSIS_AVX2_FN unsigned avx2_hits(__m256d k, __m256d m) noexcept {
@@ -81,7 +89,8 @@ ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const d
 /// sign bits of tested lanes into sep and returns the keys (sat_edge_key).
 ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
                                        __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
-                                       __m256d ebp, double* eo, double* ep, double* el, __m256d& sep) noexcept {
+                                       __m256d ebp, double* eo, double* ep, double* el, __m256d& sep,
+                                       __m256d& len2_out) noexcept {
   const __m256d proj = _mm256_sub_pd(_mm256_mul_pd(t2, w1), _mm256_mul_pd(t1, w2));
   const __m256d ra = _mm256_add_pd(_mm256_mul_pd(ea1, aw2), _mm256_mul_pd(ea2, aw1));
   const __m256d rb = _mm256_add_pd(_mm256_mul_pd(ebn, avx2_prev(aw)), _mm256_mul_pd(ebp, avx2_next(aw)));
@@ -92,6 +101,7 @@ ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m25
   _mm256_storeu_pd(eo, ov);
   _mm256_storeu_pd(ep, proj);
   _mm256_storeu_pd(el, len2);
+  len2_out = len2;
   // sat_edge_key: o^2 / len2 on tested lanes where it is a number, +inf elsewhere.
   const __m256d q = _mm256_div_pd(_mm256_mul_pd(ov, ov), len2);
   const __m256d valid = _mm256_andnot_pd(untested, _mm256_cmp_pd(q, q, _CMP_ORD_Q));
@@ -143,10 +153,10 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   _mm256_storeu_pd(c.R, C0);  // overlapping stores, in order: lane 3 of each is overwritten by the next
   _mm256_storeu_pd(c.R + 3, C1);
   _mm256_storeu_pd(c.R + 6, C2);
-  _mm256_storeu_pd(c.t, T);
-  _mm256_storeu_pd(c.t + 3, TB);
-  _mm256_storeu_pd(c.face, FA);
-  _mm256_storeu_pd(c.face + 3, FB);
+  _mm256_storeu_pd(c.pr, T);
+  _mm256_storeu_pd(c.pr + 4, TB);
+  _mm256_storeu_pd(c.ov, FA);
+  _mm256_storeu_pd(c.ov + 4, FB);
 
   // NaN/Inf in any face overlap (x - x is NaN exactly for NaN and Inf); then separation by a sign bit
   // (an overlap is never -0, see sat.hpp).
@@ -165,15 +175,22 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
                 T2 = _mm256_permute4x64_pd(T, 0xAA);
   const __m256d EBn = avx2_next(EB), EBp = avx2_prev(EB);  // eb_j1, eb_j2
   const __m256d S0 = _mm256_mul_pd(W0, W0), S1 = _mm256_mul_pd(W1, W1), S2 = _mm256_mul_pd(W2, W2);
-  __m256d sep = _mm256_setzero_pd();
-  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.eo, c.ep, c.el, sep);
-  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.eo + 4, c.ep + 4, c.el + 4, sep);
-  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.eo + 8, c.ep + 8, c.el + 8, sep);
+  __m256d sep = _mm256_setzero_pd(), L0, L1, L2;
+  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 8, c.pr + 8, c.l2 + 8, sep, L0);
+  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 12, c.pr + 12, c.l2 + 12, sep, L1);
+  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 16, c.pr + 16, c.l2 + 16, sep, L2);
   if (_mm256_movemask_pd(sep) & 7) {
     c.state = SatCoreAvx2::kEdgeSeparated;
     return;
   }
   if (kMode != SatCoreMode::kContact) return;
+  // |L| of every edge now, in parallel with the keys: after the minimum search only a division is left
+  // (depth = o / |L|, normal factor sign(p) / |L|). Faces: 1.
+  _mm256_storeu_pd(c.lr, _mm256_set1_pd(1.0));
+  _mm256_storeu_pd(c.lr + 4, _mm256_set1_pd(1.0));
+  _mm256_storeu_pd(c.lr + 8, _mm256_sqrt_pd(L0));
+  _mm256_storeu_pd(c.lr + 12, _mm256_sqrt_pd(L1));
+  _mm256_storeu_pd(c.lr + 16, _mm256_sqrt_pd(L2));
 
   // Keys (sat_face_key, sat_edge_key), their minimum, then the lowest axis holding it: bit 4 r + lane of
   // register r (FA, FB, edge rows 0-2) is set where the key equals the minimum, so the lowest bit is the
@@ -182,19 +199,22 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const __m256d km = avx2_min3(_mm256_min_pd(_mm256_min_pd(_mm256_min_pd(KA, KB), _mm256_min_pd(q0, q1)), q2));
   const unsigned bits = avx2_hits(KA, km) | avx2_hits(KB, km) << 4 | avx2_hits(q0, km) << 8 | avx2_hits(q1, km) << 12 | avx2_hits(q2, km) << 16;
   const int bit = lowest_bit(bits | 1u << 18);  // bits != 0 (km is one of the keys); the guard keeps it valid
+  // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
+  _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
+  _mm256_storeu_pd(c.l2 + 4, _mm256_set1_pd(1.0));
+  const double o = c.ov[bit], p = c.pr[bit], len2 = c.l2[bit], l = c.lr[bit];
   const int w = bit - (bit >> 2);
-  const bool face = w < 6;
-  const int e = face ? 0 : bit - 8;  // edge storage index 4 i + j
-  const double o = face ? c.face[w] : c.eo[e], p = face ? c.t[w] : c.ep[e], len2 = face ? 1.0 : c.el[e];
+  const bool face = bit < 8;
 
   // sat_finish in vector registers: depth = o / l, normal = L sign(p) / l.
-  const double l = sat_sqrt(len2), sgn = sign_of(p);
+  const double sgn = sign_of(p);
   const __m128d df = _mm_div_pd(_mm_set_pd(sgn, o), _mm_set1_pd(l));  // (depth, f)
-  const int i = face ? 0 : e >> 2, j = e & 3;
+  const int row = (bit >> 2) - 2, i = row & ~(row >> 31), j = bit & 3;  // edge a_i x b_j (i = 0 for faces)
   const __m256d ai = _mm256_loadu_pd(A + 3 * i), bj = _mm256_loadu_pd(B + 3 * j);
   const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
-  const __m256d col = _mm256_loadu_pd((w < 3 ? A : B) + 3 * (w % 3));
-  const __m256d L = _mm256_blendv_pd(cross, col, _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<long long>(face))));
+  // The face axis: column j of Ra or Rb, chosen by blend (a pointer select compiles to a branch).
+  const __m256d col = _mm256_blendv_pd(bj, _mm256_loadu_pd(A + 3 * j), avx2_mask(bit < 4));
+  const __m256d L = _mm256_blendv_pd(cross, col, avx2_mask(face));
   _mm256_storeu_pd(c.normal, _mm256_mul_pd(L, _mm256_permute4x64_pd(_mm256_castpd128_pd256(df), 0x55)));
   c.axis = w;
   c.depth = _mm_cvtsd_f64(df);
