@@ -228,29 +228,32 @@ template <class S>
 }
 
 /// Keys of the minimum search (colliding pairs: every tested overlap >= 0). A face's key is its overlap
-/// squared, an edge's the squared overlap per unit length o^2 / |L|^2; +inf for an untested edge (and for
-/// a NaN, which only overflow can make). The winner is the lowest axis with the smallest key: faces before
-/// edges on a tie, as FCL.
+/// squared, an edge's the squared overlap per unit length (o * o) * (1 / |L|^2); +inf for an untested edge
+/// (and for a NaN, which only overflow can make). The winner is the lowest axis with the smallest key:
+/// faces before edges on a tie, as FCL. The reciprocal (not o^2 / |L|^2) because the SIMD cores compute
+/// it from |L|^2 alone, before the overlaps are known: the division leaves the critical path.
 template <class S>
 [[nodiscard]] ROBOSSIS_SAT_INLINE S sat_face_key(S o) noexcept {
   return o * o;
 }
 template <class S>
 [[nodiscard]] ROBOSSIS_SAT_INLINE S sat_edge_key(S o, S len2) noexcept {
-  const S q = o * o / len2;
+  const S q = o * o * (S(1) / len2);
   return (len2 >= S(kParallelEdgeEpsilon2)) && (q == q) ? q : std::numeric_limits<S>::infinity();
 }
 
 /// Depth and normal of the winning axis w, from its overlap o, projection p (its sign orients the axis
-/// from a toward b) and |L|^2 (1 for faces): depth = o / |L|, normal = L sign(p) / |L| with L taken from
-/// the inputs (a column of R_a or R_b, or the cross product a_i x b_j), so a face normal is exactly a
-/// column of the input rotation. A, B: the rotations, column-major. The AVX2 core does the same
-/// operations in vector registers.
+/// from a toward b) and |L|^2 (1 for faces): with r = sqrt(1 / |L|^2), depth = o r and normal =
+/// L sign(p) r, L taken from the inputs (a column of R_a or R_b, or the cross product a_i x b_j), so a
+/// face normal is exactly a column of the input rotation (r = 1). r from 1 / |L|^2 (the edge key's
+/// reciprocal) lets the SIMD cores take it for every edge off the critical path: after the minimum search
+/// only multiplications are left. Each product adds at most one rounding (depth within 2 ulp of o / |L|).
+/// A, B: the rotations, column-major. The AVX2 core does the same operations in vector registers.
 template <class S, class Core>
 ROBOSSIS_SAT_INLINE void sat_finish(const S* A, const S* B, int w, S o, S p, S len2, Core& c) noexcept {
-  const S l = sat_sqrt(len2);
+  const S r = sat_sqrt(S(1) / len2);
   const S sgn = sign_of(p);
-  const S f = sgn / l;
+  const S f = sgn * r;
   const S* col = (w < 3 ? A : B) + 3 * (w % 3);  // the face axis (valid memory for any w)
   const int i = w < 6 ? 0 : (w - 6) / 3, j = w < 6 ? 0 : (w - 6) % 3;
   const S* ai = A + 3 * i;
@@ -258,7 +261,7 @@ ROBOSSIS_SAT_INLINE void sat_finish(const S* A, const S* B, int w, S o, S p, S l
   const S cross[3] = {ai[1] * bj[2] - ai[2] * bj[1], ai[2] * bj[0] - ai[0] * bj[2], ai[0] * bj[1] - ai[1] * bj[0]};
   for (int m = 0; m < 3; ++m) c.normal[m] = (w < 6 ? col[m] : cross[m]) * f;
   c.axis = w;
-  c.depth = o / l;
+  c.depth = o * r;
   c.s = sgn;
   c.len2 = len2;
 }
@@ -348,7 +351,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
 #if ROBOSSIS_SAT_SSE2
 /// sat_edge_key on two lanes (untested: the mask of lanes with |L|^2 < epsilon^2).
 [[nodiscard]] ROBOSSIS_SAT_INLINE __m128d sse2_edge_key(__m128d o, __m128d len2, __m128d untested, __m128d inf) noexcept {
-  const __m128d q = _mm_div_pd(_mm_mul_pd(o, o), len2);
+  const __m128d q = _mm_mul_pd(_mm_mul_pd(o, o), _mm_div_pd(_mm_set1_pd(1.0), len2));
   const __m128d valid = _mm_andnot_pd(untested, _mm_cmpord_pd(q, q));
   return _mm_or_pd(_mm_and_pd(valid, q), _mm_andnot_pd(valid, inf));
 }

@@ -31,7 +31,7 @@ struct SatCoreAvx2 {
   double ov[20];  ///< overlaps: faces of a (0-2), of b (4-6), edge k = 3 i + j at edge_index(k)
   double pr[20];  ///< projections on the (unnormalised) axes: t (0-2), tb (4-6), edges
   double l2[20];  ///< |L|^2: 1 for the faces, then the edges
-  double lr[20];  ///< |L| (kContact, colliding only)
+  double rl[20];  ///< 1 / |L| = sqrt(1 / |L|^2) (kContact, colliding only)
   int axis = -1;
   double depth, s, len2;
   double normal[4];  ///< 0-2; 3 is scratch (vector store)
@@ -90,7 +90,7 @@ ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const d
 ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
                                        __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
                                        __m256d ebp, double* eo, double* ep, double* el, __m256d& sep,
-                                       __m256d& len2_out) noexcept {
+                                       __m256d& inv_len2) noexcept {
   const __m256d proj = _mm256_sub_pd(_mm256_mul_pd(t2, w1), _mm256_mul_pd(t1, w2));
   const __m256d ra = _mm256_add_pd(_mm256_mul_pd(ea1, aw2), _mm256_mul_pd(ea2, aw1));
   const __m256d rb = _mm256_add_pd(_mm256_mul_pd(ebn, avx2_prev(aw)), _mm256_mul_pd(ebp, avx2_next(aw)));
@@ -101,9 +101,11 @@ ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m25
   _mm256_storeu_pd(eo, ov);
   _mm256_storeu_pd(ep, proj);
   _mm256_storeu_pd(el, len2);
-  len2_out = len2;
-  // sat_edge_key: o^2 / len2 on tested lanes where it is a number, +inf elsewhere.
-  const __m256d q = _mm256_div_pd(_mm256_mul_pd(ov, ov), len2);
+  // sat_edge_key: (o * o) * (1 / len2) on tested lanes where it is a number, +inf elsewhere; the
+  // reciprocal (and r = sqrt of it, the factor of sat_finish) needs only len2, so the divider starts
+  // before the overlaps are known.
+  inv_len2 = _mm256_div_pd(_mm256_set1_pd(1.0), len2);
+  const __m256d q = _mm256_mul_pd(_mm256_mul_pd(ov, ov), inv_len2);
   const __m256d valid = _mm256_andnot_pd(untested, _mm256_cmp_pd(q, q, _CMP_ORD_Q));
   return _mm256_blendv_pd(_mm256_set1_pd(std::numeric_limits<double>::infinity()), q, valid);
 }
@@ -175,22 +177,22 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
                 T2 = _mm256_permute4x64_pd(T, 0xAA);
   const __m256d EBn = avx2_next(EB), EBp = avx2_prev(EB);  // eb_j1, eb_j2
   const __m256d S0 = _mm256_mul_pd(W0, W0), S1 = _mm256_mul_pd(W1, W1), S2 = _mm256_mul_pd(W2, W2);
-  __m256d sep = _mm256_setzero_pd(), L0, L1, L2;
-  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 8, c.pr + 8, c.l2 + 8, sep, L0);
-  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 12, c.pr + 12, c.l2 + 12, sep, L1);
-  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 16, c.pr + 16, c.l2 + 16, sep, L2);
+  __m256d sep = _mm256_setzero_pd(), I0, I1, I2;
+  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 8, c.pr + 8, c.l2 + 8, sep, I0);
+  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 12, c.pr + 12, c.l2 + 12, sep, I1);
+  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 16, c.pr + 16, c.l2 + 16, sep, I2);
   if (_mm256_movemask_pd(sep) & 7) {
     c.state = SatCoreAvx2::kEdgeSeparated;
     return;
   }
   if (kMode != SatCoreMode::kContact) return;
-  // |L| of every edge now, in parallel with the keys: after the minimum search only a division is left
-  // (depth = o / |L|, normal factor sign(p) / |L|). Faces: 1.
-  _mm256_storeu_pd(c.lr, _mm256_set1_pd(1.0));
-  _mm256_storeu_pd(c.lr + 4, _mm256_set1_pd(1.0));
-  _mm256_storeu_pd(c.lr + 8, _mm256_sqrt_pd(L0));
-  _mm256_storeu_pd(c.lr + 12, _mm256_sqrt_pd(L1));
-  _mm256_storeu_pd(c.lr + 16, _mm256_sqrt_pd(L2));
+  // r = sqrt(1 / |L|^2) of every edge now, in parallel with the minimum search: after it only
+  // multiplications are left (sat_finish). Faces: 1.
+  _mm256_storeu_pd(c.rl, _mm256_set1_pd(1.0));
+  _mm256_storeu_pd(c.rl + 4, _mm256_set1_pd(1.0));
+  _mm256_storeu_pd(c.rl + 8, _mm256_sqrt_pd(I0));
+  _mm256_storeu_pd(c.rl + 12, _mm256_sqrt_pd(I1));
+  _mm256_storeu_pd(c.rl + 16, _mm256_sqrt_pd(I2));
 
   // Keys (sat_face_key, sat_edge_key), their minimum, then the lowest axis holding it: bit 4 r + lane of
   // register r (FA, FB, edge rows 0-2) is set where the key equals the minimum, so the lowest bit is the
@@ -202,13 +204,13 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
   _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
   _mm256_storeu_pd(c.l2 + 4, _mm256_set1_pd(1.0));
-  const double o = c.ov[bit], p = c.pr[bit], len2 = c.l2[bit], l = c.lr[bit];
+  const double o = c.ov[bit], p = c.pr[bit], len2 = c.l2[bit], r = c.rl[bit];
   const int w = bit - (bit >> 2);
   const bool face = bit < 8;
 
-  // sat_finish in vector registers: depth = o / l, normal = L sign(p) / l.
+  // sat_finish in vector registers: depth = o r, normal = L (sign(p) r).
   const double sgn = sign_of(p);
-  const __m128d df = _mm_div_pd(_mm_set_pd(sgn, o), _mm_set1_pd(l));  // (depth, f)
+  const __m128d df = _mm_mul_pd(_mm_set_pd(sgn, o), _mm_set1_pd(r));  // (depth, f)
   const int row = (bit >> 2) - 2, i = row & ~(row >> 31), j = bit & 3;  // edge a_i x b_j (i = 0 for faces)
   const __m256d ai = _mm256_loadu_pd(A + 3 * i), bj = _mm256_loadu_pd(B + 3 * j);
   const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
