@@ -36,6 +36,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -62,9 +63,6 @@
 #endif
 #if ROBOSSIS_SAT_SSE2
 #include <emmintrin.h>
-#endif
-#if defined(_MSC_VER) && !defined(__clang__)
-#include <intrin.h>  // _BitScanForward
 #endif
 // AVX2 core, chosen at run time (GCC/Clang on x86; define ROBOSSIS_SAT_AVX2 to 0 to leave it out).
 #ifndef ROBOSSIS_SAT_AVX2
@@ -200,24 +198,6 @@ enum class SatCoreMode {
   kAll,      ///< all 15 axes, no early exit, no argmin
 };
 
-/// Index of the lowest set bit of m != 0.
-[[nodiscard]] ROBOSSIS_SAT_INLINE int lowest_bit(unsigned m) noexcept {
-#if defined(__GNUC__) || defined(__clang__)
-  return __builtin_ctz(m);
-#elif defined(_MSC_VER)
-  unsigned long k;
-  _BitScanForward(&k, m);
-  return static_cast<int>(k);
-#else
-  int k = 0;
-  while (!(m & 1u)) {
-    m >>= 1;
-    ++k;
-  }
-  return k;
-#endif
-}
-
 /// True when one of the six face overlaps is NaN or Inf. Every entry of R, t, tb and both extents enters
 /// them, so this catches NaN/Inf anywhere in the inputs (and overflow); edge overlaps derive from the same.
 template <class S>
@@ -229,8 +209,8 @@ template <class S>
 
 /// Keys of the minimum search (colliding pairs: every tested overlap >= 0). A face's key is its overlap
 /// squared, an edge's the squared overlap per unit length (o * o) * (1 / |L|^2); +inf for an untested edge
-/// (and for a NaN, which only overflow can make). The winner is the lowest axis with the smallest key:
-/// faces before edges on a tie, as FCL. The reciprocal (not o^2 / |L|^2) because the SIMD cores compute
+/// (and for a NaN, which only overflow can make). The winner is the lowest axis with the smallest key
+/// (compared as coded keys, sat_coded_key): faces before edges on a tie, as FCL. The reciprocal (not o^2 / |L|^2) because the SIMD cores compute
 /// it from |L|^2 alone, before the overlaps are known: the division leaves the critical path.
 template <class S>
 [[nodiscard]] ROBOSSIS_SAT_INLINE S sat_face_key(S o) noexcept {
@@ -240,6 +220,37 @@ template <class S>
 [[nodiscard]] ROBOSSIS_SAT_INLINE S sat_edge_key(S o, S len2) noexcept {
   const S q = o * o * (S(1) / len2);
   return (len2 >= S(kParallelEdgeEpsilon2)) && (q == q) ? q : std::numeric_limits<S>::infinity();
+}
+
+/// Low mantissa bits of a key that carry the axis in the minimum search.
+inline constexpr unsigned kKeyCodeBits = 5;
+
+/// The minimum search compares coded keys: the key clamped to the largest finite value (+inf and NaN
+/// become it), with its lowest kKeyCodeBits mantissa bits replaced by a code that increases with the axis
+/// number. Keys are >= 0, so coded keys order as their bit patterns do: the smallest coded key is the
+/// smallest key, compared to 2^-47 relative (the bits dropped), held by the lowest axis. A SIMD core then
+/// reads the winner from the low bits of one minimum instead of searching for the lanes that equal it. Every
+/// path uses its own increasing code (the axis number, or the SIMD register layout), so all pick the same
+/// axis.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE S sat_coded_key(S key, unsigned code) noexcept {
+  using U = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+  static_assert(sizeof(U) == sizeof(S), "float or double");
+  const S clamped = key < std::numeric_limits<S>::max() ? key : std::numeric_limits<S>::max();
+  U u;
+  std::memcpy(&u, &clamped, sizeof u);
+  u = (u & ~U((1u << kKeyCodeBits) - 1u)) | U(code);
+  S out;
+  std::memcpy(&out, &u, sizeof out);
+  return out;
+}
+/// The code of a coded key.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE int sat_key_code(S coded) noexcept {
+  using U = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+  U u;
+  std::memcpy(&u, &coded, sizeof u);
+  return static_cast<int>(u & U((1u << kKeyCodeBits) - 1u));
 }
 
 /// Depth and normal of the winning axis w, from its overlap o, projection p (its sign orients the axis
@@ -267,10 +278,11 @@ ROBOSSIS_SAT_INLINE void sat_finish(const S* A, const S* B, int w, S o, S p, S l
 }
 
 /// Generic (reference) version. The minimum-overlap search, for colliding pairs (all overlaps >= 0): the
-/// lowest axis in 0-14 with the smallest key (sat_face_key, sat_edge_key), i.e. the linear "strictly
-/// smaller replaces" scan of the 15 axes on the squared overlap per unit length. Comparing the rounded
-/// keys instead of the overlaps can differ from comparing exact lengths only where two axes agree to about
-/// one ulp. The SIMD versions compute the minimum key, then the first axis holding it, without branches.
+/// lowest axis in 0-14 with the smallest key (sat_face_key, sat_edge_key) on the squared overlap per unit
+/// length, compared as coded keys (sat_coded_key). Comparing the rounded, coded keys instead of the
+/// overlaps can differ from comparing exact lengths only where two axes agree to about 1e-14 relative
+/// (then the lower axis wins, and the depths differ by about that much). The SIMD versions take the
+/// minimum of the coded keys without branches and read the winner from its low bits.
 template <SatCoreMode kMode, class S>
 ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>& c) noexcept {
   const Matrix3<S>& Ra = a.rotation;
@@ -324,24 +336,14 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
     return;
   }
   if (kMode != SatCoreMode::kContact) return;
-  // The winner: the lowest axis with the smallest key (a "strictly smaller replaces" scan in axis order).
-  int w = 0;
-  S best = sat_face_key(c.face[0]);
-  for (int k = 1; k < 6; ++k) {
-    const S key = sat_face_key(c.face[k]);
-    if (key < best) {
-      best = key;
-      w = k;
-    }
-  }
+  // The winner: the smallest coded key (code = axis number; see sat_coded_key).
+  S best = sat_coded_key(sat_face_key(c.face[0]), 0u);
+  for (int k = 1; k < 6; ++k) best = std::min(best, sat_coded_key(sat_face_key(c.face[k]), unsigned(k)));
   for (int k = 0; k < 9; ++k) {
     const int slot = kEdgeSlot[k];
-    const S key = sat_edge_key(c.eo[slot], c.el[slot]);
-    if (key < best) {
-      best = key;
-      w = 6 + k;
-    }
+    best = std::min(best, sat_coded_key(sat_edge_key(c.eo[slot], c.el[slot]), unsigned(6 + k)));
   }
+  const int w = sat_key_code(best);
   const int slot = kEdgeSlot[w < 6 ? 0 : w - 6];
   const bool face = w < 6;
   sat_finish(a.rotation.data(), b.rotation.data(), w, face ? c.face[w] : c.eo[slot], face ? c.t[w] : c.ep[slot],
@@ -495,20 +497,21 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   }
   if (kMode != SatCoreMode::kContact) return;
 
-  // Keys (see sat_face_key, sat_edge_key), their minimum, then the lowest axis holding it.
+  // Coded keys (see sat_coded_key; code = axis number) and their minimum, whose low bits name the winner.
   const __m128d q8 = sse2_edge_key(o8, l8, untested8, inf);
-  const __m128d KA = mul(FA, FA), KB = mul(FB, FB), K25 = mul(F25, F25);
-  __m128d km = _mm_min_pd(_mm_min_pd(_mm_min_pd(KA, KB), _mm_min_pd(K25, q8)),
-                          _mm_min_pd(_mm_min_pd(q0, q1), _mm_min_pd(q2, q3)));
+  const __m128d big = _mm_set1_pd(std::numeric_limits<double>::max());
+  const __m128d clear = _mm_castsi128_pd(_mm_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u)));
+  const auto coded = [&](__m128d k, long long lo, long long hi) {  // min(k, max): +inf and NaN give max
+    return _mm_or_pd(_mm_and_pd(_mm_min_pd(k, big), clear), _mm_castsi128_pd(_mm_set_epi64x(hi, lo)));
+  };
+  // Lanes: faces (0, 1), (3, 4), (2, 5); edge slots (0, 3), (1, 4), (2, 5), (6, 7), 8 (both lanes).
+  const __m128d cA = coded(mul(FA, FA), 0, 1), cB = coded(mul(FB, FB), 3, 4), c25 = coded(mul(F25, F25), 2, 5);
+  const __m128d c0 = coded(q0, 6, 9), c1 = coded(q1, 7, 10), c2 = coded(q2, 8, 11), c3 = coded(q3, 12, 13),
+                c8 = coded(q8, 14, 14);
+  __m128d km = _mm_min_pd(_mm_min_pd(_mm_min_pd(cA, cB), _mm_min_pd(c25, c8)),
+                          _mm_min_pd(_mm_min_pd(c0, c1), _mm_min_pd(c2, c3)));
   km = _mm_min_pd(km, _mm_shuffle_pd(km, km, 1));
-  const auto hits = [&](__m128d k) { return unsigned(_mm_movemask_pd(_mm_cmpeq_pd(k, km))); };
-  const unsigned ma = hits(KA), mb = hits(KB), m25 = hits(K25);
-  const unsigned m0 = hits(q0), m1 = hits(q1), m2 = hits(q2), m3 = hits(q3), m8 = hits(q8) & 1u;
-  // Axis order: faces 0-5, then edge k = 3 i + j at 6 + k (slot pair j holds k = j and k = 3 + j).
-  const unsigned ebits = (m0 & 1u) | (m1 & 1u) << 1 | (m2 & 1u) << 2 | (m0 & 2u) << 2 | (m1 & 2u) << 3 |
-                         (m2 & 2u) << 4 | m3 << 6 | m8 << 8;
-  const unsigned bits = ma | (m25 & 1u) << 2 | mb << 3 | (m25 & 2u) << 4 | ebits << 6;
-  const int w = lowest_bit(bits | 1u << 14);  // bits != 0 (km is one of the keys); the guard keeps w valid
+  const int w = static_cast<int>(_mm_cvtsi128_si32(_mm_castpd_si128(km)) & ((1 << kKeyCodeBits) - 1));
   const bool face = w < 6;
   const int slot = kEdgeSlot[face ? 0 : w - 6];
   sat_finish(A, B, w, face ? c.face[w] : c.eo[slot], face ? c.t[w] : c.ep[slot], face ? 1.0 : c.el[slot], c);

@@ -62,9 +62,13 @@ ROBOSSIS_AVX2_FN __m256d avx2_min3(__m256d x) noexcept {
 ROBOSSIS_AVX2_FN __m256d avx2_mask(bool b) noexcept {
   return _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<long long>(b)));
 }
-/// Bit mask of lanes 0-2 of k equal to m.
-ROBOSSIS_AVX2_FN unsigned avx2_hits(__m256d k, __m256d m) noexcept {
-  return unsigned(_mm256_movemask_pd(_mm256_cmp_pd(k, m, _CMP_EQ_OQ))) & 7u;
+/// sat_coded_key of the four lanes of register r, code 4 r + lane. min(k, max) turns +inf and NaN into max
+/// (vminpd returns its second operand when one is NaN).
+ROBOSSIS_AVX2_FN __m256d avx2_coded(__m256d k, long long r) noexcept {
+  const __m256d big = _mm256_set1_pd(std::numeric_limits<double>::max());
+  const __m256d clear = _mm256_castsi256_pd(_mm256_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u)));
+  return _mm256_or_pd(_mm256_and_pd(_mm256_min_pd(k, big), clear),
+                      _mm256_castsi256_pd(_mm256_set_epi64x(4 * r + 3, 4 * r + 2, 4 * r + 1, 4 * r)));
 }
 /// Rows of the 3x3 matrix with columns x0, x1, x2 (lanes 0-2).
 ROBOSSIS_AVX2_FN void avx2_transpose3(__m256d x0, __m256d x1, __m256d x2, __m256d& r0, __m256d& r1,
@@ -181,6 +185,11 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 8, c.pr + 8, c.l2 + 8, sep, I0);
   const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 12, c.pr + 12, c.l2 + 12, sep, I1);
   const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 16, c.pr + 16, c.l2 + 16, sep, I2);
+  if (kMode == SatCoreMode::kContact) {
+    // Issue the divisions (1 / |L|^2) before the separation branch: the compiler would otherwise sink them
+    // below it, and the divider (then the square roots) would start late on the critical path.
+    __asm__("" : "+x"(I0), "+x"(I1), "+x"(I2));
+  }
   if (_mm256_movemask_pd(sep) & 7) {
     c.state = SatCoreAvx2::kEdgeSeparated;
     return;
@@ -194,13 +203,14 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   _mm256_storeu_pd(c.rl + 12, _mm256_sqrt_pd(I1));
   _mm256_storeu_pd(c.rl + 16, _mm256_sqrt_pd(I2));
 
-  // Keys (sat_face_key, sat_edge_key), their minimum, then the lowest axis holding it: bit 4 r + lane of
-  // register r (FA, FB, edge rows 0-2) is set where the key equals the minimum, so the lowest bit is the
-  // lowest axis, axis = bit - bit / 4.
-  const __m256d KA = _mm256_mul_pd(FA, FA), KB = _mm256_mul_pd(FB, FB);
-  const __m256d km = avx2_min3(_mm256_min_pd(_mm256_min_pd(_mm256_min_pd(KA, KB), _mm256_min_pd(q0, q1)), q2));
-  const unsigned bits = avx2_hits(KA, km) | avx2_hits(KB, km) << 4 | avx2_hits(q0, km) << 8 | avx2_hits(q1, km) << 12 | avx2_hits(q2, km) << 16;
-  const int bit = lowest_bit(bits | 1u << 18);  // bits != 0 (km is one of the keys); the guard keeps it valid
+  // Coded keys (sat_coded_key) with code 4 r + lane for lane j of register r (FA, FB, edge rows 0-2),
+  // which increases with the axis; their minimum's low bits index ov, pr, l2, rl (lane 3 excluded by
+  // avx2_min3).
+  const __m256d cA = avx2_coded(_mm256_mul_pd(FA, FA), 0), cB = avx2_coded(_mm256_mul_pd(FB, FB), 1);
+  const __m256d c0 = avx2_coded(q0, 2), c1 = avx2_coded(q1, 3), c2 = avx2_coded(q2, 4);
+  const __m256d km = avx2_min3(_mm256_min_pd(_mm256_min_pd(_mm256_min_pd(cA, cB), _mm256_min_pd(c0, c1)), c2));
+  const int bit = static_cast<int>(_mm_cvtsi128_si32(_mm_castpd_si128(_mm256_castpd256_pd128(km))) &
+                                   ((1 << kKeyCodeBits) - 1));
   // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
   _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
   _mm256_storeu_pd(c.l2 + 4, _mm256_set1_pd(1.0));
