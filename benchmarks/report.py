@@ -21,7 +21,28 @@ TARGETS = [
     ("BM_WristFK", None, 150.0, "<=ns"),
 ]
 
+# Not targets: ratios worth seeing next to them. Batch benchmarks run many pairs per iteration, so they
+# are compared per item (1 / items_per_second).
+INFO = [
+    ("BM_FclCollideBox", "BM_SatContactBatch/0", "SAT batch, depth + normal, per pair"),
+    ("BM_FclCollideBox", "BM_SatContactBatch/1", "SAT batch, with contact point, per pair"),
+]
+
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+
+def load_per_item(paths):
+    per_item = {}
+    for path in paths:
+        with open(path) as f:
+            data = json.load(f)
+        for b in data.get("benchmarks", []):
+            name = b.get("run_name", b["name"])
+            if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+                continue
+            if "items_per_second" in b and (b.get("run_type") == "aggregate" or name not in per_item):
+                per_item[name] = 1e9 / b["items_per_second"]
+    return per_item
 
 
 def load(paths):
@@ -58,6 +79,10 @@ def main(paths):
             ok = value <= bound
             print(f"  {'PASS' if ok else 'MISS'}  {num} = {value:.1f} ns (target <= {bound:g} ns)")
         failed += not ok
+    per_item = load_per_item(paths)
+    for num, den, what in INFO:
+        if num in times and den in per_item:
+            print(f"  info  {num} / {den} per item = {times[num] / per_item[den]:.2f} ({what}: {per_item[den]:.1f} ns)")
     return 0
 
 

@@ -84,7 +84,11 @@ void BM_SatOverlap(benchmark::State& state) {
 }
 BENCHMARK(BM_SatOverlap);
 
+/// sat_contact_batch over the whole pool. One iteration is the pool; items are pairs, so
+/// 1 / items_per_second is the time per pair (benchmarks/report.py compares it with BM_FclCollideBox).
+/// Argument: 0 = depth + normal (as BM_SatContact), 1 = with the contact point.
 void BM_SatContactBatch(benchmark::State& state) {
+  const auto output = state.range(0) == 0 ? robossis::SatOutput::kDepthNormal : robossis::SatOutput::kWithPoint;
   const auto& pairs = pool(Family::kShallow);
   std::vector<robossis::Obb> a, b;
   for (const auto& p : pairs) {
@@ -93,13 +97,14 @@ void BM_SatContactBatch(benchmark::State& state) {
   }
   std::vector<robossis::Contact> out(kPool);
   for (auto _ : state) {
-    robossis::sat_contact_batch(a.data(), b.data(), kPool, out.data());
+    robossis::sat_contact_batch(a.data(), b.data(), kPool, out.data(), output);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * kPool);
+  state.SetLabel(output == robossis::SatOutput::kDepthNormal ? "depth+normal" : "with point");
 }
-BENCHMARK(BM_SatContactBatch);
+BENCHMARK(BM_SatContactBatch)->Arg(0)->Arg(1);
 
 /// FCL's objects for the same pool, built once.
 struct FclPool {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "robossis/contact/sat.hpp"
+#include "robossis/contact/sat_batch.hpp"
 #include "support/box_families.hpp"
 
 namespace {
@@ -139,3 +140,43 @@ TEST(SatPaths, NonFiniteInputIsReportedOnEveryPath) {
 }
 
 }  // namespace
+
+// sat_contact_batch against the scalar path pair by pair: every family, both outputs, separated and
+// degenerate pairs mixed in.
+TEST(SatPaths, BatchGivesTheSameBits) {
+  std::vector<Obb> a, b;
+  for (const Family f : {Family::kGeneral, Family::kShallow, Family::kAligned, Family::kTouching,
+                         Family::kParallelEdges, Family::kMixed}) {
+    for (const auto& p : robossis::test::make_pairs(f, 1001, 4321)) {
+      a.push_back(p.a);
+      b.push_back(p.b);
+    }
+  }
+  // Degenerate pairs between regular ones: NaN, Inf, huge and tiny values, a scaled rotation.
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), 1e300,
+                        1e-300};
+  for (std::size_t k = 0; k < a.size(); k += 37) {
+    double* v = (k / 37) % 2 ? a[k].rotation.data() + (k % 9) : b[k].center.data() + (k % 3);
+    if ((k / 37) % 5 == 4) {
+      a[k].rotation *= 1e155;
+    } else {
+      *v = bad[(k / 37) % 4];
+    }
+  }
+  std::vector<Contact> out(a.size());
+  std::size_t colliding = 0, separated = 0, invalid = 0;
+  for (const SatOutput output : {SatOutput::kWithPoint, SatOutput::kDepthNormal}) {
+    robossis::sat_contact_batch(a.data(), b.data(), a.size(), out.data(), output);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const Contact ref = robossis::detail::sat_contact_on(SatPath::kScalar, a[k], b[k], output);
+      const std::string diff = compare(out[k], ref);
+      ASSERT_TRUE(diff.empty()) << "pair " << k << " output " << static_cast<int>(output) << ": " << diff;
+      colliding += ref.colliding;
+      separated += !ref.colliding && ref.status == robossis::ContactStatus::kOk;
+      invalid += ref.status != robossis::ContactStatus::kOk;
+    }
+  }
+  EXPECT_GT(colliding, 2000u);
+  EXPECT_GT(separated, 1000u);
+  EXPECT_GT(invalid, 100u);
+}
