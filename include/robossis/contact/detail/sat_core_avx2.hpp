@@ -105,13 +105,14 @@ ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m25
   _mm256_storeu_pd(eo, ov);
   _mm256_storeu_pd(ep, proj);
   _mm256_storeu_pd(el, len2);
-  // sat_edge_key: (o * o) * (1 / len2) on tested lanes where it is a number, +inf elsewhere; the
+  // sat_edge_key: (o * o) * (1 / len2) on tested lanes, +inf on the others; the
   // reciprocal (and r = sqrt of it, the factor of sat_finish) needs only len2, so the divider starts
   // before the overlaps are known.
   inv_len2 = _mm256_div_pd(_mm256_set1_pd(1.0), len2);
   const __m256d q = _mm256_mul_pd(_mm256_mul_pd(ov, ov), inv_len2);
-  const __m256d valid = _mm256_andnot_pd(untested, _mm256_cmp_pd(q, q, _CMP_ORD_Q));
-  return _mm256_blendv_pd(_mm256_set1_pd(std::numeric_limits<double>::infinity()), q, valid);
+  // A NaN key needs no test here: avx2_coded's min turns it into the largest double, as sat_coded_key does
+  // with sat_edge_key's +inf for it.
+  return _mm256_blendv_pd(q, _mm256_set1_pd(std::numeric_limits<double>::infinity()), untested);
 }
 
 /// The SAT core (modes kOverlap and kContact). Reads four doubles from the columns of the rotations and
