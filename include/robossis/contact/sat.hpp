@@ -187,6 +187,11 @@ struct SatCore {
   [[nodiscard]] const S* edge_o() const noexcept { return eo; }  ///< edge overlaps by edge_index
   [[nodiscard]] const S* edge_l() const noexcept { return el; }  ///< |L|^2 by edge_index
   [[nodiscard]] S face_overlap(int k) const noexcept { return face[k]; }  ///< overlap of axis k < 6
+  /// kContact, colliding: depth + ((n_0 + n_1) + n_2) is finite (false only for junk input, whose
+  /// results overflow; one test so that no NaN or Inf reaches a force).
+  [[nodiscard]] bool result_finite() const noexcept {
+    return std::isfinite(depth + ((normal[0] + normal[1]) + normal[2]));
+  }
   [[nodiscard]] const S* t_a() const noexcept { return t; }      ///< t (3 values)
   [[nodiscard]] const S* t_b() const noexcept { return t + 3; }  ///< tb (3 values)
 };
@@ -748,7 +753,7 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
     out.status = ContactStatus::kDegenerateInput;
     return out;
   };
-  if (!std::isfinite(out.depth + out.normal.sum())) return degenerate();
+  if (!c.result_finite()) return degenerate();
   if (output == SatOutput::kDepthNormal) return out;
 
   if (axis < 6) {

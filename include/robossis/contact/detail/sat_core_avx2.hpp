@@ -43,6 +43,9 @@ struct SatCoreAvx2 {
   [[nodiscard]] double face_overlap(int k) const noexcept { return ov[k + (k >= 3)]; }
   [[nodiscard]] const double* t_a() const noexcept { return pr; }
   [[nodiscard]] const double* t_b() const noexcept { return pr + 4; }
+  /// SatCore::result_finite, evaluated in registers by the core (same operations).
+  [[nodiscard]] bool result_finite() const noexcept { return finite; }
+  bool finite = false;
 };
 
 ROBOSSIS_AVX2_FN __m256d avx2_abs(__m256d x) noexcept {
@@ -228,7 +231,13 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   // The face axis: column j of Ra or Rb, chosen by blend (a pointer select compiles to a branch).
   const __m256d col = _mm256_blendv_pd(bj, _mm256_loadu_pd(A + 3 * j), avx2_mask(bit < 4));
   const __m256d L = _mm256_blendv_pd(cross, col, avx2_mask(face));
-  _mm256_storeu_pd(c.normal, _mm256_mul_pd(L, _mm256_permute4x64_pd(_mm256_castpd128_pd256(df), 0x55)));
+  const __m256d n = _mm256_mul_pd(L, _mm256_permute4x64_pd(_mm256_castpd128_pd256(df), 0x55));
+  _mm256_storeu_pd(c.normal, n);
+  // result_finite from the registers: depth + ((n0 + n1) + n2), without the round trip through c.normal.
+  const __m128d n01 = _mm256_castpd256_pd128(n);
+  const __m128d sum = _mm_add_sd(df, _mm_add_sd(_mm_add_sd(n01, _mm_unpackhi_pd(n01, n01)), _mm256_extractf128_pd(n, 1)));
+  c.finite = _mm_comilt_sd(_mm_and_pd(sum, _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL))),
+                           _mm_set_sd(std::numeric_limits<double>::infinity()));
   c.axis = w;
   c.depth = _mm_cvtsd_f64(df);
   c.s = sgn;
