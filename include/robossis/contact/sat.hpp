@@ -833,7 +833,7 @@ ROBOSSIS_SAT_INLINE bool sat_overlap_sse2(const ObbT<S>& a, const ObbT<S>& b) no
 template <SatOutput kOutput>
 [[nodiscard]] __attribute__((target("avx2"))) Contact sat_contact_avx2(const Obb& a, const Obb& b) noexcept {
   SatCoreAvx2 c;
-  sat_core_avx2<SatCoreMode::kContact>(a, b, c);
+  sat_core_avx2<SatCoreMode::kContact, kOutput == SatOutput::kWithPoint>(a, b, c);
   return sat_contact_from_core(a, b, c, kOutput);
 }
 [[nodiscard]] inline Contact sat_contact_avx2(const Obb& a, const Obb& b, SatOutput output) noexcept {

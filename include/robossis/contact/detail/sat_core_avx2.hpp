@@ -61,9 +61,9 @@ ROBOSSIS_AVX2_FN __m256d avx2_min3(__m256d x) noexcept {
   x = _mm256_min_pd(x, _mm256_permute2f128_pd(x, x, 0x01));
   return _mm256_min_pd(x, _mm256_permute_pd(x, 0x5));
 }
-/// All lanes set when b, else clear.
-ROBOSSIS_AVX2_FN __m256d avx2_mask(bool b) noexcept {
-  return _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<long long>(b)));
+/// A blendv mask (the sign bit of every lane) set when x < 0: two instructions, no compare.
+ROBOSSIS_AVX2_FN __m256d avx2_mask_negative(int x) noexcept {
+  return _mm256_castsi256_pd(_mm256_set1_epi64x(static_cast<long long>(x)));
 }
 /// sat_coded_key of the four lanes of register r, code 4 r + lane. min(k, max) turns +inf and NaN into max
 /// (vminpd returns its second operand when one is NaN).
@@ -121,7 +121,9 @@ ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m25
 /// The SAT core (modes kOverlap and kContact). Reads four doubles from the columns of the rotations and
 /// from the centres and one double before the extents, all inside the Obb (center, rotation,
 /// half_extents are contiguous: static_assert in sat.hpp).
-template <SatCoreMode kMode>
+/// kFull = false (depth + normal output): R and the winner's |L|^2, needed only for the contact point, are
+/// not stored.
+template <SatCoreMode kMode, bool kFull = true>
 ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b, SatCoreAvx2& c) noexcept {
   static_assert(kMode != SatCoreMode::kAll, "kAll uses the SSE2/generic core");
   const double* A = a.rotation.data();  // column-major: A[3 i + m] = Ra(m, i)
@@ -160,9 +162,11 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
       _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EB, _mm256_mul_pd(aW0, EA0)), _mm256_mul_pd(aW1, EA1)), _mm256_mul_pd(aW2, EA2)),
       avx2_abs(TB));
 
-  _mm256_storeu_pd(c.R, C0);  // overlapping stores, in order: lane 3 of each is overwritten by the next
-  _mm256_storeu_pd(c.R + 3, C1);
-  _mm256_storeu_pd(c.R + 6, C2);
+  if (kFull) {
+    _mm256_storeu_pd(c.R, C0);  // overlapping stores, in order: lane 3 of each is overwritten by the next
+    _mm256_storeu_pd(c.R + 3, C1);
+    _mm256_storeu_pd(c.R + 6, C2);
+  }
   _mm256_storeu_pd(c.pr, T);
   _mm256_storeu_pd(c.pr + 4, TB);
   _mm256_storeu_pd(c.ov, FA);
@@ -216,11 +220,13 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const int bit = static_cast<int>(_mm_cvtsi128_si32(_mm_castpd_si128(_mm256_castpd256_pd128(km))) &
                                    ((1 << kKeyCodeBits) - 1));
   // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
-  _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
-  _mm256_storeu_pd(c.l2 + 4, _mm256_set1_pd(1.0));
-  const double o = c.ov[bit], p = c.pr[bit], len2 = c.l2[bit], r = c.rl[bit];
+  if (kFull) {
+    _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
+    _mm256_storeu_pd(c.l2 + 4, _mm256_set1_pd(1.0));
+    c.len2 = c.l2[bit];
+  }
+  const double o = c.ov[bit], p = c.pr[bit], r = c.rl[bit];
   const int w = bit - (bit >> 2);
-  const bool face = bit < 8;
 
   // sat_finish in vector registers: depth = o r, normal = L (sign(p) r).
   const double sgn = sign_of(p);
@@ -229,8 +235,8 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const __m256d ai = _mm256_loadu_pd(A + 3 * i), bj = _mm256_loadu_pd(B + 3 * j);
   const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
   // The face axis: column j of Ra or Rb, chosen by blend (a pointer select compiles to a branch).
-  const __m256d col = _mm256_blendv_pd(bj, _mm256_loadu_pd(A + 3 * j), avx2_mask(bit < 4));
-  const __m256d L = _mm256_blendv_pd(cross, col, avx2_mask(face));
+  const __m256d col = _mm256_blendv_pd(bj, _mm256_loadu_pd(A + 3 * j), avx2_mask_negative(bit - 4));  // bit < 4
+  const __m256d L = _mm256_blendv_pd(cross, col, avx2_mask_negative(bit - 8));                       // a face
   const __m256d n = _mm256_mul_pd(L, _mm256_permute4x64_pd(_mm256_castpd128_pd256(df), 0x55));
   _mm256_storeu_pd(c.normal, n);
   // result_finite from the registers: depth + ((n0 + n1) + n2), without the round trip through c.normal.
@@ -241,7 +247,6 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   c.axis = w;
   c.depth = _mm_cvtsd_f64(df);
   c.s = sgn;
-  c.len2 = len2;
 }
 
 }  // namespace robossis::detail
