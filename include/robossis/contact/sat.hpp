@@ -33,6 +33,7 @@
 /// the last bits of the portable path. sat_simd_path() names the path in use.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -215,8 +216,9 @@ template <class S>
 /// Keys of the minimum search (colliding pairs: every tested overlap >= 0). A face's key is its overlap
 /// squared, an edge's the squared overlap per unit length (o * o) * (1 / |L|^2); +inf for an untested edge
 /// (and for a NaN, which only overflow can make). The winner is the lowest axis with the smallest key
-/// (compared as coded keys, sat_coded_key): faces before edges on a tie, as FCL. The reciprocal (not o^2 / |L|^2) because the SIMD cores compute
-/// it from |L|^2 alone, before the overlaps are known: the division leaves the critical path.
+/// (compared as coded keys, sat_coded_key): faces before edges on a tie, as FCL. The reciprocal (not
+/// o^2 / |L|^2) because the SIMD cores compute it from |L|^2 alone, before the overlaps are known: the
+/// division leaves the critical path.
 template <class S>
 [[nodiscard]] ROBOSSIS_SAT_INLINE S sat_face_key(S o) noexcept {
   return o * o;
@@ -233,7 +235,8 @@ inline constexpr unsigned kKeyCodeBits = 5;
 /// The minimum search compares coded keys: the key clamped to the largest finite value (+inf and NaN
 /// become it), with its lowest kKeyCodeBits mantissa bits replaced by a code that increases with the axis
 /// number. Keys are >= 0, so coded keys order as their bit patterns do: the smallest coded key is the
-/// smallest key, compared to 2^-47 relative (the bits dropped), held by the lowest axis. A SIMD core then
+/// smallest key, compared to 2^-47 relative (2^-18 for float; the bits dropped), held by the lowest axis.
+/// A SIMD core then
 /// reads the winner from the low bits of one minimum instead of searching for the lanes that equal it. Every
 /// path uses its own increasing code (the axis number, or the SIMD register layout), so all pick the same
 /// axis.

@@ -24,7 +24,8 @@ namespace robossis::detail {
 
 /// SAT core state of the AVX2 path. Same quantities as SatCore<double>, laid out by register: groups of
 /// four lanes for the faces of a, the faces of b and the edge rows i = 0, 1, 2 (lane j; lane 3 is
-/// scratch), so that bit 4 r + lane of the minimum search indexes ov, pr and l2 directly.
+/// scratch), so that the code 4 r + lane that the minimum search reads from the winning key's low bits
+/// indexes ov, pr, l2 and rl directly.
 struct SatCoreAvx2 {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
   double R[12];  ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-9)
@@ -33,7 +34,7 @@ struct SatCoreAvx2 {
   double l2[20];  ///< |L|^2: 1 for the faces, then the edges
   double rl[20];  ///< 1 / |L| = sqrt(1 / |L|^2) (kContact, colliding only)
   int axis = -1;
-  double depth, s, len2;
+  double depth, s, len2;  ///< len2: only with kFull (the contact point needs it)
   double normal[4];  ///< 0-2; 3 is scratch (vector store)
   int state = kColliding;
 
@@ -93,7 +94,7 @@ ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const d
 /// Edges a_i x b_j of one i, lanes j: w1 = R(i1, .), w2 = R(i2, .) (aw*: their absolute values, aw: of
 /// R(i, .)), t1 = t_i1, t2 = t_i2, ea1/ea2 = ea_i1/ea_i2 (broadcast), s1 = w1^2, s2 = w2^2,
 /// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2, accumulates the separation
-/// sign bits of tested lanes into sep and returns the keys (sat_edge_key).
+/// sign bits of tested lanes into sep, sets inv_len2 = 1 / |L|^2 and returns the keys (sat_edge_key).
 ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
                                        __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
                                        __m256d ebp, double* eo, double* ep, double* el, __m256d& sep,
