@@ -31,38 +31,27 @@ INFO = [
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
-def load_per_item(paths):
-    per_item = {}
-    for path in paths:
-        with open(path) as f:
-            data = json.load(f)
-        for b in data.get("benchmarks", []):
-            name = b.get("run_name", b["name"])
-            if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
-                continue
-            if "items_per_second" in b and (b.get("run_type") == "aggregate" or name not in per_item):
-                per_item[name] = 1e9 / b["items_per_second"]
-    return per_item
-
-
 def load(paths):
-    times = {}
+    """(time per iteration [ns], time per item [ns]) by benchmark name; the median aggregate is preferred
+    when repetitions were run."""
+    times, per_item = {}, {}
     for path in paths:
         with open(path) as f:
             data = json.load(f)
         for b in data.get("benchmarks", []):
             name = b.get("run_name", b["name"])
-            if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            aggregate = b.get("run_type") == "aggregate"
+            if aggregate and b.get("aggregate_name") != "median":
                 continue
-            ns = b["real_time"] * UNIT_NS[b.get("time_unit", "ns")]
-            # Prefer the median aggregate when repetitions were run.
-            if b.get("run_type") == "aggregate" or name not in times:
-                times[name] = ns
-    return times
+            if aggregate or name not in times:
+                times[name] = b["real_time"] * UNIT_NS[b.get("time_unit", "ns")]
+                if "items_per_second" in b:
+                    per_item[name] = 1e9 / b["items_per_second"]
+    return times, per_item
 
 
 def main(paths):
-    times = load(paths)
+    times, per_item = load(paths)
     for name in sorted(times):
         print(f"  {name:32s} {times[name]:12.1f} ns")
     print("targets (measured in this run):")
@@ -79,7 +68,6 @@ def main(paths):
             ok = value <= bound
             print(f"  {'PASS' if ok else 'MISS'}  {num} = {value:.1f} ns (target <= {bound:g} ns)")
         failed += not ok
-    per_item = load_per_item(paths)
     for num, den, what in INFO:
         if num in times and den in per_item:
             print(f"  info  {num} / {den} per item = {times[num] / per_item[den]:.2f} ({what}: {per_item[den]:.1f} ns)")
