@@ -55,9 +55,10 @@ void BM_SatContactPath(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.SetLabel(path == robossis::detail::SatPath::kScalar ? "scalar"
                  : path == robossis::detail::SatPath::kSse2 ? "sse2"
-                                                            : "avx2");
+                 : path == robossis::detail::SatPath::kAvx2 ? "avx2"
+                                                            : "avx512");
 }
-BENCHMARK(BM_SatContactPath)->DenseRange(0, 2);
+BENCHMARK(BM_SatContactPath)->DenseRange(0, 3);
 
 /// The default call: depth, normal and the contact point estimate (used for torques).
 void BM_SatContactWithPoint(benchmark::State& state) {

@@ -44,7 +44,9 @@ std::string compare(const Contact& x, const Contact& y) {
 
 std::vector<SatPath> available_paths() {
   std::vector<SatPath> paths{SatPath::kScalar, SatPath::kSse2};
-  if (robossis::detail::sat_path_available(SatPath::kAvx2)) paths.push_back(SatPath::kAvx2);
+  for (const SatPath p : {SatPath::kAvx2, SatPath::kAvx512}) {
+    if (robossis::detail::sat_path_available(p)) paths.push_back(p);
+  }
   return paths;
 }
 
@@ -69,9 +71,14 @@ std::size_t expect_same_bits(const Obb& a, const Obb& b, const std::string& wher
 
 TEST(SatPaths, ReportsThePathInUse) {
   const std::string path = robossis::sat_simd_path();
-  EXPECT_TRUE(path == "avx2" || path == "sse2" || path == "scalar") << path;
-  EXPECT_EQ(path == "avx2", robossis::detail::sat_path_available(SatPath::kAvx2));
-  if (!robossis::detail::sat_path_available(SatPath::kAvx2)) GTEST_LOG_(INFO) << "no AVX2 here: only scalar vs SSE2";
+  const bool avx2 = robossis::detail::sat_path_available(SatPath::kAvx2);
+  const bool avx512 = robossis::detail::sat_path_available(SatPath::kAvx512);
+  EXPECT_TRUE(path == "avx512" || path == "avx2" || path == "sse2" || path == "scalar") << path;
+  EXPECT_EQ(path == "avx512", avx512);  // the widest available build is the one in use
+  EXPECT_EQ(path == "avx2", avx2 && !avx512);
+  EXPECT_TRUE(!avx512 || avx2);  // AVX-512 F implies AVX2
+  if (!avx512) GTEST_LOG_(INFO) << "no AVX-512 here: its build is not compared";
+  if (!avx2) GTEST_LOG_(INFO) << "no AVX2 here: only scalar vs SSE2";
 }
 
 TEST(SatPaths, SameBitsOnEveryFamily) {

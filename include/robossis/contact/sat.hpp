@@ -24,9 +24,10 @@
 ///   relative rotation), so they stay accurate when |a_i x b_j| is small and when the rotations are only
 ///   orthonormal to the 1e-9 validation tolerance.
 ///
-/// Three implementations of the same arithmetic: portable C++ (the reference), SSE2 (x86-64 baseline) and
-/// AVX2 (detail/sat_core_avx2.hpp, compiled with a function-level target attribute and chosen once at run
-/// time when the CPU has it, so no -mavx2 is needed and FCL-facing code keeps the default flags). They
+/// Four implementations of the same arithmetic: portable C++ (the reference), SSE2 (x86-64 baseline) and
+/// one SIMD core (detail/sat_core_avx2.hpp) built twice, for AVX2 and (GCC) for AVX-512 F/VL/DQ, with
+/// function-level target attributes; the widest one the CPU has is chosen once at run time, so no -m flags
+/// are needed and FCL-facing code keeps the default flags. They
 /// perform the same IEEE operations in the same order, without fused multiply-add, and give the same bits
 /// (tests/contact/test_sat_paths.cpp), so a result does not depend on the machine. That holds at the
 /// default floating-point flags: -ffast-math, or -mfma with contraction of the portable code, can change
@@ -167,8 +168,8 @@ inline constexpr double kAxisSign[15][3] = {
 ///     E_a = ea_i1 |R(i2, j)| + ea_i2 |R(i1, j)|,   E_b = eb_j1 |R(i, j2)| + eb_j2 |R(i, j1)|
 ///   (E_b uses the cofactor identity of a rotation, so the inputs must be rotations; see kRotationTolerance.)
 ///   Edge overlaps and projections are scaled by |L_ij|; divide by sqrt(len2) for lengths.
-/// Every quantity is evaluated in the same order by the generic, SSE2 and AVX2 cores (SatCoreAvx2 is the
-/// AVX2 core's layout of the same quantities), so all give the same bits.
+/// Every quantity is evaluated in the same order by the generic, SSE2 and SIMD cores (SatCoreAvx2 is the
+/// SIMD core's layout of the same quantities), so all give the same bits.
 template <class S>
 struct SatCore {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
@@ -267,7 +268,7 @@ template <class S>
 /// face normal is exactly a column of the input rotation (r = 1). r from 1 / |L|^2 (the edge key's
 /// reciprocal) lets the SIMD cores take it for every edge off the critical path: after the minimum search
 /// only multiplications are left. Each product adds at most one rounding (depth within 2 ulp of o / |L|).
-/// A, B: the rotations, column-major. The AVX2 core does the same operations in vector registers.
+/// A, B: the rotations, column-major. The SIMD core does the same operations in vector registers.
 template <class S, class Core>
 ROBOSSIS_SAT_INLINE void sat_finish(const S* A, const S* B, int w, S o, S p, S len2, Core& c) noexcept {
   const S r = sat_sqrt(S(1) / len2);
@@ -696,15 +697,11 @@ template <class S>
   return p;
 }
 
-// The layout the AVX2 core relies on: center, rotation, half_extents contiguous, no padding.
+// The layout the SIMD core relies on: center, rotation, half_extents contiguous, no padding.
 static_assert(sizeof(ObbT<double>) == 15 * sizeof(double), "Obb must hold 15 contiguous doubles");
 
 }  // namespace detail
 }  // namespace robossis
-
-#if ROBOSSIS_SAT_AVX2
-#include "robossis/contact/detail/sat_core_avx2.hpp"
-#endif
 
 namespace robossis {
 
@@ -791,6 +788,7 @@ enum class SatPath : std::uint8_t {
   kScalar,  ///< portable C++
   kSse2,    ///< SSE2 (x86-64 baseline); the scalar code where SSE2 is not compiled in
   kAvx2,    ///< AVX2, chosen at run time when the CPU has it (GCC/Clang on x86)
+  kAvx512,  ///< the same SIMD core built for AVX-512 F/VL/DQ (GCC on x86), chosen before AVX2 when present
 };
 
 template <class S>
@@ -818,6 +816,18 @@ ROBOSSIS_SAT_INLINE bool sat_overlap_sse2(const ObbT<S>& a, const ObbT<S>& b) no
   return c.state == SatCore<S>::kColliding;
 }
 
+}  // namespace detail
+}  // namespace robossis
+
+#if ROBOSSIS_SAT_AVX2
+#include "robossis/contact/detail/sat_core_avx2.hpp"
+#else
+#define ROBOSSIS_SAT_AVX512 0
+#endif
+
+namespace robossis {
+namespace detail {
+
 #if ROBOSSIS_SAT_AVX2
 /// True when the CPU (and OS) support AVX2; asked once.
 [[nodiscard]] inline bool sat_avx2_available() noexcept {
@@ -831,59 +841,90 @@ ROBOSSIS_SAT_INLINE bool sat_overlap_sse2(const ObbT<S>& a, const ObbT<S>& b) no
   return available;
 #endif
 }
-// Out of line: a target("avx2") function cannot be inlined into code built for the baseline.
-// One instance per output, so that the depth + normal call carries none of the contact point code.
-template <SatOutput kOutput>
-[[nodiscard]] __attribute__((target("avx2"))) Contact sat_contact_avx2(const Obb& a, const Obb& b) noexcept {
-  SatCoreAvx2 c;
-  sat_core_avx2<SatCoreMode::kContact, kOutput == SatOutput::kWithPoint>(a, b, c);
-  return sat_contact_from_core(a, b, c, kOutput);
-}
-[[nodiscard]] inline Contact sat_contact_avx2(const Obb& a, const Obb& b, SatOutput output) noexcept {
-  return output == SatOutput::kDepthNormal ? sat_contact_avx2<SatOutput::kDepthNormal>(a, b)
-                                           : sat_contact_avx2<SatOutput::kWithPoint>(a, b);
-}
-[[nodiscard]] inline __attribute__((target("avx2"))) bool sat_overlap_avx2(const Obb& a, const Obb& b) noexcept {
-  SatCoreAvx2 c;
-  sat_core_avx2<SatCoreMode::kOverlap>(a, b, c);
-  return c.state == SatCoreAvx2::kColliding;
-}
 #else
 [[nodiscard]] constexpr bool sat_avx2_available() noexcept { return false; }
 #endif
+#if ROBOSSIS_SAT_AVX512
+/// True when the CPU (and OS: __builtin_cpu_supports checks that the registers are enabled) support
+/// AVX-512 F, VL and DQ; asked once.
+[[nodiscard]] inline bool sat_avx512_available() noexcept {
+  static const bool available = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512vl") != 0 &&
+           __builtin_cpu_supports("avx512dq") != 0;
+  }();
+  return available;
+}
+#else
+[[nodiscard]] constexpr bool sat_avx512_available() noexcept { return false; }
+#endif
+
+/// The widest SIMD build this CPU runs (AVX-512 before AVX2), or none; asked once.
+enum class SatSimd : std::uint8_t { kNone, kAvx2, kAvx512 };
+[[nodiscard]] inline SatSimd sat_simd() noexcept {
+  static const SatSimd simd = sat_avx512_available() ? SatSimd::kAvx512
+                              : sat_avx2_available() ? SatSimd::kAvx2
+                                                     : SatSimd::kNone;
+  return simd;
+}
+/// sat_contact / sat_overlap on a SIMD build (which must be available).
+[[nodiscard]] inline Contact sat_contact_simd(SatSimd simd, const Obb& a, const Obb& b, SatOutput output) noexcept {
+#if ROBOSSIS_SAT_AVX512
+  if (simd == SatSimd::kAvx512) return avx512::sat_contact(a, b, output);
+#endif
+#if ROBOSSIS_SAT_AVX2
+  return avx2::sat_contact(a, b, output);
+#else
+  (void)simd;
+  return sat_contact_sse2(a, b, output);
+#endif
+}
+[[nodiscard]] inline bool sat_overlap_simd(SatSimd simd, const Obb& a, const Obb& b) noexcept {
+#if ROBOSSIS_SAT_AVX512
+  if (simd == SatSimd::kAvx512) return avx512::sat_overlap(a, b);
+#endif
+#if ROBOSSIS_SAT_AVX2
+  return avx2::sat_overlap(a, b);
+#else
+  (void)simd;
+  return sat_overlap_sse2(a, b);
+#endif
+}
 
 /// Whether `path` can run here (kScalar and kSse2 always can: kSse2 falls back to the scalar code).
 [[nodiscard]] inline bool sat_path_available(SatPath path) noexcept {
-  return path != SatPath::kAvx2 || sat_avx2_available();
+  return path == SatPath::kAvx512 ? sat_avx512_available() : path != SatPath::kAvx2 || sat_avx2_available();
 }
 
 /// sat_contact on a given path (tests compare the paths bit for bit). `path` must be available.
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b,
                                          SatOutput output = SatOutput::kWithPoint) noexcept {
-#if ROBOSSIS_SAT_AVX2
   if constexpr (std::is_same_v<S, double>) {
-    if (path == SatPath::kAvx2) return sat_contact_avx2(a, b, output);
+    if (path == SatPath::kAvx2) return sat_contact_simd(SatSimd::kAvx2, a, b, output);
+    if (path == SatPath::kAvx512) return sat_contact_simd(SatSimd::kAvx512, a, b, output);
   }
-#endif
   return path == SatPath::kScalar ? sat_contact_scalar(a, b, output) : sat_contact_sse2(a, b, output);
 }
 template <class S>
 [[nodiscard]] bool sat_overlap_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b) noexcept {
-#if ROBOSSIS_SAT_AVX2
   if constexpr (std::is_same_v<S, double>) {
-    if (path == SatPath::kAvx2) return sat_overlap_avx2(a, b);
+    if (path == SatPath::kAvx2) return sat_overlap_simd(SatSimd::kAvx2, a, b);
+    if (path == SatPath::kAvx512) return sat_overlap_simd(SatSimd::kAvx512, a, b);
   }
-#endif
   return path == SatPath::kScalar ? sat_overlap_scalar(a, b) : sat_overlap_sse2(a, b);
 }
 
 }  // namespace detail
 
-/// The instruction set sat_contact and sat_overlap use on this machine: "avx2", "sse2" or "scalar"
-/// (for reports; every path gives the same bits).
+/// The instruction set sat_contact and sat_overlap use on this machine: "avx512", "avx2", "sse2" or
+/// "scalar" (for reports; every path gives the same bits).
 [[nodiscard]] inline const char* sat_simd_path() noexcept {
-  if (detail::sat_avx2_available()) return "avx2";
+  switch (detail::sat_simd()) {
+    case detail::SatSimd::kAvx512: return "avx512";
+    case detail::SatSimd::kAvx2: return "avx2";
+    case detail::SatSimd::kNone: break;
+  }
   return ROBOSSIS_SAT_SSE2 ? "sse2" : "scalar";
 }
 
@@ -892,27 +933,25 @@ template <class S>
 /// Returns false for non-finite input. Noexcept, no heap.
 template <class S>
 [[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
-#if ROBOSSIS_SAT_AVX2
   if constexpr (std::is_same_v<S, double>) {
-    if (detail::sat_avx2_available()) return detail::sat_overlap_avx2(a, b);
+    const detail::SatSimd simd = detail::sat_simd();
+    if (simd != detail::SatSimd::kNone) return detail::sat_overlap_simd(simd, a, b);
   }
-#endif
   return detail::sat_overlap_sse2(a, b);
 }
 
 /// Full SAT contact between boxes a and b (both expressed in the same frame): colliding flag, depth,
 /// normal from a toward b, winning axis and (unless `output` is kDepthNormal) a contact point estimate.
 /// Ties keep the lower axis index (as FCL). Noexcept, no heap, no loops over data: O(1).
-/// For double on x86 with GCC/Clang it runs the AVX2 core when the CPU has AVX2 (chosen once at run
-/// time; same bits as the SSE2 and scalar cores).
+/// For double on x86 with GCC/Clang it runs the AVX-512 or AVX2 build of the SIMD core when the CPU has
+/// it (chosen once at run time; same bits as the SSE2 and scalar cores).
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
                                       SatOutput output = SatOutput::kWithPoint) noexcept {
-#if ROBOSSIS_SAT_AVX2
   if constexpr (std::is_same_v<S, double>) {
-    if (detail::sat_avx2_available()) return detail::sat_contact_avx2(a, b, output);
+    const detail::SatSimd simd = detail::sat_simd();
+    if (simd != detail::SatSimd::kNone) return detail::sat_contact_simd(simd, a, b, output);
   }
-#endif
   return detail::sat_contact_sse2(a, b, output);
 }
 

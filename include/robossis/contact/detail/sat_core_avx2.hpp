@@ -1,28 +1,40 @@
 /// @file
-/// AVX2 version of the SAT core for double (included by sat.hpp; not a public header).
+/// SIMD versions of the SAT core for double, AVX2 and AVX-512 (included by sat.hpp; not a public header).
 ///
 /// Four lanes per register: the face axes of a (lanes i) and of b (lanes j) are one register each, and the
 /// nine edge axes a_i x b_j are three registers, one per i with lanes j (so lane order is edge order
 /// k = 3 i + j). Every value is computed with the same operations in the same order as the generic code in
-/// sat.hpp (no fused multiply-add: the target is "avx2" only), so all three paths give the same bits; the
-/// tests check that.
+/// sat.hpp and without fused multiply-add, so all paths give the same bits; the tests check that.
 ///
-/// The functions carry __attribute__((target("avx2"))) instead of needing -mavx2 for the whole program:
-/// code that includes FCL must keep Debian's default flags (object layout), and a binary built for
-/// x86-64 baseline still gets the wide path on machines that have it. sat.hpp picks the path once, at run
-/// time (sat_avx2_available()). Lane 3 of every register holds a copy of some input value (or a value
-/// derived from them) and is masked out of every decision.
+/// The code (detail/sat_core_simd.inl) is compiled twice, into namespaces detail::avx2 and detail::avx512:
+///   avx2    target("avx2"): 16 vector registers;
+///   avx512  target("avx2,avx512f,avx512vl,avx512dq") with FP contraction off: the same 256-bit code with
+///           32 registers (no spills), broadcasts folded into the arithmetic and three-input logic
+///           (vpternlog), about 10% faster per call. GCC only: Clang has no per-function contraction
+///           switch, so it keeps the AVX2 build there.
+/// The functions carry target attributes instead of needing -mavx2 for the whole program: code that
+/// includes FCL must keep Debian's default flags (object layout), and a binary built for x86-64 baseline
+/// still gets the wide path on machines that have it. sat.hpp picks the path once, at run time
+/// (sat_avx2_available(), sat_avx512_available()). Lane 3 of every register holds a copy of some input value
+/// (or a value derived from them) and is masked out of every decision.
 #pragma once
 
 #include <immintrin.h>
 
 #include <limits>
 
+// The AVX-512 build: GCC on x86 (define ROBOSSIS_SAT_AVX512 to 0 to leave it out).
+#ifndef ROBOSSIS_SAT_AVX512
+#if defined(__GNUC__) && !defined(__clang__)
+#define ROBOSSIS_SAT_AVX512 1
+#else
+#define ROBOSSIS_SAT_AVX512 0
+#endif
+#endif
+
 namespace robossis::detail {
 
-#define ROBOSSIS_AVX2_FN inline __attribute__((target("avx2"), always_inline))
-
-/// SAT core state of the AVX2 path. Same quantities as SatCore<double>, laid out by register: groups of
+/// SAT core state of the SIMD paths (AVX2 and AVX-512 builds). Same quantities as SatCore<double>, laid out by register: groups of
 /// four lanes for the faces of a, the faces of b and the edge rows i = 0, 1, 2 (lane j; lane 3 is
 /// scratch), so that the code 4 r + lane that the minimum search reads from the winning key's low bits
 /// indexes ov, pr, l2 and rl directly.
@@ -49,205 +61,20 @@ struct SatCoreAvx2 {
   bool finite = false;
 };
 
-ROBOSSIS_AVX2_FN __m256d avx2_abs(__m256d x) noexcept {
-  return _mm256_and_pd(x, _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL)));
-}
-/// Lane i <- lane (i + 1) % 3 (lane 3 kept).
-ROBOSSIS_AVX2_FN __m256d avx2_next(__m256d x) noexcept { return _mm256_permute4x64_pd(x, _MM_SHUFFLE(3, 0, 2, 1)); }
-/// Lane i <- lane (i + 2) % 3 (lane 3 kept).
-ROBOSSIS_AVX2_FN __m256d avx2_prev(__m256d x) noexcept { return _mm256_permute4x64_pd(x, _MM_SHUFFLE(3, 1, 0, 2)); }
-/// Minimum of lanes 0-2, in every lane.
-ROBOSSIS_AVX2_FN __m256d avx2_min3(__m256d x) noexcept {
-  x = _mm256_blend_pd(x, _mm256_set1_pd(std::numeric_limits<double>::infinity()), 0x8);
-  x = _mm256_min_pd(x, _mm256_permute2f128_pd(x, x, 0x01));
-  return _mm256_min_pd(x, _mm256_permute_pd(x, 0x5));
-}
-/// A blendv mask (the sign bit of every lane) set when x < 0: two instructions, no compare.
-ROBOSSIS_AVX2_FN __m256d avx2_mask_negative(int x) noexcept {
-  return _mm256_castsi256_pd(_mm256_set1_epi64x(static_cast<long long>(x)));
-}
-/// sat_coded_key of the four lanes of register r, code 4 r + lane. min(k, max) turns +inf and NaN into max
-/// (vminpd returns its second operand when one is NaN).
-ROBOSSIS_AVX2_FN __m256d avx2_coded(__m256d k, long long r) noexcept {
-  const __m256d big = _mm256_set1_pd(std::numeric_limits<double>::max());
-  const __m256d clear = _mm256_castsi256_pd(_mm256_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u)));
-  return _mm256_or_pd(_mm256_and_pd(_mm256_min_pd(k, big), clear),
-                      _mm256_castsi256_pd(_mm256_set_epi64x(4 * r + 3, 4 * r + 2, 4 * r + 1, 4 * r)));
-}
-/// Rows of the 3x3 matrix with columns x0, x1, x2 (lanes 0-2).
-ROBOSSIS_AVX2_FN void avx2_transpose3(__m256d x0, __m256d x1, __m256d x2, __m256d& r0, __m256d& r1,
-                                      __m256d& r2) noexcept {
-  const __m256d lo = _mm256_unpacklo_pd(x0, x1);  // (x0[0], x1[0], x0[2], x1[2])
-  const __m256d hi = _mm256_unpackhi_pd(x0, x1);  // (x0[1], x1[1], x0[3], x1[3])
-  const __m128d x2lo = _mm256_castpd256_pd128(x2);
-  r0 = _mm256_insertf128_pd(lo, x2lo, 1);                           // (x0[0], x1[0], x2[0], x2[1])
-  r1 = _mm256_insertf128_pd(hi, _mm_unpackhi_pd(x2lo, x2lo), 1);   // (x0[1], x1[1], x2[1], x2[1])
-  r2 = _mm256_permute2f128_pd(lo, x2, 0x31);                        // (x0[2], x1[2], x2[2], x2[3])
-}
-
-/// Column j of R = Ra^T Rb from the rows RA_m of Ra and column b_j of Rb:
-/// R(., j) = (RA_0 Rb(0, j) + RA_1 Rb(1, j)) + RA_2 Rb(2, j) (the generic code's order).
-ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const double* bj) noexcept {
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r0, _mm256_broadcast_sd(bj)), _mm256_mul_pd(r1, _mm256_broadcast_sd(bj + 1))),
-                       _mm256_mul_pd(r2, _mm256_broadcast_sd(bj + 2)));
-}
-/// Edges a_i x b_j of one i, lanes j: w1 = R(i1, .), w2 = R(i2, .) (aw*: their absolute values, aw: of
-/// R(i, .)), t1 = t_i1, t2 = t_i2, ea1/ea2 = ea_i1/ea_i2 (broadcast), s1 = w1^2, s2 = w2^2,
-/// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2, accumulates the separation
-/// sign bits of tested lanes into sep, sets inv_len2 = 1 / |L|^2 and returns the keys (sat_edge_key).
-ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
-                                       __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
-                                       __m256d ebp, double* eo, double* ep, double* el, __m256d& sep,
-                                       __m256d& inv_len2) noexcept {
-  const __m256d proj = _mm256_sub_pd(_mm256_mul_pd(t2, w1), _mm256_mul_pd(t1, w2));
-  const __m256d ra = _mm256_add_pd(_mm256_mul_pd(ea1, aw2), _mm256_mul_pd(ea2, aw1));
-  const __m256d rb = _mm256_add_pd(_mm256_mul_pd(ebn, avx2_prev(aw)), _mm256_mul_pd(ebp, avx2_next(aw)));
-  const __m256d ov = _mm256_sub_pd(_mm256_add_pd(ra, rb), avx2_abs(proj));
-  const __m256d len2 = _mm256_add_pd(s1, s2);
-  const __m256d untested = _mm256_cmp_pd(len2, _mm256_set1_pd(kParallelEdgeEpsilon2), _CMP_LT_OQ);
-  sep = _mm256_or_pd(sep, _mm256_andnot_pd(untested, ov));
-  _mm256_storeu_pd(eo, ov);
-  _mm256_storeu_pd(ep, proj);
-  _mm256_storeu_pd(el, len2);
-  // sat_edge_key: (o * o) * (1 / len2) on tested lanes, +inf on the others; the
-  // reciprocal (and r = sqrt of it, the factor of sat_finish) needs only len2, so the divider starts
-  // before the overlaps are known.
-  inv_len2 = _mm256_div_pd(_mm256_set1_pd(1.0), len2);
-  const __m256d q = _mm256_mul_pd(_mm256_mul_pd(ov, ov), inv_len2);
-  // A NaN key needs no test here: avx2_coded's min turns it into the largest double, as sat_coded_key does
-  // with sat_edge_key's +inf for it.
-  return _mm256_blendv_pd(q, _mm256_set1_pd(std::numeric_limits<double>::infinity()), untested);
-}
-
-/// The SAT core (modes kOverlap and kContact). Reads four doubles from the columns of the rotations and
-/// from the centres and one double before the extents, all inside the Obb (center, rotation,
-/// half_extents are contiguous: static_assert in sat.hpp).
-/// kFull = false (depth + normal output): R and the winner's |L|^2, needed only for the contact point, are
-/// not stored.
-template <SatCoreMode kMode, bool kFull = true>
-ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b, SatCoreAvx2& c) noexcept {
-  static_assert(kMode != SatCoreMode::kAll, "kAll uses the SSE2/generic core");
-  const double* A = a.rotation.data();  // column-major: A[3 i + m] = Ra(m, i)
-  const double* B = b.rotation.data();
-  const double* ea = a.half_extents.data();
-  const double* eb = b.half_extents.data();
-
-  // Rows of the rotations: RA_m = (Ra(m, 0), Ra(m, 1), Ra(m, 2)).
-  __m256d RA0, RA1, RA2, RB0, RB1, RB2;
-  avx2_transpose3(_mm256_loadu_pd(A), _mm256_loadu_pd(A + 3), _mm256_loadu_pd(A + 6), RA0, RA1, RA2);
-  avx2_transpose3(_mm256_loadu_pd(B), _mm256_loadu_pd(B + 3), _mm256_loadu_pd(B + 6), RB0, RB1, RB2);
-  // Columns of R = Ra^T Rb: C_j = Ra(0, .) Rb(0, j) + Ra(1, .) Rb(1, j) + Ra(2, .) Rb(2, j).
-  const __m256d C0 = avx2_column(RA0, RA1, RA2, B), C1 = avx2_column(RA0, RA1, RA2, B + 3),
-                C2 = avx2_column(RA0, RA1, RA2, B + 6);
-  const __m256d d = _mm256_sub_pd(_mm256_loadu_pd(b.center.data()), _mm256_loadu_pd(a.center.data()));
-  const __m256d D0 = _mm256_permute4x64_pd(d, 0x00), D1 = _mm256_permute4x64_pd(d, 0x55),
-                D2 = _mm256_permute4x64_pd(d, 0xAA);
-  const __m256d T = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RA0, D0), _mm256_mul_pd(RA1, D1)), _mm256_mul_pd(RA2, D2));
-  const __m256d TB = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RB0, D0), _mm256_mul_pd(RB1, D1)), _mm256_mul_pd(RB2, D2));
-  // Rows of R: W_i = (R(i, 0), R(i, 1), R(i, 2)).
-  __m256d W0, W1, W2;
-  avx2_transpose3(C0, C1, C2, W0, W1, W2);
-  const __m256d aC0 = avx2_abs(C0), aC1 = avx2_abs(C1), aC2 = avx2_abs(C2);
-  const __m256d aW0 = avx2_abs(W0), aW1 = avx2_abs(W1), aW2 = avx2_abs(W2);
-
-  // Extents: (e0, e1, e2, e2) from the double before them (the last entry of the rotation).
-  const __m256d EA = _mm256_permute4x64_pd(_mm256_loadu_pd(ea - 1), _MM_SHUFFLE(3, 3, 2, 1));
-  const __m256d EB = _mm256_permute4x64_pd(_mm256_loadu_pd(eb - 1), _MM_SHUFFLE(3, 3, 2, 1));
-  const __m256d EA0 = _mm256_broadcast_sd(ea), EA1 = _mm256_broadcast_sd(ea + 1), EA2 = _mm256_broadcast_sd(ea + 2);
-  const __m256d EB0 = _mm256_broadcast_sd(eb), EB1 = _mm256_broadcast_sd(eb + 1), EB2 = _mm256_broadcast_sd(eb + 2);
-  // face a_i: ea_i + sum_j |R(i, j)| eb_j - |t_i|;  face b_j: eb_j + sum_i |R(i, j)| ea_i - |tb_j|.
-  const __m256d FA = _mm256_sub_pd(
-      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EA, _mm256_mul_pd(aC0, EB0)), _mm256_mul_pd(aC1, EB1)), _mm256_mul_pd(aC2, EB2)),
-      avx2_abs(T));
-  const __m256d FB = _mm256_sub_pd(
-      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EB, _mm256_mul_pd(aW0, EA0)), _mm256_mul_pd(aW1, EA1)), _mm256_mul_pd(aW2, EA2)),
-      avx2_abs(TB));
-
-  if (kFull) {
-    _mm256_storeu_pd(c.R, C0);  // overlapping stores, in order: lane 3 of each is overwritten by the next
-    _mm256_storeu_pd(c.R + 3, C1);
-    _mm256_storeu_pd(c.R + 6, C2);
-  }
-  _mm256_storeu_pd(c.pr, T);
-  _mm256_storeu_pd(c.pr + 4, TB);
-  _mm256_storeu_pd(c.ov, FA);
-  _mm256_storeu_pd(c.ov + 4, FB);
-
-  // NaN/Inf in any face overlap (x - x is NaN exactly for NaN and Inf); then separation by a sign bit
-  // (an overlap is never -0, see sat.hpp).
-  if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(FA, FA), _mm256_sub_pd(FB, FB), _CMP_UNORD_Q)) & 7) {
-    c.state = SatCoreAvx2::kNonFinite;
-    return;
-  }
-  if (_mm256_movemask_pd(_mm256_or_pd(FA, FB)) & 7) {
-    c.state = SatCoreAvx2::kFaceSeparated;
-    return;
-  }
-
-  // Edges a_i x b_j, lanes j: r1 = R(i1, j) = W_i1, r2 = R(i2, j) = W_i2;
-  //   proj = t_i2 r1 - t_i1 r2, E_a = ea_i1 |r2| + ea_i2 |r1|, E_b = eb_j1 |R(i, j2)| + eb_j2 |R(i, j1)|.
-  const __m256d T0 = _mm256_permute4x64_pd(T, 0x00), T1 = _mm256_permute4x64_pd(T, 0x55),
-                T2 = _mm256_permute4x64_pd(T, 0xAA);
-  const __m256d EBn = avx2_next(EB), EBp = avx2_prev(EB);  // eb_j1, eb_j2
-  const __m256d S0 = _mm256_mul_pd(W0, W0), S1 = _mm256_mul_pd(W1, W1), S2 = _mm256_mul_pd(W2, W2);
-  __m256d sep = _mm256_setzero_pd(), I0, I1, I2;
-  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 8, c.pr + 8, c.l2 + 8, sep, I0);
-  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 12, c.pr + 12, c.l2 + 12, sep, I1);
-  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 16, c.pr + 16, c.l2 + 16, sep, I2);
-  if (kMode == SatCoreMode::kContact) {
-    // Issue the divisions (1 / |L|^2) before the separation branch: the compiler would otherwise sink them
-    // below it, and the divider (then the square roots) would start late on the critical path.
-    __asm__("" : "+x"(I0), "+x"(I1), "+x"(I2));
-  }
-  if (_mm256_movemask_pd(sep) & 7) {
-    c.state = SatCoreAvx2::kEdgeSeparated;
-    return;
-  }
-  if (kMode != SatCoreMode::kContact) return;
-  // r = sqrt(1 / |L|^2) of every edge now, in parallel with the minimum search: after it only
-  // multiplications are left (sat_finish). Faces: 1.
-  _mm256_storeu_pd(c.rl, _mm256_set1_pd(1.0));
-  _mm256_storeu_pd(c.rl + 4, _mm256_set1_pd(1.0));
-  _mm256_storeu_pd(c.rl + 8, _mm256_sqrt_pd(I0));
-  _mm256_storeu_pd(c.rl + 12, _mm256_sqrt_pd(I1));
-  _mm256_storeu_pd(c.rl + 16, _mm256_sqrt_pd(I2));
-
-  // Coded keys (sat_coded_key) with code 4 r + lane for lane j of register r (FA, FB, edge rows 0-2),
-  // which increases with the axis; their minimum's low bits index ov, pr, l2, rl (lane 3 excluded by
-  // avx2_min3).
-  const __m256d cA = avx2_coded(_mm256_mul_pd(FA, FA), 0), cB = avx2_coded(_mm256_mul_pd(FB, FB), 1);
-  const __m256d c0 = avx2_coded(q0, 2), c1 = avx2_coded(q1, 3), c2 = avx2_coded(q2, 4);
-  const __m256d km = avx2_min3(_mm256_min_pd(_mm256_min_pd(_mm256_min_pd(cA, cB), _mm256_min_pd(c0, c1)), c2));
-  const int bit = static_cast<int>(_mm_cvtsi128_si32(_mm_castpd_si128(_mm256_castpd256_pd128(km))) &
-                                   ((1 << kKeyCodeBits) - 1));
-  // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
-  if (kFull) {
-    _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
-    _mm256_storeu_pd(c.l2 + 4, _mm256_set1_pd(1.0));
-    c.len2 = c.l2[bit];
-  }
-  const double o = c.ov[bit], p = c.pr[bit], r = c.rl[bit];
-  const int w = bit - (bit >> 2);
-
-  // sat_finish in vector registers: depth = o r, normal = L (sign(p) r).
-  const double sgn = sign_of(p);
-  const __m128d df = _mm_mul_pd(_mm_set_pd(sgn, o), _mm_set1_pd(r));  // (depth, f)
-  const int row = (bit >> 2) - 2, i = row & ~(row >> 31), j = bit & 3;  // edge a_i x b_j (i = 0 for faces)
-  const __m256d ai = _mm256_loadu_pd(A + 3 * i), bj = _mm256_loadu_pd(B + 3 * j);
-  const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
-  // The face axis: column j of Ra or Rb, chosen by blend (a pointer select compiles to a branch).
-  const __m256d col = _mm256_blendv_pd(bj, _mm256_loadu_pd(A + 3 * j), avx2_mask_negative(bit - 4));  // bit < 4
-  const __m256d L = _mm256_blendv_pd(cross, col, avx2_mask_negative(bit - 8));                       // a face
-  const __m256d n = _mm256_mul_pd(L, _mm256_permute4x64_pd(_mm256_castpd128_pd256(df), 0x55));
-  _mm256_storeu_pd(c.normal, n);
-  // result_finite from the registers: depth + ((n0 + n1) + n2), without the round trip through c.normal.
-  const __m128d n01 = _mm256_castpd256_pd128(n);
-  const __m128d sum = _mm_add_sd(df, _mm_add_sd(_mm_add_sd(n01, _mm_unpackhi_pd(n01, n01)), _mm256_extractf128_pd(n, 1)));
-  c.finite = _mm_comilt_sd(_mm_and_pd(sum, _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL))),
-                           _mm_set_sd(std::numeric_limits<double>::infinity()));
-  c.axis = w;
-  c.depth = _mm_cvtsd_f64(df);
-  c.s = sgn;
-}
-
 }  // namespace robossis::detail
+
+#define ROBOSSIS_SAT_SIMD_NS avx2
+#define ROBOSSIS_SAT_SIMD_TARGET target("avx2")
+#include "robossis/contact/detail/sat_core_simd.inl"
+#undef ROBOSSIS_SAT_SIMD_NS
+#undef ROBOSSIS_SAT_SIMD_TARGET
+
+#if ROBOSSIS_SAT_AVX512
+// optimize("fp-contract=off"): AVX-512F brings FMA, which GCC would otherwise contract a * b + c into (in
+// GNU modes), changing the last bits against the other paths.
+#define ROBOSSIS_SAT_SIMD_NS avx512
+#define ROBOSSIS_SAT_SIMD_TARGET target("avx2,avx512f,avx512vl,avx512dq"), optimize("fp-contract=off")
+#include "robossis/contact/detail/sat_core_simd.inl"
+#undef ROBOSSIS_SAT_SIMD_NS
+#undef ROBOSSIS_SAT_SIMD_TARGET
+#endif
