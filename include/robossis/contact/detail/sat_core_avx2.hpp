@@ -65,16 +65,20 @@ struct SatCoreAvx2 {
 
 #define ROBOSSIS_SAT_SIMD_NS avx2
 #define ROBOSSIS_SAT_SIMD_TARGET target("avx2")
+#define ROBOSSIS_SAT_SIMD_AVX512 0
 #include "robossis/contact/detail/sat_core_simd.inl"
 #undef ROBOSSIS_SAT_SIMD_NS
 #undef ROBOSSIS_SAT_SIMD_TARGET
+#undef ROBOSSIS_SAT_SIMD_AVX512
 
 #if ROBOSSIS_SAT_AVX512
 // optimize("fp-contract=off"): AVX-512F brings FMA, which GCC would otherwise contract a * b + c into (in
 // GNU modes), changing the last bits against the other paths.
 #define ROBOSSIS_SAT_SIMD_NS avx512
 #define ROBOSSIS_SAT_SIMD_TARGET target("avx2,avx512f,avx512vl,avx512dq"), optimize("fp-contract=off")
+#define ROBOSSIS_SAT_SIMD_AVX512 1
 #include "robossis/contact/detail/sat_core_simd.inl"
 #undef ROBOSSIS_SAT_SIMD_NS
 #undef ROBOSSIS_SAT_SIMD_TARGET
+#undef ROBOSSIS_SAT_SIMD_AVX512
 #endif

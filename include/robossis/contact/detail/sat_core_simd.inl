@@ -13,23 +13,42 @@ ROBOSSIS_AVX2_FN __m256d avx2_abs(__m256d x) noexcept {
 ROBOSSIS_AVX2_FN __m256d avx2_next(__m256d x) noexcept { return _mm256_permute4x64_pd(x, _MM_SHUFFLE(3, 0, 2, 1)); }
 /// Lane i <- lane (i + 2) % 3 (lane 3 kept).
 ROBOSSIS_AVX2_FN __m256d avx2_prev(__m256d x) noexcept { return _mm256_permute4x64_pd(x, _MM_SHUFFLE(3, 1, 0, 2)); }
-/// Minimum of lanes 0-2, in every lane.
-ROBOSSIS_AVX2_FN __m256d avx2_min3(__m256d x) noexcept {
-  x = _mm256_blend_pd(x, _mm256_set1_pd(std::numeric_limits<double>::infinity()), 0x8);
-  x = _mm256_min_pd(x, _mm256_permute2f128_pd(x, x, 0x01));
-  return _mm256_min_pd(x, _mm256_permute_pd(x, 0x5));
+/// Minimum of lanes 0-2 of coded keys (all of them >= +0, so they order as their bit patterns).
+#if ROBOSSIS_SAT_SIMD_AVX512
+// As unsigned 64-bit integers (vpminuq: one cycle, where vminpd takes two).
+ROBOSSIS_AVX2_FN __m256d avx2_min(__m256d x, __m256d y) noexcept {
+  return _mm256_castsi256_pd(_mm256_min_epu64(_mm256_castpd_si256(x), _mm256_castpd_si256(y)));
 }
+ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {
+  const __m256i v = _mm256_blend_epi32(_mm256_castpd_si256(x), _mm256_set1_epi64x(-1), 0xC0);  // lane 3 out
+  const __m128i h = _mm_min_epu64(_mm256_castsi256_si128(v), _mm256_extracti128_si256(v, 1));
+  return _mm_cvtsd_f64(_mm_castsi128_pd(_mm_min_epu64(h, _mm_unpackhi_epi64(h, h))));
+}
+#else
+ROBOSSIS_AVX2_FN __m256d avx2_min(__m256d x, __m256d y) noexcept { return _mm256_min_pd(x, y); }
+ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {
+  x = _mm256_blend_pd(x, _mm256_set1_pd(std::numeric_limits<double>::infinity()), 0x8);
+  const __m128d h = _mm_min_pd(_mm256_castpd256_pd128(x), _mm256_extractf128_pd(x, 1));
+  return _mm_cvtsd_f64(_mm_min_sd(h, _mm_unpackhi_pd(h, h)));
+}
+#endif
 /// A blendv mask (the sign bit of every lane) set when x < 0: two instructions, no compare.
 ROBOSSIS_AVX2_FN __m256d avx2_mask_negative(int x) noexcept {
   return _mm256_castsi256_pd(_mm256_set1_epi64x(static_cast<long long>(x)));
 }
-/// sat_coded_key of the four lanes of register r, code 4 r + lane. min(k, max) turns +inf and NaN into max
-/// (vminpd returns its second operand when one is NaN).
+/// sat_coded_key of the four lanes of register r, code 4 r + lane. The clamp to the largest double turns
+/// +inf and NaN into it (vminpd returns its second operand when one is NaN; as unsigned integers every NaN
+/// and +inf are above it, and keys are never negative).
 ROBOSSIS_AVX2_FN __m256d avx2_coded(__m256d k, long long r) noexcept {
+  const __m256i code = _mm256_set_epi64x(4 * r + 3, 4 * r + 2, 4 * r + 1, 4 * r);
+  const __m256i clear = _mm256_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u));
+#if ROBOSSIS_SAT_SIMD_AVX512
+  const __m256i big = _mm256_castpd_si256(_mm256_set1_pd(std::numeric_limits<double>::max()));
+  return _mm256_castsi256_pd(_mm256_ternarylogic_epi64(_mm256_min_epu64(_mm256_castpd_si256(k), big), clear, code, 0xEA));
+#else
   const __m256d big = _mm256_set1_pd(std::numeric_limits<double>::max());
-  const __m256d clear = _mm256_castsi256_pd(_mm256_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u)));
-  return _mm256_or_pd(_mm256_and_pd(_mm256_min_pd(k, big), clear),
-                      _mm256_castsi256_pd(_mm256_set_epi64x(4 * r + 3, 4 * r + 2, 4 * r + 1, 4 * r)));
+  return _mm256_or_pd(_mm256_and_pd(_mm256_min_pd(k, big), _mm256_castsi256_pd(clear)), _mm256_castsi256_pd(code));
+#endif
 }
 /// Rows of the 3x3 matrix with columns x0, x1, x2 (lanes 0-2).
 ROBOSSIS_AVX2_FN void avx2_transpose3(__m256d x0, __m256d x1, __m256d x2, __m256d& r0, __m256d& r1,
@@ -174,9 +193,7 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   // avx2_min3).
   const __m256d cA = avx2_coded(_mm256_mul_pd(FA, FA), 0), cB = avx2_coded(_mm256_mul_pd(FB, FB), 1);
   const __m256d c0 = avx2_coded(q0, 2), c1 = avx2_coded(q1, 3), c2 = avx2_coded(q2, 4);
-  const __m256d km = avx2_min3(_mm256_min_pd(_mm256_min_pd(_mm256_min_pd(cA, cB), _mm256_min_pd(c0, c1)), c2));
-  const int bit = static_cast<int>(_mm_cvtsi128_si32(_mm_castpd_si128(_mm256_castpd256_pd128(km))) &
-                                   ((1 << kKeyCodeBits) - 1));
+  const int bit = sat_key_code(avx2_min3(avx2_min(avx2_min(avx2_min(cA, cB), avx2_min(c0, c1)), c2)));
   // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
   if (kFull) {
     _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
