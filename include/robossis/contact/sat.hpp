@@ -729,6 +729,7 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
           return out;
         }
       }
+      if (c.state == Core::kFaceSeparated) return out;  // (not reached: a face overlap was negative)
       for (int k = 0; k < 9; ++k) {
         const int slot = Core::edge_index(k);
         if (c.edge_o()[slot] < S(0) && c.edge_l()[slot] >= S(kParallelEdgeEpsilon2)) {

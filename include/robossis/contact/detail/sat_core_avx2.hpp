@@ -34,28 +34,29 @@
 
 namespace robossis::detail {
 
-/// SAT core state of the SIMD paths (AVX2 and AVX-512 builds). Same quantities as SatCore<double>, laid out by register: groups of
-/// four lanes for the faces of a, the faces of b and the edge rows i = 0, 1, 2 (lane j; lane 3 is
-/// scratch), so that the code 4 r + lane that the minimum search reads from the winning key's low bits
-/// indexes ov, pr, l2 and rl directly.
+/// SAT core state of the SIMD paths (AVX2 and AVX-512 builds). Same quantities as SatCore<double>, stored
+/// by axis number (0-2 faces of a, 3-5 faces of b, 6 + 3 i + j edge a_i x b_j): the registers (faces of a,
+/// faces of b, edge rows i = 0, 1, 2 with lanes j; lane 3 is scratch) are stored in that order with
+/// overlapping stores, each overwriting the scratch lane of the one before. The minimum search codes the
+/// keys by axis number too, so the winning key's low bits are the axis and index ov, pr, rl directly.
 struct SatCoreAvx2 {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
-  double R[12];  ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-9)
-  double ov[20];  ///< overlaps: faces of a (0-2), of b (4-6), edge k = 3 i + j at edge_index(k)
-  double pr[20];  ///< projections on the (unnormalised) axes: t (0-2), tb (4-6), edges
-  double l2[20];  ///< |L|^2: 1 for the faces, then the edges
-  double rl[20];  ///< 1 / |L| = sqrt(1 / |L|^2) (kContact, colliding only)
+  double R[12];  ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-11); kFull only
+  double ov[16];  ///< overlaps by axis (0-14; 15 is scratch)
+  double pr[16];  ///< projections on the (unnormalised) axes by axis: t (0-2), tb (3-5), edges
+  double l2[16];  ///< |L|^2 by axis: 1 for the faces, then the edges; kFull only
+  double rl[16];  ///< 1 / |L| = sqrt(1 / |L|^2) by axis (kContact, colliding only)
   int axis = -1;
-  double depth, s, len2;  ///< len2: only with kFull (the contact point needs it)
+  double depth, s, len2;  ///< s, len2: only with kFull (the contact point needs them)
   double normal[4];  ///< 0-2; 3 is scratch (vector store)
   int state = kColliding;
 
-  [[nodiscard]] static constexpr int edge_index(int k) noexcept { return 8 + 4 * (k / 3) + k % 3; }
+  [[nodiscard]] static constexpr int edge_index(int k) noexcept { return 6 + k; }
   [[nodiscard]] const double* edge_o() const noexcept { return ov; }
-  [[nodiscard]] const double* edge_l() const noexcept { return l2; }
-  [[nodiscard]] double face_overlap(int k) const noexcept { return ov[k + (k >= 3)]; }
+  [[nodiscard]] const double* edge_l() const noexcept { return l2; }  ///< kFull only
+  [[nodiscard]] double face_overlap(int k) const noexcept { return ov[k]; }
   [[nodiscard]] const double* t_a() const noexcept { return pr; }
-  [[nodiscard]] const double* t_b() const noexcept { return pr + 4; }
+  [[nodiscard]] const double* t_b() const noexcept { return pr + 3; }
   /// SatCore::result_finite, evaluated in registers by the core (same operations).
   [[nodiscard]] bool result_finite() const noexcept { return finite; }
   bool finite = false;

@@ -36,11 +36,11 @@ ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {
 ROBOSSIS_AVX2_FN __m256d avx2_mask_negative(int x) noexcept {
   return _mm256_castsi256_pd(_mm256_set1_epi64x(static_cast<long long>(x)));
 }
-/// sat_coded_key of the four lanes of register r, code 4 r + lane. The clamp to the largest double turns
+/// sat_coded_key of the four lanes of register r: code 3 r + lane, the axis number (lane 3 never wins). The clamp to the largest double turns
 /// +inf and NaN into it (vminpd returns its second operand when one is NaN; as unsigned integers every NaN
 /// and +inf are above it, and keys are never negative).
 ROBOSSIS_AVX2_FN __m256d avx2_coded(__m256d k, long long r) noexcept {
-  const __m256i code = _mm256_set_epi64x(4 * r + 3, 4 * r + 2, 4 * r + 1, 4 * r);
+  const __m256i code = _mm256_set_epi64x(3 * r + 3, 3 * r + 2, 3 * r + 1, 3 * r);
   const __m256i clear = _mm256_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u));
 #if ROBOSSIS_SAT_SIMD_AVX512
   const __m256i big = _mm256_castpd_si256(_mm256_set1_pd(std::numeric_limits<double>::max()));
@@ -69,7 +69,7 @@ ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const d
 }
 /// Edges a_i x b_j of one i, lanes j: w1 = R(i1, .), w2 = R(i2, .) (aw*: their absolute values, aw: of
 /// R(i, .)), t1 = t_i1, t2 = t_i2, ea1/ea2 = ea_i1/ea_i2 (broadcast), s1 = w1^2, s2 = w2^2,
-/// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2, accumulates the separation
+/// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2 (unless el is null), accumulates the separation
 /// sign bits of tested lanes into sep, sets inv_len2 = 1 / |L|^2 and returns the keys (sat_edge_key).
 ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
                                        __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
@@ -84,7 +84,7 @@ ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m25
   sep = _mm256_or_pd(sep, _mm256_andnot_pd(untested, ov));
   _mm256_storeu_pd(eo, ov);
   _mm256_storeu_pd(ep, proj);
-  _mm256_storeu_pd(el, len2);
+  if (el != nullptr) _mm256_storeu_pd(el, len2);
   // sat_edge_key: (o * o) * (1 / len2) on tested lanes, +inf on the others; the
   // reciprocal (and r = sqrt of it, the factor of sat_finish) needs only len2, so the divider starts
   // before the overlaps are known.
@@ -144,10 +144,14 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
     _mm256_storeu_pd(c.R + 3, C1);
     _mm256_storeu_pd(c.R + 6, C2);
   }
-  _mm256_storeu_pd(c.pr, T);
-  _mm256_storeu_pd(c.pr + 4, TB);
+  _mm256_storeu_pd(c.pr, T);  // by axis, in order (see SatCoreAvx2)
+  _mm256_storeu_pd(c.pr + 3, TB);
   _mm256_storeu_pd(c.ov, FA);
-  _mm256_storeu_pd(c.ov + 4, FB);
+  _mm256_storeu_pd(c.ov + 3, FB);
+  if (kFull) {  // faces: |L|^2 = 1 (before the edges, whose stores overwrite lane 3)
+    _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
+    _mm256_storeu_pd(c.l2 + 3, _mm256_set1_pd(1.0));
+  }
 
   // NaN/Inf in any face overlap (x - x is NaN exactly for NaN and Inf); then separation by a sign bit
   // (an overlap is never -0, see sat.hpp).
@@ -167,9 +171,9 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const __m256d EBn = avx2_next(EB), EBp = avx2_prev(EB);  // eb_j1, eb_j2
   const __m256d S0 = _mm256_mul_pd(W0, W0), S1 = _mm256_mul_pd(W1, W1), S2 = _mm256_mul_pd(W2, W2);
   __m256d sep = _mm256_setzero_pd(), I0, I1, I2;
-  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 8, c.pr + 8, c.l2 + 8, sep, I0);
-  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 12, c.pr + 12, c.l2 + 12, sep, I1);
-  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 16, c.pr + 16, c.l2 + 16, sep, I2);
+  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 6, c.pr + 6, kFull ? c.l2 + 6 : nullptr, sep, I0);
+  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 9, c.pr + 9, kFull ? c.l2 + 9 : nullptr, sep, I1);
+  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 12, c.pr + 12, kFull ? c.l2 + 12 : nullptr, sep, I2);
   if (kMode == SatCoreMode::kContact) {
     // Issue the divisions (1 / |L|^2) before the separation branch: the compiler would otherwise sink them
     // below it, and the divider (then the square roots) would start late on the critical path.
@@ -183,45 +187,39 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   // r = sqrt(1 / |L|^2) of every edge now, in parallel with the minimum search: after it only
   // multiplications are left (sat_finish). Faces: 1.
   _mm256_storeu_pd(c.rl, _mm256_set1_pd(1.0));
-  _mm256_storeu_pd(c.rl + 4, _mm256_set1_pd(1.0));
-  _mm256_storeu_pd(c.rl + 8, _mm256_sqrt_pd(I0));
-  _mm256_storeu_pd(c.rl + 12, _mm256_sqrt_pd(I1));
-  _mm256_storeu_pd(c.rl + 16, _mm256_sqrt_pd(I2));
+  _mm256_storeu_pd(c.rl + 3, _mm256_set1_pd(1.0));
+  _mm256_storeu_pd(c.rl + 6, _mm256_sqrt_pd(I0));
+  _mm256_storeu_pd(c.rl + 9, _mm256_sqrt_pd(I1));
+  _mm256_storeu_pd(c.rl + 12, _mm256_sqrt_pd(I2));
 
-  // Coded keys (sat_coded_key) with code 4 r + lane for lane j of register r (FA, FB, edge rows 0-2),
-  // which increases with the axis; their minimum's low bits index ov, pr, l2, rl (lane 3 excluded by
-  // avx2_min3).
+  // Coded keys (sat_coded_key) with code = axis number (avx2_coded); their minimum's low bits are the
+  // winning axis w and index ov, pr, rl.
   const __m256d cA = avx2_coded(_mm256_mul_pd(FA, FA), 0), cB = avx2_coded(_mm256_mul_pd(FB, FB), 1);
   const __m256d c0 = avx2_coded(q0, 2), c1 = avx2_coded(q1, 3), c2 = avx2_coded(q2, 4);
-  const int bit = sat_key_code(avx2_min3(avx2_min(avx2_min(avx2_min(cA, cB), avx2_min(c0, c1)), c2)));
+  const int w = sat_key_code(avx2_min3(avx2_min(avx2_min(avx2_min(cA, cB), avx2_min(c0, c1)), c2)));
   // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
-  if (kFull) {
-    _mm256_storeu_pd(c.l2, _mm256_set1_pd(1.0));
-    _mm256_storeu_pd(c.l2 + 4, _mm256_set1_pd(1.0));
-    c.len2 = c.l2[bit];
-  }
-  const double o = c.ov[bit], p = c.pr[bit], r = c.rl[bit];
-  const int w = bit - (bit >> 2);
-
-  // sat_finish in vector registers: depth = o r, normal = L (sign(p) r).
-  const double sgn = sign_of(p);
-  const __m128d df = _mm_mul_pd(_mm_set_pd(sgn, o), _mm_set1_pd(r));  // (depth, f)
-  const int row = (bit >> 2) - 2, i = row & ~(row >> 31), j = bit & 3;  // edge a_i x b_j (i = 0 for faces)
-  const __m256d ai = _mm256_loadu_pd(A + 3 * i), bj = _mm256_loadu_pd(B + 3 * j);
+  if (kFull) c.len2 = c.l2[w];
+  // sat_finish in vector registers: depth = o r, normal = L f with f = sign(p) r = copysign(r, p + 0) (r > 0).
+  const __m128d o = _mm_load_sd(c.ov + w), r = _mm_load_sd(c.rl + w);
+  const __m128d f = _mm_or_pd(_mm_and_pd(_mm_add_sd(_mm_load_sd(c.pr + w), _mm_setzero_pd()), _mm_set_sd(-0.0)), r);
+  const __m128d depth = _mm_mul_sd(o, r);
+  // Columns loaded for axis w, 3 times the column index in 4-bit fields of a constant: ai = column 3 w of
+  // Ra for a face of a, column i of Ra for edge a_i x b_j; bj = column w - 3 of Rb for a face of b,
+  // column j of Rb for an edge. L = ai (w < 3), bj (w < 6) or ai x bj.
+  constexpr unsigned long long kI3 = 0x666333000000630ull, kJ3 = 0x630630630630000ull;
+  const __m256d ai = _mm256_loadu_pd(A + ((kI3 >> (4 * w)) & 0xf)), bj = _mm256_loadu_pd(B + ((kJ3 >> (4 * w)) & 0xf));
   const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
-  // The face axis: column j of Ra or Rb, chosen by blend (a pointer select compiles to a branch).
-  const __m256d col = _mm256_blendv_pd(bj, _mm256_loadu_pd(A + 3 * j), avx2_mask_negative(bit - 4));  // bit < 4
-  const __m256d L = _mm256_blendv_pd(cross, col, avx2_mask_negative(bit - 8));                       // a face
-  const __m256d n = _mm256_mul_pd(L, _mm256_permute4x64_pd(_mm256_castpd128_pd256(df), 0x55));
+  const __m256d L = _mm256_blendv_pd(_mm256_blendv_pd(cross, bj, avx2_mask_negative(w - 6)), ai, avx2_mask_negative(w - 3));
+  const __m256d n = _mm256_mul_pd(L, _mm256_broadcastsd_pd(f));
   _mm256_storeu_pd(c.normal, n);
   // result_finite from the registers: depth + ((n0 + n1) + n2), without the round trip through c.normal.
   const __m128d n01 = _mm256_castpd256_pd128(n);
-  const __m128d sum = _mm_add_sd(df, _mm_add_sd(_mm_add_sd(n01, _mm_unpackhi_pd(n01, n01)), _mm256_extractf128_pd(n, 1)));
+  const __m128d sum = _mm_add_sd(depth, _mm_add_sd(_mm_add_sd(n01, _mm_unpackhi_pd(n01, n01)), _mm256_extractf128_pd(n, 1)));
   c.finite = _mm_comilt_sd(_mm_and_pd(sum, _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL))),
                            _mm_set_sd(std::numeric_limits<double>::infinity()));
   c.axis = w;
-  c.depth = _mm_cvtsd_f64(df);
-  c.s = sgn;
+  c.depth = _mm_cvtsd_f64(depth);
+  if (kFull) c.s = _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(f, _mm_set_sd(-0.0)), _mm_set_sd(1.0)));  // sign_of(p)
 }
 
 // Out of line: a function with a target attribute cannot be inlined into code built for the baseline.
@@ -230,6 +228,9 @@ template <SatOutput kOutput>
 [[nodiscard]] __attribute__((ROBOSSIS_SAT_SIMD_TARGET)) Contact sat_contact(const Obb& a, const Obb& b) noexcept {
   SatCoreAvx2 c;
   sat_core_avx2<SatCoreMode::kContact, kOutput == SatOutput::kWithPoint>(a, b, c);
+  // Depth + normal keeps no edge |L|^2 for the report of an edge separation: the SSE2 core gives it (same
+  // bits).
+  if (kOutput == SatOutput::kDepthNormal && c.state == SatCoreAvx2::kEdgeSeparated) return sat_contact_sse2(a, b, kOutput);
   return sat_contact_from_core(a, b, c, kOutput);
 }
 [[nodiscard]] inline Contact sat_contact(const Obb& a, const Obb& b, SatOutput output) noexcept {
