@@ -180,8 +180,8 @@ struct SatCore {
   // kContact, colliding: the winner (sat_finish), the sign s that oriented its axis from a toward b and
   // |L|^2 (1 for faces).
   int axis = -1;
-  S depth, s, len2;
-  S normal[3];  ///< unit, in the boxes' frame
+  S s, len2;
+  S depth_, normal_[3];  ///< depth; unit normal, in the boxes' frame
   int state = kColliding;
 
   /// Where edge k = 3 i + j (axis 6 + k) is stored in eo, ep, el.
@@ -192,10 +192,12 @@ struct SatCore {
   /// kContact, colliding: depth + ((n_0 + n_1) + n_2) is finite (false only for junk input, whose
   /// results overflow; one test so that no NaN or Inf reaches a force).
   [[nodiscard]] bool result_finite() const noexcept {
-    return std::isfinite(depth + ((normal[0] + normal[1]) + normal[2]));
+    return std::isfinite(depth_ + ((normal_[0] + normal_[1]) + normal_[2]));
   }
   [[nodiscard]] const S* t_a() const noexcept { return t; }      ///< t (3 values)
   [[nodiscard]] const S* t_b() const noexcept { return t + 3; }  ///< tb (3 values)
+  [[nodiscard]] S depth() const noexcept { return depth_; }
+  [[nodiscard]] const S* normal() const noexcept { return normal_; }
 };
 
 /// How far sat_core goes.
@@ -279,9 +281,9 @@ ROBOSSIS_SAT_INLINE void sat_finish(const S* A, const S* B, int w, S o, S p, S l
   const S* ai = A + 3 * i;
   const S* bj = B + 3 * j;
   const S cross[3] = {ai[1] * bj[2] - ai[2] * bj[1], ai[2] * bj[0] - ai[0] * bj[2], ai[0] * bj[1] - ai[1] * bj[0]};
-  for (int m = 0; m < 3; ++m) c.normal[m] = (w < 6 ? col[m] : cross[m]) * f;
+  for (int m = 0; m < 3; ++m) c.normal_[m] = (w < 6 ? col[m] : cross[m]) * f;
   c.axis = w;
-  c.depth = o * r;
+  c.depth_ = o * r;
   c.s = sgn;
   c.len2 = len2;
 }
@@ -745,8 +747,8 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
   const S s = c.s, best_len2 = c.len2;
   out.colliding = true;
   out.axis = axis;
-  out.depth = c.depth;
-  out.normal = Vector3<S>(c.normal[0], c.normal[1], c.normal[2]);
+  out.depth = c.depth();
+  out.normal = Vector3<S>(c.normal()[0], c.normal()[1], c.normal()[2]);
   // Finite rotations always give finite results; junk matrices (the precondition broken) can overflow.
   // One check keeps a NaN from ever reaching a force.
   const auto degenerate = [&out] {

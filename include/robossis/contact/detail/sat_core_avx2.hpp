@@ -47,8 +47,8 @@ struct SatCoreAvx2 {
   double l2[16];  ///< |L|^2 by axis: 1 for the faces, then the edges; kFull only
   double rl[16];  ///< 1 / |L| = sqrt(1 / |L|^2) by axis (kContact, colliding only)
   int axis = -1;
-  double depth, s, len2;  ///< s, len2: only with kFull (the contact point needs them)
-  double normal[4];  ///< 0-2; 3 is scratch (vector store)
+  double s, len2;  ///< only with kFull (the contact point needs them)
+  double dn[4];  ///< depth, then the normal (one vector store)
   int state = kColliding;
 
   [[nodiscard]] static constexpr int edge_index(int k) noexcept { return 6 + k; }
@@ -57,6 +57,8 @@ struct SatCoreAvx2 {
   [[nodiscard]] double face_overlap(int k) const noexcept { return ov[k]; }
   [[nodiscard]] const double* t_a() const noexcept { return pr; }
   [[nodiscard]] const double* t_b() const noexcept { return pr + 3; }
+  [[nodiscard]] double depth() const noexcept { return dn[0]; }
+  [[nodiscard]] const double* normal() const noexcept { return dn + 1; }
   /// SatCore::result_finite, evaluated in registers by the core (same operations).
   [[nodiscard]] bool result_finite() const noexcept { return finite; }
   bool finite = false;

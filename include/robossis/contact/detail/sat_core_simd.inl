@@ -155,6 +155,15 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
 
   // NaN/Inf in any face overlap (x - x is NaN exactly for NaN and Inf); then separation by a sign bit
   // (an overlap is never -0, see sat.hpp).
+#if ROBOSSIS_SAT_SIMD_AVX512
+  // One test for both: NaN, +-Inf or a sign bit in lanes 0-2 (vfpclasspd); which one, only then.
+  if (_mm256_mask_fpclass_pd_mask(0x7, FA, 0xDD) | _mm256_mask_fpclass_pd_mask(0x7, FB, 0xDD)) {
+    c.state = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(FA, FA), _mm256_sub_pd(FB, FB), _CMP_UNORD_Q)) & 7
+                  ? SatCoreAvx2::kNonFinite
+                  : SatCoreAvx2::kFaceSeparated;
+    return;
+  }
+#else
   if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(FA, FA), _mm256_sub_pd(FB, FB), _CMP_UNORD_Q)) & 7) {
     c.state = SatCoreAvx2::kNonFinite;
     return;
@@ -163,6 +172,7 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
     c.state = SatCoreAvx2::kFaceSeparated;
     return;
   }
+#endif
 
   // Edges a_i x b_j, lanes j: r1 = R(i1, j) = W_i1, r2 = R(i2, j) = W_i2;
   //   proj = t_i2 r1 - t_i1 r2, E_a = ea_i1 |r2| + ea_i2 |r1|, E_b = eb_j1 |R(i, j2)| + eb_j2 |R(i, j1)|.
@@ -211,14 +221,14 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
   const __m256d L = _mm256_blendv_pd(_mm256_blendv_pd(cross, bj, avx2_mask_negative(w - 6)), ai, avx2_mask_negative(w - 3));
   const __m256d n = _mm256_mul_pd(L, _mm256_broadcastsd_pd(f));
-  _mm256_storeu_pd(c.normal, n);
+  // (depth, n0, n1, n2) in one store, the layout of ContactT's depth and normal.
+  _mm256_storeu_pd(c.dn, _mm256_blend_pd(_mm256_permute4x64_pd(n, _MM_SHUFFLE(2, 1, 0, 3)), _mm256_castpd128_pd256(depth), 0x1));
   // result_finite from the registers: depth + ((n0 + n1) + n2), without the round trip through c.normal.
   const __m128d n01 = _mm256_castpd256_pd128(n);
   const __m128d sum = _mm_add_sd(depth, _mm_add_sd(_mm_add_sd(n01, _mm_unpackhi_pd(n01, n01)), _mm256_extractf128_pd(n, 1)));
   c.finite = _mm_comilt_sd(_mm_and_pd(sum, _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL))),
                            _mm_set_sd(std::numeric_limits<double>::infinity()));
   c.axis = w;
-  c.depth = _mm_cvtsd_f64(depth);
   if (kFull) c.s = _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(f, _mm_set_sd(-0.0)), _mm_set_sd(1.0)));  // sign_of(p)
 }
 
