@@ -862,23 +862,43 @@ namespace detail {
 [[nodiscard]] constexpr bool sat_avx512_available() noexcept { return false; }
 #endif
 
-/// The widest SIMD build this CPU runs (AVX-512 before AVX2), or none; asked once.
+/// The widest SIMD build this CPU runs (AVX-512 before AVX2), or none. Decided once, during static
+/// initialisation, so that a call reads it with one load (no guard). Before that (a call from another
+/// static initialiser) it reads kNone: the SSE2 path, which gives the same bits.
 enum class SatSimd : std::uint8_t { kNone, kAvx2, kAvx512 };
-[[nodiscard]] inline SatSimd sat_simd() noexcept {
-  static const SatSimd simd = sat_avx512_available() ? SatSimd::kAvx512
-                              : sat_avx2_available() ? SatSimd::kAvx2
-                                                     : SatSimd::kNone;
-  return simd;
+inline const SatSimd kSatSimd = sat_avx512_available() ? SatSimd::kAvx512
+                                : sat_avx2_available() ? SatSimd::kAvx2
+                                                       : SatSimd::kNone;
+[[nodiscard]] inline SatSimd sat_simd() noexcept { return kSatSimd; }
+
+#if ROBOSSIS_SAT_AVX2
+// The SSE2 path out of line where a SIMD build can be chosen, so that the dispatching entry points stay a
+// load, a compare and a call (the SSE2 code inlined there would give them a large stack frame).
+[[nodiscard]] __attribute__((noinline)) inline Contact sat_contact_sse2_out(const Obb& a, const Obb& b,
+                                                                           SatOutput output) noexcept {
+  return sat_contact_sse2(a, b, output);
 }
-/// sat_contact / sat_overlap on a SIMD build (which must be available).
+[[nodiscard]] __attribute__((noinline)) inline bool sat_overlap_sse2_out(const Obb& a, const Obb& b) noexcept {
+  return sat_overlap_sse2(a, b);
+}
+#endif
+
+/// sat_contact / sat_overlap on a SIMD build, or on the SSE2 path for kNone.
 [[nodiscard]] inline Contact sat_contact_simd(SatSimd simd, const Obb& a, const Obb& b, SatOutput output) noexcept {
+  const bool dn = output == SatOutput::kDepthNormal;
 #if ROBOSSIS_SAT_AVX512
-  if (simd == SatSimd::kAvx512) return avx512::sat_contact(a, b, output);
+  if (simd == SatSimd::kAvx512) {
+    return dn ? avx512::sat_contact<SatOutput::kDepthNormal>(a, b) : avx512::sat_contact<SatOutput::kWithPoint>(a, b);
+  }
 #endif
 #if ROBOSSIS_SAT_AVX2
-  return avx2::sat_contact(a, b, output);
+  if (simd == SatSimd::kAvx2) {
+    return dn ? avx2::sat_contact<SatOutput::kDepthNormal>(a, b) : avx2::sat_contact<SatOutput::kWithPoint>(a, b);
+  }
+  return sat_contact_sse2_out(a, b, output);
 #else
   (void)simd;
+  (void)dn;
   return sat_contact_sse2(a, b, output);
 #endif
 }
@@ -887,7 +907,8 @@ enum class SatSimd : std::uint8_t { kNone, kAvx2, kAvx512 };
   if (simd == SatSimd::kAvx512) return avx512::sat_overlap(a, b);
 #endif
 #if ROBOSSIS_SAT_AVX2
-  return avx2::sat_overlap(a, b);
+  if (simd == SatSimd::kAvx2) return avx2::sat_overlap(a, b);
+  return sat_overlap_sse2_out(a, b);
 #else
   (void)simd;
   return sat_overlap_sse2(a, b);
@@ -937,10 +958,10 @@ template <class S>
 template <class S>
 [[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
   if constexpr (std::is_same_v<S, double>) {
-    const detail::SatSimd simd = detail::sat_simd();
-    if (simd != detail::SatSimd::kNone) return detail::sat_overlap_simd(simd, a, b);
+    return detail::sat_overlap_simd(detail::sat_simd(), a, b);
+  } else {
+    return detail::sat_overlap_sse2(a, b);
   }
-  return detail::sat_overlap_sse2(a, b);
 }
 
 /// Full SAT contact between boxes a and b (both expressed in the same frame): colliding flag, depth,
@@ -952,10 +973,10 @@ template <class S>
 [[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
                                       SatOutput output = SatOutput::kWithPoint) noexcept {
   if constexpr (std::is_same_v<S, double>) {
-    const detail::SatSimd simd = detail::sat_simd();
-    if (simd != detail::SatSimd::kNone) return detail::sat_contact_simd(simd, a, b, output);
+    return detail::sat_contact_simd(detail::sat_simd(), a, b, output);
+  } else {
+    return detail::sat_contact_sse2(a, b, output);
   }
-  return detail::sat_contact_sse2(a, b, output);
 }
 
 /// Overlaps of all 15 axes (unit axes; +infinity for a skipped near-parallel edge pair), in the axis

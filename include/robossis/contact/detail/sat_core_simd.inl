@@ -243,10 +243,6 @@ template <SatOutput kOutput>
   if (kOutput == SatOutput::kDepthNormal && c.state == SatCoreAvx2::kEdgeSeparated) return sat_contact_sse2(a, b, kOutput);
   return sat_contact_from_core(a, b, c, kOutput);
 }
-[[nodiscard]] inline Contact sat_contact(const Obb& a, const Obb& b, SatOutput output) noexcept {
-  return output == SatOutput::kDepthNormal ? sat_contact<SatOutput::kDepthNormal>(a, b)
-                                           : sat_contact<SatOutput::kWithPoint>(a, b);
-}
 [[nodiscard]] inline __attribute__((ROBOSSIS_SAT_SIMD_TARGET)) bool sat_overlap(const Obb& a, const Obb& b) noexcept {
   SatCoreAvx2 c;
   sat_core_avx2<SatCoreMode::kOverlap>(a, b, c);
