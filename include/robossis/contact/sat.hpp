@@ -819,6 +819,19 @@ ROBOSSIS_SAT_INLINE bool sat_overlap_sse2(const ObbT<S>& a, const ObbT<S>& b) no
   return c.state == SatCore<S>::kColliding;
 }
 
+#if ROBOSSIS_SAT_AVX2
+// The SSE2 path out of line where a SIMD build can be chosen, so that the dispatching entry points stay a
+// load, a compare and a call, and the SIMD cores call it for rare reports (the SSE2 code inlined there would
+// give them a large stack frame).
+[[nodiscard]] __attribute__((noinline)) inline Contact sat_contact_sse2_out(const Obb& a, const Obb& b,
+                                                                           SatOutput output) noexcept {
+  return sat_contact_sse2(a, b, output);
+}
+[[nodiscard]] __attribute__((noinline)) inline bool sat_overlap_sse2_out(const Obb& a, const Obb& b) noexcept {
+  return sat_overlap_sse2(a, b);
+}
+#endif
+
 }  // namespace detail
 }  // namespace robossis
 
@@ -871,17 +884,6 @@ inline const SatSimd kSatSimd = sat_avx512_available() ? SatSimd::kAvx512
                                                        : SatSimd::kNone;
 [[nodiscard]] inline SatSimd sat_simd() noexcept { return kSatSimd; }
 
-#if ROBOSSIS_SAT_AVX2
-// The SSE2 path out of line where a SIMD build can be chosen, so that the dispatching entry points stay a
-// load, a compare and a call (the SSE2 code inlined there would give them a large stack frame).
-[[nodiscard]] __attribute__((noinline)) inline Contact sat_contact_sse2_out(const Obb& a, const Obb& b,
-                                                                           SatOutput output) noexcept {
-  return sat_contact_sse2(a, b, output);
-}
-[[nodiscard]] __attribute__((noinline)) inline bool sat_overlap_sse2_out(const Obb& a, const Obb& b) noexcept {
-  return sat_overlap_sse2(a, b);
-}
-#endif
 
 /// sat_contact / sat_overlap on a SIMD build, or on the SSE2 path for kNone.
 [[nodiscard]] inline Contact sat_contact_simd(SatSimd simd, const Obb& a, const Obb& b, SatOutput output) noexcept {

@@ -240,7 +240,7 @@ template <SatOutput kOutput>
   sat_core_avx2<SatCoreMode::kContact, kOutput == SatOutput::kWithPoint>(a, b, c);
   // Depth + normal keeps no edge |L|^2 for the report of an edge separation: the SSE2 core gives it (same
   // bits).
-  if (kOutput == SatOutput::kDepthNormal && c.state == SatCoreAvx2::kEdgeSeparated) return sat_contact_sse2(a, b, kOutput);
+  if (kOutput == SatOutput::kDepthNormal && c.state == SatCoreAvx2::kEdgeSeparated) return sat_contact_sse2_out(a, b, kOutput);
   return sat_contact_from_core(a, b, c, kOutput);
 }
 [[nodiscard]] inline __attribute__((ROBOSSIS_SAT_SIMD_TARGET)) bool sat_overlap(const Obb& a, const Obb& b) noexcept {
