@@ -19,17 +19,16 @@ ROBOSSIS_AVX2_FN __m256d avx2_prev(__m256d x) noexcept { return _mm256_permute4x
 ROBOSSIS_AVX2_FN __m256d avx2_min(__m256d x, __m256d y) noexcept {
   return _mm256_castsi256_pd(_mm256_min_epu64(_mm256_castpd_si256(x), _mm256_castpd_si256(y)));
 }
-ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {
-  const __m256i v = _mm256_blend_epi32(_mm256_castpd_si256(x), _mm256_set1_epi64x(-1), 0xC0);  // lane 3 out
-  const __m128i h = _mm_min_epu64(_mm256_castsi256_si128(v), _mm256_extracti128_si256(v, 1));
-  return _mm_cvtsd_f64(_mm_castsi128_pd(_mm_min_epu64(h, _mm_unpackhi_epi64(h, h))));
+ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {  // min(min(lane 0, lane 1), lane 2): lane 3 left out
+  const __m128i lo = _mm256_castsi256_si128(_mm256_castpd_si256(x));
+  const __m128i m = _mm_min_epu64(lo, _mm_unpackhi_epi64(lo, lo));
+  return _mm_cvtsd_f64(_mm_castsi128_pd(_mm_min_epu64(m, _mm256_extracti128_si256(_mm256_castpd_si256(x), 1))));
 }
 #else
 ROBOSSIS_AVX2_FN __m256d avx2_min(__m256d x, __m256d y) noexcept { return _mm256_min_pd(x, y); }
-ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {
-  x = _mm256_blend_pd(x, _mm256_set1_pd(std::numeric_limits<double>::infinity()), 0x8);
-  const __m128d h = _mm_min_pd(_mm256_castpd256_pd128(x), _mm256_extractf128_pd(x, 1));
-  return _mm_cvtsd_f64(_mm_min_sd(h, _mm_unpackhi_pd(h, h)));
+ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {  // min(min(lane 0, lane 1), lane 2): lane 3 left out
+  const __m128d lo = _mm256_castpd256_pd128(x);
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_min_sd(lo, _mm_unpackhi_pd(lo, lo)), _mm256_extractf128_pd(x, 1)));
 }
 #endif
 /// A blendv mask (the sign bit of every lane) set when x < 0: two instructions, no compare.
@@ -39,17 +38,23 @@ ROBOSSIS_AVX2_FN __m256d avx2_mask_negative(int x) noexcept {
 /// sat_coded_key of the four lanes of register r: code 3 r + lane, the axis number (lane 3 never wins). The clamp to the largest double turns
 /// +inf and NaN into it (vminpd returns its second operand when one is NaN; as unsigned integers every NaN
 /// and +inf are above it, and keys are never negative).
+#if ROBOSSIS_SAT_SIMD_AVX512
+/// Lanes outside `keep` get the largest double (what an untested edge's +inf becomes).
+ROBOSSIS_AVX2_FN __m256d avx2_coded(__m256d k, long long r, __mmask8 keep = 0xf) noexcept {
+  const __m256i code = _mm256_set_epi64x(3 * r + 3, 3 * r + 2, 3 * r + 1, 3 * r);
+  const __m256i clear = _mm256_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u));
+  const __m256i big = _mm256_castpd_si256(_mm256_set1_pd(std::numeric_limits<double>::max()));
+  return _mm256_castsi256_pd(
+      _mm256_ternarylogic_epi64(_mm256_mask_min_epu64(big, keep, _mm256_castpd_si256(k), big), clear, code, 0xEA));
+}
+#else
 ROBOSSIS_AVX2_FN __m256d avx2_coded(__m256d k, long long r) noexcept {
   const __m256i code = _mm256_set_epi64x(3 * r + 3, 3 * r + 2, 3 * r + 1, 3 * r);
   const __m256i clear = _mm256_set1_epi64x(~static_cast<long long>((1u << kKeyCodeBits) - 1u));
-#if ROBOSSIS_SAT_SIMD_AVX512
-  const __m256i big = _mm256_castpd_si256(_mm256_set1_pd(std::numeric_limits<double>::max()));
-  return _mm256_castsi256_pd(_mm256_ternarylogic_epi64(_mm256_min_epu64(_mm256_castpd_si256(k), big), clear, code, 0xEA));
-#else
   const __m256d big = _mm256_set1_pd(std::numeric_limits<double>::max());
   return _mm256_or_pd(_mm256_and_pd(_mm256_min_pd(k, big), _mm256_castsi256_pd(clear)), _mm256_castsi256_pd(code));
-#endif
 }
+#endif
 /// Rows of the 3x3 matrix with columns x0, x1, x2 (lanes 0-2).
 ROBOSSIS_AVX2_FN void avx2_transpose3(__m256d x0, __m256d x1, __m256d x2, __m256d& r0, __m256d& r1,
                                       __m256d& r2) noexcept {
@@ -74,14 +79,19 @@ ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const d
 ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
                                        __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
                                        __m256d ebp, double* eo, double* ep, double* el, __m256d& sep,
-                                       __m256d& inv_len2) noexcept {
+                                       __m256d& inv_len2, long long r) noexcept {
   const __m256d proj = _mm256_sub_pd(_mm256_mul_pd(t2, w1), _mm256_mul_pd(t1, w2));
   const __m256d ra = _mm256_add_pd(_mm256_mul_pd(ea1, aw2), _mm256_mul_pd(ea2, aw1));
   const __m256d rb = _mm256_add_pd(_mm256_mul_pd(ebn, avx2_prev(aw)), _mm256_mul_pd(ebp, avx2_next(aw)));
   const __m256d ov = _mm256_sub_pd(_mm256_add_pd(ra, rb), avx2_abs(proj));
   const __m256d len2 = _mm256_add_pd(s1, s2);
+#if ROBOSSIS_SAT_SIMD_AVX512
+  const __mmask8 tested = _mm256_cmp_pd_mask(len2, _mm256_set1_pd(kParallelEdgeEpsilon2), _CMP_NLT_UQ);
+  sep = _mm256_mask_or_pd(sep, tested, sep, ov);
+#else
   const __m256d untested = _mm256_cmp_pd(len2, _mm256_set1_pd(kParallelEdgeEpsilon2), _CMP_LT_OQ);
   sep = _mm256_or_pd(sep, _mm256_andnot_pd(untested, ov));
+#endif
   _mm256_storeu_pd(eo, ov);
   _mm256_storeu_pd(ep, proj);
   if (el != nullptr) _mm256_storeu_pd(el, len2);
@@ -92,7 +102,11 @@ ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m25
   const __m256d q = _mm256_mul_pd(_mm256_mul_pd(ov, ov), inv_len2);
   // A NaN key needs no test here: avx2_coded's min turns it into the largest double, as sat_coded_key does
   // with sat_edge_key's +inf for it.
-  return _mm256_blendv_pd(q, _mm256_set1_pd(std::numeric_limits<double>::infinity()), untested);
+#if ROBOSSIS_SAT_SIMD_AVX512
+  return avx2_coded(q, r, tested);
+#else
+  return avx2_coded(_mm256_blendv_pd(q, _mm256_set1_pd(std::numeric_limits<double>::infinity()), untested), r);
+#endif
 }
 
 /// The SAT core (modes kOverlap and kContact). Reads four doubles from the columns of the rotations and
@@ -181,9 +195,9 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const __m256d EBn = avx2_next(EB), EBp = avx2_prev(EB);  // eb_j1, eb_j2
   const __m256d S0 = _mm256_mul_pd(W0, W0), S1 = _mm256_mul_pd(W1, W1), S2 = _mm256_mul_pd(W2, W2);
   __m256d sep = _mm256_setzero_pd(), I0, I1, I2;
-  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 6, c.pr + 6, kFull ? c.l2 + 6 : nullptr, sep, I0);
-  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 9, c.pr + 9, kFull ? c.l2 + 9 : nullptr, sep, I1);
-  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 12, c.pr + 12, kFull ? c.l2 + 12 : nullptr, sep, I2);
+  const __m256d q0 = avx2_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.ov + 6, c.pr + 6, kFull ? c.l2 + 6 : nullptr, sep, I0, 2);
+  const __m256d q1 = avx2_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.ov + 9, c.pr + 9, kFull ? c.l2 + 9 : nullptr, sep, I1, 3);
+  const __m256d q2 = avx2_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.ov + 12, c.pr + 12, kFull ? c.l2 + 12 : nullptr, sep, I2, 4);
   if (kMode == SatCoreMode::kContact) {
     // Issue the divisions (1 / |L|^2) before the separation branch: the compiler would otherwise sink them
     // below it, and the divider (then the square roots) would start late on the critical path.
@@ -205,8 +219,7 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   // Coded keys (sat_coded_key) with code = axis number (avx2_coded); their minimum's low bits are the
   // winning axis w and index ov, pr, rl.
   const __m256d cA = avx2_coded(_mm256_mul_pd(FA, FA), 0), cB = avx2_coded(_mm256_mul_pd(FB, FB), 1);
-  const __m256d c0 = avx2_coded(q0, 2), c1 = avx2_coded(q1, 3), c2 = avx2_coded(q2, 4);
-  const int w = sat_key_code(avx2_min3(avx2_min(avx2_min(avx2_min(cA, cB), avx2_min(c0, c1)), c2)));
+  const int w = sat_key_code(avx2_min3(avx2_min(avx2_min(avx2_min(cA, cB), avx2_min(q0, q1)), q2)));
   // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
   if (kFull) c.len2 = c.l2[w];
   // sat_finish in vector registers: depth = o r, normal = L f with f = sign(p) r = copysign(r, p + 0) (r > 0).
