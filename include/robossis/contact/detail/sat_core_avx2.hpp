@@ -9,8 +9,9 @@
 /// The code (detail/sat_core_simd.inl) is compiled twice, into namespaces detail::avx2 and detail::avx512:
 ///   avx2    target("avx2"): 16 vector registers;
 ///   avx512  target("avx2,avx512f,avx512vl,avx512dq") with FP contraction off: the same 256-bit code with
-///           32 registers (no spills), broadcasts folded into the arithmetic and three-input logic
-///           (vpternlog), about 10% faster per call. GCC only: Clang has no per-function contraction
+///           32 registers (no spills), broadcasts folded into the arithmetic, three-input logic
+///           (vpternlog), mask registers and unsigned 64-bit minima, about 20% faster per call (Zen 5:
+///           23.6 against 30.0 ns for depth + normal). GCC only: Clang has no per-function contraction
 ///           switch, so it keeps the AVX2 build there.
 /// The functions carry target attributes instead of needing -mavx2 for the whole program: code that
 /// includes FCL must keep Debian's default flags (object layout), and a binary built for x86-64 baseline
@@ -41,7 +42,7 @@ namespace robossis::detail {
 /// keys by axis number too, so the winning key's low bits are the axis and index ov, pr, rl directly.
 struct SatCoreAvx2 {
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
-  double R[12];  ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-11); kFull only
+  double R[12];  ///< column-major R(i, j) = R[3 j + i] (0-8; the stores write 0-9); kFull only
   double ov[16];  ///< overlaps by axis (0-14; 15 is scratch)
   double pr[16];  ///< projections on the (unnormalised) axes by axis: t (0-2), tb (3-5), edges
   double l2[16];  ///< |L|^2 by axis: 1 for the faces, then the edges; kFull only

@@ -35,9 +35,9 @@ ROBOSSIS_AVX2_FN double avx2_min3(__m256d x) noexcept {  // min(min(lane 0, lane
 ROBOSSIS_AVX2_FN __m256d avx2_mask_negative(int x) noexcept {
   return _mm256_castsi256_pd(_mm256_set1_epi64x(static_cast<long long>(x)));
 }
-/// sat_coded_key of the four lanes of register r: code 3 r + lane, the axis number (lane 3 never wins). The clamp to the largest double turns
-/// +inf and NaN into it (vminpd returns its second operand when one is NaN; as unsigned integers every NaN
-/// and +inf are above it, and keys are never negative).
+/// sat_coded_key of the four lanes of register r: code 3 r + lane, the axis number (lane 3 never wins).
+/// The clamp to the largest double turns +inf and NaN into it (vminpd returns its second operand when one
+/// is NaN; as unsigned integers every NaN and +inf are above it, and keys are never negative).
 #if ROBOSSIS_SAT_SIMD_AVX512
 /// Lanes outside `keep` get the largest double (what an untested edge's +inf becomes).
 ROBOSSIS_AVX2_FN __m256d avx2_coded(__m256d k, long long r, __mmask8 keep = 0xf) noexcept {
@@ -74,8 +74,9 @@ ROBOSSIS_AVX2_FN __m256d avx2_column(__m256d r0, __m256d r1, __m256d r2, const d
 }
 /// Edges a_i x b_j of one i, lanes j: w1 = R(i1, .), w2 = R(i2, .) (aw*: their absolute values, aw: of
 /// R(i, .)), t1 = t_i1, t2 = t_i2, ea1/ea2 = ea_i1/ea_i2 (broadcast), s1 = w1^2, s2 = w2^2,
-/// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2 (unless el is null), accumulates the separation
-/// sign bits of tested lanes into sep, sets inv_len2 = 1 / |L|^2 and returns the keys (sat_edge_key).
+/// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2 (unless el is null),
+/// accumulates the separation sign bits of tested lanes into sep, sets inv_len2 = 1 / |L|^2 and returns the
+/// coded keys of register r (sat_edge_key, avx2_coded).
 ROBOSSIS_AVX2_FN __m256d avx2_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
                                        __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
                                        __m256d ebp, double* eo, double* ep, double* el, __m256d& sep,
@@ -222,7 +223,8 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   const int w = sat_key_code(avx2_min3(avx2_min(avx2_min(avx2_min(cA, cB), avx2_min(q0, q1)), q2)));
   // Branch-free from here: the winner's kind is data (a branch on it would be mispredicted often).
   if (kFull) c.len2 = c.l2[w];
-  // sat_finish in vector registers: depth = o r, normal = L f with f = sign(p) r = copysign(r, p + 0) (r > 0).
+  // sat_finish in vector registers: depth = o r, normal = L f with f = sign(p) r = copysign(r, p + 0)
+  // (r > 0).
   const __m128d o = _mm_load_sd(c.ov + w), r = _mm_load_sd(c.rl + w);
   const __m128d f = _mm_or_pd(_mm_and_pd(_mm_add_sd(_mm_load_sd(c.pr + w), _mm_setzero_pd()), _mm_set_sd(-0.0)), r);
   const __m128d depth = _mm_mul_sd(o, r);
@@ -230,15 +232,20 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
   // Ra for a face of a, column i of Ra for edge a_i x b_j; bj = column w - 3 of Rb for a face of b,
   // column j of Rb for an edge. L = ai (w < 3), bj (w < 6) or ai x bj.
   constexpr unsigned long long kI3 = 0x666333000000630ull, kJ3 = 0x630630630630000ull;
-  const __m256d ai = _mm256_loadu_pd(A + ((kI3 >> (4 * w)) & 0xf)), bj = _mm256_loadu_pd(B + ((kJ3 >> (4 * w)) & 0xf));
-  const __m256d cross = _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
-  const __m256d L = _mm256_blendv_pd(_mm256_blendv_pd(cross, bj, avx2_mask_negative(w - 6)), ai, avx2_mask_negative(w - 3));
+  const __m256d ai = _mm256_loadu_pd(A + ((kI3 >> (4 * w)) & 0xf));
+  const __m256d bj = _mm256_loadu_pd(B + ((kJ3 >> (4 * w)) & 0xf));
+  const __m256d cross =
+      _mm256_sub_pd(_mm256_mul_pd(avx2_next(ai), avx2_prev(bj)), _mm256_mul_pd(avx2_prev(ai), avx2_next(bj)));
+  const __m256d L =
+      _mm256_blendv_pd(_mm256_blendv_pd(cross, bj, avx2_mask_negative(w - 6)), ai, avx2_mask_negative(w - 3));
   const __m256d n = _mm256_mul_pd(L, _mm256_broadcastsd_pd(f));
   // (depth, n0, n1, n2) in one store, the layout of ContactT's depth and normal.
-  _mm256_storeu_pd(c.dn, _mm256_blend_pd(_mm256_permute4x64_pd(n, _MM_SHUFFLE(2, 1, 0, 3)), _mm256_castpd128_pd256(depth), 0x1));
+  _mm256_storeu_pd(c.dn, _mm256_blend_pd(_mm256_permute4x64_pd(n, _MM_SHUFFLE(2, 1, 0, 3)),
+                                         _mm256_castpd128_pd256(depth), 0x1));
   // result_finite from the registers: depth + ((n0 + n1) + n2), without the round trip through c.normal.
   const __m128d n01 = _mm256_castpd256_pd128(n);
-  const __m128d sum = _mm_add_sd(depth, _mm_add_sd(_mm_add_sd(n01, _mm_unpackhi_pd(n01, n01)), _mm256_extractf128_pd(n, 1)));
+  const __m128d sum =
+      _mm_add_sd(depth, _mm_add_sd(_mm_add_sd(n01, _mm_unpackhi_pd(n01, n01)), _mm256_extractf128_pd(n, 1)));
   c.finite = _mm_comilt_sd(_mm_and_pd(sum, _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL))),
                            _mm_set_sd(std::numeric_limits<double>::infinity()));
   c.axis = w;
@@ -253,7 +260,9 @@ template <SatOutput kOutput>
   sat_core_avx2<SatCoreMode::kContact, kOutput == SatOutput::kWithPoint>(a, b, c);
   // Depth + normal keeps no edge |L|^2 for the report of an edge separation: the SSE2 core gives it (same
   // bits).
-  if (kOutput == SatOutput::kDepthNormal && c.state == SatCoreAvx2::kEdgeSeparated) return sat_contact_sse2_out(a, b, kOutput);
+  if (kOutput == SatOutput::kDepthNormal && c.state == SatCoreAvx2::kEdgeSeparated) {
+    return sat_contact_sse2_out(a, b, kOutput);
+  }
   return sat_contact_from_core(a, b, c, kOutput);
 }
 [[nodiscard]] inline __attribute__((ROBOSSIS_SAT_SIMD_TARGET)) bool sat_overlap(const Obb& a, const Obb& b) noexcept {
