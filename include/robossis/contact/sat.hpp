@@ -838,6 +838,7 @@ ROBOSSIS_SAT_INLINE bool sat_overlap_sse2(const ObbT<S>& a, const ObbT<S>& b) no
 #if ROBOSSIS_SAT_AVX2
 #include "robossis/contact/detail/sat_core_avx2.hpp"
 #else
+#undef ROBOSSIS_SAT_AVX512  // the AVX-512 build is part of the SIMD core
 #define ROBOSSIS_SAT_AVX512 0
 #endif
 
@@ -883,7 +884,6 @@ inline const SatSimd kSatSimd = sat_avx512_available() ? SatSimd::kAvx512
                                 : sat_avx2_available() ? SatSimd::kAvx2
                                                        : SatSimd::kNone;
 [[nodiscard]] inline SatSimd sat_simd() noexcept { return kSatSimd; }
-
 
 /// sat_contact / sat_overlap on a SIMD build, or on the SSE2 path for kNone.
 [[nodiscard]] inline Contact sat_contact_simd(SatSimd simd, const Obb& a, const Obb& b, SatOutput output) noexcept {
