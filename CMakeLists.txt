@@ -1,6 +1,11 @@
 cmake_minimum_required(VERSION 3.25)
+# The version lives in include/robossis/version.hpp, so that a program built against the source tree with
+# `-I include` sees the same number as the CMake package.
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/include/robossis/version.hpp" _robossis_version_line
+  REGEX "^#define ROBOSSIS_VERSION \"[0-9]+\\.[0-9]+\\.[0-9]+\"$")
+string(REGEX REPLACE ".*\"(.*)\".*" "\\1" _robossis_version "${_robossis_version_line}")
 project(robossis
-  VERSION 0.1.0
+  VERSION ${_robossis_version}
   DESCRIPTION "Simulation of robot-assisted femur fracture surgery: Robossis 3-RRPS robot, Sigma.7 haptic leader, OBB/SAT bone contact"
   LANGUAGES CXX)
 
@@ -15,7 +20,13 @@ option(ROBOSSIS_BUILD_TESTS "Build the C++ tests (and register the Python tests)
 option(ROBOSSIS_BUILD_BENCHMARKS "Build the Google Benchmark programs into <build>/benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(ROBOSSIS_BUILD_EXAMPLES "Build the example programs (the main demo among them)" ${PROJECT_IS_TOP_LEVEL})
 option(ROBOSSIS_BUILD_PYTHON "Build the Python bindings (needs pybind11 and Python 3 with numpy)" ${PROJECT_IS_TOP_LEVEL})
-option(ROBOSSIS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (CI turns this on)" OFF)
+# CI runs the same plain configure as a user; the environment variable CI=true makes warnings errors there.
+if("$ENV{CI}" STREQUAL "true")
+  set(_robossis_werror_default ON)
+else()
+  set(_robossis_werror_default OFF)
+endif()
+option(ROBOSSIS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (default: ON when CI=true)" ${_robossis_werror_default})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -27,7 +38,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/robossis/version.hpp" @ONLY)
+foreach(_part MAJOR MINOR PATCH)
+  file(STRINGS "${PROJECT_SOURCE_DIR}/include/robossis/version.hpp" _line REGEX "^#define ROBOSSIS_VERSION_${_part} ")
+  string(REGEX REPLACE ".* ([0-9]+)$" "\\1" _value "${_line}")
+  if(NOT _value STREQUAL "${PROJECT_VERSION_${_part}}")
+    message(FATAL_ERROR "include/robossis/version.hpp: ROBOSSIS_VERSION_${_part} is '${_value}', "
+                        "expected ${PROJECT_VERSION_${_part}} (from ROBOSSIS_VERSION \"${PROJECT_VERSION}\")")
+  endif()
+endforeach()
 
 # robossis::core: every header-only part (math, contact, kinematics). Eigen only.
 add_library(robossis_core INTERFACE)
@@ -36,7 +54,6 @@ set_target_properties(robossis_core PROPERTIES EXPORT_NAME core)
 target_compile_features(robossis_core INTERFACE cxx_std_17)
 target_include_directories(robossis_core INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(robossis_core INTERFACE Eigen3::Eigen)
 
@@ -47,6 +64,9 @@ set_target_properties(robossis_robossis PROPERTIES EXPORT_NAME robossis)
 target_link_libraries(robossis_robossis INTERFACE robossis_core)
 
 set(ROBOSSIS_URDF_DIR "${PROJECT_SOURCE_DIR}/urdf")
+if(ROBOSSIS_BUILD_PYTHON OR ROBOSSIS_BUILD_TESTS)
+  include(RobossisPython)  # picks a Python 3 that imports numpy, whatever python3 is first on PATH
+endif()
 add_subdirectory(src)
 
 if(ROBOSSIS_BUILD_TESTS)

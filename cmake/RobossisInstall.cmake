@@ -78,8 +78,6 @@ function(robossis_finalize_install)
     INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/robossis" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
     COMPONENT robossis)
-  install(FILES "${PROJECT_BINARY_DIR}/include/robossis/version.hpp"
-    DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/robossis" COMPONENT robossis)
   install(DIRECTORY "${ROBOSSIS_URDF_DIR}/" DESTINATION "${ROBOSSIS_INSTALL_DATADIR}/urdf"
     COMPONENT robossis FILES_MATCHING PATTERN "*.urdf")
 
@@ -155,12 +153,32 @@ function(robossis_finalize_install)
   set(ROBOSSIS_PC_INCLUDEDIR "${CMAKE_INSTALL_INCLUDEDIR}")
   set(ROBOSSIS_PC_LIBDIR "${CMAKE_INSTALL_LIBDIR}")
   set(ROBOSSIS_PC_DATADIR "${ROBOSSIS_INSTALL_DATADIR}")
-  configure_file("${PROJECT_SOURCE_DIR}/cmake/robossis.pc.in" "${PROJECT_BINARY_DIR}/robossis.pc.configured" @ONLY)
-  file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/robossis.pc" INPUT "${PROJECT_BINARY_DIR}/robossis.pc.configured")
-  install(FILES "${PROJECT_BINARY_DIR}/robossis.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT robossis)
-  if(TARGET robossis_c)
-    configure_file("${PROJECT_SOURCE_DIR}/cmake/robossis_c.pc.in" "${PROJECT_BINARY_DIR}/robossis_c.pc.configured" @ONLY)
-    file(GENERATE OUTPUT "${PROJECT_BINARY_DIR}/robossis_c.pc" INPUT "${PROJECT_BINARY_DIR}/robossis_c.pc.configured")
-    install(FILES "${PROJECT_BINARY_DIR}/robossis_c.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT robossis)
-  endif()
+  # Two versions of each file: the installed one (relocatable, in <build>/pkgconfig-install/, which
+  # pkg-config never finds by itself) and the build tree's own in <build>/pkgconfig/, with absolute paths
+  # to the source headers and the built libraries, so PKG_CONFIG_PATH=<build>/pkgconfig works before any
+  # install.
+  set(_pc_install_dir "${PROJECT_BINARY_DIR}/pkgconfig-install")
+  set(_pc_build_dir "${PROJECT_BINARY_DIR}/pkgconfig")
+  set(_pc_build_libdirs "")
+  foreach(_lib IN LISTS _done)
+    get_target_property(_type ${_lib} TYPE)
+    if(NOT _type STREQUAL "INTERFACE_LIBRARY")
+      string(APPEND _pc_build_libdirs " -L$<TARGET_FILE_DIR:${_lib}>")
+    endif()
+  endforeach()
+  foreach(_pc IN ITEMS robossis robossis_c)
+    if(_pc STREQUAL "robossis_c" AND NOT TARGET robossis_c)
+      continue()
+    endif()
+    configure_file("${PROJECT_SOURCE_DIR}/cmake/${_pc}.pc.in" "${_pc_install_dir}/${_pc}.pc.configured" @ONLY)
+    file(GENERATE OUTPUT "${_pc_install_dir}/${_pc}.pc" INPUT "${_pc_install_dir}/${_pc}.pc.configured")
+    install(FILES "${_pc_install_dir}/${_pc}.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig" COMPONENT robossis)
+    # The build tree's: same file, with the prefix lines replaced by the build and source tree's paths.
+    file(READ "${_pc_install_dir}/${_pc}.pc.configured" _text)
+    string(REGEX REPLACE "prefix=[^\n]*\nincludedir=[^\n]*\nlibdir=[^\n]*\n(datadir=[^\n]*\n)?"
+      "# robossis build tree (not relocatable; the installed file is in <prefix>/${CMAKE_INSTALL_LIBDIR}/pkgconfig)\nincludedir=${PROJECT_SOURCE_DIR}/include\ndatadir=${PROJECT_SOURCE_DIR}\n"
+      _text "${_text}")
+    string(REPLACE "-L\${libdir}" "${_pc_build_libdirs}" _text "${_text}")
+    file(GENERATE OUTPUT "${_pc_build_dir}/${_pc}.pc" CONTENT "${_text}")
+  endforeach()
 endfunction()

@@ -1,12 +1,18 @@
 # Python bindings (pybind11 + numpy): extension module robossis._robossis and the package `robossis`.
 # After a build the package sits in <build>/python/robossis/, so
 #   PYTHONPATH=<build>/python /usr/bin/python3 -c "import robossis"
-# works; `cmake --install` copies it into the interpreter's site-packages (platlib).
+# works; `cmake --install` copies it under the install prefix (see ROBOSSIS_PYTHON_INSTALL_DIR below).
 # Skipped with a STATUS message when Python 3, pybind11 or numpy is missing.
 
+# cmake/RobossisPython.cmake chose the interpreter (one that imports numpy) before this file is read.
+if(ROBOSSIS_PYTHON_SKIP_REASON)
+  message(STATUS "robossis: Python bindings skipped (${ROBOSSIS_PYTHON_SKIP_REASON})")
+  return()
+endif()
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
 if(NOT Python3_FOUND)
-  message(STATUS "robossis: Python bindings skipped (Python 3 interpreter + development files not found)")
+  message(STATUS "robossis: Python bindings skipped (no development files for ${Python3_EXECUTABLE}; "
+                 "Debian: apt-get install python3-dev)")
   return()
 endif()
 find_package(pybind11 CONFIG QUIET)
@@ -15,12 +21,7 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy; print(numpy.__version__)"
-  RESULT_VARIABLE _robossis_numpy_rc OUTPUT_VARIABLE _robossis_numpy_version ERROR_QUIET
-  OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT _robossis_numpy_rc EQUAL 0)
-  message(STATUS "robossis: Python bindings skipped (numpy not importable by ${Python3_EXECUTABLE})")
-  return()
-endif()
+  OUTPUT_VARIABLE _robossis_numpy_version ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
 message(STATUS "robossis: Python bindings for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, "
                "numpy ${_robossis_numpy_version}, pybind11 ${pybind11_VERSION})")
 
@@ -59,20 +60,40 @@ add_custom_command(TARGET robossis_python POST_BUILD
           "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi"
   COMMENT "robossis python: _robossis.pyi" VERBATIM)
 
-# Installation into the interpreter's platform site-packages, overridable. sysconfig's platlib is the
-# directory `pip install` would use (Debian: /usr/local/lib/python3.X/dist-packages, on sys.path and outside the
-# distribution's own /usr/lib/python3/dist-packages); Python3_SITEARCH is the fallback.
-execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sysconfig; print(sysconfig.get_path('platlib'))"
-  RESULT_VARIABLE _robossis_platlib_rc OUTPUT_VARIABLE _robossis_platlib ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT _robossis_platlib_rc EQUAL 0 OR _robossis_platlib STREQUAL "")
-  set(_robossis_platlib "${Python3_SITEARCH}")
-endif()
-set(ROBOSSIS_PYTHON_INSTALL_DIR "${_robossis_platlib}" CACHE PATH
-  "Where `cmake --install` puts the robossis Python package (default: the interpreter's site-packages)")
-install(TARGETS robossis_python LIBRARY DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
-install(FILES ${_robossis_py_package_files} "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi" DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
+# The package's own copy of the bundled URDFs (<package>/urdf): the extension looks there first (next to
+# itself), so a build tree's or an installed package reads its own data and never the source tree.
+file(GLOB _robossis_py_urdf_files CONFIGURE_DEPENDS "${ROBOSSIS_URDF_DIR}/*.urdf")
+set(_robossis_py_urdf_copied "")
+foreach(_f IN LISTS _robossis_py_urdf_files)
+  get_filename_component(_name "${_f}" NAME)
+  add_custom_command(OUTPUT "${ROBOSSIS_PYTHON_PACKAGE_DIR}/urdf/${_name}"
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_f}" "${ROBOSSIS_PYTHON_PACKAGE_DIR}/urdf/${_name}"
+    DEPENDS "${_f}" COMMENT "robossis python: urdf/${_name}" VERBATIM)
+  list(APPEND _robossis_py_urdf_copied "${ROBOSSIS_PYTHON_PACKAGE_DIR}/urdf/${_name}")
+endforeach()
+add_custom_target(robossis_python_urdf ALL DEPENDS ${_robossis_py_urdf_copied})
+add_dependencies(robossis_python robossis_python_urdf)
 
-if(ROBOSSIS_BUILD_TESTS)
+# Installation under the prefix, like everything else: <prefix>/lib/python3/dist-packages for Debian's
+# interpreters (on their sys.path for the prefixes /usr/local and /usr), <prefix>/lib/python3.X/site-packages
+# for others. A relative value is taken relative to the prefix, so `cmake --install build --prefix P` puts
+# the package into P; set ROBOSSIS_PYTHON_INSTALL_DIR to an absolute directory to install it elsewhere.
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+  OUTPUT_VARIABLE _robossis_platlib ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(_robossis_platlib MATCHES "dist-packages")
+  set(_robossis_py_default_dir "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+else()
+  set(_robossis_py_default_dir
+    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
+endif()
+set(ROBOSSIS_PYTHON_INSTALL_DIR "${_robossis_py_default_dir}" CACHE STRING
+  "Where `cmake --install` puts the robossis Python package (relative: under the install prefix)")
+install(TARGETS robossis_python LIBRARY DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
+install(FILES ${_robossis_py_package_files} "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi"
+  DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis" COMPONENT python)
+install(FILES ${_robossis_py_urdf_files} DESTINATION "${ROBOSSIS_PYTHON_INSTALL_DIR}/robossis/urdf" COMPONENT python)
+
+if(ROBOSSIS_BUILD_TESTS AND ROBOSSIS_PYTHON_WITH_PYTEST)
   add_test(NAME python.pytest
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests"
     WORKING_DIRECTORY "${PROJECT_BINARY_DIR}")

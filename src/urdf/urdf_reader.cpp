@@ -337,11 +337,12 @@ std::filesystem::path this_binary() {
 std::string data_dir() {
   const char* env = std::getenv("ROBOSSIS_DATA_DIR");
   if (env != nullptr && *env != '\0') return env;
-  // An installed tree, wherever it was installed to: <prefix>/lib/... or <prefix>/bin/... next to
+  // A package that carries its own copy (the Python package: <package>/urdf next to the extension), then
+  // an installed tree, wherever it was installed to: <prefix>/lib/... or <prefix>/bin/... next to
   // <prefix>/share/robossis/urdf.
   const std::filesystem::path binary = this_binary();
   if (!binary.empty()) {
-    for (const char* rel : {ROBOSSIS_DATA_DIR_FROM_LIBDIR, ROBOSSIS_DATA_DIR_FROM_BINDIR}) {
+    for (const char* rel : {"urdf", ROBOSSIS_DATA_DIR_FROM_LIBDIR, ROBOSSIS_DATA_DIR_FROM_BINDIR}) {
       const auto candidate = (binary.parent_path() / rel).lexically_normal();
       if (is_dir(candidate) && std::filesystem::exists(candidate / "robossis.urdf")) return candidate.string();
     }

@@ -40,7 +40,8 @@ struct UrdfDocument {
 /// Parse URDF text. `source` names it in error messages.
 [[nodiscard]] UrdfDocument read_urdf_string(const std::string& xml, const std::string& source = "<string>");
 
-/// The data directory holding the bundled URDF files: $ROBOSSIS_DATA_DIR if set and non-empty; else an
+/// The data directory holding the bundled URDF files: $ROBOSSIS_DATA_DIR if set and non-empty; else a
+/// urdf/ directory next to the binary holding this code (the Python package ships its copy there); else an
 /// installed <prefix>/share/robossis/urdf found relative to the library or program holding this code
 /// (relocatable installs); else the configured install prefix's data dir if it exists; else the source
 /// tree's urdf/ (a build tree).

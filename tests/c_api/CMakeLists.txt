@@ -17,19 +17,19 @@ add_test(NAME c_api.header_c99
   COMMAND ${CMAKE_C_COMPILER} -std=c99 -Wall -Wextra -Wpedantic -Werror -fsyntax-only
           -I${PROJECT_SOURCE_DIR}/include -x c ${PROJECT_SOURCE_DIR}/include/robossis/c_api.h)
 
-# No allocation on the haptic-rate calls (counting operator new in the test program).
+# No allocation on the haptic-rate calls (counting operator new and malloc in the test program).
 robossis_add_test(test_c_api_noalloc SOURCES test_c_api_noalloc.cpp LIBS robossis::c)
 
-set(_robossis_python "${Python3_EXECUTABLE}")
-if(NOT _robossis_python)
-  # No allocation on the haptic-rate calls (counting operator new in the test program).
-robossis_add_test(test_c_api_noalloc SOURCES test_c_api_noalloc.cpp LIBS robossis::c)
-
-set(_robossis_python /usr/bin/python3)
+# The ctypes test needs an interpreter with pytest; the Python bindings' search (bindings/python) found one
+# or said why not.
+if(NOT ROBOSSIS_PYTHON_WITH_PYTEST)
+  message(STATUS "robossis: C API ctypes test skipped (no Python 3 with pytest found)")
+else()
+  add_test(NAME c_api.python_ctypes
+    COMMAND "${ROBOSSIS_PYTHON_WITH_PYTEST}" -m pytest -q -p no:cacheprovider
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_c_api_ctypes.py")
+  set_tests_properties(c_api.python_ctypes PROPERTIES ENVIRONMENT "ROBOSSIS_C_LIBRARY=$<TARGET_FILE:robossis_c>")
 endif()
-add_test(NAME c_api.python_ctypes
-  COMMAND "${_robossis_python}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/test_c_api_ctypes.py")
-set_tests_properties(c_api.python_ctypes PROPERTIES ENVIRONMENT "ROBOSSIS_C_LIBRARY=$<TARGET_FILE:robossis_c>")
 
 # Only the C entry points are exported (the static robossis_urdf and Eigen stay hidden).
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_NM)

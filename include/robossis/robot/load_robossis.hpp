@@ -36,7 +36,8 @@ namespace robossis {
 [[nodiscard]] RobossisModel load_robossis_from_string(const std::string& xml, const std::string& source = "<string>");
 
 /// Path of the bundled URDF: $ROBOSSIS_DATA_DIR/robossis.urdf when the environment variable is set and
-/// non-empty, else <data dir>/robossis.urdf: the installed share/robossis/urdf, or the source tree's urdf/.
+/// non-empty, else <data dir>/robossis.urdf: the Python package's own urdf/, the installed
+/// share/robossis/urdf, or (a build tree only) the source tree's urdf/.
 [[nodiscard]] std::string default_robossis_urdf_path();
 
 }  // namespace robossis
