@@ -11,6 +11,12 @@ set(_pkg_args
   -DC_COMPILER=${CMAKE_C_COMPILER}
   -DBUILD_TYPE=$<IF:$<CONFIG:>,Release,$<CONFIG>>
   -DJOBS=${ROBOSSIS_PACKAGING_JOBS})
+get_target_property(_eigen_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+string(REPLACE ";" "|" _eigen_dirs "${_eigen_dirs}")
+list(APPEND _pkg_args "-DEIGEN_INCLUDE_DIRS_BAR=${_eigen_dirs}")
+if(TARGET robossis_python)
+  list(APPEND _pkg_args -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_INSTALL_DIR=${ROBOSSIS_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME packaging.find_package
   COMMAND ${CMAKE_COMMAND} ${_pkg_args} -DMODE=find_package
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/find_package -P ${CMAKE_CURRENT_SOURCE_DIR}/run_check.cmake)

@@ -10,6 +10,7 @@ function(run)
   endif()
 endfunction()
 
+string(REPLACE "|" ";" EIGEN_INCLUDE_DIRS "${EIGEN_INCLUDE_DIRS_BAR}")
 if(NOT JOBS)
   set(JOBS 1)
 endif()
@@ -22,8 +23,16 @@ if(C_COMPILER)
 endif()
 
 if(MODE STREQUAL "find_package")
-  # Only the library's own install component: the Python package installs into site-packages.
-  run(${CMAKE_COMMAND} --install "${ROBOSSIS_BUILD_DIR}" --prefix "${prefix}" --component robossis)
+  # The whole install, as a user runs it: every component must land under the prefix.
+  run(${CMAKE_COMMAND} --install "${ROBOSSIS_BUILD_DIR}" --prefix "${prefix}")
+  # Nothing outside the prefix: install_manifest.txt lists every file the install wrote.
+  file(STRINGS "${ROBOSSIS_BUILD_DIR}/install_manifest.txt" installed)
+  foreach(f IN LISTS installed)
+    string(FIND "${f}" "${prefix}/" at)
+    if(NOT at EQUAL 0)
+      message(FATAL_ERROR "installed outside the prefix ${prefix}: ${f}")
+    endif()
+  endforeach()
   foreach(f include/robossis/version.hpp include/robossis/robossis.hpp share/robossis/urdf/robossis.urdf
             share/robossis/urdf/sigma7.urdf lib/cmake/robossis/robossisConfig.cmake
             lib/cmake/robossis/robossisConfigVersion.cmake lib/pkgconfig/robossis.pc)
@@ -71,6 +80,52 @@ if(MODE STREQUAL "find_package")
         "-DROBOSSIS_EXPECTED_DATA_DIR=\"${prefix}/share/robossis/urdf\"" -o "${prefix}/bin/consumer_pkgconfig")
     run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${prefix}/bin/consumer_pkgconfig")
   endif()
+  # The installed Python package: imported from the prefix by a fresh interpreter started elsewhere, it must
+  # be the prefix's copy and read its URDFs from the prefix, never from the source or build tree.
+  if(PYTHON AND PYTHON_INSTALL_DIR)
+    set(pydir "${prefix}/${PYTHON_INSTALL_DIR}")
+    if(IS_ABSOLUTE "${PYTHON_INSTALL_DIR}")
+      set(pydir "${PYTHON_INSTALL_DIR}")
+    endif()
+    set(code "import os, robossis as rb\n"
+             "pkg = os.path.realpath(os.path.dirname(rb.__file__))\n"
+             "urdf = os.path.realpath(rb.default_robossis_urdf_path())\n"
+             "print('package', pkg)\nprint('urdf', urdf)\n"
+             "prefix = os.path.realpath(os.environ['PREFIX'])\n"
+             "assert pkg.startswith(prefix + os.sep), ('package not from the prefix', pkg)\n"
+             "assert urdf.startswith(prefix + os.sep), ('URDF not from the prefix', urdf)\n"
+             "m = rb.load_robossis()\n"
+             "ik = rb.ik(m, m.home_position, m.home_rotation)\n"
+             "assert ik.ok, ik\n")
+    file(WRITE "${WORK_DIR}/check_python.py" "${code}")
+    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "PYTHONPATH=${pydir}" "PREFIX=${prefix}"
+        "${PYTHON}" "${WORK_DIR}/check_python.py")
+  endif()
+  # The build tree's pkg-config file is usable before any install: a program built from it alone (headers
+  # from the source tree, libraries from the build tree) runs and finds the source tree's urdf/.
+  find_program(PKG_CONFIG pkg-config)
+  if(PKG_CONFIG)
+    set(ENV{PKG_CONFIG_PATH} "${ROBOSSIS_BUILD_DIR}/pkgconfig")
+    execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs robossis OUTPUT_VARIABLE pc_flags
+                    RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "pkg-config robossis failed on the build tree's ${ROBOSSIS_BUILD_DIR}/pkgconfig")
+    endif()
+    separate_arguments(pc_list UNIX_COMMAND "${pc_flags}")
+    run("${CXX_COMPILER}" -std=c++17 -O1 "${ROBOSSIS_SOURCE_DIR}/tests/packaging/main.cpp" ${pc_list}
+        "-DROBOSSIS_EXPECTED_DATA_DIR=\"${ROBOSSIS_SOURCE_DIR}/urdf\"" -o "${WORK_DIR}/consumer_buildtree_pkgconfig")
+    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${WORK_DIR}/consumer_buildtree_pkgconfig")
+  endif()
+  # The plain source tree: `-I include` alone finds every public header, version.hpp among them.
+  file(WRITE "${WORK_DIR}/version_only.cpp"
+    "#include \"robossis/version.hpp\"\n#include \"robossis/core/types.hpp\"\n"
+    "static_assert(ROBOSSIS_VERSION_MAJOR >= 0, \"version\");\nint main() { return 0; }\n")
+  set(eigen_flags "")
+  foreach(d IN LISTS EIGEN_INCLUDE_DIRS)
+    list(APPEND eigen_flags "-I${d}")
+  endforeach()
+  run("${CXX_COMPILER}" -std=c++17 -fsyntax-only "-I${ROBOSSIS_SOURCE_DIR}/include" ${eigen_flags}
+      "${WORK_DIR}/version_only.cpp")
 elseif(MODE STREQUAL "add_subdirectory")
   # A prefix that does not exist, so the build tree must fall back to the source tree's urdf/.
   run(${CMAKE_COMMAND} -S "${ROBOSSIS_SOURCE_DIR}/tests/packaging/subdir" -B "${WORK_DIR}/build" ${common}
