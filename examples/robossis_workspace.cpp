@@ -1,5 +1,5 @@
 /// Robossis workspace report: per-axis reachable range from home (joint limits only) and the reachable
-/// fraction of the box they span, the table of kinematics.md 1.3. Usage: robossis_workspace [file.urdf]
+/// fraction of the box they span, the table of docs/robossis_kinematics.md §8. Usage: robossis_workspace [file.urdf]
 #include <cmath>
 #include <cstdio>
 #include <exception>

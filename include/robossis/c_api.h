@@ -77,7 +77,7 @@ typedef struct robossis_ik_result {
   int failed_leg;           /**< first leg (0..2) out of limits, -1 if none */
 } robossis_ik_result;
 
-/** Closed-form IK (kinematics.md 1.5) for the pose X_FM. ROBOSSIS_ERROR_UNREACHABLE when a leg is out of
+/** Closed-form IK (docs/robossis_kinematics.md §4) for the pose X_FM. ROBOSSIS_ERROR_UNREACHABLE when a leg is out of
  * its limits (out is filled; the message names the leg and the joint). */
 ROBOSSIS_C_EXPORT robossis_status robossis_robot_ik(const robossis_robot* robot, const double position[3],
                                                     const double rotation[9], robossis_ik_result* out);
@@ -91,7 +91,7 @@ typedef struct robossis_fk_result {
   int status; /**< robossis::FkStatus as an integer (0 = converged) */
 } robossis_fk_result;
 
-/** Numerical FK (kinematics.md 1.7) from the active joints; `seed_passive_angles` NULL = zeros (home
+/** Numerical FK (docs/robossis_kinematics.md §6) from the active joints; `seed_passive_angles` NULL = zeros (home
  * branch). ROBOSSIS_ERROR_NOT_CONVERGED on failure or a limit violation (out is filled). */
 ROBOSSIS_C_EXPORT robossis_status robossis_robot_fk(const robossis_robot* robot, const double lengths[3],
                                                     const double angles[3], const double seed_passive_angles[3],

@@ -1,4 +1,4 @@
-/// Robossis Jacobian, statics and conditioning (kinematics.md 1.6, 1.8).
+/// Robossis Jacobian, statics and conditioning (docs/robossis_kinematics.md §5, §7).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -66,7 +66,7 @@ TEST(RobossisStatics, WrenchFromEffortsSatisfiesVirtualWork) {
 
 TEST(RobossisStatics, ForcesAtTheSphericalJointsBalanceTheWrench) {
   // Independent of J: each linear actuator pushes f_i u_i at B_i, each rotary actuator pushes
-  // tau_i / (d_i cos psi_i) along -y'_i at B_i (kinematics.md 1.6); their resultant about the ring centre.
+  // tau_i / (d_i cos psi_i) along -y'_i at B_i (docs/robossis_kinematics.md §5); their resultant about the ring centre.
   const RobossisModel m = load_robossis();
   Rng rng(32);
   for (int trial = 0; trial < 100; ++trial) {
@@ -114,15 +114,15 @@ TEST(RobossisConditioning, HomeIsRegular) {
   const RobossisModel m = load_robossis();
   const Conditioning c = conditioning(m, m.home_position, m.home_rotation);
   EXPECT_FALSE(c.singular);
-  EXPECT_NEAR(c.condition, 1.0 + std::sqrt(2.0), 1e-9);  // kinematics.md 1.3: cond(J_h) = 2.41
+  EXPECT_NEAR(c.condition, 1.0 + std::sqrt(2.0), 1e-9);  // docs/robossis_kinematics.md §10: cond(J_h) = 2.41
   EXPECT_GT(c.sigma_min, 0.5);
   EXPECT_FALSE(is_singular(m, m.home_position, m.home_rotation));
   EXPECT_NE(jacobian(ik(m, m.home())).determinant(), 0.0);
 }
 
 TEST(RobossisConditioning, TangentAxisVariantIsSingularAtHome) {
-  // kinematics.md 1.8: with the actuated axes tangent, three radial forces at home cannot produce a moment
-  // about z: J has a null space (a pure twist about z moves no actuator to first order).
+  // docs/robossis_kinematics.md §3: with the actuated axes tangent, three radial forces at home cannot produce a
+  // moment about z: J has a null space (a pure twist about z moves no actuator to first order).
   const RobossisModel tangent = with_leg_axis_layout(load_robossis(), LegAxisLayout::kTangent);
   const IkResult r = ik(tangent, tangent.home());
   ASSERT_TRUE(r.ok());

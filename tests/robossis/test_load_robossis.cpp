@@ -1,4 +1,4 @@
-/// load_robossis: the bundled URDF equals the kinematics.md 1.3 defaults, edits propagate, and malformed
+/// load_robossis: the bundled URDF equals the docs/robossis_kinematics.md §10 defaults, edits propagate, and malformed
 /// files are rejected with the right exception naming the element.
 #include <cstdlib>
 #include <filesystem>

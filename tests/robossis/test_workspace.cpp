@@ -1,4 +1,4 @@
-/// Robossis workspace tool (kinematics.md 1.3 table): per-axis ranges against closed forms.
+/// Robossis workspace tool (docs/robossis_kinematics.md §8, §10): per-axis ranges against closed forms.
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -165,7 +165,8 @@ void bind_robot(py::module_& m) {
             return ik(model, vec3(position, "position"), rotation3(rotation, "rotation"));
           },
           "position"_a, "rotation"_a,
-          "Closed-form IK (kinematics.md 1.5) for the moving-ring pose: position [m] (3,), rotation (3, 3). "
+          "Closed-form IK (docs/robossis_kinematics.md section 4) for the moving-ring pose: position [m] (3,), "
+          "rotation (3, 3). "
           "Returns IkResult (.ok, .lengths [m], .angles [rad], .passive_angles [rad], per-leg limit status).")
       .def(
           "fk",
@@ -184,7 +185,8 @@ void bind_robot(py::module_& m) {
           },
           "lengths"_a, "angles"_a, "seed"_a = py::none(), "max_iterations"_a = 40, "tolerance"_a = 1e-14,
           "check_limits"_a = true,
-          "Numerical FK (kinematics.md 1.7): lengths d_i [m] (3,), active angles theta_i [rad] (3,) -> FkResult "
+          "Numerical FK (docs/robossis_kinematics.md section 6): lengths d_i [m] (3,), active angles theta_i [rad] (3,) "
+          "-> FkResult "
           "(.ok, .position, .rotation). seed = passive angles psi (3,) to warm start from (default zeros = home "
           "branch); tolerance on max |g_ij| [m^2].")
       .def(
@@ -428,7 +430,7 @@ void bind_robot(py::module_& m) {
       },
       "layout"_a = "radial",
       "The documented default model built in code; layout 'tangent' moves the actuated axes to the ring "
-      "tangent (singular at home, kinematics.md 1.8).");
+      "tangent (singular at home, docs/robossis_kinematics.md section 7).");
 }
 
 }  // namespace robossis::python

@@ -1,6 +1,6 @@
 /// @file
-/// Every real assembly mode of Robossis for given actuated joints, from a cold start (kinematics.md 1.7,
-/// "number of solutions": up to 16, the 3-RPS-type "three points on three circles" problem).
+/// Every real assembly mode of Robossis for given actuated joints, from a cold start (docs/robossis_kinematics.md
+/// §6, "Number of solutions": up to 16, the 3-RPS-type "three points on three circles" problem).
 ///
 /// Method (a 1-D sweep, a departure from the degree-16 polynomial of 1.7, which is ill-conditioned to
 /// form numerically): for each passive angle psi_1 on a fine grid over [-pi, pi), B_1 is fixed, and

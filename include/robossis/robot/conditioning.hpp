@@ -1,9 +1,9 @@
 /// @file
-/// Conditioning and singularity flag of Robossis (kinematics.md 1.6 last item, 1.8).
+/// Conditioning and singularity flag of Robossis (docs/robossis_kinematics.md §5, §7).
 ///
 /// Singular values of the dimensionally homogeneous Jacobian J_h (jacobian.hpp): sigma_min -> 0 at a
 /// Type-II (parallel) singularity, condition -> infinity also at a Type-I (U-joint, cos psi = 0) one.
-/// With the default geometry cond(J_h) = 2.41 at home (kinematics.md 1.3). Noexcept, no heap
+/// With the default geometry cond(J_h) = 2.41 at home (docs/robossis_kinematics.md §10). Noexcept, no heap
 /// (fixed-size JacobiSVD without U/V).
 #pragma once
 

@@ -1,5 +1,5 @@
 /// @file
-/// Robossis forward kinematics, numerical (kinematics.md 1.7, "3-unknown formulation").
+/// Robossis forward kinematics, numerical (docs/robossis_kinematics.md §6: three unknowns, the passive angles).
 ///
 /// Given the actuated joints (d_i, theta_i), each spherical centre lies on a circle parameterised by the
 /// passive angle psi_i:
@@ -63,14 +63,14 @@ struct RingTriangleT {
     return {Vector3<S>((b1 - b2).squaredNorm(), (b2 - b3).squaredNorm(), (b1 - b3).squaredNorm()),
             frame_of(b1, b2, b3), (b1 + b2 + b3) / S(3)};
   }
-  /// X_FM from the three spherical centres (kinematics.md 1.7 step 2).
+  /// X_FM from the three spherical centres (docs/robossis_kinematics.md §6).
   void pose_from_points(const std::array<Vector3<S>, 3>& B, Vector3<S>& P, Matrix3<S>& R) const noexcept {
     R = frame_of(B[0], B[1], B[2]) * F_b.transpose();
     P = (B[0] + B[1] + B[2]) / S(3) - R * centroid_b;
   }
 };
 
-/// Residual g(psi) and its Jacobian dg/dpsi (kinematics.md 1.7).
+/// Residual g(psi) and its Jacobian dg/dpsi (docs/robossis_kinematics.md §6).
 template <class S>
 inline void fk_residual(const std::array<LegCircleT<S>, 3>& c, const Vector3<NonDeduced<S>>& l2, const Vector3<NonDeduced<S>>& psi,
                         Vector3<S>& g, Matrix3<S>& J, std::array<Vector3<S>, 3>& B) noexcept {
@@ -124,7 +124,7 @@ struct FkResultT {
   int iterations = 0;                               ///< accepted Newton / LM steps
   S residual = S(0);  ///< max_ij | |B_i - B_j| - l_ij | [m] at the returned pose
   /// max_i |wrap(psi_i - seed_i)| [rad]: how far the solution moved from the warm start. A jump much larger
-  /// than one control period's motion suggests a switch of assembly branch (kinematics.md 1.7: flag it).
+  /// than one control period's motion suggests a switch of assembly branch (docs/robossis_kinematics.md §6: a fault).
   S seed_distance = S(0);
   FkStatus status = FkStatus::kInvalidInput;
 

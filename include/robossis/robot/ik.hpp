@@ -1,12 +1,12 @@
 /// @file
-/// Robossis inverse kinematics, closed form (kinematics.md 1.5; paper section V.A, "the length of the
+/// Robossis inverse kinematics, closed form (docs/robossis_kinematics.md §4; paper section V.A, "the length of the
 /// linear actuator d_i and the rotation of the active joint theta_i are computed" from P, R).
 ///
 /// For each leg i, given the moving-ring pose (P, R) = X_FM:
 ///   B_i = P + R b_i,  L_i = B_i - A_i,  d_i = |L_i|,  u_i = L_i / d_i,  u_bar = Q_i^T u_i,
 ///   psi_i = asin(u_bar_x) in [-pi/2, pi/2],  theta_i = atan2(-u_bar_y, u_bar_z),
 ///   R_leg,i = Q_i Rx(theta_i) Ry(psi_i),  R_S,i = R_leg,i^T R C_i,  kappa_i = acos(e_z . R_S,i e_z).
-/// The other branch (psi' = pi - psi, theta' = theta + pi) is excluded by the limits (kinematics.md 1.5).
+/// The other branch (psi' = pi - psi, theta' = theta + pi) is excluded by the limits (docs/robossis_kinematics.md §4).
 /// Limits are checked in chain order theta, psi, d, spherical cone; a leg reports the first violated joint
 /// and by how much, and a bit mask of every violated joint.
 /// Noexcept, no heap: every member is fixed-size.
@@ -137,7 +137,7 @@ template <class S>
   return M;
 }
 
-/// Closed-form IK of one leg (kinematics.md 1.5); writes entry i of `out` and returns false if the leg
+/// Closed-form IK of one leg (docs/robossis_kinematics.md §4); writes entry i of `out` and returns false if the leg
 /// is degenerate.
 template <class S>
 inline bool leg_ik(const LegT<S>& leg, const Vector3<NonDeduced<S>>& P, const Matrix3<NonDeduced<S>>& R, std::size_t i,

@@ -1,5 +1,5 @@
 /// @file
-/// Batch inverse kinematics over N poses (kinematics.md 1.5 applied row by row); equal to calling ik() per
+/// Batch inverse kinematics over N poses (docs/robossis_kinematics.md §4 row by row); equal to calling ik() per
 /// pose. Layouts match numpy: positions (N, 3) row-major, rotations (N, 3, 3) seen as (N, 9) row-major
 /// (row k = R_k in row-major order). The Ref-output overload is noexcept and does not allocate; the
 /// returning overload allocates its outputs (the one Python binds: `model.ik_batch(positions, rotations)`

@@ -1,5 +1,5 @@
 /// @file
-/// Robossis velocity Jacobian (kinematics.md 1.6, [DER], checked by central differences in the tests).
+/// Robossis velocity Jacobian (derived in docs/robossis_kinematics.md §5; checked by central differences in the tests).
 ///
 /// Twist t = [v; w] of {M} in {F} (v = velocity of the ring centre, w = angular velocity), r_i = R b_i,
 /// so the spherical centre moves with dB_i/dt = v + w x r_i. Active joints q = (d1, th1, d2, th2, d3, th3):

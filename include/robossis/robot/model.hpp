@@ -1,7 +1,8 @@
 /// @file
-/// The Robossis 3-RRPS model: leg geometry, joint limits, home pose and bone boxes (kinematics.md 1.3-1.4).
+/// The Robossis 3-RRPS model: leg geometry, joint limits, home pose and bone boxes (docs/robossis_kinematics.md
+/// §3, §10).
 ///
-/// Leg model (kinematics.md 1.4). Leg i has its universal-joint centre A_i (base frame {F}) and its
+/// Leg model (docs/robossis_kinematics.md §3). Leg i has its universal-joint centre A_i (base frame {F}) and its
 /// spherical-joint centre b_i (moving-ring frame {M}). The leg frame Q_i = [a1 a2 e0] (columns, in {F}):
 ///   a1 = actuated revolute axis (angle theta_i),
 ///   a2 = passive revolute axis at theta_i = 0 (angle psi_i; it turns with theta_i: y'_i = Q_i Rx(theta_i) e_y),
@@ -9,14 +10,14 @@
 /// with a1 x a2 = e0. The leg direction is u_i = Q_i Rx(theta_i) Ry(psi_i) e_z and d_i = |B_i - A_i| is the
 /// pivot-to-pivot length. The default ("radial") layout has a1 = r_i (radial), a2 = t_i (tangent), e0 = z;
 /// the "tangent" variant a1 = t_i, a2 = -r_i, e0 = z is built by make_robossis_model(LegAxisLayout::kTangent)
-/// (singular at home, kinematics.md 1.8). Only Q_i changes between the two.
+/// (singular at home, docs/robossis_kinematics.md §7). Only Q_i changes between the two.
 ///
 /// The spherical joint's socket rotation C_i (in {M}) defines the spherical-joint rotation
-/// R_S,i = R_leg,i^T R C_i and its cone angle kappa_i = acos(e_z . R_S,i e_z) (kinematics.md 1.5).
-/// Departure from kinematics.md: the default C_i is Q_i (expressed in {M}) rather than I, so R_S,i = I at
+/// R_S,i = R_leg,i^T R C_i and its cone angle kappa_i = acos(e_z . R_S,i e_z) (docs/robossis_kinematics.md §4).
+/// The default C_i is Q_i (expressed in {M}) rather than I, so R_S,i = I at
 /// home; the cone angle is the same either way because Q_i e_z = e_z.
 ///
-/// Every number here is an ASSUMPTION (kinematics.md 1.3): no Robossis dimensions are published. The
+/// Every number here is an ASSUMPTION (docs/robossis_kinematics.md §10): no Robossis dimensions are published. The
 /// bundled urdf/robossis.urdf carries the same defaults; load_robossis() reads them from the file.
 #pragma once
 
@@ -76,7 +77,7 @@ struct LegT {
   [[nodiscard]] Vector3<S> direction_at_zero() const noexcept { return frame.col(2); }
 };
 
-/// Which axis carries the actuated revolute joint in make_robossis_model (kinematics.md 1.4, 1.8).
+/// Which axis carries the actuated revolute joint in make_robossis_model (docs/robossis_kinematics.md §3, §7).
 enum class LegAxisLayout {
   kRadial,   ///< actuated axis radial (default; home regular)
   kTangent,  ///< actuated axis tangent (home is a Type-II singularity)
@@ -90,7 +91,7 @@ struct RobossisModelT {
   std::array<LegT<S>, 3> legs{};
   Vector3<S> home_position = Vector3<S>(S(0), S(0), S(0.25));  ///< P0 of {M} in {F} [m]
   Matrix3<S> home_rotation = Matrix3<S>::Identity();           ///< R0
-  /// L_c of the dimensionally homogeneous Jacobian [m] (kinematics.md 1.6: L_c = R_p, the mean |b_i|).
+  /// L_c of the dimensionally homogeneous Jacobian [m] (docs/robossis_kinematics.md §5: L_c = R_p, the mean |b_i|).
   S characteristic_length = S(0.15);
   BoneModelT<S> bones;  ///< proximal boxes in {F}, distal boxes in {M}
   std::string name = "robossis";
@@ -156,7 +157,7 @@ using JointRange = JointRangeT<double>;
 using Leg = LegT<double>;
 using RobossisModel = RobossisModelT<double>;
 
-/// Leg frame Q for a leg at angle phi on the ring (kinematics.md 1.4).
+/// Leg frame Q for a leg at angle phi on the ring (docs/robossis_kinematics.md §3).
 template <class S>
 [[nodiscard]] Matrix3<S> leg_frame(S phi, LegAxisLayout layout = LegAxisLayout::kRadial) noexcept {
   const Vector3<S> r(std::cos(phi), std::sin(phi), S(0));
@@ -171,7 +172,7 @@ template <class S>
   return Q;
 }
 
-/// The default model of kinematics.md 1.3 built in code (ASSUMPTIONS): R_b = R_p = 0.150 m, legs at
+/// The default model of docs/robossis_kinematics.md §10 built in code (ASSUMPTIONS): R_b = R_p = 0.150 m, legs at
 /// 0/90/180 deg on both rings, home (0, 0, 0.250) m with R = I, d in [0.18, 0.33] m, theta and psi within
 /// +-35 deg, cone <= 40 deg, 500 N / 50 N*m actuators, bones = BoneModel::default_femur().
 /// The bundled URDF holds the same values (tested).
@@ -194,7 +195,7 @@ template <class S>
   return m;
 }
 
-/// The same model with every leg's actuated axis moved to the tangent (kinematics.md 1.8 variant): Q_i is
+/// The same model with every leg's actuated axis moved to the tangent (docs/robossis_kinematics.md §3, §7): Q_i is
 /// rebuilt from the leg's base anchor angle, all other parameters kept.
 template <class S>
 [[nodiscard]] RobossisModelT<S> with_leg_axis_layout(RobossisModelT<S> m, LegAxisLayout layout) {

@@ -1,5 +1,5 @@
 /// @file
-/// Robossis statics (kinematics.md 1.6): actuator efforts <-> wrench on the moving ring.
+/// Robossis statics (docs/robossis_kinematics.md §5): actuator efforts <-> wrench on the moving ring.
 ///
 /// Efforts tau = (f1, tau_th1, f2, tau_th2, f3, tau_th3) in the joint order of the Jacobian (f_i [N] along
 /// u_i, tau_th,i [N*m] about the actuated axis). The wrench w = [f; m] acts on the moving ring, expressed in

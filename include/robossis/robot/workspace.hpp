@@ -1,5 +1,5 @@
 /// @file
-/// Joint-limit workspace of Robossis around home (kinematics.md 1.3, "swept one axis at a time from home").
+/// Joint-limit workspace of Robossis around home, swept one axis at a time (docs/robossis_kinematics.md §8, §10).
 ///
 /// Axes, in order: x, y, z (translation of the ring centre from P0 along the base axes [m]) and rx, ry, rz
 /// (rotation about the base axes through the ring centre, R = Rot(e_k, angle) R0 [rad]). A pose is
