@@ -3,8 +3,8 @@
   Robossis 3-RRPS surgical robot (femur fracture reduction), kinematic model for robossis.
   Read by robossis::load_robossis() (src/urdf/load_robossis.cpp); see docs/robossis_kinematics.md.
 
-  ASSUMPTIONS: no Robossis dimensions are published (kinematics.md 1.2). Every number below is the
-  labelled default of kinematics.md 1.3, sized for an adult thigh:
+  ASSUMPTIONS: no Robossis dimensions are published (docs/robossis_kinematics.md §1). Every number below
+  is the labelled default of docs/robossis_kinematics.md §10, sized for an adult thigh:
     ASSUMPTION fixed-ring joint-circle radius R_b = 0.150 m  (origins of leg{i}_theta)
     ASSUMPTION moving-ring joint-circle radius R_p = 0.150 m (origins of ring_anchor{i}_mount)
     ASSUMPTION leg angles phi_i = 0, 90, 180 deg on both rings (one semicircle, open side toward -y)
@@ -14,8 +14,8 @@
     ASSUMPTION passive swing psi_i within +-35 deg          (limit of leg{i}_psi)
     ASSUMPTION spherical-joint cone half-angle <= 40 deg     (limits of leg{i}_sph_y and leg{i}_sph_x)
     ASSUMPTION actuator ratings 500 N / 50 N*m               (effort of leg{i}_d / leg{i}_theta)
-    ASSUMPTION actuated axis radial, passive axis tangent (kinematics.md 1.4: the tangent choice is
-               singular at home)
+    ASSUMPTION actuated axis radial, passive axis tangent (docs/robossis_kinematics.md §3: the tangent
+               choice is singular at home)
     ASSUMPTION bone boxes: the default adult femur of contact/bone_model.hpp (links proximal_bone and
                distal_bone)
   Replace them here when real data exists; the loader reads every one of them from this file.

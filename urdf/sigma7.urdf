@@ -2,22 +2,22 @@
 <!--
   Force Dimension sigma.7 haptic leader, right-hand device: delta (3 DoF translation) + wrist with three
   intersecting axes (3 DoF rotation) + grasp (1 DoF). Read by robossis::load_sigma7 (src/urdf/load_sigma7.cpp);
-  see docs/sigma7_kinematics.md and ../shared/research/kinematics.md section 2.
+  see docs/sigma7_kinematics.md (the derivations) and docs/references.md (the sources).
 
   ASSUMPTIONS (Force Dimension publishes none of these numbers; every one is a labelled default of
-  kinematics.md 2.4 [ASM] and must be replaced or fitted on hardware):
+  docs/sigma7_kinematics.md §4 and §12 and must be replaced or fitted on hardware):
     R_B = 0.060 m   base radius, motor axis to base centre        (arm<i>_motor origin, |xy|)
     r_E = 0.020 m   effector radius, forearm attachment to centre  (effector_arm<i>_mount origin, |xy|)
     L_a = 0.100 m   upper arm, motor axis to elbow                 (arm<i>_elbow_flex origin, x)
     L_b = 0.160 m   parallelogram forearm length                   (arm<i>_effector_swing origin, x)
     phi_i = 0, 120, 240 deg                                        (atan2 of arm<i>_motor origin; = its yaw)
     motor range [-30, 80] deg (model angle theta_i)                (arm<i>_motor <limit>)
-    wrist ranges +-117.5, +-70, +-100 deg (recalled datasheet)     (wrist_<k> <limit>)
+    wrist ranges +-117.5, +-70, +-100 deg (datasheet, unverified)  (wrist_<k> <limit>)
     gripper 0..30 deg (CHAI3D), finger radius L_g = 0.048 m        (grasp <limit>, grasp_finger_tip_mount origin)
 
   FRAMES
     sigma7_device : device frame {D} of the SDK: x toward the operator, y to the operator's right, z up,
-                    origin at the workspace centre (kinematics.md 2.3).
+                    origin at the workspace centre (docs/sigma7_kinematics.md §3).
     delta_base    : delta frame {Delta}: origin at the base centre, z normal to the base pointing away from
                     the effector. ASSUMPTION TO VERIFY ON HARDWARE: the mapping p_dev = M (p_Delta - c_0)
                     with M = Ry(-90 deg) = [[0,0,-1],[0,1,0],[1,0,0]] and c_0 = (0, 0, -0.150) m, i.e. the
@@ -40,7 +40,7 @@
 
   The wrist chain effector -wrist_1-> wrist_link_1 -wrist_2-> wrist_link_2 -wrist_3-> handle has intersecting
   axes (no translations); its axis order and signs are read from the <axis> elements (default x, y, z in
-  {D}; kinematics.md 2.8 [ASM]: fit on hardware against dhdGetOrientationFrame).
+  {D}; an assumption, docs/sigma7_kinematics.md §8: fit on hardware against dhdGetOrientationFrame).
   Handedness is read from the grasp limits: [0, max] right hand, [-max, 0] left hand.
   The <visual> shapes are indicative only (sized for the defaults, not read by the loader).
 -->
@@ -78,7 +78,7 @@
   <joint name="arm0_motor" type="revolute">
     <parent link="delta_base"/>
     <child link="arm0_upper"/>
-    <!-- R_B (cos phi, sin phi, 0), yaw phi: the motor axis (y) is tangent [ASM R_B = 0.060 m] -->
+    <!-- R_B (cos phi, sin phi, 0), yaw phi: the motor axis (y) is tangent (ASSUMPTION R_B = 0.060 m) -->
     <origin xyz="0.06 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.5235987755982988" upper="1.3962634015954636" effort="2.0" velocity="20.0"/>
@@ -86,7 +86,7 @@
   <joint name="arm0_elbow_flex" type="continuous">
     <parent link="arm0_upper"/>
     <child link="arm0_elbow"/>
-    <origin xyz="0.1 0 0" rpy="0 0 0"/>  <!-- L_a [ASM] -->
+    <origin xyz="0.1 0 0" rpy="0 0 0"/>  <!-- L_a (ASSUMPTION) -->
     <axis xyz="0 1 0"/>
   </joint>
   <joint name="arm0_elbow_swing" type="continuous">
@@ -98,7 +98,7 @@
   <joint name="arm0_effector_swing" type="continuous">
     <parent link="arm0_forearm"/>
     <child link="arm0_distal"/>
-    <origin xyz="0.16 0 0" rpy="0 0 0"/>  <!-- L_b [ASM] -->
+    <origin xyz="0.16 0 0" rpy="0 0 0"/>  <!-- L_b (ASSUMPTION) -->
     <axis xyz="0 0 1"/>
   </joint>
   <joint name="arm0_effector_flex" type="continuous">
@@ -127,7 +127,7 @@
   <joint name="arm1_motor" type="revolute">
     <parent link="delta_base"/>
     <child link="arm1_upper"/>
-    <!-- R_B (cos phi, sin phi, 0), yaw phi: the motor axis (y) is tangent [ASM R_B = 0.060 m] -->
+    <!-- R_B (cos phi, sin phi, 0), yaw phi: the motor axis (y) is tangent (ASSUMPTION R_B = 0.060 m) -->
     <origin xyz="-0.03 0.05196152422706632 0" rpy="0 0 2.0943951023931953"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.5235987755982988" upper="1.3962634015954636" effort="2.0" velocity="20.0"/>
@@ -135,7 +135,7 @@
   <joint name="arm1_elbow_flex" type="continuous">
     <parent link="arm1_upper"/>
     <child link="arm1_elbow"/>
-    <origin xyz="0.1 0 0" rpy="0 0 0"/>  <!-- L_a [ASM] -->
+    <origin xyz="0.1 0 0" rpy="0 0 0"/>  <!-- L_a (ASSUMPTION) -->
     <axis xyz="0 1 0"/>
   </joint>
   <joint name="arm1_elbow_swing" type="continuous">
@@ -147,7 +147,7 @@
   <joint name="arm1_effector_swing" type="continuous">
     <parent link="arm1_forearm"/>
     <child link="arm1_distal"/>
-    <origin xyz="0.16 0 0" rpy="0 0 0"/>  <!-- L_b [ASM] -->
+    <origin xyz="0.16 0 0" rpy="0 0 0"/>  <!-- L_b (ASSUMPTION) -->
     <axis xyz="0 0 1"/>
   </joint>
   <joint name="arm1_effector_flex" type="continuous">
@@ -176,7 +176,7 @@
   <joint name="arm2_motor" type="revolute">
     <parent link="delta_base"/>
     <child link="arm2_upper"/>
-    <!-- R_B (cos phi, sin phi, 0), yaw phi: the motor axis (y) is tangent [ASM R_B = 0.060 m] -->
+    <!-- R_B (cos phi, sin phi, 0), yaw phi: the motor axis (y) is tangent (ASSUMPTION R_B = 0.060 m) -->
     <origin xyz="-0.03000000000000003 -0.0519615242270663 0" rpy="0 0 4.1887902047863905"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.5235987755982988" upper="1.3962634015954636" effort="2.0" velocity="20.0"/>
@@ -184,7 +184,7 @@
   <joint name="arm2_elbow_flex" type="continuous">
     <parent link="arm2_upper"/>
     <child link="arm2_elbow"/>
-    <origin xyz="0.1 0 0" rpy="0 0 0"/>  <!-- L_a [ASM] -->
+    <origin xyz="0.1 0 0" rpy="0 0 0"/>  <!-- L_a (ASSUMPTION) -->
     <axis xyz="0 1 0"/>
   </joint>
   <joint name="arm2_elbow_swing" type="continuous">
@@ -196,7 +196,7 @@
   <joint name="arm2_effector_swing" type="continuous">
     <parent link="arm2_forearm"/>
     <child link="arm2_distal"/>
-    <origin xyz="0.16 0 0" rpy="0 0 0"/>  <!-- L_b [ASM] -->
+    <origin xyz="0.16 0 0" rpy="0 0 0"/>  <!-- L_b (ASSUMPTION) -->
     <axis xyz="0 0 1"/>
   </joint>
   <joint name="arm2_effector_flex" type="continuous">
@@ -222,25 +222,25 @@
   <joint name="effector_arm0_mount" type="fixed">
     <parent link="effector"/>
     <child link="effector_arm0"/>
-    <!-- r_E (cos phi, sin phi, 0), yaw phi [ASM r_E = 0.020 m]; must coincide with arm0_tip -->
+    <!-- r_E (cos phi, sin phi, 0), yaw phi (ASSUMPTION r_E = 0.020 m); must coincide with arm0_tip -->
     <origin xyz="0.02 0 0" rpy="0 0 0"/>
   </joint>
   <link name="effector_arm1"/>
   <joint name="effector_arm1_mount" type="fixed">
     <parent link="effector"/>
     <child link="effector_arm1"/>
-    <!-- r_E (cos phi, sin phi, 0), yaw phi [ASM r_E = 0.020 m]; must coincide with arm1_tip -->
+    <!-- r_E (cos phi, sin phi, 0), yaw phi (ASSUMPTION r_E = 0.020 m); must coincide with arm1_tip -->
     <origin xyz="-0.01 0.01732050807568877 0" rpy="0 0 2.0943951023931953"/>
   </joint>
   <link name="effector_arm2"/>
   <joint name="effector_arm2_mount" type="fixed">
     <parent link="effector"/>
     <child link="effector_arm2"/>
-    <!-- r_E (cos phi, sin phi, 0), yaw phi [ASM r_E = 0.020 m]; must coincide with arm2_tip -->
+    <!-- r_E (cos phi, sin phi, 0), yaw phi (ASSUMPTION r_E = 0.020 m); must coincide with arm2_tip -->
     <origin xyz="-0.01 -0.01732050807568877 0" rpy="0 0 4.1887902047863905"/>
   </joint>
 
-  <!-- wrist: three intersecting axes, order x-y-z in {D} [ASM, kinematics.md 2.8] -->
+  <!-- wrist: three intersecting axes, order x-y-z in {D} (ASSUMPTION, docs/sigma7_kinematics.md §8) -->
   <link name="wrist_link_1"/>
   <link name="wrist_link_2"/>
   <link name="handle">
@@ -272,7 +272,7 @@
     <limit lower="-1.7453" upper="1.7453" effort="0.4" velocity="20.0"/>
   </joint>
 
-  <!-- grasp: right hand opens toward positive angles (kinematics.md 2.3); pivot position [ASM] -->
+  <!-- grasp: right hand opens toward positive angles (docs/sigma7_kinematics.md §3); pivot position ASSUMED -->
   <link name="grasp_finger">
     <visual>  <!-- indicative shape for viewers; not read by the loader -->
       <origin xyz="0.024 0 0" rpy="0 0 0"/>
@@ -290,7 +290,7 @@
   <joint name="grasp_finger_tip_mount" type="fixed">
     <parent link="grasp_finger"/>
     <child link="grasp_finger_tip"/>
-    <!-- L_g = 0.048 m from the grasp axis [ASM]: gap = 2 L_g sin(angle / 2) -->
+    <!-- L_g = 0.048 m from the grasp axis (ASSUMPTION): gap = 2 L_g sin(angle / 2) -->
     <origin xyz="0.048 0 0" rpy="0 0 0"/>
   </joint>
 </robot>

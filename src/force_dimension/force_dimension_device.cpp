@@ -1,5 +1,5 @@
 /// @file
-/// ForceDimensionDevice over the DHD API (dhdc.h). Only the calls listed in kinematics.md 2.9 are used; every
+/// ForceDimensionDevice over the DHD API (dhdc.h). Only the calls listed in docs/real_sigma7.md are used; every
 /// one passes the opened device id explicitly, so several devices can be driven from one process.
 #include "robossis/device/force_dimension.hpp"
 

@@ -72,7 +72,7 @@ class TempDir {
 
 TEST(LoadSigma7, BundledFileGivesTheDocumentedDefaults) {
   const Sigma7Model m = robossis::load_sigma7(kBundled);
-  const Sigma7Model d;  // kinematics.md 2.4 defaults, written independently in model.hpp
+  const Sigma7Model d;  // docs/sigma7_kinematics.md §4 defaults, written independently in model.hpp
   EXPECT_NEAR(m.delta.base_radius(), 0.060, 1e-15);
   EXPECT_NEAR(m.delta.effector_radius(), 0.020, 1e-15);
   EXPECT_NEAR(m.delta.upper_arm(), 0.100, 1e-15);

@@ -1,4 +1,4 @@
-// Delta kinematics of the sigma.7 model (kinematics.md 2.4–2.7): round trips, loop constraints, Jacobian
+// Delta kinematics of the sigma.7 model (docs/sigma7_kinematics.md §4–§7): round trips, loop constraints, Jacobian
 // against central differences, statics against virtual work, singularities, statuses, workspace radius.
 #include <cmath>
 #include <iostream>
@@ -36,7 +36,7 @@ Vector3d angles_in_limits(Rng& rng, const Sigma7Model& m, double margin = 1e-6) 
 }
 
 // Invariant: the workspace centre is the device-frame origin, and by symmetry every arm has the same angle
-// there; kinematics.md 2.4 gives θ_i = 30.82° at c_0 for the default geometry.
+// there; docs/sigma7_kinematics.md §5 gives θ_i = 30.82° at c_0 for the default geometry.
 TEST(Sigma7Delta, WorkspaceCentreAnglesMatchKinematicsBrief) {
   const Sigma7Model m;
   const auto ik = m.delta_ik(Vector3d::Zero());
@@ -95,7 +95,7 @@ TEST(Sigma7Delta, ForearmLengthConstraintsHold) {
     const auto fk = robossis::delta_fk(g, q);
     ASSERT_TRUE(fk.ok());
     for (int i = 0; i < 3; ++i) {
-      // Independent evaluation from the symbols of kinematics.md 2.5.
+      // Independent evaluation from the symbols of docs/sigma7_kinematics.md §5.
       const double phi = g.arm_angles()[i];
       const Vector3d er(std::cos(phi), std::sin(phi), 0.0);
       const Vector3d Ei = (0.060 + 0.100 * std::cos(q[i])) * er - 0.100 * std::sin(q[i]) * Vector3d::UnitZ();
@@ -266,14 +266,14 @@ TEST(Sigma7Delta, UnreachableGivesStatusNotNaN) {
   EXPECT_TRUE(fnan.position.allFinite());
 }
 
-// kinematics.md 2.4: a sphere of radius ~0.075 m around c_0 is reachable with cond(J) <= 4.
+// docs/sigma7_kinematics.md §4: a sphere of radius ~0.075 m around c_0 is reachable with cond(J) <= 4.
 TEST(Sigma7Delta, ReachableWorkspaceRadius) {
   const Sigma7Model m;
   const auto w = robossis::reachable_workspace_radius(m, 4.0, 1000);
   std::cout << "[ sigma7 ] reachable workspace radius (cond(J) <= 4, motor limits) = " << w.radius * 1e3
             << " mm, limited along [" << w.limiting_direction.transpose() << "]\n";
   ::testing::Test::RecordProperty("workspace_radius_mm", std::to_string(w.radius * 1e3));
-  EXPECT_GT(w.radius, 0.060);  // S9: sphere of about 120 mm diameter
+  EXPECT_GT(w.radius, 0.060);  // [Tobergte2011]: sphere of about 120 mm diameter
   EXPECT_LT(w.radius, 0.095);  // datasheet: 190 mm across at most
   // The radius is tight: just inside is good, 2 mm further along the limiting direction is not.
   EXPECT_LE(robossis::delta_condition_at(m, 0.999 * w.radius * w.limiting_direction), 4.0);

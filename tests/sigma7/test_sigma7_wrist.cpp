@@ -1,4 +1,4 @@
-// Wrist (kinematics.md 2.8), grasp (2.3), handedness and the full device state of the sigma.7 model.
+// Wrist (docs/sigma7_kinematics.md §8), grasp (§3, §8), handedness and the full device state of the sigma.7 model.
 #include <cmath>
 
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 /// @file
 /// ForceDimensionDevice: a real Sigma.7 (or any DHD device) behind the HapticDevice interface, over the
-/// Force Dimension SDK's DHD calls (kinematics.md 2.9, anchors.md 2.2). Built into robossis::force_dimension
+/// Force Dimension SDK's DHD calls ([FDSDK]; docs/sigma7_kinematics.md §9). Built into robossis::force_dimension
 /// only with -DROBOSSIS_WITH_FORCE_DIMENSION=ON and the SDK found under FD_SDK_DIR (docs/real_sigma7.md).
 /// This header does not include the SDK's dhdc.h.
 ///
@@ -31,7 +31,7 @@ struct ForceDimensionOptions {
   /// Which device: a serial number (> 0) wins over an index (>= 0); both negative: the first device.
   int serial_number = -1;
   int device_index = -1;
-  double max_force = 12.0;        ///< [N] dhdSetMaxForce (Sigma.7 rating, kinematics.md 2.2)
+  double max_force = 12.0;        ///< [N] dhdSetMaxForce (CHAI3D's Sigma.7 limit, docs/sigma7_kinematics.md §1)
   double max_torque = 0.2;        ///< [N*m] dhdSetMaxTorque
   double max_gripper_force = 8.0; ///< [N] dhdSetMaxGripperForce
   /// [s] SDK watchdog: forces drop if no command arrives within it. 0 disables (not recommended).
@@ -42,7 +42,7 @@ struct ForceDimensionOptions {
   int status_poll_period = 1;
   /// SDK gripper force for a positive (closing) DeviceCommand::gripper_force on a right-handed device:
   /// -1 (the SDK's positive gripper force opens a right-handed gripper, flipped on a left-handed one,
-  /// kinematics.md 2.9). Verify on the device (docs/real_sigma7.md) before relying on it.
+  /// docs/sigma7_kinematics.md §3). Verify on the device (docs/real_sigma7.md) before relying on it.
   double right_hand_gripper_close_sign = -1.0;
 };
 

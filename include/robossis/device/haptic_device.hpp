@@ -2,11 +2,11 @@
 /// The one device interface every frontend implements (a simulated Sigma.7, a real one through the Force
 /// Dimension SDK, a Python class, a C plugin, a game engine's input): open/close, force enable, a
 /// timestamped state snapshot, a force command with an expiry, capabilities, and a state with a fault
-/// reason. Modelled on CHAI3D's cGenericHapticDevice and the DHD SDK (anchors.md 2.1-2.2), with explicit
+/// reason. Modelled on CHAI3D's cGenericHapticDevice and the DHD SDK ([CHAI3D], [FDSDK]), with explicit
 /// sequence numbers, expiries and fault reasons that those lack.
 ///
 /// Device frame {D}: right-handed, SI units, origin at the workspace centre, x toward the operator, y to
-/// the operator's right, z up (Force Dimension convention, kinematics.md 2.3). The handle frame {H} sits at
+/// the operator's right, z up (Force Dimension convention, docs/sigma7_kinematics.md §3). The handle frame {H} sits at
 /// the wrist-axes intersection and equals {D}'s orientation when every wrist joint is zero.
 #pragma once
 
@@ -64,7 +64,7 @@ enum class FaultReason : std::uint8_t {
   return "?";
 }
 
-/// What the device can render. Defaults: Sigma.7 as configured by CHAI3D (kinematics.md 2.2); the
+/// What the device can render. Defaults: Sigma.7 as configured by CHAI3D (docs/sigma7_kinematics.md §1); the
 /// stiffness and damping limits are quoted at `rated_rate_hz`.
 struct DeviceCapabilities {
   std::string name = "sigma.7";

@@ -7,7 +7,7 @@
 ///   -> forearm of length L_b along x -> arm<i>_effector_swing (−χ_i, about z)
 ///   -> arm<i>_effector_flex (−(θ_i + ψ_i), about y) -> link arm<i>_tip,
 ///
-/// all in the arm frame Rz(φ_i) at the motor. The forearm direction u = s_i / L_b (kinematics.md 2.7) in
+/// all in the arm frame Rz(φ_i) at the motor. The forearm direction u = s_i / L_b (docs/sigma7_kinematics.md §7) in
 /// that frame is (cos a cos χ, sin χ, −sin a cos χ) with a = θ + ψ, which gives ψ and χ in closed form. The
 /// two distal joints undo the proximal ones, so link arm<i>_tip keeps the orientation Rz(φ_i) of the
 /// parallelogram and coincides with the effector link effector_arm<i> (the loop-closure convention).

@@ -1,6 +1,6 @@
 /// @file
 /// Delta forward kinematics in {Δ}: model angles θ -> effector centre, closed form by intersecting three
-/// spheres. Implements kinematics.md section 2.6 (paper IV.B: the delta of the sigma.7 gives the 3 DoF of
+/// spheres. Implements docs/sigma7_kinematics.md §6 (paper IV.B: the delta of the sigma.7 gives the 3 DoF of
 /// translation). Noexcept, no heap; failures come back as a status.
 #pragma once
 
@@ -29,7 +29,7 @@ template <class S>
 struct DeltaFkResultT {
   Vector3<S> position = Vector3<S>::Zero();  ///< effector centre [m]; zero unless ok()
   DeltaFkStatus status = DeltaFkStatus::kNoSolution;
-  S h_squared = S(0);  ///< h² of kinematics.md 2.6 [m²]; -> 0 at the direct singularity, < 0 without solution
+  S h_squared = S(0);  ///< h² of docs/sigma7_kinematics.md §6 [m²]; -> 0 at the direct singularity, < 0 without solution
   [[nodiscard]] bool ok() const noexcept { return status == DeltaFkStatus::kOk; }
 };
 
@@ -37,7 +37,7 @@ using DeltaFkResult = DeltaFkResultT<double>;
 
 namespace sigma7_detail {
 
-/// Sphere centres c_i = E_i(θ_i) − r_E ê_ri and the trilateration of kinematics.md 2.6, from precomputed
+/// Sphere centres c_i = E_i(θ_i) − r_E ê_ri and the trilateration of docs/sigma7_kinematics.md §6, from precomputed
 /// sin θ_i and cos θ_i (shared with the Jacobian so each angle costs one sin/cos pair).
 template <class S>
 [[nodiscard]] DeltaFkResultT<S> delta_fk_from_trig(const DeltaGeometryT<S>& g, const S* st, const S* ct,
@@ -87,7 +87,7 @@ template <class S>
 
 }  // namespace sigma7_detail
 
-/// Effector centre p_Δ [m] in {Δ} for model angles θ [rad] (kinematics.md 2.6).
+/// Effector centre p_Δ [m] in {Δ} for model angles θ [rad] (docs/sigma7_kinematics.md §6).
 /// Sphere i has centre c_i = E_i(θ_i) − r_E ê_ri and radius L_b; of the two intersections the one with the
 /// smaller z_Δ (below the base) is returned.
 template <class S>

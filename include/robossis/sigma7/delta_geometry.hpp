@@ -1,7 +1,7 @@
 /// @file
 /// Geometry of the sigma.7 delta (Clavel type, revolute actuators, parallelogram forearms), expressed in
-/// the delta frame {Δ}. Implements the model of docs/sigma7_kinematics.md and kinematics.md section 2.4
-/// (frame {Δ}, symbols R_B, r_E, L_a, L_b, arm angles φ_i) and the elbow point E_i(θ_i) of section 2.5.
+/// the delta frame {Δ}. Implements the model of docs/sigma7_kinematics.md §4
+/// (frame {Δ}, symbols R_B, r_E, L_a, L_b, arm angles φ_i, the elbow point E_i(θ_i)).
 ///
 /// Frame {Δ}: origin at the base centre, z_Δ normal to the base pointing away from the effector (the
 /// effector lies at z_Δ < 0). Arm i sits at angle φ_i with radial direction ê_ri = [cos φ_i, sin φ_i, 0] and
@@ -9,7 +9,7 @@
 /// θ_i (the "model angle") is the angle of the upper arm below the base plane; positive moves the elbow
 /// toward the effector side.
 ///
-/// Every length default is an ASSUMPTION [ASM, kinematics.md 2.4]: Force Dimension does not publish them.
+/// Every length default is an ASSUMPTION (docs/sigma7_kinematics.md §4, §12): Force Dimension does not publish them.
 #pragma once
 
 #include <cmath>
@@ -23,11 +23,12 @@
 namespace robossis {
 
 /// Constant delta geometry with the per-arm directions cached. Construct with the checked constructor;
-/// the default constructor gives the kinematics.md 2.4 defaults.
+/// the default constructor gives the defaults of docs/sigma7_kinematics.md §4.
 template <class S>
 class DeltaGeometryT {
  public:
-  /// kinematics.md 2.4 defaults [ASM]: R_B 0.060 m, r_E 0.020 m, L_a 0.100 m, L_b 0.160 m, φ = 0/120/240 deg.
+  /// Assumed defaults (docs/sigma7_kinematics.md §4): R_B 0.060 m, r_E 0.020 m, L_a 0.100 m, L_b 0.160 m,
+  /// φ = 0/120/240 deg.
   DeltaGeometryT() : DeltaGeometryT(S(0.060), S(0.020), S(0.100), S(0.160), default_arm_angles()) {}
 
   /// @param base_radius      R_B [m], motor axis to base centre, > 0
@@ -65,7 +66,7 @@ class DeltaGeometryT {
     }
   }
 
-  /// φ = 0, 2π/3, 4π/3 [rad] (kinematics.md 2.4).
+  /// φ = 0, 2π/3, 4π/3 [rad] (docs/sigma7_kinematics.md §4).
   [[nodiscard]] static Vector3<S> default_arm_angles() noexcept {
     const S pi = S(3.14159265358979323846264338327950288);
     return Vector3<S>(S(0), S(2) * pi / S(3), S(4) * pi / S(3));
@@ -85,12 +86,12 @@ class DeltaGeometryT {
   [[nodiscard]] Vector3<S> tangent(int i) const noexcept { return Vector3<S>(-sin_phi_[i], cos_phi_[i], S(0)); }
   /// Motor axis point R_B ê_ri in {Δ} [m].
   [[nodiscard]] Vector3<S> motor_point(int i) const noexcept { return base_radius_ * radial(i); }
-  /// Elbow point E_i(θ) = (R_B + L_a cos θ) ê_ri − L_a sin θ ẑ in {Δ} [m] (kinematics.md 2.5).
+  /// Elbow point E_i(θ) = (R_B + L_a cos θ) ê_ri − L_a sin θ ẑ in {Δ} [m] (docs/sigma7_kinematics.md §4).
   [[nodiscard]] Vector3<S> elbow(int i, S theta) const noexcept {
     const S rho = base_radius_ + upper_arm_ * std::cos(theta);
     return Vector3<S>(rho * cos_phi_[i], rho * sin_phi_[i], -upper_arm_ * std::sin(theta));
   }
-  /// ∂E_i/∂θ = L_a (−sin θ ê_ri − cos θ ẑ) (kinematics.md 2.7).
+  /// ∂E_i/∂θ = L_a (−sin θ ê_ri − cos θ ẑ) (docs/sigma7_kinematics.md §7).
   [[nodiscard]] Vector3<S> elbow_derivative(int i, S theta) const noexcept {
     const S s = std::sin(theta), c = std::cos(theta);
     return Vector3<S>(-upper_arm_ * s * cos_phi_[i], -upper_arm_ * s * sin_phi_[i], -upper_arm_ * c);
@@ -99,7 +100,8 @@ class DeltaGeometryT {
   [[nodiscard]] Vector3<S> attachment(int i, const Vector3<S>& p) const noexcept {
     return p + effector_radius_ * radial(i);
   }
-  /// Forearm vector s_i = p + r_E ê_ri − E_i(θ) (kinematics.md 2.7); its norm is L_b on a valid configuration.
+  /// Forearm vector s_i = p + r_E ê_ri − E_i(θ) (docs/sigma7_kinematics.md §5); its norm is L_b on a valid
+  /// configuration.
   [[nodiscard]] Vector3<S> forearm_vector(int i, S theta, const Vector3<S>& p) const noexcept {
     return attachment(i, p) - elbow(i, theta);
   }

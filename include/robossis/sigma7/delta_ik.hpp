@@ -1,6 +1,6 @@
 /// @file
 /// Delta inverse kinematics in {Δ}: effector centre -> model angles θ, closed form for each arm (elbow-out
-/// branch). Implements kinematics.md section 2.5 (paper IV.B: active joints J_HC A_1-3). Noexcept, no heap, never NaN: an unreachable target comes
+/// branch). Implements docs/sigma7_kinematics.md §5 (paper IV.B: active joints J_HC A_1-3). Noexcept, no heap, never NaN: an unreachable target comes
 /// back as a status naming the first failing arm.
 #pragma once
 
@@ -38,7 +38,7 @@ struct DeltaIkResultT {
 
 using DeltaIkResult = DeltaIkResultT<double>;
 
-/// Closed-form angle of arm i for effector centre p (kinematics.md 2.5). With a = x' − (R_B − r_E):
+/// Closed-form angle of arm i for effector centre p (docs/sigma7_kinematics.md §5). With a = x' − (R_B − r_E):
 /// E = −2 a L_a, F = 2 z' L_a, G = a² + y'² + z'² + L_a² − L_b², E cos θ + F sin θ + G = 0, and the elbow-out
 /// root θ = atan2(F, E) + acos(−G / sqrt(E² + F²)), evaluated as one atan2 of its sine and cosine:
 /// θ = atan2(E w − F G, −E G − F w), w = sqrt(E² + F² − G²).
@@ -68,7 +68,7 @@ template <class S>
   return false;
 }
 
-/// Model angles θ for effector centre p_Δ in {Δ} [m], elbow-out branch of every arm (kinematics.md 2.5).
+/// Model angles θ for effector centre p_Δ in {Δ} [m], elbow-out branch of every arm (docs/sigma7_kinematics.md §5).
 /// No joint-limit check here; Sigma7ModelT::delta_ik adds it.
 template <class S>
 [[nodiscard]] DeltaIkResultT<S> delta_ik(const DeltaGeometryT<S>& g, const Vector3In<S>& p) noexcept {

@@ -1,5 +1,5 @@
 /// @file
-/// Delta velocity Jacobian, statics and singularities in {Δ}. Implements kinematics.md section 2.7:
+/// Delta velocity Jacobian, statics and singularities in {Δ}. Implements docs/sigma7_kinematics.md §7:
 ///   s_i = p + r_E ê_ri − E_i,  A = [s_1ᵀ; s_2ᵀ; s_3ᵀ],  B = diag(s_iᵀ ∂E_i/∂θ_i),
 ///   ṗ = A⁻¹ B θ̇ = J θ̇,  τ = Jᵀ F.
 /// Direct singularity: det A ≈ 0 (effector loses stiffness); inverse singularity: B_ii ≈ 0 (arm stretched
@@ -35,7 +35,7 @@ using DeltaJacobianResult = DeltaJacobianResultT<double>;
 
 namespace sigma7_detail {
 
-/// A, B and J from sin/cos of θ and the forearm vectors s_i (kinematics.md 2.7).
+/// A, B and J from sin/cos of θ and the forearm vectors s_i (docs/sigma7_kinematics.md §7).
 template <class S>
 void delta_jacobian_from_trig(const DeltaGeometryT<S>& g, const S* st, const S* ct, const Vector3<S>* s,
                               S tolerance, DeltaJacobianResultT<S>& out) noexcept {

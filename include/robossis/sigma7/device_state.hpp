@@ -1,9 +1,9 @@
 /// @file
 /// Full sigma.7 device state from the 7 joint angles and back, so that a simulated sigma.7 reports joint
 /// angles consistent with its pose, as the SDK does (dhdGetJointAngles vs dhdGetPositionAndOrientationFrame
-/// and dhdGetGripperAngleRad / dhdGetGripperGap, kinematics.md 2.9; paper IV.B and V.A Algorithm 1: line 8
-/// reads the HC pose, lines 20–21 drive the virtual HC's joints from GetJointAngles, so both must agree). Joint vector order = SDK joint indices (kinematics.md 2.3): 0–2 delta, 3–5
-/// wrist, 6 gripper. Assumption [kinematics.md 2.8]: the reported position is the intersection of the wrist
+/// and dhdGetGripperAngleRad / dhdGetGripperGap, docs/sigma7_kinematics.md §9; paper IV.B and V.A Algorithm 1: line 8
+/// reads the HC pose, lines 20–21 drive the virtual HC's joints from GetJointAngles, so both must agree). Joint vector order = SDK joint indices (docs/sigma7_kinematics.md §3): 0–2 delta, 3–5
+/// wrist, 6 gripper. Assumption (docs/sigma7_kinematics.md §8): the reported position is the intersection of the wrist
 /// axes, so position and orientation are decoupled. Noexcept, no heap.
 #pragma once
 

@@ -1,11 +1,11 @@
 /// @file
-/// sigma.7 grasp (7th DoF): gripper angle <-> gap and handedness. Implements kinematics.md 2.1 and 2.3
+/// sigma.7 grasp (7th DoF): gripper angle <-> gap and handedness. Implements docs/sigma7_kinematics.md §3 and §8
 /// (gripper angle positive on right-hand devices, negative on left-hand ones, growing in magnitude as the
 /// gripper opens; dhdGetGripperAngleRad / dhdGetGripperGap, section 2.9).
 ///
-/// Model [ASM]: the finger tip turns about the grasp axis at radius L_g; the gap is the chord between the
+/// Model (an assumption): the finger tip turns about the grasp axis at radius L_g; the gap is the chord between the
 /// closed (angle 0) and the current tip position, gap = 2 L_g sin(h q / 2), h = +1 right, −1 left. The default
-/// L_g = 0.048 m makes the 30° CHAI3D maximum angle give the ~25 mm datasheet grasp (kinematics.md 2.2).
+/// L_g = 0.048 m makes the 30° CHAI3D maximum angle give the ~25 mm datasheet grasp (docs/sigma7_kinematics.md §8).
 /// Noexcept, no heap.
 #pragma once
 
@@ -33,8 +33,8 @@ template <class S>
 
 template <class S>
 struct GraspGeometryT {
-  S finger_radius = S(0.048);          ///< L_g [m], grasp axis to finger tip [ASM]
-  S max_opening = S(0.5235987755982988);  ///< largest |angle| [rad] (30°, CHAI3D S14)
+  S finger_radius = S(0.048);          ///< L_g [m], grasp axis to finger tip (assumption)
+  S max_opening = S(0.5235987755982988);  ///< largest |angle| [rad] (30°, [CHAI3D] in docs/references.md)
 
   /// Throws InvalidArgument unless L_g > 0 and 0 < max_opening < π.
   void validate() const {

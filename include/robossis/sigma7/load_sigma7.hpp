@@ -1,11 +1,11 @@
 /// @file
 /// Load the sigma.7 model from URDF (compiled in robossis::urdf; urdfdom stays inside src/urdf).
-/// Implements the file side of kinematics.md section 2 (parameters of 2.4, limits, wrist axes of 2.8) and the
+/// Implements the file side of docs/sigma7_kinematics.md (parameters of §4, limits, wrist axes of §8) and the
 /// link/joint description of paper IV.B (the HC as links connected by joints, parent-child, closed loops).
 ///
 /// File convention (urdf/sigma7.urdf documents it in its header comment, docs/sigma7_kinematics.md in full):
 /// - root link `sigma7_device` = device frame {D}; fixed joint `delta_mount` -> `delta_base` = {Δ}, origin
-///   (rotation M, translation −M c_0): the delta -> device mapping p_dev = M (p_Δ − c_0) [ASM].
+///   (rotation M, translation −M c_0): the delta -> device mapping p_dev = M (p_Δ − c_0) (an assumption).
 /// - per arm i = 0, 1, 2 the chain delta_base -arm<i>_motor (revolute, active)-> arm<i>_upper
 ///   -arm<i>_elbow_flex-> arm<i>_elbow -arm<i>_elbow_swing-> arm<i>_forearm -arm<i>_effector_swing->
 ///   arm<i>_distal -arm<i>_effector_flex-> arm<i>_tip (passive joints: continuous or revolute).

@@ -2,16 +2,16 @@
 /// The sigma.7 model: constant parameters (delta geometry, delta -> device mapping, joint limits, joint
 /// offsets and signs, wrist axes, grasp geometry, handedness) and the device-frame kinematics built on the
 /// {Δ}-frame functions of delta_fk.hpp, delta_ik.hpp, delta_jacobian.hpp, wrist.hpp and grasp.hpp.
-/// Implements kinematics.md 2.3 (device frame, handedness), 2.4 (mapping p_dev = M (p_Δ − c_0), joint offsets
-/// and signs), 2.5–2.8 through the functions it calls; paper IV.B (the virtual sigma.7 driven joint by joint).
+/// Implements docs/sigma7_kinematics.md §3 (device frame, handedness), §4 (mapping p_dev = M (p_Δ − c_0), joint
+/// offsets and signs), §5–§8 through the functions it calls; paper IV.B (the virtual sigma.7 driven joint by joint).
 ///
 /// Angles. `q` are the device's joint angles (dhdGetDeltaJointAngles / dhdGetOrientationRad order, SDK joint
-/// indices 0–2 delta, 3–5 wrist). The delta model angle of kinematics.md 2.4 is θ = sign ∘ q + offset; with
-/// the default sign +1 and offset 0 (the SDK's zero and sign are unknown [ASM]) θ = q, and θ is also the value
+/// indices 0–2 delta, 3–5 wrist). The delta model angle of docs/sigma7_kinematics.md §4 is θ = sign ∘ q + offset; with
+/// the default sign +1 and offset 0 (the SDK's zero and sign are unknown: assumed) θ = q, and θ is also the value
 /// of the URDF joint `arm<i>_motor`. Wrist angles enter wrist.hpp unchanged (its axis signs absorb sign).
 ///
 /// Positions are in the device frame {D}: x toward the operator, y to the operator's right, z up, origin at
-/// the workspace centre [SDK/OSS; ASSUMPTION for the mapping M, c_0, to verify on hardware].
+/// the workspace centre ([FDSDK], [CHAI3D]; ASSUMPTION for the mapping M, c_0, to verify on hardware).
 ///
 /// Hot-path members are noexcept, allocate nothing and report failures as status values. validate() and
 /// mirrored() throw InvalidArgument naming the offending value.
@@ -45,27 +45,27 @@ using DeltaTorquesResult = DeltaTorquesResultT<double>;
 
 template <class S>
 struct Sigma7ModelT {
-  // ---- delta (kinematics.md 2.4) --------------------------------------------------------------------
-  DeltaGeometryT<S> delta{};  ///< R_B, r_E, L_a, L_b, φ_i [ASM defaults]
-  /// M: rotation from {Δ} to {D}, p_dev = M (p_Δ − c_0). Default Ry(−90°) = [[0,0,−1],[0,1,0],[1,0,0]] [ASM].
+  // ---- delta (docs/sigma7_kinematics.md §4) ---------------------------------------------------------
+  DeltaGeometryT<S> delta{};  ///< R_B, r_E, L_a, L_b, φ_i (assumed defaults)
+  /// M: rotation from {Δ} to {D}, p_dev = M (p_Δ − c_0). Default Ry(−90°) = [[0,0,−1],[0,1,0],[1,0,0]] (assumption).
   Matrix3<S> delta_to_device = default_delta_to_device();
-  /// c_0: workspace centre in {Δ} [m], the device-frame origin. Default (0, 0, −0.150) [ASM].
+  /// c_0: workspace centre in {Δ} [m], the device-frame origin. Default (0, 0, −0.150) (assumption).
   Vector3<S> workspace_centre = Vector3<S>(S(0), S(0), S(-0.150));
-  /// Model-angle (θ) range of each motor [rad]; default [−30°, 80°] [ASM].
+  /// Model-angle (θ) range of each motor [rad]; default [−30°, 80°] (assumption).
   Vector3<S> delta_lower = Vector3<S>::Constant(S(-0.5235987755982988));
   Vector3<S> delta_upper = Vector3<S>::Constant(S(1.3962634015954636));
   /// Motor torque limits [N·m] (URDF `effort`), informative only.
   Vector3<S> delta_effort = Vector3<S>::Constant(S(1.0));
-  Vector3<S> delta_sign = Vector3<S>::Ones();     ///< θ = sign ∘ q + offset; each ±1 [ASM +1]
-  Vector3<S> delta_offset = Vector3<S>::Zero();   ///< [rad] [ASM 0]
+  Vector3<S> delta_sign = Vector3<S>::Ones();     ///< θ = sign ∘ q + offset; each ±1 (assumed +1)
+  Vector3<S> delta_offset = Vector3<S>::Zero();   ///< [rad] (assumed 0)
 
-  // ---- wrist (kinematics.md 2.8) ---------------------------------------------------------------------
-  WristAxesT<S> wrist{};  ///< order x-y-z, signs +1 [ASM]
-  /// Wrist joint ranges [rad] [ASM, from the recalled datasheet 235 x 140 x 200 deg].
+  // ---- wrist (docs/sigma7_kinematics.md §8) ----------------------------------------------------------
+  WristAxesT<S> wrist{};  ///< order x-y-z, signs +1 (assumption)
+  /// Wrist joint ranges [rad] (assumption: half the 235 x 140 x 200 deg of [FDSigma7Datasheet]).
   Vector3<S> wrist_lower = Vector3<S>(S(-2.0507), S(-1.2217), S(-1.7453));
   Vector3<S> wrist_upper = Vector3<S>(S(2.0507), S(1.2217), S(1.7453));
 
-  // ---- grasp (kinematics.md 2.3) ---------------------------------------------------------------------
+  // ---- grasp (docs/sigma7_kinematics.md §8) ----------------------------------------------------------
   GraspGeometryT<S> grasp{};
   Handedness handedness = Handedness::kRight;
 
@@ -144,13 +144,13 @@ struct Sigma7ModelT {
   }
 
   // ---- delta, device frame ----------------------------------------------------------------------------
-  /// Effector position [m] in {D} for device joint angles q [rad] (kinematics.md 2.6). No limit check.
+  /// Effector position [m] in {D} for device joint angles q [rad] (docs/sigma7_kinematics.md §6). No limit check.
   [[nodiscard]] DeltaFkResultT<S> delta_fk(const Vector3<S>& q) const noexcept {
     DeltaFkResultT<S> r = ::robossis::delta_fk(delta, delta_model_angles(q));
     if (r.ok()) r.position = delta_to_device_point(r.position);
     return r;
   }
-  /// Device joint angles for an effector position p [m] in {D} (kinematics.md 2.5, elbow-out). Status
+  /// Device joint angles for an effector position p [m] in {D} (docs/sigma7_kinematics.md §5, elbow-out). Status
   /// kUnreachable or kJointLimit names the first failing arm; angles are always finite.
   [[nodiscard]] DeltaIkResultT<S> delta_ik(const Vector3<S>& p) const noexcept {
     DeltaIkResultT<S> r = ::robossis::delta_ik(delta, device_to_delta_point(p));
@@ -166,7 +166,7 @@ struct Sigma7ModelT {
     r.angles = delta_device_angles(r.angles);
     return r;
   }
-  /// Full Jacobian result in {D}: J = M J_Δ diag(sign), so ṗ_dev = J q̇ (kinematics.md 2.7); position in {D}.
+  /// Full Jacobian result in {D}: J = M J_Δ diag(sign), so ṗ_dev = J q̇ (docs/sigma7_kinematics.md §7); position in {D}.
   [[nodiscard]] DeltaJacobianResultT<S> delta_jacobian_detailed(const Vector3<S>& q) const noexcept {
     DeltaJacobianResultT<S> r = ::robossis::delta_jacobian(delta, delta_model_angles(q), singularity_tolerance);
     if (r.fk_status == DeltaFkStatus::kOk) r.position = delta_to_device_point(r.position);
@@ -175,7 +175,7 @@ struct Sigma7ModelT {
   }
   /// J (3x3) with ṗ_dev = J q̇ [m/rad]; zero where no configuration exists or at a direct singularity.
   [[nodiscard]] Matrix3<S> delta_jacobian(const Vector3<S>& q) const noexcept { return delta_jacobian_detailed(q).J; }
-  /// Joint torques τ = Jᵀ F [N·m] for a force F [N] on the effector, in {D} (kinematics.md 2.7).
+  /// Joint torques τ = Jᵀ F [N·m] for a force F [N] on the effector, in {D} (docs/sigma7_kinematics.md §7).
   [[nodiscard]] DeltaTorquesResultT<S> delta_joint_torques(const Vector3<S>& q, const Vector3<S>& force) const noexcept {
     const DeltaJacobianResultT<S> r = delta_jacobian_detailed(q);
     DeltaTorquesResultT<S> out;
@@ -199,7 +199,7 @@ struct Sigma7ModelT {
   }
 
   // ---- wrist and grasp ----------------------------------------------------------------------------------
-  /// Handle rotation in {D} for wrist joint angles q (kinematics.md 2.8).
+  /// Handle rotation in {D} for wrist joint angles q (docs/sigma7_kinematics.md §8).
   [[nodiscard]] Matrix3<S> wrist_fk(const Vector3<S>& q) const noexcept { return ::robossis::wrist_fk(wrist, q); }
   /// Wrist joint angles for a handle rotation in {D} (cos q_2 >= 0 branch).
   [[nodiscard]] Vector3<S> wrist_ik(const Matrix3<S>& R) const noexcept { return ::robossis::wrist_ik(wrist, R); }
@@ -215,7 +215,7 @@ struct Sigma7ModelT {
     }
     return r;
   }
-  /// ω_dev = J_w q̇ (kinematics.md 2.8).
+  /// ω_dev = J_w q̇ (docs/sigma7_kinematics.md §8).
   [[nodiscard]] Matrix3<S> wrist_jacobian(const Vector3<S>& q) const noexcept {
     return ::robossis::wrist_jacobian(wrist, q);
   }

@@ -1,5 +1,5 @@
 /// @file
-/// All header-only sigma.7 kinematics (kinematics.md section 2). The URDF loader is declared separately in
+/// All header-only sigma.7 kinematics (docs/sigma7_kinematics.md). The URDF loader is declared separately in
 /// robossis/sigma7/load_sigma7.hpp (compiled, robossis::urdf).
 #pragma once
 

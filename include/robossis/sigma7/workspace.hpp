@@ -1,8 +1,8 @@
 /// @file
 /// Reachable translational workspace of the sigma.7 delta model: the radius of the largest sphere around
 /// the workspace centre c_0 (the device-frame origin) whose points are all reachable within the motor
-/// limits with cond(J) below a bound. Reproduces the check of kinematics.md 2.4 ("a sphere of radius
-/// 0.075 m around c_0 is reachable with cond(J) <= 4") for any parameter set, e.g. after fitting.
+/// limits with cond(J) below a bound. Reproduces the check of docs/sigma7_kinematics.md §4 ("a sphere of about
+/// 75 mm radius around c_0 is reachable with cond(J) <= 4") for any parameter set, e.g. after fitting.
 /// Offline tool: noexcept and heap-free, but O(directions x steps) evaluations, not for the haptic loop.
 #pragma once
 

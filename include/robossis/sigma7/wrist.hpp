@@ -1,9 +1,9 @@
 /// @file
 /// sigma.7 wrist: three intersecting revolute axes in series, starting at the joint nearest the wrist base
-/// plate. Implements kinematics.md section 2.8: R = R_1(q_1) R_2(q_2) R_3(q_3) with q =
-/// dhdGetOrientationRad, R the rotation of the handle in the device frame (the identity at q = 0, lambda.7
-/// manual S19, assumed for the sigma.7), and the Jacobian J_w = [a_1, R_1 a_2, R_1 R_2 a_3] (ω = J_w q̇,
-/// τ_joint = J_wᵀ τ). The axis order and signs are a parameter (default x-y-z, all +1, the ICube model S17)
+/// plate. Implements docs/sigma7_kinematics.md §8: R = R_1(q_1) R_2(q_2) R_3(q_3) with q =
+/// dhdGetOrientationRad, R the rotation of the handle in the device frame (the identity at q = 0,
+/// [FDLambda7Manual], assumed for the sigma.7), and the Jacobian J_w = [a_1, R_1 a_2, R_1 R_2 a_3] (ω = J_w q̇,
+/// τ_joint = J_wᵀ τ). The axis order and signs are a parameter (default x-y-z, all +1, the model of [ICubeFD])
 /// so that they can be fitted on hardware. Paper IV.B: joints J_HC F, G, H (α, β, γ).
 /// Noexcept, no heap.
 #pragma once
@@ -99,7 +99,7 @@ template <class S>
 
 }  // namespace sigma7_detail
 
-/// Handle rotation R (device frame) for wrist joint angles q [rad] (kinematics.md 2.8).
+/// Handle rotation R (device frame) for wrist joint angles q [rad] (docs/sigma7_kinematics.md §8).
 template <class S>
 [[nodiscard]] Matrix3<S> wrist_fk(const WristAxesT<S>& axes, const Vector3In<S>& q) noexcept {
   const auto ix = axis_indices(axes.order);
@@ -175,7 +175,7 @@ template <class S>
   return wrist_ik_detailed(axes, R).angles;
 }
 
-/// Wrist Jacobian in the device frame: ω = J_w q̇, J_w = [a_1, R_1 a_2, R_1 R_2 a_3] (kinematics.md 2.8).
+/// Wrist Jacobian in the device frame: ω = J_w q̇, J_w = [a_1, R_1 a_2, R_1 R_2 a_3] (docs/sigma7_kinematics.md §8).
 template <class S>
 [[nodiscard]] Matrix3<S> wrist_jacobian(const WristAxesT<S>& axes, const Vector3In<S>& q) noexcept {
   const auto ix = axis_indices(axes.order);
