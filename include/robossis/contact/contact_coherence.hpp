@@ -1,11 +1,12 @@
 /// @file
-/// Contact quality options for the bone penalty force (issue 8): temporal coherence (hysteresis) on the
-/// winning SAT axis per box pair, a pop-through guard, and Hunt-Crossley damping (anchors.md 3.1, 3.7).
+/// Contact quality options for the bone penalty force: temporal coherence (hysteresis) on the
+/// winning SAT axis per box pair, a pop-through guard, and Hunt-Crossley damping
+/// ([HuntCrossley1975]; docs/teleoperation.md, "Rendering bounds").
 ///
 /// - Coherence: plain SAT (sat.hpp) takes argmin over the 15 axis overlaps every tick, so two nearly equal
 ///   overlaps make the normal chatter between their axes. Here the previous tick's axis is kept unless the
-///   new minimum is smaller than its overlap by more than rel * o_prev + abs (anchors.md 3.7, mitigation 2,
-///   with M = 1 step).
+///   new minimum is smaller than its overlap by more than rel * o_prev + abs (the hysteresis of docs/teleoperation.md,
+///   "Rendering bounds", decided each step).
 /// - Pop-through guard: once the depth exceeds the thinner box's half width along the axis,
 ///   min(r_a(L), r_b(L)) with r(L) = sum_i w_i |A_i . L|, sign(t . L) (and with it the normal) can flip and
 ///   push the fragment through. If the chosen normal points against the previous one (n . n_prev < 0) at

@@ -7,7 +7,7 @@
 /// expiry. HapticLoop::tick() is noexcept and allocates nothing (buffers are made in the constructor); every
 /// quantity of the cycle is in the HapticSnapshot.
 ///
-/// Quality layer (issue 8, each configured in HapticLoopConfig and reported in the snapshot):
+/// Quality layer (each configured in HapticLoopConfig and reported in the snapshot):
 /// - contact: SAT axis coherence and the pop-through guard (on by default), optional Hunt-Crossley damping
 ///   (contact/contact_coherence.hpp); the per-pair memory is kept across ticks and reset by start();
 /// - passivity controller on the device port (opt-in; sim/passivity_controller.hpp, step_delayed: the
@@ -21,7 +21,7 @@
 /// - the device read fails or reports a fault, the sequence number did not advance (stale), or the data is
 ///   non-finite / not a rotation: the force written is zero in that same tick, the robot target holds
 ///   (the drives settle on the last target) and the mapper is re-anchored when good data returns (no jump);
-/// - latched loop fault (issue 8): a device error or fault (latch_device_faults, default on), or a sequence
+/// - latched loop fault: a device error or fault (latch_device_faults, default on), or a sequence
 ///   number that has not advanced for longer than stale_timeout, latches: every tick writes zero force, the
 ///   robot holds, LoopStatus::kFaultLatched with the reason in snapshot.latched_fault, and it stays so when
 ///   the device comes back, until reenable() (not real-time) re-anchors the mapper without moving the robot.
@@ -174,17 +174,18 @@ struct HapticLoopConfig {
   /// [s] a sequence number that has not advanced for longer than this latches the loop fault (LoopFault::
   /// kStale; a shorter freeze zeroes those ticks and recovers on its own). Default 20 ms: 20 device periods
   /// at 1 kHz, so a late USB frame or two never latches, and below the DHD watchdog figure CHAI3D sets
-  /// (~32 ms, anchors.md 1), so the loop notices a dead link before the device does. +inf: never latches.
+  /// (~32 ms; docs/teleoperation.md, "Rendering bounds"), so the loop notices a dead link before the device
+  /// does. +inf: never latches.
   double stale_timeout = 0.02;
   /// A device error or fault (read fails, DeviceState::kFault, disconnect) latches the loop fault at once
-  /// (default; issue 8: recovery needs an explicit re-enable). false: zero that tick, recover on good data.
+  /// (default: recovery needs an explicit re-enable). false: zero that tick, recover on good data.
   bool latch_device_faults = true;
   /// [N/s] largest change of the written force per second, |F(n) - F(n-1)| <= rate dt (after saturation
   /// and the force rise; zero-force writes on faults bypass it). 0: off. Default 4000 N/s = 4 N per 1 ms
-  /// tick, about OpenHaptics' software force-impulse limit (~4 N, anchors.md 1): it only catches kicks.
+  /// tick, about OpenHaptics' software force-impulse limit (~4 N, [OpenHaptics]): it only catches kicks.
   /// Contact at the velocity cap changes the force by at most k v dt + c v per tick (the damping step at
   /// onset): 0.05 + 0.5 N with the paper's k, c at 5 cm/s; the force rise adds at most 12 N / 0.1 s =
-  /// 0.12 N per tick. So normal rendering is untouched (every pre-existing loop test passes unchanged).
+  /// 0.12 N per tick. So normal rendering is untouched.
   double force_rate_limit = 4000.0;
   /// [N m/s] the same for the torque. Default 70 N m/s: the force limit scaled by the sigma.7's
   /// torque / force ratio (0.2 N m / 12 N). 0: off.
@@ -229,8 +230,9 @@ struct HapticLoopConfig {
 };
 
 /// The impedance the hand feels from the penalty law through the motion scale and the force gain,
-/// k_dev = g s k and c_dev = g s c (anchors.md 3.4), against half the device's limits (CHAI3D's margin),
-/// the limits scaled to the loop rate (a stiffness limit quoted at rated_rate_hz scales with the rate).
+/// k_dev = g s k and c_dev = g s c (docs/teleoperation.md, "Rendering bounds"), against half the device's
+/// limits (CHAI3D's margin) scaled to the loop rate (a stiffness limit quoted at rated_rate_hz scales with
+/// the rate).
 struct RenderedImpedance {
   double stiffness = 0.0, damping = 0.0;          ///< [N/m], [N*s/m] at the hand
   double stiffness_limit = 0.0, damping_limit = 0.0;  ///< 0.5 x device limits at the loop rate
@@ -700,7 +702,7 @@ class HapticLoop {
     return stability_;
   }
 
-  /// Clear a latched loop fault (issue 8: recovery needs an explicit re-enable). Not real-time: call it
+  /// Clear a latched loop fault (recovery needs an explicit re-enable). Not real-time: call it
   /// between ticks (not while a LoopRunner runs the loop). Enables the device forces if they are not on
   /// (this clears a device-level fault where the device allows it), reads one sample, which must be valid
   /// and newer than the last one a tick saw, and re-anchors the mapper there: the robot target stays where

@@ -1,5 +1,5 @@
 /// @file
-/// Time-domain passivity observer / controller on the device port (Hannaford & Ryu 2002; anchors.md 3.5).
+/// Time-domain passivity observer / controller on the device port ([Hannaford2002] in docs/references.md).
 ///
 /// Port variables per tick n: f(n), the force the loop commands on the hand, and v(n), the hand velocity.
 /// The power flowing from the hand into the virtual environment is -f . v (a pure damper f = -B v gives
@@ -7,7 +7,7 @@
 ///   E(n) = E(n-1) - dt f(n) . v(n)
 /// and while E(n) < 0 the environment has produced energy; the controller then adds a damper
 ///   alpha(n) = -E(n) / (dt |v(n)|^2),   f_out(n) = f(n) - alpha(n) v(n),   E(n) += dt alpha(n) |v(n)|^2
-/// that dissipates exactly that energy. Practice (SAI2 POPC): |v|^2 floored at `velocity_floor^2`, alpha
+/// that dissipates exactly that energy. Practice ([SAI2]): |v|^2 floored at `velocity_floor^2`, alpha
 /// clamped at `max_damping` (then the status says so and E stays negative by the remainder).
 /// Departure: Hannaford-Ryu apply alpha to the same sample's velocity; so does this (one-port, impedance
 /// causality). Noexcept, no heap.

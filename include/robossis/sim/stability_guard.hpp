@@ -1,8 +1,9 @@
 /// @file
-/// Configuration-time stability guard (issue 8; anchors.md 3.4): checks the penalty stiffness and damping,
-/// as felt at the hand through the motion scale s and force gain g (k_dev = g s k, B_dev = g s c), against
-///   - the sampled-data passivity bound of Colgate & Schenkel (ZOH, backward-difference velocity), extended
-///     by a pure delay t_d (Diolaiti et al. 2006, linearised):  b > k_dev (T + 2 t_d) / 2 + |B_dev|,
+/// Configuration-time stability guard (docs/teleoperation.md, "Rendering bounds"): checks the penalty
+/// stiffness and damping, as felt at the hand through the motion scale s and force gain g (k_dev = g s k,
+/// B_dev = g s c), against
+///   - the sampled-data passivity bound of [Colgate1997] (ZOH, backward-difference velocity), extended
+///     by a pure delay t_d ([Diolaiti2006], linearised):  b > k_dev (T + 2 t_d) / 2 + |B_dev|,
 ///     b = the device's physical damping, T = 1 / rate;
 ///   - half the device's stiffness and damping limits at the loop rate (CHAI3D's margin, as
 ///     rendered_impedance in haptic_loop.hpp);
@@ -10,8 +11,8 @@
 /// them) or refused. Re-run it whenever the motion scale changes: HapticLoop runs it at construction, at
 /// start() and whenever the mapper's scale changes (HapticLoopConfig::stability).
 /// Tunnelling check: the largest step per tick, v_max T, must stay below `fraction` x the smallest box half
-/// extent of the bone model (anchors.md 3.7, mitigation 3), else penetration can jump past half a box in
-/// one tick and the SAT normal pops through.
+/// extent of the bone model (docs/teleoperation.md, "Rendering bounds"), else penetration can jump past half
+/// a box in one tick and the SAT normal pops through.
 #pragma once
 
 #include <algorithm>

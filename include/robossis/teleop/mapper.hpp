@@ -174,9 +174,9 @@ class TeleopMapper {
     R_FD_ = R_FD;
     if (reset_) reanchor(prev_device_position_, prev_device_rotation_);  // paper mode keeps registered rpy
   }
-  /// Reject band (anchors.md 3.8): a device increment faster than `speed` [m/s, device side] is taken as a
-  /// discontinuity (tracking jump, resume after a dropout): the robot holds and the mapper re-anchors
-  /// (kJumpRejected). Default +inf (off).
+  /// Reject band (docs/teleoperation.md, "Rendering bounds"): a device increment faster than `speed` [m/s,
+  /// device side] is taken as a discontinuity (tracking jump, resume after a dropout): the robot holds and
+  /// the mapper re-anchors (kJumpRejected). Default +inf (off).
   void set_jump_threshold(double speed) {
     ROBOSSIS_THROW_UNLESS(speed > 0 && !std::isnan(speed), "jump threshold = " << speed << " m/s; expected > 0 (inf: off)");
     jump_speed_ = speed;
