@@ -10,9 +10,8 @@
 ///   avx2    target("avx2"): 16 vector registers;
 ///   avx512  target("avx2,avx512f,avx512vl,avx512dq") with FP contraction off: the same 256-bit code with
 ///           32 registers (no spills), broadcasts folded into the arithmetic, three-input logic
-///           (vpternlog), mask registers and unsigned 64-bit minima, about 20% faster per call (Zen 5:
-///           23.6 against 30.0 ns for depth + normal). GCC only: Clang has no per-function contraction
-///           switch, so it keeps the AVX2 build there.
+///           (vpternlog), mask registers and unsigned 64-bit minima (measured gain: docs/performance.md).
+///           GCC only: Clang has no per-function contraction switch, so it keeps the AVX2 build there.
 /// The functions carry target attributes instead of needing -mavx2 for the whole program: code that
 /// includes FCL must keep Debian's default flags (object layout), and a binary built for x86-64 baseline
 /// still gets the wide path on machines that have it. sat.hpp picks the path once, at run time
