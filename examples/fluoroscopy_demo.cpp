@@ -1,4 +1,4 @@
-// Fluoroscopy demo (issue 9): AP and lateral X-ray images of the Robossis scene (thigh, proximal and
+// Fluoroscopy demo: AP and lateral X-ray images of the Robossis scene (thigh, proximal and
 // distal femur fragments, rings, pins and legs) at the home pose (reduced fracture) and with the distal
 // fragment displaced and rotated (before the reduction), written as 8-bit PNGs into demo-output/ of the
 // working directory. Prints the render time of a 512 x 512 image.

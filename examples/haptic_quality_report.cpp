@@ -1,4 +1,4 @@
-// Haptic quality report (issue 8): prints the measured figures and exits non-zero if a bound is violated.
+// Haptic quality report: prints the measured figures and exits non-zero if a bound is violated.
 //  1. Sweeps: the distal fragment driven through contact at the velocity cap along 1000 seeded directions
 //     (with a seeded constant rotation rate): max force change per tick against
 //       sum over pairs in contact of k (v_max + w_max r_max) dt + c v_max (the damping step at onset),

@@ -1,5 +1,5 @@
 // BM_Fluoroscopy512: one 512 x 512 render of the default Robossis scene (thigh, both fragments, rings,
-// pins, legs) into an existing buffer, C-arm centred on the fracture. Target: <= 20 ms (issue 9).
+// pins, legs) into an existing buffer, C-arm centred on the fracture. Target: <= 20 ms.
 #include <benchmark/benchmark.h>
 
 #include "robossis/imaging/fluoroscopy_render.hpp"

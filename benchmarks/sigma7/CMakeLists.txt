@@ -1,2 +1,2 @@
-# sigma.7 kinematics (issue 4). Target: each <= 150 ns.
+# sigma.7 kinematics. Target: each <= 150 ns.
 robossis_add_benchmark(bench_sigma7 SOURCES bench_sigma7.cpp)

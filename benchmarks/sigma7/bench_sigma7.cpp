@@ -1,4 +1,4 @@
-// sigma.7 kinematics benchmarks (issue 4): delta FK, IK, Jacobian and wrist FK on pre-built input pools of
+// sigma.7 kinematics benchmarks: delta FK, IK, Jacobian and wrist FK on pre-built input pools of
 // seeded workspace samples (no PauseTiming; results kept with DoNotOptimize). Target: each <= 150 ns.
 #include <vector>
 

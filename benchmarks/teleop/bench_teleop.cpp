@@ -1,4 +1,4 @@
-// Haptic loop benchmarks (issue 5). Target: BM_HapticTick (full tick, default model from the bundled URDF,
+// Haptic loop benchmarks. Target: BM_HapticTick (full tick, default model from the bundled URDF,
 // in contact, simulated sigma.7 with its hand model) <= 2 us median, i.e. 0.2 % of a 1 ms period.
 // BM_HapticTickLoopOnly replaces the simulated device by a playback of one in-contact reading (the loop's
 // own cost: mapper, IK, drives, FK, contact, saturation). BM_HapticTickLatency times 1e6 single ticks and

@@ -1,4 +1,4 @@
-# Virtual C-arm and fluoroscopy (issue 9): header-only geometry and renderer, compiled PNG I/O.
+# Virtual C-arm and fluoroscopy: header-only geometry and renderer, compiled PNG I/O.
 robossis_add_test(test_imaging
   SOURCES test_carm.cpp test_primitives.cpp test_render.cpp test_png.cpp test_robossis_xray_scene.cpp
   LIBS robossis::imaging)

@@ -1,4 +1,4 @@
-# sigma.7 leader device (issue 4): header-only kinematics tests, URDF loader tests, check_urdf on the file.
+# sigma.7 leader device: header-only kinematics tests, URDF loader tests, check_urdf on the file.
 robossis_add_test(test_sigma7 SOURCES test_sigma7_delta.cpp test_sigma7_wrist.cpp)
 robossis_add_test(test_sigma7_no_heap SOURCES test_sigma7_no_heap.cpp)
 

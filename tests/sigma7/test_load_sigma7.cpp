@@ -1,5 +1,5 @@
 // robossis::load_sigma7: the bundled file gives the documented defaults, edits of a copy propagate, and
-// malformed files are rejected with an exception naming the element (issue 4).
+// malformed files are rejected with an exception naming the element.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>

@@ -1,4 +1,4 @@
-# Teleoperation (issue 5): mapper, simulated sigma.7, joint drives, haptic loop, recorder, runner.
+# Teleoperation: mapper, simulated sigma.7, joint drives, haptic loop, recorder, runner.
 robossis_add_test(test_teleop SOURCES test_mapper.cpp test_simulated_sigma7.cpp test_joint_drive.cpp test_haptic_loop.cpp
                   test_haptic_loop_quality.cpp test_haptic_loop_safety.cpp)
 # Its own executable: a counting global operator new.

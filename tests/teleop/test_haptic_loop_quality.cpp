@@ -1,4 +1,4 @@
-// HapticLoop quality layer (issue 8), measured through the loop with the simulated sigma.7: the force-rate
+// HapticLoop quality layer, measured through the loop with the simulated sigma.7: the force-rate
 // limit tick to tick (and a fault still zeroing at once), energy into the hand with one tick of delay with
 // and without the passivity controller, timing jitter during a motion into contact, the stability guard
 // re-run on a motion-scale change, the snapshot's command on an invalid dt, and the contact options.

@@ -1,4 +1,4 @@
-// HapticLoop safety layer (issue 8): the latched loop fault (stale for longer than stale_timeout, device
+// HapticLoop safety layer: the latched loop fault (stale for longer than stale_timeout, device
 // error, device fault, disconnect) with its explicit reenable(), and the force enable wait (CHAI3D's
 // wait-for-small-force before the force rise) after start() and reenable(), not after an automatic
 // recovery (only the rise). Closed forms: the latch tick from the timeout, the rise from the last zero tick.

@@ -1,5 +1,5 @@
 /// @file
-/// Virtual C-arm: an isocentric cone-beam geometry (issue 9; paper section IV.C: the user rotates the
+/// Virtual C-arm: an isocentric cone-beam geometry (paper section IV.C: the user rotates the
 /// C-arm with the Meta Quest controller to get anatomical planar views).
 ///
 /// Frames. World {W}: the frame the scene is given in (for the Robossis scene {W} = {F}); the patient's

@@ -1,5 +1,5 @@
 /// @file
-/// Beer-Lambert fluoroscopy renderer (issue 9; replaces the paper's Unreal scene capture, section IV.C):
+/// Beer-Lambert fluoroscopy renderer (replaces the paper's Unreal scene capture, section IV.C):
 /// for every detector pixel, I/I0 = exp(-sum_i mu_i l_i) with l_i the exact chord of the pixel's ray
 /// (source -> pixel centre on the detector) through primitive i.
 ///

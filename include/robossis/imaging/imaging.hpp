@@ -1,5 +1,5 @@
 /// @file
-/// Area header of the virtual C-arm and fluoroscopy (issue 9). Header-only except png_io.hpp and
+/// Area header of the virtual C-arm and fluoroscopy. Header-only except png_io.hpp and
 /// fluoroscopy_views.hpp, whose functions are in the compiled robossis::imaging (libpng).
 #pragma once
 

@@ -1,5 +1,5 @@
 /// @file
-/// The X-ray scene of the Robossis surgical setting (issue 9; paper section IV.C: the scene capture shows
+/// The X-ray scene of the Robossis surgical setting (paper section IV.C: the scene capture shows
 /// "the patient's thigh, proximal and distal bone, and the RSR"). World frame {W} = {F}, the fixed ring.
 ///
 /// Contents (every size an ASSUMPTION, scaled from the model where the model has the number):

@@ -1,5 +1,5 @@
 /// @file
-/// X-ray primitives and their exact chord lengths (issue 9; paper section IV.C, done here by ray casting
+/// X-ray primitives and their exact chord lengths (paper section IV.C, done here by ray casting
 /// instead of Unreal's additive-blended scene capture).
 ///
 /// A primitive is a convex solid given by its centre and rotation (columns = the primitive's local axes in
