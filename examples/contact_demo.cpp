@@ -1,4 +1,4 @@
-// Contact demo (the README's main demo until the teleoperation session exists): the distal fragment of
+// Contact demo: the distal fragment of
 // the femur model in the bundled urdf/robossis.urdf, carried by the moving ring, approaches the proximal fragment along a scripted
 // path (axial push with a lateral drift and a small tilt). Every step prints the pairs in contact, the
 // penetration depth [mm], the normal and the penalty force of eq. 6-7 [N]; the last line is a summary.

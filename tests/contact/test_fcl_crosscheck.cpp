@@ -1,6 +1,6 @@
 // Cross-check of sat_contact / sat_overlap against FCL 0.7 (Debian libfcl), following the oracle rules of
-// the FCL brief, section 8: fcl::collide's yes/no answer must match outside a +-1e-12 L band; depth and
-// normal are compared against FCL after emulating FCL's own axis choice (boxBox2 prefers a face axis over
+// docs/conventions.md ("How the contact solver is checked against FCL"): fcl::collide's yes/no answer must
+// match outside a +-1e-12 L band; depth and normal are compared against FCL after emulating FCL's own axis choice (boxBox2 prefers a face axis over
 // an edge axis unless the edge overlap is more than 5% smaller), exactly where FCL picks our axis and with
 // bounds elsewhere. fcl::OBBd::overlap pads every axis by 1e-6, so it is checked one way only.
 #include <cmath>
@@ -60,7 +60,7 @@ bool fcl_obb_overlap(const Obb& a, const Obb& b) {
   return oa.overlap(ob);
 }
 
-/// FCL's axis rule (brief sections 2b and 8) run on our own overlaps: walk the axes in boxBox2's order;
+/// FCL's axis rule (docs/conventions.md) run on our own overlaps: walk the axes in boxBox2's order;
 /// a face axis competes with its overlap, an edge axis with 1.05 x its overlap, against the best
 /// *unfudged* overlap so far; strictly smaller replaces. So a face beats an edge that is up to 5% smaller,
 /// and an earlier edge beats a later one up to 5% smaller. `ambiguous` when some comparison was within
@@ -201,7 +201,7 @@ TEST_F(FclCrossCheck, DegenerateParallelEdges) { run(Family::kParallelEdges, 100
 TEST_F(FclCrossCheck, Mixed) { run(Family::kMixed, 20000, 106); }
 
 TEST(FclCrossCheckCases, ConventionsOfTheBriefTable) {
-  // FCL brief, section 3: A cube side 2 at the origin.
+  // The conventions table of docs/conventions.md (FCL section): A cube side 2 at the origin.
   const Obb a{Vector3d::Zero(), Eigen::Matrix3d::Identity(), Vector3d(1, 1, 1)};
   const Obb b{Vector3d(1.5, 0, 0), Eigen::Matrix3d::Identity(), Vector3d(1, 1, 1)};
   const FclResult f = fcl_collide(a, b);

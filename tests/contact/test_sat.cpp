@@ -23,7 +23,7 @@ const Matrix3d I = Matrix3d::Identity();
 Matrix3d rot_z(double angle) { return Eigen::AngleAxisd(angle, Vector3d::UnitZ()).toRotationMatrix(); }
 
 TEST(SatClosedForm, AlignedFaceFaceDepthIsTheIntervalOverlap) {
-  // Cube of side 2 at the origin, box of side 2 at x = 1.5: overlap 0.5 along x (FCL brief, section 3).
+  // Cube of side 2 at the origin, box of side 2 at x = 1.5: overlap 0.5 along x (as FCL gives, docs/conventions.md).
   const Obb a{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
   const Obb b{Vector3d(1.5, 0, 0), I, Vector3d(1, 1, 1)};
   const Contact c = robossis::sat_contact(a, b);
@@ -53,7 +53,8 @@ TEST(SatClosedForm, PartialFacePatchCentre) {
 }
 
 TEST(SatClosedForm, RotatedBoxCornerIntoFace) {
-  // Box of side 1 rotated 45 deg about z at x = 1.6: its corner reaches 1.6 - sqrt(2)/2 (FCL brief).
+  // Box of side 1 rotated 45 deg about z at x = 1.6: its corner reaches 1.6 - sqrt(2)/2
+  // (as FCL gives, docs/conventions.md).
   const Obb a{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
   const Obb b{Vector3d(1.6, 0, 0), rot_z(M_PI / 4), Vector3d(0.5, 0.5, 0.5)};
   const Contact c = robossis::sat_contact(a, b);

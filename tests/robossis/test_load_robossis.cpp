@@ -63,7 +63,7 @@ TEST(LoadRobossis, BundledUrdfHoldsTheDocumentedDefaults) {
   A << 0.15, 0, 0, 0, 0.15, 0, -0.15, 0, 0;
   EXPECT_EIGEN_NEAR(u.base_anchors(), A, 1e-15);
   EXPECT_EIGEN_NEAR(u.platform_anchors(), A, 1e-15);
-  // Bone boxes = the contact issue's defaults, now read from <collision><box>.
+  // Bone boxes = BoneModel::default_femur(), read from <collision><box>.
   const BoneModel ref = BoneModel::default_femur();
   ASSERT_EQ(u.bones.proximal_F.size(), ref.proximal_F.size());
   ASSERT_EQ(u.bones.distal_M.size(), ref.distal_M.size());

@@ -10,7 +10,7 @@ else()
   message(WARNING "check_urdf not found (Debian: liburdfdom-tools); the sigma7.check_urdf test is not registered")
 endif()
 
-# URDF loader (compiled robossis::urdf, owned by the Robossis/URDF engineer; load_sigma7.cpp is ours).
+# URDF loader (compiled robossis::urdf; src/urdf/load_sigma7.cpp is the sigma.7 side).
 if(TARGET robossis::urdf)
   robossis_add_test(test_load_sigma7 SOURCES test_load_sigma7.cpp LIBS robossis::urdf GTest::gmock)
 endif()

@@ -5,9 +5,9 @@
 /// so the spherical centre moves with dB_i/dt = v + w x r_i. Active joints q = (d1, th1, d2, th2, d3, th3):
 ///   d_dot_i     =  u_i . v + (r_i x u_i) . w
 ///   theta_dot_i = -[ y'_i . v + (r_i x y'_i) . w ] / (d_i cos psi_i)
-/// stacked as q_dot = J t (J is 6x6, the "inverse Jacobian" J_inv of the brief). Passive rates:
+/// stacked as q_dot = J t (J is 6x6, the "inverse Jacobian" J_inv of parallel-robot texts). Passive rates:
 ///   psi_dot_i = (y'_i x u_i) . dB_i/dt / d_i.
-/// The dimensionally homogeneous Jacobian J_h (1.6, last item) scales the w columns by 1/L_c
+/// The dimensionally homogeneous Jacobian J_h (docs/robossis_kinematics.md §5) scales the w columns by 1/L_c
 /// (L_c = model.characteristic_length) and multiplies the theta rows by d_i, so every entry is unitless.
 /// Noexcept, no heap. At a Type-I singularity (cos psi_i = 0) the theta rows are not finite.
 #pragma once
