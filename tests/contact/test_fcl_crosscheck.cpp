@@ -1,8 +1,8 @@
 // Cross-check of sat_contact / sat_overlap against FCL 0.7 (Debian libfcl), following the oracle rules of
 // docs/conventions.md ("How the contact solver is checked against FCL"): fcl::collide's yes/no answer must
-// match outside a +-1e-12 L band; depth and normal are compared against FCL after emulating FCL's own axis choice (boxBox2 prefers a face axis over
-// an edge axis unless the edge overlap is more than 5% smaller), exactly where FCL picks our axis and with
-// bounds elsewhere. fcl::OBBd::overlap pads every axis by 1e-6, so it is checked one way only.
+// match outside a +-1e-12 L band; depth and normal are compared against FCL after emulating FCL's own axis
+// choice (boxBox2 prefers a face axis over an edge axis unless the edge overlap is more than 5% smaller),
+// exactly where FCL picks our axis and with bounds elsewhere. fcl::OBBd::overlap pads every axis by 1e-6, so it is checked one way only.
 #include <cmath>
 #include <cstdio>
 #include <limits>
