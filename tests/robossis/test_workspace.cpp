@@ -31,7 +31,7 @@ TEST(RobossisWorkspace, PerAxisRangesMatchClosedForms) {
   const double rz = std::acos(1.0 - (d * d - 0.0625) / (2 * 0.0225));
   EXPECT_NEAR(w.upper[5], rz, 1e-6);
   EXPECT_NEAR(w.lower[5], -rz, 1e-6);
-  // rx, ry: the 1.3 table says rx -28/+32 deg, ry +-28 deg (to the degree).
+  // rx, ry: the independent sweep of docs/robossis_kinematics.md §10 gives rx -28/+32 deg, ry +-28 deg.
   EXPECT_NEAR(w.lower[3] / kDeg, -28.0, 0.5);
   EXPECT_NEAR(w.upper[3] / kDeg, 32.0, 0.5);
   EXPECT_NEAR(w.lower[4] / kDeg, -28.0, 0.5);

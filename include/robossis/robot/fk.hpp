@@ -8,8 +8,8 @@
 /// (i,j) in {12, 23, 13}. The 3x3 system is solved by Newton steps, switching to Levenberg-Marquardt
 /// damping whenever a Newton step does not reduce |g| (near singularities), warm-started from `seed`
 /// (the previous cycle's psi; zeros at start-up). The pose is then recovered from the three points with
-/// the frame construction of 1.7 step 2 (R = F_B F_b^T, P = mean(B) - R mean(b)), and validated by the
-/// IK limits (1.7 step 3): psi within range and the spherical cone angle within its limit, d and theta
+/// the frame construction of docs/robossis_kinematics.md §6 (R = F_B F_b^T, P = mean(B) - R mean(b)), and
+/// validated by the IK limits (§6): psi within range and the spherical cone angle within its limit, d and theta
 /// within range. Noexcept, no heap.
 /// The branch found is the one continuous with the seed; every branch is listed by assembly_modes().
 #pragma once

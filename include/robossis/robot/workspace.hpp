@@ -7,7 +7,7 @@
 /// ring collisions are not included (check them with the contact code). For each axis the range is found
 /// by marching out from home in steps and bisecting the first failure. The reachable fraction is estimated
 /// by uniform sampling (seeded) of the 6-D box spanned by the six per-axis ranges, the table's shape of
-/// 1.3. Noexcept, no heap (the RNG lives on the stack).
+/// docs/robossis_kinematics.md §8. Noexcept, no heap (the RNG lives on the stack).
 #pragma once
 
 #include <array>

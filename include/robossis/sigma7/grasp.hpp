@@ -1,9 +1,9 @@
 /// @file
-/// sigma.7 grasp (7th DoF): gripper angle <-> gap and handedness. Implements docs/sigma7_kinematics.md §3 and §8
+/// sigma.7 grasp (7th DoF): gripper angle <-> gap and handedness. Implements docs/sigma7_kinematics.md §3, §8
 /// (gripper angle positive on right-hand devices, negative on left-hand ones, growing in magnitude as the
-/// gripper opens; dhdGetGripperAngleRad / dhdGetGripperGap, section 2.9).
+/// gripper opens; dhdGetGripperAngleRad / dhdGetGripperGap, §9).
 ///
-/// Model (an assumption): the finger tip turns about the grasp axis at radius L_g; the gap is the chord between the
+/// Model (assumed): the finger tip turns about the grasp axis at radius L_g; the gap is the chord between the
 /// closed (angle 0) and the current tip position, gap = 2 L_g sin(h q / 2), h = +1 right, −1 left. The default
 /// L_g = 0.048 m makes the 30° CHAI3D maximum angle give the ~25 mm datasheet grasp (docs/sigma7_kinematics.md §8).
 /// Noexcept, no heap.
