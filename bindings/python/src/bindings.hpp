@@ -12,8 +12,8 @@ void bind_contact(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
 void bind_sigma7(pybind11::module_& m);
 void bind_device(pybind11::module_& m);
-/// Areas whose headers may not exist yet (teleop, sim, imaging): each is compiled only when its header is
-/// present (__has_include), see extra.cpp.
+/// Optional areas (teleop, sim, imaging): each is compiled only when its header is present
+/// (__has_include), see extra.cpp.
 void bind_extra(pybind11::module_& m);
 void bind_teleop(pybind11::module_& m);
 void bind_imaging(pybind11::module_& m);
