@@ -1,4 +1,4 @@
-# sigma.7 leader device (issue 4): header-only kinematics tests, URDF loader tests, check_urdf on the file.
+# sigma.7 leader device: header-only kinematics tests, URDF loader tests, check_urdf on the file.
 robossis_add_test(test_sigma7 SOURCES test_sigma7_delta.cpp test_sigma7_wrist.cpp)
 robossis_add_test(test_sigma7_no_heap SOURCES test_sigma7_no_heap.cpp)
 
@@ -10,7 +10,7 @@ else()
   message(WARNING "check_urdf not found (Debian: liburdfdom-tools); the sigma7.check_urdf test is not registered")
 endif()
 
-# URDF loader (compiled robossis::urdf, owned by the Robossis/URDF engineer; load_sigma7.cpp is ours).
+# URDF loader (compiled robossis::urdf; src/urdf/load_sigma7.cpp is the sigma.7 side).
 if(TARGET robossis::urdf)
   robossis_add_test(test_load_sigma7 SOURCES test_load_sigma7.cpp LIBS robossis::urdf GTest::gmock)
 endif()
