@@ -5,3 +5,5 @@ robossis_add_test(test_teleop SOURCES test_mapper.cpp test_simulated_sigma7.cpp 
 robossis_add_test(test_teleop_noalloc SOURCES test_teleop_noalloc.cpp)
 find_package(Threads REQUIRED)
 robossis_add_test(test_loop_runner SOURCES test_loop_runner.cpp LIBS Threads::Threads)
+# SessionRecorder's tracking error and device deviation (Fig. 5C) against closed forms.
+robossis_add_test(test_session_recorder SOURCES test_session_recorder.cpp)
