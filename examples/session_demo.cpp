@@ -6,7 +6,9 @@
 // Prints a summary, writes demo-output/session.csv and AP + lateral fluoroscopy images before and after
 // the reduction (demo-output/{before,after}_{ap,lateral}.png, relative to the working directory), and
 // exits non-zero if the session did not work (no contact, excessive penetration, reduction not achieved,
-// faults). scripts/plot_session.py turns the CSV into the Fig. 5 / Fig. 6 style plots.
+// faults). It prints both error measures of the robot: the tracking error against the mapper's capped
+// target (the drives' lag) and the device deviation against the scaled hand motion before the caps (the
+// paper's Fig. 5C). scripts/plot_session.py turns the CSV into the Fig. 5 / Fig. 6 style plots.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -62,7 +64,7 @@ int run() {
 
   const double dt = 1e-3;
   const auto ticks = static_cast<std::size_t>(std::ceil((path->duration() + 0.5) / dt));
-  SessionRecorder recorder(ticks + 1);
+  SessionRecorder recorder(ticks + 1, mapper);  // the mapper's registration for the device deviation
   LatencyHistogram latency(25e-9, 5e-3);
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
@@ -79,6 +81,7 @@ int run() {
 
   const SessionSummary sum = recorder.summary();
   const TrackingErrorSummary err = recorder.tracking_error();
+  const TrackingErrorSummary dev = recorder.device_deviation();
   const HapticSnapshot& last = loop.snapshot();
   const FluoroscopyViewFiles before = write_fluoroscopy_views(robot, config.start_pose, "demo-output", "before");
   const FluoroscopyViewFiles after = write_fluoroscopy_views(robot, last.X_FM, "demo-output", "after");
@@ -94,8 +97,11 @@ int run() {
               imp.damping, imp.stiffness_limit, imp.damping_limit, imp.ok() ? "ok" : "TOO STIFF");
   std::printf("  ticks                 %zu at %.0f Hz (%.3f s simulated, %.3f s wall)\n", sum.ticks, 1.0 / dt,
               sum.duration, wall);
-  std::printf("  tracking error        max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (robot vs scaled device motion)\n",
+  std::printf("  tracking error        max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (robot vs the capped target)\n",
               err.max_translation_mm, err.max_rotation_deg, err.rms_translation_mm, err.rms_rotation_deg);
+  std::printf("  device deviation      max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (Fig. 5C: robot vs the scaled "
+              "hand motion, caps included)\n",
+              dev.max_translation_mm, dev.max_rotation_deg, dev.rms_translation_mm, dev.rms_rotation_deg);
   std::printf("  peak contact force    %.3f N on the fragment, %.3f N at the hand\n", sum.peak_force, sum.peak_device_force);
   std::printf("  contact time          %.3f s (first contact at t = %.3f s)\n", sum.contact_time, sum.first_contact);
   std::printf("  max penetration       %.3f mm\n", 1e3 * sum.max_penetration);

@@ -4,3 +4,6 @@ robossis_add_test(test_contact SOURCES test_sat.cpp test_sat_paths.cpp test_bone
 # Debian libfcl's ABI (default flags, never -march=native).
 find_package(fcl 0.7 REQUIRED)
 robossis_add_test(test_contact_fcl SOURCES test_fcl_crosscheck.cpp LIBS fcl)
+
+# Which face normal the bone contact reports (Fig. 6, Algorithm 2's axis order and tie rule), eq. 4-5.
+robossis_add_test(test_contact_normal SOURCES test_contact_normal.cpp)
