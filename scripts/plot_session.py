@@ -4,7 +4,8 @@
 Writes into the output directory (default: the CSV's directory):
   session_trajectories.png  Fig. 5 A-B: 6-DOF device (registered, scaled) vs robot trajectories
   session_tracking.png      Fig. 5 C: translation [mm] and rotation [deg] deviation of the robot from the
-                            scaled device motion (the mapper's target)
+                            scaled device motion before the velocity caps (the paper's quantity), with the
+                            tracking error against the mapper's capped target (the drives' lag) for comparison
   session_force.png         contact force on the distal fragment and force at the hand over time
   session_force_vectors.png Fig. 6: force vectors at the contact points on the fragment trajectory
 
@@ -42,12 +43,17 @@ def main(argv):
     for i, ax_name in enumerate("xyz"):
         ax = axes[0, i]
         ax.plot(t, 1e3 * (d["dev_" + ax_name] - d["dev_" + ax_name][0]), color="0.6", lw=1, label="device (raw)")
-        ax.plot(t, 1e3 * (d["cmd_" + ax_name] - d["cmd_" + ax_name][0]), lw=1.5, label="scaled device (target)")
+        if "ref_" + ax_name in d:
+            ax.plot(t, 1e3 * (d["ref_" + ax_name] - d["ref_" + ax_name][0]), color="C2", lw=1,
+                    label="scaled device (before caps)")
+        ax.plot(t, 1e3 * (d["cmd_" + ax_name] - d["cmd_" + ax_name][0]), lw=1.5, label="capped target")
         ax.plot(t, 1e3 * (d["rob_" + ax_name] - d["rob_" + ax_name][0]), "--", lw=1.5, label="robot (achieved)")
         ax.set_ylabel(f"{ax_name} [mm]")
         ax.grid(alpha=0.3)
         ax = axes[1, i]
         ax.plot(t, deg * (d["dev_r" + ax_name] - d["dev_r" + ax_name][0]), color="0.6", lw=1)
+        if "ref_r" + ax_name in d:
+            ax.plot(t, deg * (d["ref_r" + ax_name] - d["ref_r" + ax_name][0]), color="C2", lw=1)
         ax.plot(t, deg * (d["cmd_r" + ax_name] - d["cmd_r" + ax_name][0]), lw=1.5)
         ax.plot(t, deg * (d["rob_r" + ax_name] - d["rob_r" + ax_name][0]), "--", lw=1.5)
         ax.set_ylabel(f"rotation vector {ax_name} [deg]")
@@ -59,18 +65,29 @@ def main(argv):
     fig.savefig(os.path.join(out, "session_trajectories.png"), dpi=110)
     plt.close(fig)
 
-    # Fig. 5 C: tracking error.
+    # Fig. 5 C: the robot's deviation from the scaled hand motion, caps included (CSVs written before the
+    # deviation columns existed only have the tracking error against the capped target).
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True)
     et, er = 1e3 * d["err_trans"], deg * d["err_rot"]
-    a1.plot(t, et)
-    a1.set_ylabel("translation error [mm]")
-    a1.set_title(f"robot vs scaled device motion: max {et.max():.4f} mm, RMS {np.sqrt(np.mean(et**2)):.4f} mm; "
-                 f"max {er.max():.4f} deg, RMS {np.sqrt(np.mean(er**2)):.4f} deg", fontsize=10)
-    a2.plot(t, er, color="C1")
-    a2.set_ylabel("rotation error [deg]")
+    if "deviation_trans" in d:
+        dt_, dr = 1e3 * d["deviation_trans"], deg * d["deviation_rot"]
+        a1.plot(t, dt_, label="device deviation (Fig. 5C)")
+        a2.plot(t, dr, label="device deviation (Fig. 5C)")
+        title = (f"robot vs scaled device motion before the caps: max {dt_.max():.3f} mm, RMS "
+                 f"{np.sqrt(np.mean(dt_**2)):.3f} mm; max {dr.max():.3f} deg, RMS {np.sqrt(np.mean(dr**2)):.3f} deg\n"
+                 f"tracking error (vs the capped target): max {et.max():.4f} mm, {er.max():.4f} deg")
+    else:
+        title = (f"robot vs the capped target: max {et.max():.4f} mm, RMS {np.sqrt(np.mean(et**2)):.4f} mm; "
+                 f"max {er.max():.4f} deg, RMS {np.sqrt(np.mean(er**2)):.4f} deg")
+    a1.plot(t, et, color="0.5", lw=1, label="tracking error (vs capped target)")
+    a2.plot(t, er, color="0.5", lw=1, label="tracking error (vs capped target)")
+    a1.set_ylabel("translation [mm]")
+    a1.set_title(title, fontsize=9)
+    a2.set_ylabel("rotation [deg]")
     a2.set_xlabel("time [s]")
     for a in (a1, a2):
         a.grid(alpha=0.3)
+        a.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "session_tracking.png"), dpi=110)
     plt.close(fig)
