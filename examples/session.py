@@ -36,14 +36,16 @@ loop = rb.HapticLoop(robot, device, mapper, stiffness=1000.0, damping=10.0, star
 loop.start()
 dt = 0.001
 ticks = int((script.duration + 0.5) / dt)
-rec = rb.SessionRecorder(ticks)
+rec = rb.SessionRecorder(ticks, loop.mapper)  # the mapper's registration for the device deviation
 loop.run(ticks, dt, rec)
 rec.write_csv(out_dir / "session.csv")
 
-s, e = rec.summary(), rec.tracking_error()
+s, e, dv = rec.summary(), rec.tracking_error(), rec.device_deviation()
 print(f"{s['ticks']} ticks, {s['duration']:.2f} s simulated")
 print(f"tracking error max {e['max_translation_mm']:.4f} mm / {e['max_rotation_deg']:.4f} deg, "
-      f"RMS {e['rms_translation_mm']:.4f} mm / {e['rms_rotation_deg']:.4f} deg")
+      f"RMS {e['rms_translation_mm']:.4f} mm / {e['rms_rotation_deg']:.4f} deg (robot vs the capped target)")
+print(f"device deviation max {dv['max_translation_mm']:.4f} mm / {dv['max_rotation_deg']:.4f} deg "
+      f"(Fig. 5C: robot vs the scaled hand motion, caps included)")
 print(f"peak contact force {s['peak_force']:.3f} N, contact time {s['contact_time']:.3f} s, "
       f"max penetration {1e3 * s['max_penetration']:.3f} mm")
 

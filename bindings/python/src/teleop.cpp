@@ -145,7 +145,7 @@ const char* const kColumns[] = {
     "rob_z", "rob_rx", "rob_ry", "rob_rz", "d1", "theta1", "d2", "theta2", "d3", "theta3", "contacts",
     "max_depth", "fx", "fy", "fz", "tx", "ty", "tz", "cpx", "cpy", "cpz", "dev_fx", "dev_fy", "dev_fz",
     "err_trans", "err_rot", "loop_status", "mapper_status", "lin_capped", "ang_capped", "clutched",
-    "force_saturated"};
+    "force_saturated", "ref_x", "ref_y", "ref_z", "ref_rx", "ref_ry", "ref_rz", "deviation_trans", "deviation_rot"};
 constexpr std::size_t kColumnCount = sizeof(kColumns) / sizeof(kColumns[0]);
 
 void row_values(const SessionRow& r, double* v) {
@@ -160,7 +160,9 @@ void row_values(const SessionRow& r, double* v) {
       r.torque_F.x(), r.torque_F.y(), r.torque_F.z(), r.contact_point_F.x(), r.contact_point_F.y(),
       r.contact_point_F.z(), r.force_D.x(), r.force_D.y(), r.force_D.z(), r.tracking_translation,
       r.tracking_rotation, static_cast<double>(r.loop_status), static_cast<double>(r.mapper_status),
-      r.linear_capped ? 1.0 : 0.0, r.angular_capped ? 1.0 : 0.0, r.clutched ? 1.0 : 0.0, r.force_saturated ? 1.0 : 0.0};
+      r.linear_capped ? 1.0 : 0.0, r.angular_capped ? 1.0 : 0.0, r.clutched ? 1.0 : 0.0, r.force_saturated ? 1.0 : 0.0,
+      r.reference_position.x(), r.reference_position.y(), r.reference_position.z(), r.reference_rotvec.x(),
+      r.reference_rotvec.y(), r.reference_rotvec.z(), r.deviation_translation, r.deviation_rotation};
   std::copy(vals, vals + kColumnCount, v);
 }
 
@@ -486,8 +488,18 @@ void bind_teleop(py::module_& m) {
       });
 
   py::class_<SessionRecorder, std::shared_ptr<SessionRecorder>>(
-      m, "SessionRecorder", "One row per tick (preallocated); arrays(), write_csv(), summary(), tracking_error().")
-      .def(py::init<std::size_t>(), "capacity"_a, "Reserve `capacity` rows; later rows are dropped and counted.")
+      m, "SessionRecorder",
+      "One row per tick (preallocated); arrays(), write_csv(), summary(), tracking_error(), device_deviation().")
+      .def(py::init([](std::size_t capacity, const py::object& mapper) {
+             if (mapper.is_none()) return std::make_shared<SessionRecorder>(capacity);
+             ROBOSSIS_THROW_UNLESS(py::isinstance<TeleopMapper>(mapper),
+                                   "mapper: expected a TeleopMapper or None, got " << py::str(mapper.get_type()).cast<std::string>());
+             return std::make_shared<SessionRecorder>(capacity, mapper.cast<const TeleopMapper&>());
+           }),
+           "capacity"_a, "mapper"_a = py::none(),
+           "Reserve `capacity` rows; later rows are dropped and counted. `mapper` (the loop's TeleopMapper, e.g. "
+           "loop.mapper) gives the registration and rotation scale of the device deviation's reference; None: "
+           "identity registration, rotation scale 1.")
       .def("record", &SessionRecorder::record, "snapshot"_a, "Append one HapticSnapshot.")
       .def("__len__", [](const SessionRecorder& r) { return r.rows().size(); })
       .def_property_readonly("dropped", &SessionRecorder::dropped)
@@ -552,7 +564,19 @@ void bind_teleop(py::module_& m) {
              d["max_rotation_deg"] = e.max_rotation_deg;
              d["rms_rotation_deg"] = e.rms_rotation_deg;
              return d;
-           }, "from_time"_a = 0.0, "Fig. 5C: max/RMS deviation of the robot from the scaled device motion (mm, deg).");
+           }, "from_time"_a = 0.0,
+           "Max/RMS deviation of the robot from the mapper's target, after the velocity caps (mm, deg): the drives' lag.")
+      .def("device_deviation", [](const SessionRecorder& r, double from_time) {
+             const TrackingErrorSummary e = r.device_deviation(finite_scalar(from_time, "from_time", "s"));
+             py::dict d;
+             d["samples"] = e.samples;
+             d["max_translation_mm"] = e.max_translation_mm;
+             d["rms_translation_mm"] = e.rms_translation_mm;
+             d["max_rotation_deg"] = e.max_rotation_deg;
+             d["rms_rotation_deg"] = e.rms_rotation_deg;
+             return d;
+           }, "from_time"_a = 0.0,
+           "Fig. 5C: max/RMS deviation of the robot from the scaled device motion before the velocity caps (mm, deg).");
 
   py::class_<PyHapticLoop>(m, "HapticLoop",
                            "The haptic cycle: read device -> mapper -> IK -> drives -> FK -> contact (eq. 6-7) -> "
