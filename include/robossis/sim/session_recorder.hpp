@@ -15,8 +15,8 @@
 ///   (the deviation of the robot from the motion of the user's hand, caps included). Its reference pose starts
 ///   at the first recorded row's target and integrates every device increment the mapper took, as the mapper
 ///   would without caps, locks and guard: P_ref += s R_FD dp, R_ref <- exp(s_rot R_FD log(R_t R_{t-1}^T)) R_ref,
-///   with s the motion scale, s_rot the rotation scale and R_FD the registration. Increments the mapper did
-///   not take on purpose are skipped: clutched ticks, rejected jumps, bad samples and the re-anchoring sample
+///   with s the motion scale, s_rot the rotation scale and R_FD the registration. Increments the mapper drops
+///   on purpose are skipped: clutched ticks, rejected jumps, bad samples and the re-anchoring sample
 ///   after them. The rotation is composed as in MapperMode::kSo3 in both modes (in paper mode the deviation
 ///   therefore also holds the difference between summed Euler increments and the hand's rotation).
 ///   Record every tick: an increment between two recorded rows counts as motion the mapper took.
