@@ -2,8 +2,8 @@
 // shaft boxes pressed end to end. Algorithm 2 lists the proximal box's face axes first (AXIS = [R_P, R_D,
 // edges]), replaces the candidate only on a strictly smaller overlap (line 19, OL < SmallestOverlap) and
 // orients the axis from the proximal centre toward the distal one (lines 21-24). So:
-// - aligned (Fig. 6A): the two end faces tie; the proximal face's axis wins, and its normal is also the
-//   distal end face's normal;
+// - aligned (Fig. 6A), or rotated about the femur axis only: the two end faces tie; the proximal face's
+//   axis wins, and its normal is also the distal end face's normal;
 // - distal fragment tilted about its ring centre, centred on the shaft (the Fig. 6B setting): the distal
 //   end face's lowest edge dips into the proximal end face; the proximal face's overlap is the smaller one,
 //   so the normal is the proximal face's (+z), theta away from the distal face normal;
@@ -81,6 +81,23 @@ TEST(ContactNormal, AlignedEndFacesTieAndTheProximalAxisWins) {
   // Also normal to the distal end face (outward normal -z_b: the force pushes the fragment back along z_b).
   EXPECT_LT((c.normal - k.X_FM.rotation.col(2)).norm(), 1e-15);
   EXPECT_LT((d.spring_F.force - Vector3d(0.0, 0.0, 1000.0 * 0.001)).norm(), 1e-9);  // eq. 6: k d n
+}
+
+TEST(ContactNormal, RotatedAboutTheFemurAxisTheEndFacesStayParallel) {
+  // A rotation about the femur axis (the demo's malrotation) keeps both end faces normal to z: they tie
+  // (and the edge axes x_P x x_D, ..., parallel to z, tie with them too); the proximal face's axis wins and
+  // the force is normal to both faces.
+  const BoneModel bones = BoneModel::default_femur();
+  for (double deg : {-8.0, 5.0, 30.0}) {
+    Pose X{Vector3d(0.0, 0.0, 0.250 - 0.005 - 0.001), Eigen::AngleAxisd(deg * kDeg, Vector3d::UnitZ()).toRotationMatrix()};
+    const BoneContactData d = contact_at(bones, X);
+    ASSERT_EQ(d.contact_count, 1u) << deg;
+    const Contact& c = d.pairs[0].contact;
+    EXPECT_EQ(c.axis, 2) << deg;
+    EXPECT_NEAR(c.depth, 0.001, 1e-12) << deg;
+    EXPECT_LT((c.normal - Vector3d::UnitZ()).norm(), 1e-15) << deg;
+    EXPECT_LT((c.normal - X.rotation.col(2)).norm(), 1e-15) << deg;
+  }
 }
 
 TEST(ContactNormal, TiltedCentredDistalFragmentGetsTheProximalFaceNormal) {
