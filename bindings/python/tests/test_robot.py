@@ -105,21 +105,40 @@ def test_conditioning_home_regular_tangent_singular(robot):
     assert tangent.is_singular(tangent.home_position, tangent.home_rotation)
 
 
-def test_workspace_report_consistent_with_ik(robot):
+def joint_limit_margin(robot, r, P, R):
+    """Smallest distance of any joint of the IK result r at (P, R) to its limit (negative: violated); the leg
+    lengths recomputed from the anchors (d_i = |P + R b_i - A_i|)."""
+    d = np.linalg.norm(P + (R @ robot.platform_anchors.T).T - robot.base_anchors, axis=1)
+    margins = [d - robot.length_limits[:, 0], robot.length_limits[:, 1] - d,
+               r.angles - robot.active_limits[:, 0], robot.active_limits[:, 1] - r.angles,
+               r.passive_angles - robot.passive_limits[:, 0], robot.passive_limits[:, 1] - r.passive_angles,
+               robot.cone_limits - r.cone_angles]
+    return np.min(margins)
+
+
+def test_workspace_report_bounds_are_joint_limits(robot):
     rep = robot.workspace_report(samples=2000)
     assert rep.home_reachable and rep.samples == 2000
     assert np.all(rep.lower < 0) and np.all(rep.upper > 0)
-    # Just inside / outside the reported +x range, as seen by reachable() and ik().
+    # Every one of the 12 extents ends at a joint limit inside the search box (0.5 m, pi rad): just inside it
+    # the pose is reachable, 1e-4 beyond it is not, and at the extent some joint sits on its limit.
     for axis in range(6):
+        cap = 0.5 if axis < 3 else np.pi
         for sign, bound in ((1, rep.upper[axis]), (-1, rep.lower[axis])):
+            assert 0.01 < abs(bound) < cap - 0.01, (axis, bound)
             off = np.zeros(6)
             off[axis] = bound * 0.99
             X = robot.workspace_pose(off)
-            assert robot.reachable(X.position, X.rotation)
-            if abs(bound) < 0.49 and abs(bound) < 3.1:
-                off[axis] = bound + sign * 1e-4
-                X = robot.workspace_pose(off)
-                assert not robot.ik(X.position, X.rotation).ok
+            assert robot.reachable(X.position, X.rotation), (axis, bound)
+            off[axis] = bound
+            X = robot.workspace_pose(off)
+            r = robot.ik(X.position, X.rotation)
+            assert r.ok and joint_limit_margin(robot, r, X.position, X.rotation) == pytest.approx(0, abs=1e-6), (axis, bound)
+            off[axis] = bound + sign * 1e-4
+            X = robot.workspace_pose(off)
+            r = robot.ik(X.position, X.rotation)
+            assert not r.ok and not robot.reachable(X.position, X.rotation), (axis, bound)
+            assert joint_limit_margin(robot, r, X.position, X.rotation) < 0, (axis, bound)
 
 
 def test_assembly_modes_contain_true_pose(robot, rng):
@@ -131,10 +150,55 @@ def test_assembly_modes_contain_true_pose(robot, rng):
         np.testing.assert_allclose(modes[current].position, P[k], atol=1e-8)
 
 
-def test_urdf_edit_propagates(tmp_path):
+def edit_joint(text, joint, old, new):
+    """The URDF text with `old` replaced by `new` inside the element <joint name="joint"> (exactly once)."""
+    start = text.index(f'<joint name="{joint}"')
+    end = text.index("</joint>", start)
+    block = text[start:end]
+    assert block.count(old) == 1, (joint, old)
+    return text[:start] + block.replace(old, new) + text[end:]
+
+
+def vertical_pose_reachable(model, z):
+    # R = I, P = (0, 0, z): every b_i is straight above A_i (same ring radius and angle), so d_i = z.
+    r = model.ik([0, 0, z], np.eye(3))
+    if r.ok:
+        np.testing.assert_allclose(r.lengths, [z, z, z], atol=1e-14)
+    return r
+
+
+def test_urdf_edit_leg_stroke_propagates(tmp_path):
     text = open(rb.default_robossis_urdf_path()).read()
-    m = rb.load_robossis_from_string(text)
-    np.testing.assert_allclose(m.home_position, [0, 0, 0.25])
-    p = tmp_path / "copy.urdf"
-    p.write_text(text)
-    assert rb.load_robossis(p).home_position[2] == pytest.approx(0.25)
+    edited = edit_joint(text, "leg1_d", 'upper="0.33"', 'upper="0.30"')
+    p = tmp_path / "short_leg1.urdf"
+    p.write_text(edited)
+    default = rb.load_robossis_from_string(text)
+    for m in (rb.load_robossis_from_string(edited), rb.load_robossis(p)):
+        np.testing.assert_array_equal(m.length_limits, [[0.18, 0.30], [0.18, 0.33], [0.18, 0.33]])
+        np.testing.assert_array_equal(m.base_anchors, default.base_anchors)
+        # z = 0.31 m: d = 0.31 fits the default 0.33 stroke, not leg 1's 0.30.
+        assert vertical_pose_reachable(default, 0.31).ok
+        r = vertical_pose_reachable(m, 0.31)
+        assert not r.ok and r.failed_leg == 0
+        assert vertical_pose_reachable(m, 0.29).ok
+        # Straight up from home (z0 = 0.25 m) the stroke is what ends the z range: 0.33 - z0 -> 0.30 - z0; the
+        # downward range (0.18 - z0) stays.
+        rd, re = default.workspace_report(samples=0), m.workspace_report(samples=0)
+        assert rd.upper[2] == pytest.approx(0.33 - 0.25, abs=1e-6)
+        assert re.upper[2] == pytest.approx(0.30 - 0.25, abs=1e-6)
+        assert re.lower[2] == pytest.approx(rd.lower[2], abs=1e-9) == pytest.approx(0.18 - 0.25, abs=1e-6)
+
+
+def test_urdf_edit_ring_radius_propagates(tmp_path):
+    text = open(rb.default_robossis_urdf_path()).read()
+    edited = edit_joint(text, "ring_anchor1_mount", 'xyz="0.15 0 0"', 'xyz="0.14 0 0"')
+    p = tmp_path / "ring.urdf"
+    p.write_text(edited)
+    for m in (rb.load_robossis_from_string(edited), rb.load_robossis(p)):
+        np.testing.assert_allclose(m.platform_anchors[0], [0.14, 0, 0], atol=1e-15)
+        np.testing.assert_allclose(m.base_anchors[0], [0.15, 0, 0], atol=1e-15)
+        np.testing.assert_allclose(m.home_position, [0, 0, 0.25])
+        # At home leg 1 now leans 10 mm inward over 250 mm of height: d_1 = hypot(0.01, 0.25); legs 2, 3 vertical.
+        r = m.ik(m.home_position, m.home_rotation)
+        assert r.ok
+        np.testing.assert_allclose(r.lengths, [np.hypot(0.01, 0.25), 0.25, 0.25], atol=1e-14)
