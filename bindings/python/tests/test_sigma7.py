@@ -62,3 +62,20 @@ def test_mirror_handedness(sigma7):
     assert {sigma7.handedness, left.handedness} == {"right", "left"}
     q = np.array([0.3, 0.4, 0.5])
     np.testing.assert_allclose(left.delta_fk(q).position, np.diag([1, -1, 1]) @ sigma7.delta_fk(q).position, atol=1e-12)
+
+
+def test_wrist_jacobian_central_differences(sigma7, rng):
+    # omega^ = dR/dt R^T in {D}: the skew part of R(q + h e_j) R(q - h e_j)^T over 2 h is column j.
+    h = 1e-6
+    for _ in range(30):
+        q = rng.uniform(-0.8, 0.8, size=3)
+        J = sigma7.wrist_jacobian(q)
+        assert J.shape == (3, 3)
+        cols = []
+        for e in np.eye(3):
+            dR = sigma7.wrist_fk(q + h * e) @ sigma7.wrist_fk(q - h * e).T
+            S = 0.5 * (dR - dR.T)
+            cols.append(np.array([S[2, 1], S[0, 2], S[1, 0]]) / (2 * h))
+        np.testing.assert_allclose(J, np.column_stack(cols), atol=1e-8)
+        # Revolute joints: every column is a unit axis.
+        np.testing.assert_allclose(np.linalg.norm(J, axis=0), 1.0, atol=1e-12)

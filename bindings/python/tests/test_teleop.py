@@ -42,6 +42,155 @@ def test_mapper_clutch_holds():
     np.testing.assert_allclose(p, [0.0001, 0, 0], atol=1e-15)
 
 
+def rpy_matrix(a, b, g):
+    """Rz(g) Ry(b) Rx(a), written out from the elementary rotations (the paper's roll-pitch-yaw)."""
+    ca, sa, cb, sb, cg, sg = np.cos(a), np.sin(a), np.cos(b), np.sin(b), np.cos(g), np.sin(g)
+    Rx = np.array([[1, 0, 0], [0, ca, -sa], [0, sa, ca]])
+    Ry = np.array([[cb, 0, sb], [0, 1, 0], [-sb, 0, cb]])
+    Rz = np.array([[cg, -sg, 0], [sg, cg, 0], [0, 0, 1]])
+    return Rz @ Ry @ Rx
+
+
+def test_mapper_scale_rotation_scale_and_registration():
+    m = rb.TeleopMapper(100.0, 1000.0)  # caps far above the speeds used
+    P0, R0 = np.array([0.01, 0, 0.25]), rodrigues([0.1, 0, 0])
+    m.reset(np.zeros(3), np.eye(3), P0, R0)
+    m.set_scale(0.25)
+    m.set_rotation_scale(0.5)
+    assert m.scale == 0.25 and m.rotation_scale == 0.5
+    dp, w = np.array([0.002, -0.001, 0.003]), np.array([0.01, -0.02, 0.015])
+    p, R = m.step(dp, rodrigues(w), 0.001)
+    np.testing.assert_allclose(p, P0 + 0.25 * dp, atol=1e-15)
+    np.testing.assert_allclose(R, rodrigues(0.5 * w) @ R0, atol=1e-14)
+    # Changing the scales never moves the robot: the same device pose again is a zero increment.
+    m.set_scale(2.0)
+    m.set_rotation_scale(1.0)
+    p1, R1 = m.step(dp, rodrigues(w), 0.001)
+    np.testing.assert_allclose(p1, p, atol=1e-15)
+    np.testing.assert_allclose(R1, R, atol=1e-14)
+    # Registration R_FD = Rz(90 deg): device x is robot y, device y is robot -x.
+    Rz90 = np.array([[0, -1, 0], [1, 0, 0], [0, 0, 1.0]])
+    m.set_registration(Rz90)
+    np.testing.assert_allclose(m.registration, Rz90, atol=1e-15)
+    p2, R2 = m.step(dp + [0.001, 0, 0], rodrigues([0.02, 0, 0]) @ rodrigues(w), 0.001)
+    np.testing.assert_allclose(p2, p1 + [0, 2.0 * 0.001, 0], atol=1e-15)
+    np.testing.assert_allclose(R2, rodrigues([0, 0.02, 0]) @ R1, atol=1e-14)
+    for setter, value, name in ((m.set_scale, 0.0, "scale"), (m.set_rotation_scale, -1.0, "rotation_scale"),
+                                (m.set_scale, float("nan"), "scale")):
+        with pytest.raises(ValueError, match=name):
+            setter(value)
+    assert m.scale == 2.0 and m.rotation_scale == 1.0
+
+
+def test_mapper_set_max_velocities_caps_each_part():
+    m = rb.TeleopMapper(100.0, 1000.0)
+    m.reset(np.zeros(3), np.eye(3), np.zeros(3), np.eye(3))
+    m.set_max_velocities(0.02, 0.5)
+    assert m.max_linear_velocity == 0.02 and m.max_angular_velocity == 0.5
+    dp, w, dt = np.array([0.0006, 0.0008, 0]), np.array([0, 0, 0.01]), 0.001  # 1 m/s and 10 rad/s requested
+    out = m.step_detailed(dp, rodrigues(w), dt)
+    assert out.status == "ok" and out.linear_capped and out.angular_capped
+    assert out.linear_scale == pytest.approx(0.02 / 1.0, rel=1e-12)
+    assert out.angular_scale == pytest.approx(0.5 / 10.0, rel=1e-12)
+    # Capped to Max dt along the requested direction.
+    np.testing.assert_allclose(out.linear_increment, 0.02 * dt * dp / np.linalg.norm(dp), atol=1e-17)
+    np.testing.assert_allclose(out.angular_increment, [0, 0, 0.5 * dt], atol=1e-15)
+    np.testing.assert_allclose(out.robot_rotation, rodrigues([0, 0, 0.5 * dt]), atol=1e-15)
+    m.set_max_velocities(float("inf"), float("inf"))  # no caps: the full increment
+    out = m.step_detailed(2 * dp, rodrigues(2 * w), dt)
+    assert not out.linear_capped and not out.angular_capped and out.linear_scale == 1.0
+    np.testing.assert_allclose(out.linear_increment, dp, atol=1e-17)
+    with pytest.raises(ValueError, match="max_linear_velocity = 0"):
+        m.set_max_velocities(0.0, 1.0)
+    with pytest.raises(ValueError, match="max_angular_velocity = -1"):
+        m.set_max_velocities(1.0, -1.0)
+
+
+def test_mapper_locks_zero_components_in_robot_frame():
+    m = rb.TeleopMapper(100.0, 1000.0)
+    P0 = np.array([0, 0, 0.25])
+    m.reset(np.zeros(3), np.eye(3), P0, np.eye(3))
+    m.set_locks(rb.LOCK_X | rb.LOCK_RZ)
+    assert m.locks == 1 | 32
+    dp, w = np.array([1e-4, 2e-4, 3e-4]), np.array([1e-3, 2e-3, 3e-3])
+    p, R = m.step(dp, rodrigues(w), 0.001)
+    np.testing.assert_allclose(p, P0 + [0, 2e-4, 3e-4], atol=1e-16)
+    np.testing.assert_allclose(R, rodrigues([1e-3, 2e-3, 0]), atol=1e-15)
+    m.set_locks(rb.LOCK_TRANSLATION)
+    p2, _ = m.step(2 * dp, rodrigues(w), 0.001)
+    np.testing.assert_array_equal(p2, p)
+    with pytest.raises(ValueError, match="locks mask = 64"):
+        m.set_locks(64)
+
+
+def test_mapper_paper_mode_adds_rpy_increments():
+    R0, D0 = rpy_matrix(0.1, 0.2, 0.3), rpy_matrix(-0.2, 0.4, 1.0)
+    D1 = rpy_matrix(-0.2 + 0.05, 0.4 - 0.03, 1.0 + 0.02)
+    m = rb.TeleopMapper(100.0, 1000.0)
+    assert m.mode == "so3"
+    m.set_mode("paper")
+    assert m.mode == "paper"
+    m.reset(np.zeros(3), D0, np.zeros(3), R0)
+    _, R = m.step(np.zeros(3), D1, 0.001)
+    # Eq. 1: the robot's roll/pitch/yaw move by the device's roll/pitch/yaw increments.
+    np.testing.assert_allclose(R, rpy_matrix(0.15, 0.17, 0.32), atol=1e-14)
+    m.set_rotation_scale(0.5)
+    D2 = rpy_matrix(-0.15 + 0.04, 0.37, 1.02)
+    _, R = m.step(np.zeros(3), D2, 0.001)
+    np.testing.assert_allclose(R, rpy_matrix(0.15 + 0.02, 0.17, 0.32), atol=1e-14)
+    # The same device motion in so3 mode: R_robot <- (D1 D0^T) R0, a different rotation (Euler increments
+    # are not rotations).
+    so3 = rb.TeleopMapper(100.0, 1000.0)
+    so3.reset(np.zeros(3), D0, np.zeros(3), R0)
+    _, Rs = so3.step(np.zeros(3), D1, 0.001)
+    np.testing.assert_allclose(Rs, D1 @ D0.T @ R0, atol=1e-14)
+    assert np.abs(Rs - rpy_matrix(0.15, 0.17, 0.32)).max() > 1e-3
+    # Switching modes never moves the robot; afterwards the increments are so3 ones.
+    m.set_mode("so3")
+    _, Rm = m.step(np.zeros(3), D2, 0.001)
+    np.testing.assert_allclose(Rm, R, atol=1e-14)
+    m.set_rotation_scale(1.0)
+    _, Rn = m.step(np.zeros(3), rodrigues([0, 0.01, 0]) @ D2, 0.001)
+    np.testing.assert_allclose(Rn, rodrigues([0, 0.01, 0]) @ R, atol=1e-14)
+    with pytest.raises(ValueError, match="mode"):
+        m.set_mode("euler")
+
+
+def test_mapper_workspace_guard_modes(robot):
+    # Straight up from home (R = I) every leg is vertical, d_i = z, so the stroke limit 0.33 m is reached at
+    # z = 0.33: a 100 mm step from z0 = 0.25 m is cut at the fraction (0.33 - 0.25) / 0.1 = 0.8.
+    d_max = robot.length_limits[0, 1]
+    z0 = robot.home_position[2]
+    step = np.array([0, 0, 0.1])
+
+    def mapper(mode):
+        m = rb.TeleopMapper(1000.0, 1000.0)
+        m.set_workspace_guard(robot, mode)
+        assert m.workspace_guard == mode
+        m.reset(np.zeros(3), np.eye(3), robot.home_position, robot.home_rotation)
+        return m
+
+    out = mapper("boundary").step_detailed(step, np.eye(3), 0.001)
+    assert out.status == "unreachable: boundary" and out.guarded and not out.refused
+    assert out.guard_fraction == pytest.approx((d_max - z0) / 0.1, abs=1e-8)
+    np.testing.assert_allclose(out.robot_position, [0, 0, d_max], atol=1e-9)
+    assert robot.reachable(out.robot_position, out.robot_rotation)
+    out = mapper("hold").step_detailed(step, np.eye(3), 0.001)
+    assert out.status == "unreachable: held" and out.guard_fraction == 0.0
+    np.testing.assert_array_equal(out.robot_position, robot.home_position)
+    out = mapper("off").step_detailed(step, np.eye(3), 0.001)
+    assert out.status == "ok" and out.guard_fraction == 1.0
+    np.testing.assert_allclose(out.robot_position, robot.home_position + step, atol=1e-15)
+    assert not robot.reachable(out.robot_position, out.robot_rotation)
+    # Turned off after being on: the same unreachable target now passes.
+    m = mapper("hold")
+    m.set_workspace_guard(robot, "off")
+    assert m.workspace_guard == "off"
+    np.testing.assert_allclose(m.step(step, np.eye(3), 0.001)[0], robot.home_position + step, atol=1e-15)
+    with pytest.raises(ValueError, match="guard"):
+        m.set_workspace_guard(robot, "sometimes")
+
+
 def run_session(robot, sigma7, seconds=None):
     R_FD = rb.so3_exp([0, 0, np.pi / 2])
     script = rb.fracture_reduction_script(femur_axis=R_FD.T @ [0, 0, 1], lateral_direction=R_FD.T @ [0, 1, 0],
