@@ -1,6 +1,19 @@
 # Example programs. session_demo is the README's main demo (scripts/quickstart demo runs it and plots). Every example also runs as the ctest
-# `example.<name>` (it must exit 0), so the tests keep the examples working.
+# `example.<name>`: checks/check_example.py runs it in a fresh temporary directory and checks its printed numbers
+# and written files against independent references (it needs only a Python 3 interpreter; without one the test
+# only requires exit code 0).
 # robossis_add_example(<name> SOURCES <files...> [LIBS <targets...>])
+if(ROBOSSIS_BUILD_TESTS)
+  if(ROBOSSIS_PYTHON_WITH_NUMPY)
+    set(_robossis_example_python "${ROBOSSIS_PYTHON_WITH_NUMPY}")
+  else()
+    find_program(_robossis_example_python NAMES python3 python NO_CACHE)
+  endif()
+  if(NOT _robossis_example_python)
+    message(STATUS "robossis: no Python 3 interpreter; the example tests only check the exit codes")
+  endif()
+endif()
+
 function(robossis_add_example name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -9,7 +22,12 @@ function(robossis_add_example name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/examples")
   robossis_target_warnings(${name})
   if(ROBOSSIS_BUILD_TESTS)
-    add_test(NAME example.${name} COMMAND ${name})
+    if(_robossis_example_python)
+      add_test(NAME example.${name}
+               COMMAND "${_robossis_example_python}" "${CMAKE_CURRENT_SOURCE_DIR}/checks/check_example.py" ${name} $<TARGET_FILE:${name}>)
+    else()
+      add_test(NAME example.${name} COMMAND ${name})
+    endif()
   endif()
 endfunction()
 

@@ -141,8 +141,14 @@ def check_robossis_ik_fk(out, target):
         assert lo < 0 < hi, name
         ranges[name] = (lo, hi)
     # Straight up or down from home every leg is vertical (d_i = z): the stroke [0.18, 0.33] m ends the z range.
+    # Sideways by x the legs tilt by atan(x / z0) about their radial or tangent axes: the swing limit ends x and y
+    # at z0 tan(limit) (the leg then z0 / cos(limit) < 0.33 m long, the cone angle = the tilt < its limit).
     z0 = robot.home_position[2]
     assert ranges["z"] == pytest.approx((1e3 * (0.18 - z0), 1e3 * (0.33 - z0)), abs=0.006)
+    swing = robot.active_limits[0, 1]
+    assert robot.passive_limits[0, 1] == swing and z0 / np.cos(swing) < 0.33 and swing < robot.cone_limits[0]
+    for name in ("x", "y"):
+        assert ranges[name] == pytest.approx((-1e3 * z0 * np.tan(swing), 1e3 * z0 * np.tan(swing)), abs=0.006)
     frac = float(re.search(r"reachable fraction of the 6-D box: (" + NUMBER + ")", out).group(1))
     assert 0 < frac < 1
     # figsize (12, 4) in at dpi 80.
