@@ -202,3 +202,64 @@ def test_urdf_edit_ring_radius_propagates(tmp_path):
         r = m.ik(m.home_position, m.home_rotation)
         assert r.ok
         np.testing.assert_allclose(r.lengths, [np.hypot(0.01, 0.25), 0.25, 0.25], atol=1e-14)
+
+
+def test_ik_spherical_centres_cone_angles_and_leg_excess(robot, rng):
+    P, R = random_poses(robot, rng, 50)
+    for k in range(50):
+        r = robot.ik(P[k], R[k])
+        np.testing.assert_allclose(r.spherical_centers, P[k] + (R[k] @ robot.platform_anchors.T).T, atol=1e-15)
+    # A sideways shift x from home with R = I tilts every leg by atan(x / z0) in the x-z plane: leg 2 about its
+    # radial (actuated) axis, legs 1 and 3 about their tangent (passive) axes; the socket stays vertical, so the
+    # cone angle is the tilt as well.
+    z0 = robot.home_position[2]
+    for x in (0.05, 0.1, 0.15):
+        r = robot.ik([x, 0, z0], np.eye(3))
+        tilt = np.arctan2(x, z0)
+        assert r.ok
+        np.testing.assert_allclose(r.cone_angles, tilt, atol=1e-12)
+        np.testing.assert_allclose(np.abs(r.angles[1]), tilt, atol=1e-12)
+        np.testing.assert_allclose(np.abs(r.passive_angles[[0, 2]]), tilt, atol=1e-12)
+        np.testing.assert_allclose(r.lengths, np.hypot(x, z0), atol=1e-15)
+    # 200 mm sideways: 38.66 deg, past the 35 deg swing limits by the difference; 100 mm up: 20 mm past the stroke.
+    r = robot.ik([0.2, 0, z0], np.eye(3))
+    excess = np.arctan2(0.2, z0) - robot.active_limits[0, 1]
+    assert not r.ok and r.status == "joint limit" and r.failed_leg == 0
+    assert r.legs == [("passive psi", pytest.approx(excess, abs=1e-12)), ("active theta", pytest.approx(excess, abs=1e-12)),
+                      ("passive psi", pytest.approx(excess, abs=1e-12))]
+    r = robot.ik([0, 0, 0.35], np.eye(3))
+    assert [name for name, _ in r.legs] == ["length d"] * 3
+    np.testing.assert_allclose([e for _, e in r.legs], 0.35 - robot.length_limits[:, 1], atol=1e-15)
+
+
+def test_fk_residual_seed_distance_and_centres(robot, rng):
+    P, R = random_poses(robot, rng, 20)
+    b = robot.platform_anchors
+    l = np.linalg.norm(b[:, None, :] - b[None, :, :], axis=2)  # rigid ring: |B_i - B_j| = |b_i - b_j|
+    for k in range(20):
+        r = robot.ik(P[k], R[k])
+        seed = r.passive_angles + [0.02, -0.01, 0.005]
+        f = robot.fk(r.lengths, r.angles, seed=seed)
+        assert f.ok and f.status == "converged" and f.iterations >= 1
+        np.testing.assert_allclose(f.spherical_centers, f.position + (f.rotation @ b.T).T, atol=1e-12)
+        B = f.spherical_centers
+        assert f.residual == pytest.approx(np.max(np.abs(np.linalg.norm(B[:, None] - B[None, :], axis=2) - l)), abs=1e-15)
+        assert f.residual < 1e-10
+        assert f.seed_distance == pytest.approx(np.max(np.abs(f.passive_angles - seed)), abs=1e-12)
+        assert f.seed_distance == pytest.approx(0.02, abs=1e-9)
+        assert [name for name, _ in f.legs] == ["none"] * 3
+
+
+def test_workspace_reachable_fraction_by_independent_sampling(robot):
+    rep = robot.workspace_report(samples=20000, seed=7)
+    assert rep.reachable == round(rep.reachable_fraction * rep.samples)
+    # Our own uniform samples of the same 6-D box, through ik_batch: the same fraction within 4 standard errors.
+    rng = np.random.default_rng(99)
+    n = 20000
+    off = rng.uniform(rep.lower, rep.upper, size=(n, 6))
+    P = robot.home_position + off[:, :3]
+    R = np.stack([rodrigues(w) @ robot.home_rotation for w in off[:, 3:]])
+    ok, _, _ = robot.ik_batch(P, R)
+    p = ok.mean()
+    se = np.sqrt(2 * p * (1 - p) / n)
+    assert 0.01 < p < 0.5 and abs(rep.reachable_fraction - p) < 4 * se
