@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 import robossis as rb
-from conftest import random_rotations
+from conftest import random_rotations, rodrigues
 
 
 def box(c, R=None, e=(1, 1, 1)):
@@ -112,3 +112,38 @@ def test_obb_helpers():
     moved = b.transformed(rb.Pose([1, 0, 0], np.eye(3)))
     np.testing.assert_allclose(moved.center, [2, 2, 3])
     assert "Obb(center=" in repr(b)
+
+
+def test_bone_contact_distal_boxes_torque_and_wrench():
+    bones = rb.BoneModel.default_femur()
+    P = np.array([0.001, -0.0005, 0.25 - 0.007])
+    R = rodrigues([0.02, -0.01, 0.05])
+    v, w = np.array([0.002, 0, -0.01]), np.array([0.1, -0.05, 0.02])
+    k, c, ca = 1200.0, 8.0, 0.5
+    d = rb.compute_bone_contact(bones, P, R, linear_velocity=v, angular_velocity=w,
+                                params=rb.PenaltyParameters(stiffness=k, damping=c, angular_damping=ca))
+    assert d.status == "ok" and d.contact_count >= 1
+    # Distal boxes carried by the ring: centre P + R c_M, rotation R R_M, same half extents.
+    assert len(d.distal_boxes) == len(bones.distal)
+    for b_F, b_M in zip(d.distal_boxes, bones.distal):
+        np.testing.assert_allclose(b_F.center, P + R @ b_M.center, atol=1e-15)
+        np.testing.assert_allclose(b_F.rotation, R @ b_M.rotation, atol=1e-15)
+        np.testing.assert_array_equal(b_F.half_extents, b_M.half_extents)
+    # Each pair's SAT on those boxes; eq. 6 summed over the pairs in contact, its torque about the ring centre.
+    f6, t6, hits = np.zeros(3), np.zeros(3), 0
+    for pair in d.pairs:
+        ref = rb.sat_contact(bones.proximal[pair.proximal], d.distal_boxes[pair.distal])
+        assert pair.contact.colliding == ref.colliding
+        if ref.colliding:
+            hits += 1
+            assert pair.contact.depth == pytest.approx(ref.depth, abs=1e-15)
+            f = k * ref.depth * ref.normal
+            f6, t6 = f6 + f, t6 + np.cross(ref.point - P, f)
+    assert hits == d.contact_count
+    np.testing.assert_allclose(d.spring_force, f6, atol=1e-12)
+    np.testing.assert_allclose(d.spring_torque, t6, atol=1e-14)
+    # Eq. 7 (-c v) and the angular damping on the ring's angular velocity.
+    np.testing.assert_allclose(d.force, f6 - c * v, atol=1e-12)
+    np.testing.assert_allclose(d.torque, t6 - ca * w, atol=1e-14)
+    np.testing.assert_array_equal(d.wrench.force, d.force)
+    np.testing.assert_array_equal(d.wrench.torque, d.torque)
