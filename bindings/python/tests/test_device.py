@@ -142,3 +142,61 @@ def test_python_device_on_the_runner_thread(robot):
     del runner  # joins with the GIL released (the thread may be waiting for it inside read())
     assert d.n > 20 and len(d.commands) > 20
     assert loop.snapshot.status == "ok"
+
+
+def minimum_jerk(t, duration):
+    tau = min(max(t / duration, 0.0), 1.0)
+    return 10 * tau ** 3 - 15 * tau ** 4 + 6 * tau ** 5
+
+
+def test_simulated_sigma7_output_saturation_expiry_and_hand(sigma7):
+    # Without the hand model the handle follows the script exactly: a minimum-jerk line to x = 10 mm in 1 s.
+    end = np.array([0.01, 0, 0])
+    d = rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(end, np.eye(3)), 1.0), auto_advance=False, hand_model=False)
+    caps = d.capabilities()
+    assert (caps.max_force, caps.max_torque) == (12.0, 0.2)
+    assert d.open() == rb.DeviceResult.OK and d.enable_forces(True) == rb.DeviceResult.OK
+    assert d.injected_fault == "none"
+    # 50 N requested along (0.6, 0.8, 0): saturated to 12 N along the same direction; 1 N m to 0.2 N m.
+    assert d.write(rb.DeviceCommand(force=[30, 40, 0], torque=[0, 0, 1.0], expiry=0.4505)) == rb.DeviceResult.OK
+    for k in range(1, 401):
+        d.advance(0.001)
+        t = k * 0.001
+        assert d.time == pytest.approx(t, abs=1e-12)
+        np.testing.assert_allclose(d.hand_position, minimum_jerk(t, 1.0) * end, atol=1e-15)
+        np.testing.assert_allclose(d.hand_rotation, np.eye(3), atol=1e-15)
+    np.testing.assert_allclose(d.applied_force, [7.2, 9.6, 0], atol=1e-12)
+    np.testing.assert_allclose(d.applied_torque, [0, 0, 0.2], atol=1e-15)
+    assert d.force_saturated and d.expired_ticks == 0
+    # The reported joints are those of the handle pose (the device's own kinematics).
+    st = sigma7.state_from_joints(d.joints)
+    np.testing.assert_allclose(st.position, d.hand_position, atol=1e-12)
+    # Past the expiry nothing is applied, and every such step is counted: of the steps starting at 0.400 ... 0.599 s,
+    # the 51 up to 0.450 s still apply the command.
+    for _ in range(200):
+        d.advance(0.001)
+    np.testing.assert_array_equal(d.applied_force, 0)
+    assert d.expired_ticks == 200 - 51
+    # A command within the limit is applied as is.
+    d.write(rb.DeviceCommand(force=[1.0, -2.0, 0.5], expiry=10.0))
+    d.advance(0.001)
+    np.testing.assert_allclose(d.applied_force, [1.0, -2.0, 0.5], atol=0)
+    assert not d.force_saturated
+    d.inject_fault("freeze")
+    assert d.injected_fault == "freeze"
+
+
+def test_simulated_sigma7_timing_jitter(sigma7):
+    d = rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(), 1.0), sample_period=0.001, seed=3)
+    d.open()
+    times = [d.read().time for _ in range(11)]
+    np.testing.assert_allclose(np.diff(times), 0.001, atol=1e-15)
+    d.set_timing_jitter(0.5)
+    times = np.array([d.read().time for _ in range(2001)])
+    dt = np.diff(times)
+    # Uniform in 1 ms (1 + 0.5 u), u in [-1, 1]: within [0.5, 1.5] ms, mean 1 ms, standard deviation 0.5 / sqrt(3) ms.
+    assert dt.min() >= 0.0005 - 1e-15 and dt.max() <= 0.0015 + 1e-15
+    assert dt.mean() == pytest.approx(0.001, abs=4 * 0.5e-3 / np.sqrt(3) / np.sqrt(2000))
+    assert dt.std() == pytest.approx(0.5e-3 / np.sqrt(3), rel=0.05)
+    with pytest.raises(ValueError, match="jitter = 0.95"):
+        d.set_timing_jitter(0.95)
