@@ -397,3 +397,55 @@ def test_loop_safety_keywords_validated(robot, sigma7):
     loop = rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0), stale_timeout=float("inf"), latch_device_faults=False)
     with pytest.raises(ValueError, match="start"):
         loop.reenable()
+
+
+def leg_lengths(robot, P, R):
+    return np.linalg.norm(P + (R @ robot.platform_anchors.T).T - robot.base_anchors, axis=1)
+
+
+def rotation_angle(R):
+    return np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+
+
+def test_snapshot_joint_targets_tracking_and_efforts(robot, sigma7):
+    for drive in ("ideal", "dynamic"):
+        script = rb.LineScript(rb.Pose(), rb.Pose([0.004, -0.03, 0.002], rodrigues([0.05, 0, 0.1])), 0.5)
+        mapper = rb.TeleopMapper(1.0, 10.0, 0.5)
+        mapper.set_registration(rodrigues([np.pi / 2, 0, 0]))
+        loop = rb.HapticLoop(robot, rb.SimulatedSigma7(sigma7, script), mapper, drive=drive)
+        assert not loop.started
+        loop.start()
+        assert loop.started
+        moved = 0.0
+        for _ in range(600):
+            s = loop.tick(0.001)
+            assert s.status == "ok" and s.ik_status == "ok" and s.fk_status == "converged"
+            P_cmd, R_cmd = s.command_pose.position, s.command_pose.rotation
+            P, R = s.pose.position, s.pose.rotation
+            # Targets: the leg lengths of the mapper's pose; the achieved pose: the one whose legs the drives hold.
+            np.testing.assert_allclose(s.q_target[[0, 2, 4]], leg_lengths(robot, P_cmd, R_cmd), atol=1e-14)
+            np.testing.assert_allclose(s.q[[0, 2, 4]], leg_lengths(robot, P, R), atol=1e-9)
+            assert s.tracking_translation == pytest.approx(np.linalg.norm(P_cmd - P), abs=1e-15)
+            assert s.tracking_rotation == pytest.approx(rotation_angle(R_cmd.T @ R), abs=1e-7)
+            # Efforts within the URDF ratings: 500 N per leg, 50 N m per actuated swing.
+            assert np.all(np.abs(s.effort[[0, 2, 4]]) <= 500.0 + 1e-9) and np.all(np.abs(s.effort[[1, 3, 5]]) <= 50.0 + 1e-9)
+            if drive == "ideal":
+                np.testing.assert_array_equal(s.q, s.q_target)
+                assert s.tracking_translation < 1e-9
+            moved = max(moved, s.tracking_translation)
+        assert np.linalg.norm(s.pose.position - robot.home_position) > 0.005  # the script did move the robot
+        if drive == "dynamic":
+            assert moved > 1e-6  # the drives lag their targets
+
+
+def test_recorder_capacity_dropped_and_clear(robot, sigma7):
+    loop = rb.HapticLoop(robot, rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(), 1.0)), rb.TeleopMapper(0.05, 1.0))
+    loop.start()
+    rec = rb.SessionRecorder(10)
+    loop.run(15, 0.001, rec)
+    assert len(rec) == 10 and rec.dropped == 5
+    np.testing.assert_allclose(rec.arrays()["time"], 0.001 * np.arange(1, 11), atol=1e-12)  # the first 10 kept
+    rec.clear()
+    assert len(rec) == 0 and rec.dropped == 0
+    loop.run(3, 0.001, rec)
+    assert len(rec) == 3 and rec.arrays()["time"][0] == pytest.approx(0.016)
