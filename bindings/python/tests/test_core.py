@@ -32,6 +32,7 @@ def test_pose_composition_and_inverse(rng):
     np.testing.assert_allclose(I.position, 0, atol=1e-14)
     q = rng.normal(size=3)
     np.testing.assert_allclose(X_AB.transform_point(q), R1 @ q + p1, atol=1e-14)
+    np.testing.assert_allclose(X_AB.transform_vector(q), R1 @ q, atol=1e-14)  # directions are not translated
     np.testing.assert_allclose(X_AB.matrix()[:3, :3], R1)
     np.testing.assert_allclose(X_AB.matrix()[:3, 3], p1)
     Xq = rb.Pose.from_quaternion(p1, X_AB.quaternion())
@@ -50,3 +51,13 @@ def test_twist_wrench_vectors_and_power():
     np.testing.assert_array_equal(t.vector(), [1, 2, 3, 4, 5, 6])
     np.testing.assert_array_equal(rb.Wrench.from_vector(w.vector()).torque, [0, 0, 2])
     assert w.power(t) == pytest.approx(1 * 1 + 2 * 6)
+
+
+def test_validate_rotation_names_the_matrix():
+    rb.validate_rotation(rodrigues([0.3, -0.2, 0.1]), "R_ok")
+    with pytest.raises(ValueError, match="R_FD"):
+        rb.validate_rotation(np.diag([1.0, 1.0, -1.0]), "R_FD")  # det -1: a reflection
+    with pytest.raises(ValueError, match="R"):
+        rb.validate_rotation(1.001 * np.eye(3))
+    with pytest.raises(ValueError, match="R_nan"):
+        rb.validate_rotation(np.full((3, 3), np.nan), "R_nan")

@@ -263,3 +263,21 @@ def test_workspace_reachable_fraction_by_independent_sampling(robot):
     p = ok.mean()
     se = np.sqrt(2 * p * (1 - p) / n)
     assert 0.01 < p < 0.5 and abs(rep.reachable_fraction - p) < 4 * se
+
+
+def test_conditioning_is_the_svd_of_the_homogeneous_jacobian(robot, rng):
+    # J_h: the theta rows of J times d_i (m/rad -> unitless) and the w columns over L_c = R_p, the mean |b_i|.
+    L = robot.characteristic_length
+    assert L == pytest.approx(np.mean(np.linalg.norm(robot.platform_anchors, axis=1)), abs=1e-15)
+    P, R = random_poses(robot, rng, 20, dp=0.05, da=0.3)
+    for k in range(20):
+        r = robot.ik(P[k], R[k])
+        if not r.ok:
+            continue
+        Jh = robot.jacobian(P[k], R[k]).copy()
+        Jh[[1, 3, 5], :] *= r.lengths[:, None]
+        Jh[:, 3:] /= L
+        sv = np.linalg.svd(Jh, compute_uv=False)
+        c = robot.conditioning(P[k], R[k])
+        assert c.sigma_max == pytest.approx(sv[0], rel=1e-10) and c.sigma_min == pytest.approx(sv[-1], rel=1e-10)
+        assert c.condition == pytest.approx(sv[0] / sv[-1], rel=1e-10) and not c.singular

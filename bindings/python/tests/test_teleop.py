@@ -33,8 +33,11 @@ def test_mapper_cap_limits_speed():
 
 def test_mapper_clutch_holds():
     m = rb.TeleopMapper(1.0, 1.0)
+    assert not m.is_reset and m.step_detailed([0.001, 0, 0], np.eye(3), 0.001).status == "not reset"
     m.reset(np.zeros(3), np.eye(3), np.zeros(3), np.eye(3))
+    assert m.is_reset and not m.clutched
     m.set_clutch(True)
+    assert m.clutched
     p, _ = m.step([0.0005, 0, 0], np.eye(3), 0.001)
     np.testing.assert_array_equal(p, 0)
     m.set_clutch(False)
