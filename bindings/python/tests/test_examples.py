@@ -109,7 +109,7 @@ def check_contact(out, target):
     assert n / 2 <= col.sum() <= n / 2 + n * 0.002 / 0.02
     assert float(m.group(4)) == pytest.approx(1e3 * z[np.argmin(col)], abs=0.006)
     # The femur model: a 5 mm gap at home, so offsets 0 and -4 mm touch nothing, -6 and -8 mm press the shaft
-    # ends 1 and 3 mm together; the penalty force along +z is k d + c v = 1000 d + 10 * 0.01 N per pair (eq. 6-7).
+    # ends (one pair) 1 and 3 mm together; the penalty force along +z is k d - c v_z = 1000 d + 10 * 0.01 N (eq. 6-7).
     rows = [l for l in out.splitlines() if "ring z offset" in l]
     assert len(rows) == 4
     for row, dz in zip(rows, (0, -4, -6, -8)):
@@ -119,9 +119,9 @@ def check_contact(out, target):
         if dz > -5:
             assert pairs == 0 and d == 0 and np.all(f == 0), row
         else:
-            assert pairs >= 1 and d == pytest.approx(-dz - 5, abs=0.005), row
+            assert pairs == 1 and d == pytest.approx(-dz - 5, abs=0.005), row
             np.testing.assert_allclose(f[:2], 0, atol=1e-3)
-            assert f[2] == pytest.approx(pairs * (1000 * 1e-3 * (-dz - 5) + 10 * 0.01), abs=2e-3), row
+            assert f[2] == pytest.approx(1000 * 1e-3 * (-dz - 5) + 10 * 0.01, abs=2e-3), row
 
 
 def check_robossis_ik_fk(out, target):
