@@ -14,3 +14,11 @@ function(robossis_add_benchmark name)
 endfunction()
 
 robossis_add_area_subdirectories()
+
+# Self-test of report.py and scripts/bench on synthetic results (no pytest, no benchmark run): exit status
+# 0 only when every target was measured and met. ROBOSSIS_PYTHON_WITH_NUMPY comes from
+# cmake/RobossisPython.cmake (empty when no usable Python 3 was found: then the test is not registered).
+if(ROBOSSIS_BUILD_TESTS AND ROBOSSIS_PYTHON_WITH_NUMPY)
+  add_test(NAME benchmarks_report_selftest
+           COMMAND "${ROBOSSIS_PYTHON_WITH_NUMPY}" "${CMAKE_CURRENT_SOURCE_DIR}/report_selftest.py")
+endif()
