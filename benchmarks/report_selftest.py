@@ -197,7 +197,10 @@ def main():
 
         check_bench_script(d)
 
-    print(f"{len(failures)} of the report.py self-test cases failed" if failures else "report.py self-test: all cases passed")
+    if failures:
+        print(f"{len(failures)} of the report.py self-test cases failed")
+    else:
+        print("report.py self-test: all cases passed")
     return 1 if failures else 0
 
 

@@ -2,24 +2,29 @@
 // drawn and classified without the solver under test.
 //
 // Pairs come from distributions of poses and extents; where a pair must sit at first contact, the
-// contact distance along a direction is computed by geometry (below). Every pair is classified by an
-// independent reference: the overlap on each of the 15 axes from the projections of the 16 box vertices,
-// in long double, with the rounding allowance of a double implementation on that axis. FCL's axis rule
-// (boxBox2: a face axis competes with its overlap, an edge axis with 1.05 x its overlap, against the best
-// unfudged overlap so far; edge pairs with |a_i x b_j| <= DBL_EPSILON are not tested) is run on those
-// overlaps to predict FCL's choice. The reference itself is checked against FCL on every pair. Classes:
-//   band       the smallest overlap is within the tolerance of 0: the yes/no answers are not compared
+// contact distance along a direction is computed by geometry (first_contact_distance), and families that
+// must collide keep the pairs fcl::collide reports colliding. Every pair is classified by an independent
+// reference: the overlap on each of the 15 axes from the projections of the 16 box vertices, in long
+// double, with the rounding allowance of a double implementation on that axis. FCL's axis rule (boxBox2:
+// a face axis competes with its overlap, an edge axis with 1.05 x its overlap, against the best unfudged
+// overlap so far; edge pairs with |a_i x b_j| <= DBL_EPSILON untested; edge extents padded by
+// 10 DBL_EPSILON) is run on those overlaps to predict FCL's choice, and the reference is checked against
+// FCL on every pair. Our depth is checked against the reference on every colliding pair. Classes of the
+// pairs where both report a collision:
 //   exact      FCL's predicted axis and ours have the same direction and neither is a near tie: our depth
-//              and normal equal FCL's (and the reference's) to the tolerance
-//   FCL face   FCL prefers an axis up to 5% deeper than our minimum (its fudge): each compared with the
-//              reference on its own axis
+//              and normal equal FCL's to the tolerance
+//   clipped    the same, but FCL's depth is that of a clipped point of the incident face (below the
+//              overlap): normal compared, depth bounded
+//   FCL face   FCL prefers an axis up to 5% deeper than our minimum (its handicap on edges): each
+//              compared with the reference on its own axis
 //   ambiguous  a near tie between axes of different directions: depths compared, normals on a tied axis
 //   skipped    an edge pair we do not test (|a_i x b_j| < kParallelEdgeEpsilon; FCL tests it) has the
 //              smallest overlap: our depth error, and the gap when only that axis separates, measured
 //              against the reference and FCL and held to the bound stated in sat.hpp
-// Each family asserts its class counts: a lower bound on the share of exact comparisons among the
-// colliding pairs, and for the near-parallel edge families a minimum number of pairs where the bound is
-// exercised. fcl::OBBd::overlap pads every axis by 1e-6, so it is checked one way only.
+// The yes/no answers are compared outside a band of the tolerance around touching. Each family prints
+// and asserts its class counts: a lower bound on the share of exact comparisons, and for the
+// near-parallel edge families a minimum number of pairs that exercise the threshold. fcl::OBBd::overlap
+// pads every axis by 1e-6, so it is checked one way only.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -59,7 +64,7 @@ constexpr double kFclFudge = 1.05;       ///< boxBox2's handicap on edge axes
 /// The bounds sat.hpp states for a skipped near-parallel edge pair, in units of kParallelEdgeEpsilon * L:
 /// our depth exceeds the true minimum overlap by at most kSkipDepthBound, and a pair we report colliding
 /// is apart along the skipped axis by at most kSkipGapBound.
-constexpr double kSkipDepthBound = 2.0;
+constexpr double kSkipDepthBound = 3.0;
 constexpr double kSkipGapBound = 3.0;
 
 // ---------------------------------------------------------------------------------------------------
@@ -181,7 +186,8 @@ Reference reference_of(const Obb& a, const Obb& b) {
     r.fcl_o[k] = r.o[k];
     if (k >= 6) {
       const int i = (k - 6) / 3, j = (k - 6) % 3;
-      r.fcl_o[k] += pad * (a.half_extents.sum() - a.half_extents[i] + b.half_extents.sum() - b.half_extents[j]) / r.l[k];
+      const double extents = a.half_extents.sum() - a.half_extents[i] + b.half_extents.sum() - b.half_extents[j];
+      r.fcl_o[k] += pad * extents / r.l[k];
     }
     r.u[k] = (k < 6 ? 16.0 : 32.0 / r.l[k]) * kEps * scale;
     r.u_ref[k] = (k < 6 ? 64.0 : 128.0 / r.l[k]) * static_cast<double>(std::numeric_limits<Real>::epsilon()) * scale;
@@ -347,8 +353,10 @@ Obb random_box(Rng& rng, const Matrix3d& R) { return {Vector3d::Zero(), R, unifo
 
 /// Extents with one (needle: two) of them `thin` and the others `wide`, in random order.
 Vector3d shaped_extents(Rng& rng, bool needle, double thin_lo, double thin_hi, double wide_lo, double wide_hi) {
-  Vector3d w(uniform(rng, wide_lo, wide_hi), uniform(rng, wide_lo, wide_hi), log_uniform(rng, thin_lo, thin_hi));
-  if (needle) w[1] = log_uniform(rng, thin_lo, thin_hi);
+  Vector3d w;
+  w[0] = uniform(rng, wide_lo, wide_hi);
+  w[1] = needle ? log_uniform(rng, thin_lo, thin_hi) : uniform(rng, wide_lo, wide_hi);
+  w[2] = log_uniform(rng, thin_lo, thin_hi);
   std::swap(w[2], w[uniform_int(rng, 3)]);
   return w;
 }
@@ -394,27 +402,25 @@ BoxPair near_parallel_edges(Rng& rng, double sine) {
   P(swap ? i1 : i2, j2) = 1.0;
   if (P.determinant() < 0) P(swap ? i1 : i2, j2) = -1.0;
   const Matrix3d Rb0 = Ra * Eigen::AngleAxisd(uniform(rng, -M_PI, M_PI), Vector3d::Unit(i)).toRotationMatrix() * P;
-  // Tilt by asin(sine) about an axis w perpendicular to a_i: then |a_i x b_j| = sine.
+  // Tilt by asin(sine) about an axis perpendicular to a_i: then |a_i x b_j| = sine.
   const Vector3d ai = Ra.col(i);
-  const Vector3d w = (Ra.col(i1) * std::cos(uniform(rng, 0, 2 * M_PI)) + Ra.col(i2) * std::sin(uniform(rng, 0, 2 * M_PI)))
-                         .normalized();
-  const Vector3d w_perp = (w - w.dot(ai) * ai).normalized();
+  const double psi = uniform(rng, 0, 2 * M_PI), phi = uniform(rng, 0, 2 * M_PI);
+  const Vector3d tilt_axis = std::cos(psi) * Ra.col(i1) + std::sin(psi) * Ra.col(i2);
   p.a = random_box(rng, Ra);
-  p.b = random_box(rng, Eigen::AngleAxisd(std::asin(sine), w_perp).toRotationMatrix() * Rb0);
-  // In the plane across a_i, the corner of a furthest along v meets the corner of b furthest along -v.
-  const Vector3d v = (w_perp.cross(ai) * std::cos(uniform(rng, 0, 2 * M_PI)) + w_perp * 0.0).normalized();
-  const double phi = uniform(rng, 0, 2 * M_PI);
-  const Vector3d dir = (std::cos(phi) * Ra.col(i1) + std::sin(phi) * Ra.col(i2)).normalized();
-  (void)v;
+  p.b = random_box(rng, Eigen::AngleAxisd(std::asin(sine), tilt_axis).toRotationMatrix() * Rb0);
+  // In the plane across a_i, the corner of a furthest along dir meets the corner of b furthest along -dir.
+  const Vector3d dir = std::cos(phi) * Ra.col(i1) + std::sin(phi) * Ra.col(i2);
   Vector3d corner_a = Vector3d::Zero(), corner_b = Vector3d::Zero();
   for (int k = 0; k < 3; ++k) {
     if (k != i) corner_a += (dir.dot(Ra.col(k)) >= 0 ? 1.0 : -1.0) * p.a.half_extents[k] * Ra.col(k);
-    if (k != j) corner_b -= (dir.dot(p.b.rotation.col(k)) >= 0 ? 1.0 : -1.0) * p.b.half_extents[k] * p.b.rotation.col(k);
+    const Vector3d bk = p.b.rotation.col(k);
+    if (k != j) corner_b -= (dir.dot(bk) >= 0 ? 1.0 : -1.0) * p.b.half_extents[k] * bk;
   }
   // Along a_i, the edges overlap over most of the shorter one.
   const double along = uniform(rng, -0.5, 0.5) * std::min(p.a.half_extents[i], p.b.half_extents[j]);
   const double L = p.a.half_extents.sum() + p.b.half_extents.sum();
-  const double push = (coin(rng, 0.75) ? 1.0 : -1.0) * log_uniform(rng, 1e-2, 1e2) * kParallelEdgeEpsilon * L;
+  const double sign = coin(rng, 0.75) ? 1.0 : -1.0;
+  const double push = sign * log_uniform(rng, 1e-2, 1e2) * kParallelEdgeEpsilon * L;
   p.b.center = corner_a - corner_b + along * ai - push * dir;
   return p;
 }
@@ -428,22 +434,25 @@ BoxPair make_pair(Family family, Rng& rng) {
       case Family::kMixed:
         p.a = random_box(rng, uniform_rotation(rng));
         p.b = random_box(rng, uniform_rotation(rng));
-        p.b.center = uniform_vector(rng, family == Family::kGeneral ? -1.5 : -2.0, family == Family::kGeneral ? 1.5 : 2.0);
+        p.b.center = family == Family::kGeneral ? uniform_vector(rng, -1.5, 1.5) : uniform_vector(rng, -2.0, 2.0);
         if (family == Family::kMixed) return p;
         keep_if_fcl_collides = true;
         break;
-      case Family::kShallow:
+      case Family::kShallow: {
         p.a = random_box(rng, uniform_rotation(rng));
         p.b = random_box(rng, uniform_rotation(rng));
-        place(p, unit_vector(rng),
-              log_uniform(rng, 1e-4, 1e-1) * std::min(p.a.half_extents.minCoeff(), p.b.half_extents.minCoeff()));
+        const Vector3d dir = unit_vector(rng);
+        const double thinnest = std::min(p.a.half_extents.minCoeff(), p.b.half_extents.minCoeff());
+        place(p, dir, log_uniform(rng, 1e-4, 1e-1) * thinnest);
         return p;
+      }
       case Family::kAligned: {
         const auto draw = [&] {
           const int band = uniform_int(rng, 4);
           static const double bands[4][2] = {{0, 0}, {1e-12, 1e-9}, {1e-8, 1e-5}, {1e-4, 1e-1}};
           const double angle = band == 0 ? 0.0 : log_uniform(rng, bands[band][0], bands[band][1]);
-          return Matrix3d(axis_permutation(rng) * small_rotation(rng, angle));
+          const Matrix3d permutation = axis_permutation(rng);
+          return Matrix3d(permutation * small_rotation(rng, angle));
         };
         p.a = random_box(rng, draw());
         p.b = random_box(rng, draw());
@@ -455,7 +464,8 @@ BoxPair make_pair(Family family, Rng& rng) {
         p.a = random_box(rng, uniform_rotation(rng));
         p.b = random_box(rng, uniform_rotation(rng));
         const double L = p.a.half_extents.sum() + p.b.half_extents.sum();
-        place(p, unit_vector(rng), uniform(rng, -1e-5, 1e-5) * L);
+        const Vector3d dir = unit_vector(rng);
+        place(p, dir, uniform(rng, -1e-5, 1e-5) * L);
         return p;
       }
       case Family::kParallelEdges: {
@@ -474,16 +484,21 @@ BoxPair make_pair(Family family, Rng& rng) {
       case Family::kPlate: {
         const bool needle = family == Family::kNeedle;
         p.a = {Vector3d::Zero(), uniform_rotation(rng), shaped_extents(rng, needle, 1e-3, 1e-2, 0.3, 1.0)};
-        p.b = coin(rng, 0.5) ? Obb{Vector3d::Zero(), uniform_rotation(rng), shaped_extents(rng, needle, 1e-3, 1e-2, 0.3, 1.0)}
-                             : random_box(rng, uniform_rotation(rng));
+        if (coin(rng, 0.5)) {
+          p.b = {Vector3d::Zero(), uniform_rotation(rng), shaped_extents(rng, needle, 1e-3, 1e-2, 0.3, 1.0)};
+        } else {
+          p.b = random_box(rng, uniform_rotation(rng));
+        }
         if (coin(rng, 0.5)) std::swap(p.a, p.b);
         place_inside(p, rng);
         return p;
       }
       case Family::kBoneMm: {
         const auto mm_box = [&] {
-          return Obb{Vector3d::Zero(), uniform_rotation(rng),
-                     Vector3d(log_uniform(rng, 5e-4, 5e-2), log_uniform(rng, 5e-4, 5e-2), log_uniform(rng, 5e-4, 5e-2))};
+          const Matrix3d R = uniform_rotation(rng);
+          Vector3d extents;
+          for (int k = 0; k < 3; ++k) extents[k] = log_uniform(rng, 5e-4, 5e-2);
+          return Obb{Vector3d::Zero(), R, extents};
         };
         p.a = mm_box();
         p.b = mm_box();
@@ -513,7 +528,8 @@ struct Tally {
   double max_exact_depth = 0, max_exact_normal = 0;  ///< exact class: |depth - FCL| / L, |n - n_FCL|
   double max_ref_depth = 0;                          ///< all colliding: |depth - reference| / L
   double max_skip_depth = 0, max_skip_fcl = 0, max_skip_gap = 0;  ///< skipped class, in eps * L
-  double max_near_edge_fcl = 0;  ///< |depth - FCL| / L where an edge pair with l < 1e-5 wins (both test it)
+  int near_edge_wins = 0;        ///< our axis is an edge pair with |a_i x b_j| < 10 kParallelEdgeEpsilon
+  double max_near_edge_ref = 0;  ///< ... there, |depth - reference| / L
 };
 
 /// Checks one pair against FCL and the reference; records failures through ADD_FAILURE.
@@ -588,14 +604,16 @@ void check(const BoxPair& p, Tally& t) {
                               ? std::abs(fcl.depth - r.fcl_o[pf.axis]) <= tol
                               : fcl.depth >= std::min(po.depth, all.depth) - tol && fcl.depth <= r.o[pf.axis] + tol;
     if (!depth_ok || dn > normal_tol(r, pf.axis)) {
-      fail(std::string(cls) + ": FCL off its predicted axis " + std::to_string(pf.axis) + ": depth - overlap " + num(fcl.depth - r.o[pf.axis]) + ", depth " + num(fcl.depth) +
-           ", reference overlap " + num(r.o[pf.axis]) + ", our minimum " + num(po.depth) +
-           ", |n - axis| = " + num(dn) + ", true minimum " + num(all.depth) + " on " + std::to_string(all.axis) + " l " + num(r.l[all.axis]));
+      fail(std::string(cls) + ": FCL off its predicted axis " + std::to_string(pf.axis) + ": depth " +
+           num(fcl.depth) + ", FCL's overlap there " + num(r.fcl_o[pf.axis]) + ", our minimum " + num(po.depth) +
+           ", |n - axis| = " + num(dn) + ", smallest overlap " + num(all.depth) + " on axis " +
+           std::to_string(all.axis));
     }
   };
 
-  if (pf.axis >= 0 && !pf.tie && pf.axis >= 6 && r.l[pf.axis] < 1e-5 && tested_by_us(r, pf.axis)) {
-    t.max_near_edge_fcl = std::max(t.max_near_edge_fcl, std::abs(ours.depth - fcl.depth) / r.L);
+  if (po.axis >= 6 && r.l[po.axis] < 10.0 * kParallelEdgeEpsilon) {
+    ++t.near_edge_wins;
+    t.max_near_edge_ref = std::max(t.max_near_edge_ref, ref_err / r.L);
   }
   if (!tested_by_us(r, all.axis) && all.depth < po.depth - (kDepthTol * r.L + r.u_ref[all.axis])) {
     // A skipped edge pair has the smallest overlap: our depth is too large by at most the stated bound.
@@ -658,10 +676,12 @@ void check(const BoxPair& p, Tally& t) {
   }
 }
 
+/// What a family must exercise: lower bounds on class counts (a family that stops producing them fails).
 struct Expectation {
-  double min_exact_share;  ///< of the pairs where both colliding
-  int min_skipped = 0;     ///< pairs where a skipped edge pair has the smallest overlap
-  int min_skipped_fcl = 0; ///< ... and FCL reports that axis
+  double min_exact_share;      ///< exact comparisons among the pairs where both report a collision
+  int min_skipped = 0;         ///< pairs where a skipped edge pair has the smallest overlap
+  int min_skipped_fcl = 0;     ///< ... and FCL reports that axis
+  int min_near_edge_wins = 0;  ///< pairs won by a tested edge pair with |a_i x b_j| < 10 kParallelEdgeEpsilon
 };
 
 class FclCrossCheck : public ::testing::Test {
@@ -671,37 +691,44 @@ class FclCrossCheck : public ::testing::Test {
     Tally t;
     for (std::size_t k = 0; k < n; ++k) check(make_pair(family, rng), t);
     std::printf("[fcl cross-check] %-15s pairs %6d | yes/no compared %6d, band %5d | both colliding %6d: exact %6d "
-                "(%5.1f%%), FCL clipped %4d, FCL face %5d, ambiguous %5d, skipped edge %4d (FCL on it %4d) | apart only on a "
-                "skipped edge %4d | failures %d\n",
+                "(%5.1f%%), FCL clipped %4d, FCL face %5d, ambiguous %5d, skipped edge %4d (FCL on it %4d) | "
+                "apart only on a skipped edge %4d | failures %d\n",
                 family_name(family), t.pairs, t.flag_compared, t.band, t.both_colliding, t.exact,
-                t.both_colliding ? 100.0 * t.exact / t.both_colliding : 0.0, t.clipped, t.fcl_face, t.ambiguous, t.skipped,
-                t.skipped_fcl_axis, t.skipped_apart, t.failures);
+                t.both_colliding ? 100.0 * t.exact / t.both_colliding : 0.0, t.clipped, t.fcl_face, t.ambiguous,
+                t.skipped, t.skipped_fcl_axis, t.skipped_apart, t.failures);
     std::printf("[fcl cross-check] %-15s exact: max |dd| %.1e L, max |dn| %.1e | max |depth - reference| %.1e L | "
-                "skipped: depth error max %.3f eps L (vs FCL %.3f), gap max %.3f eps L | near-parallel tested "
-                "edge wins: max |dd| %.1e L\n",
+                "skipped: depth error max %.3f eps L (vs FCL %.3f), gap max %.3f eps L | our axis a near-parallel "
+                "edge pair %d: max |depth - reference| %.1e L\n",
                 family_name(family), t.max_exact_depth, t.max_exact_normal, t.max_ref_depth, t.max_skip_depth,
-                t.max_skip_fcl, t.max_skip_gap, t.max_near_edge_fcl);
+                t.max_skip_fcl, t.max_skip_gap, t.near_edge_wins, t.max_near_edge_ref);
     EXPECT_EQ(t.failures, 0);
     EXPECT_EQ(t.band + t.flag_compared, t.pairs);
     EXPECT_EQ(t.exact + t.clipped + t.fcl_face + t.ambiguous + t.skipped, t.both_colliding);
     EXPECT_GE(t.exact, expect.min_exact_share * t.both_colliding) << family_name(family);
     EXPECT_GE(t.skipped, expect.min_skipped) << family_name(family);
     EXPECT_GE(t.skipped_fcl_axis, expect.min_skipped_fcl) << family_name(family);
+    EXPECT_GE(t.near_edge_wins, expect.min_near_edge_wins) << family_name(family);
   }
 };
 
-// >= 100k pairs in all.
-TEST_F(FclCrossCheck, Shallow) { run(Family::kShallow, 30000, 101, {0.0}); }
-TEST_F(FclCrossCheck, General) { run(Family::kGeneral, 20000, 102, {0.0}); }
-TEST_F(FclCrossCheck, NearAxisAligned) { run(Family::kAligned, 20000, 103, {0.0}); }
-TEST_F(FclCrossCheck, TouchingBand) { run(Family::kTouching, 10000, 104, {0.0}); }
-TEST_F(FclCrossCheck, DegenerateParallelEdges) { run(Family::kParallelEdges, 10000, 105, {0.0}); }
-TEST_F(FclCrossCheck, Mixed) { run(Family::kMixed, 20000, 106, {0.0}); }
-TEST_F(FclCrossCheck, Needles) { run(Family::kNeedle, 10000, 107, {0.0}); }
-TEST_F(FclCrossCheck, Plates) { run(Family::kPlate, 10000, 108, {0.0}); }
-TEST_F(FclCrossCheck, MillimetreBoxesFarFromTheOrigin) { run(Family::kBoneMm, 10000, 109, {0.0}); }
-TEST_F(FclCrossCheck, EdgePairsJustAboveTheParallelEpsilon) { run(Family::kEdgesAboveEps, 10000, 110, {0.0}); }
-TEST_F(FclCrossCheck, EdgePairsJustBelowTheParallelEpsilon) { run(Family::kEdgesBelowEps, 10000, 111, {0.0}); }
+// 140k pairs in all. The bounds on the exact share sit a few points below the shares measured with these
+// seeds; the other pairs are FCL preferring a face (its 5% handicap on edges), near ties, or FCL's clipped
+// face depth.
+TEST_F(FclCrossCheck, Shallow) { run(Family::kShallow, 20000, 101, {0.98}); }
+TEST_F(FclCrossCheck, General) { run(Family::kGeneral, 20000, 102, {0.80}); }
+TEST_F(FclCrossCheck, NearAxisAligned) { run(Family::kAligned, 20000, 103, {0.50}); }
+TEST_F(FclCrossCheck, TouchingBand) { run(Family::kTouching, 10000, 104, {0.98}); }
+TEST_F(FclCrossCheck, DegenerateParallelEdges) { run(Family::kParallelEdges, 10000, 105, {0.60}); }
+TEST_F(FclCrossCheck, Mixed) { run(Family::kMixed, 10000, 106, {0.80}); }
+TEST_F(FclCrossCheck, Needles) { run(Family::kNeedle, 10000, 107, {0.96}); }
+TEST_F(FclCrossCheck, Plates) { run(Family::kPlate, 10000, 108, {0.94}); }
+TEST_F(FclCrossCheck, MillimetreBoxesFarFromTheOrigin) { run(Family::kBoneMm, 10000, 109, {0.95}); }
+TEST_F(FclCrossCheck, EdgePairsJustAboveTheParallelEpsilon) {
+  run(Family::kEdgesAboveEps, 10000, 110, {0.70, 0, 0, 700});
+}
+TEST_F(FclCrossCheck, EdgePairsJustBelowTheParallelEpsilon) {
+  run(Family::kEdgesBelowEps, 10000, 111, {0.50, 300, 50});
+}
 
 TEST(FclCrossCheckCases, FaceContactOfTwoCubes) {
   // Cube of side 2 at the origin, box of side 2 at x = 1.5: overlap 0.5 along +x, as FCL reports it.

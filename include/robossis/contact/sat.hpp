@@ -15,9 +15,14 @@
 /// - Edge axes are normalised. The paper uses the raw cross products, whose overlaps are then scaled by
 ///   |a_i x b_j| and are not lengths; its "smallest overlap" compares incomparable numbers.
 /// - Near-parallel edge pairs, |a_i x b_j| < kParallelEdgeEpsilon (the sine of the angle between the
-///   edges), are skipped: their axis is undefined at zero and, when nearly parallel, it duplicates
-///   directions that the face axes already test. The error this can cause is below ~epsilon * (sum of
-///   half extents) in depth, i.e. sub-micrometre for bone-sized boxes.
+///   edges), are skipped: their axis is undefined at zero, and for exactly parallel edges the other axes
+///   decide (across the edges the problem is two-dimensional, where face normals suffice). Turning b by
+///   the angle theta < asin(epsilon) that makes the edges parallel moves every overlap by at most theta
+///   times (sum of half extents + centre distance), so a skipped axis can make the depth too large, or
+///   let a pair that it alone separates count as colliding with a gap, by at most 3 * epsilon * L, where
+///   L is the sum of the six half extents: 0.7 um for the default femur's largest pair (L = 0.23 m). The FCL
+///   cross-check (tests/contact/test_fcl_crosscheck.cpp) asserts this bound and measures about
+///   0.1 * epsilon * L at most, on corner-against-corner pairs built so that the skipped axis matters.
 /// - The paper's `return` at the first separating axis leaves the whole double loop over box pairs, so
 ///   later pairs are never tested; here each call tests one pair and early exits only for that pair.
 /// - The overlaps of edge axes are computed from the actual cross product (not from cofactors of the
@@ -77,7 +82,8 @@
 
 namespace robossis {
 
-/// Edge pairs whose |a_i x b_j| (sine of the angle between the edges) is below this are not tested.
+/// Edge pairs whose |a_i x b_j| (sine of the angle between the edges) is below this are not tested; the
+/// error that can cause is at most 3 * kParallelEdgeEpsilon * (sum of the six half extents), see @file.
 inline constexpr double kParallelEdgeEpsilon = 1e-6;
 
 /// Which kind of feature the winning (or separating) axis belongs to.
