@@ -30,7 +30,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <map>
 #include <string>
 
 #include <Eigen/Geometry>
