@@ -181,13 +181,13 @@ Reference reference_of(const Obb& a, const Obb& b) {
     const auto ia = projected_interval(Vec3r::Zero(), a.rotation, a.half_extents, x.n[k]);
     const auto ib = projected_interval(d, b.rotation, b.half_extents, x.n[k]);
     r.o[k] = static_cast<double>(std::min(ia[1] - ib[0], ib[1] - ia[0]));
-    // A double implementation forms an edge axis's overlap scaled by |a_i x b_j| and then divides.
     r.fcl_o[k] = r.o[k];
     if (k >= 6) {
       const int i = (k - 6) / 3, j = (k - 6) % 3;
       const double extents = a.half_extents.sum() - a.half_extents[i] + b.half_extents.sum() - b.half_extents[j];
       r.fcl_o[k] += pad * extents / r.l[k];
     }
+    // A double implementation forms an edge axis's overlap scaled by |a_i x b_j| and then divides.
     r.u[k] = (k < 6 ? 16.0 : 32.0 / r.l[k]) * kEps * scale;
     r.u_ref[k] = (k < 6 ? 64.0 : 128.0 / r.l[k]) * static_cast<double>(std::numeric_limits<Real>::epsilon()) * scale;
     const Real along = x.n[k].dot(d);
@@ -386,8 +386,9 @@ void place_inside(BoxPair& p, Rng& rng) {
 }
 
 /// Two boxes whose edges a_i and b_j make an angle of asin(sine), placed corner against corner in the
-/// plane across a_i (the only contact where that edge pair's axis can have the smallest overlap), pushed
-/// in or held apart by up to 100 eps L.
+/// plane across a_i (where that edge pair's axis can have the smallest overlap: it cuts a sliver about
+/// angle x length wide off that corner of the Minkowski difference), pushed in or held apart by up to
+/// 100 eps L.
 BoxPair near_parallel_edges(Rng& rng, double sine) {
   BoxPair p;
   const Matrix3d Ra = uniform_rotation(rng);
