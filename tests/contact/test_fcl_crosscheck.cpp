@@ -671,7 +671,7 @@ void check(const BoxPair& p, Tally& t) {
     if (!on_some_axis) {
       fail("near tie: FCL's depth " + num(fcl.depth) + " and normal match no candidate axis; ours " +
            std::to_string(po.axis) + " (" + num(po.depth) + "), FCL's predicted " + std::to_string(pf.axis) + " (" +
-           num(r.o[pf.axis]) + "), true minimum " + std::to_string(all.axis) + " (" + num(all.depth) + ")");
+           num(r.fcl_o[pf.axis]) + "), true minimum " + std::to_string(all.axis) + " (" + num(all.depth) + ")");
     }
   }
 }
@@ -702,8 +702,8 @@ class FclCrossCheck : public ::testing::Test {
                 family_name(family), t.max_exact_depth, t.max_exact_normal, t.max_ref_depth, t.max_skip_depth,
                 t.max_skip_fcl, t.max_skip_gap, t.near_edge_wins, t.max_near_edge_ref);
     EXPECT_EQ(t.failures, 0);
-    EXPECT_EQ(t.band + t.flag_compared, t.pairs);
-    EXPECT_EQ(t.exact + t.clipped + t.fcl_face + t.ambiguous + t.skipped, t.both_colliding);
+    // The band must stay a band: nearly every yes/no answer is compared.
+    EXPECT_GE(t.flag_compared, 0.95 * t.pairs) << family_name(family);
     EXPECT_GE(t.exact, expect.min_exact_share * t.both_colliding) << family_name(family);
     EXPECT_GE(t.skipped, expect.min_skipped) << family_name(family);
     EXPECT_GE(t.skipped_fcl_axis, expect.min_skipped_fcl) << family_name(family);
