@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include "robossis/contact/penalty_force.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/eigen_matchers.hpp"
@@ -143,6 +145,13 @@ TEST(BoneModel, UpdateDoesNotAllocate) {
   });
   EXPECT_EQ(n, 0);
   EXPECT_EQ(data.contact_count, 1u);
+  // The counter sees Eigen's dynamic storage (malloc, not operator new).
+  const robossis::test::HeapCalls control = robossis::test::count_heap_calls([] {
+    Eigen::VectorXd v(100);
+    robossis::test::escape(v.data());
+  });
+  EXPECT_EQ(control.allocations, 1);
+  EXPECT_EQ(control.releases, 1);
 }
 
 TEST(BoneModel, CheckedConstructionRejectsBadModelsAndParameters) {
@@ -162,6 +171,7 @@ TEST(BoneModel, CheckedConstructionRejectsBadModelsAndParameters) {
   EXPECT_THROW((void)PenaltyParameters::checked(1000.0, 10.0, INFINITY), robossis::InvalidArgument);
   try {
     (void)PenaltyParameters::checked(-5.0, 10.0);
+    FAIL() << "expected InvalidArgument";
   } catch (const robossis::InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("stiffness = -5 N/m"), std::string::npos) << e.what();
   }

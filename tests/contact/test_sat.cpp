@@ -22,8 +22,68 @@ const Matrix3d I = Matrix3d::Identity();
 
 Matrix3d rot_z(double angle) { return Eigen::AngleAxisd(angle, Vector3d::UnitZ()).toRotationMatrix(); }
 
+// Brute-force separating-axis reference written here, sharing nothing with the library's SAT core: the 15
+// candidate axes (a's faces, b's faces, a_i x b_j at 6 + 3 i + j) are built from the box rotations, both
+// boxes' eight corners are projected on each, and the overlap is that of the two projected intervals,
+// min(max_a - min_b, max_b - min_a). Edge pairs closer to parallel than the library's documented threshold
+// are skipped (+infinity), as the library does. `sine[k]` is |a_i x b_j| for the edge axes (1 for faces):
+// a nearly parallel pair has a poorly conditioned axis, so comparisons on it get a wider tolerance.
+struct ReferenceSat {
+  double overlap[15];
+  double sine[15];
+  Vector3d axis[15];
+  double min_overlap = std::numeric_limits<double>::infinity();
+  int unique_min = -1;  // the minimising axis when no other axis is within `tie` of it, else -1
+};
+
+ReferenceSat reference_sat(const Obb& a, const Obb& b, double tie) {
+  Vector3d ca[8], cb[8];
+  for (int k = 0; k < 8; ++k) {
+    const Vector3d sa((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+    ca[k] = a.center + a.rotation * sa.cwiseProduct(a.half_extents);
+    cb[k] = b.center + b.rotation * sa.cwiseProduct(b.half_extents);
+  }
+  ReferenceSat r;
+  for (int k = 0; k < 15; ++k) {
+    Vector3d L;
+    r.sine[k] = 1.0;
+    if (k < 3) {
+      L = a.rotation.col(k);
+    } else if (k < 6) {
+      L = b.rotation.col(k - 3);
+    } else {
+      L = a.rotation.col((k - 6) / 3).cross(b.rotation.col((k - 6) % 3));
+      r.sine[k] = L.norm();
+      if (r.sine[k] < robossis::kParallelEdgeEpsilon) {
+        r.overlap[k] = std::numeric_limits<double>::infinity();
+        r.axis[k].setZero();
+        continue;
+      }
+      L /= r.sine[k];
+    }
+    double lo_a = std::numeric_limits<double>::infinity(), hi_a = -lo_a, lo_b = lo_a, hi_b = -lo_a;
+    for (int c = 0; c < 8; ++c) {
+      lo_a = std::min(lo_a, ca[c].dot(L));
+      hi_a = std::max(hi_a, ca[c].dot(L));
+      lo_b = std::min(lo_b, cb[c].dot(L));
+      hi_b = std::max(hi_b, cb[c].dot(L));
+    }
+    r.overlap[k] = std::min(hi_a - lo_b, hi_b - lo_a);
+    r.axis[k] = L;
+  }
+  for (int k = 0; k < 15; ++k) {
+    if (r.overlap[k] < r.min_overlap) {
+      r.min_overlap = r.overlap[k];
+      r.unique_min = k;
+    }
+  }
+  for (int k = 0; k < 15; ++k)
+    if (k != r.unique_min && r.overlap[k] <= r.min_overlap + tie) r.unique_min = -1;
+  return r;
+}
+
 TEST(SatClosedForm, AlignedFaceFaceDepthIsTheIntervalOverlap) {
-  // Cube of side 2 at the origin, box of side 2 at x = 1.5: overlap 0.5 along x (FCL brief, section 3).
+  // Cube of side 2 at the origin, box of side 2 at x = 1.5: overlap 0.5 along x.
   const Obb a{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
   const Obb b{Vector3d(1.5, 0, 0), I, Vector3d(1, 1, 1)};
   const Contact c = robossis::sat_contact(a, b);
@@ -53,7 +113,7 @@ TEST(SatClosedForm, PartialFacePatchCentre) {
 }
 
 TEST(SatClosedForm, RotatedBoxCornerIntoFace) {
-  // Box of side 1 rotated 45 deg about z at x = 1.6: its corner reaches 1.6 - sqrt(2)/2 (FCL brief).
+  // Box of side 1 rotated 45 deg about z at x = 1.6: its corner reaches 1.6 - sqrt(2)/2.
   const Obb a{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
   const Obb b{Vector3d(1.6, 0, 0), rot_z(M_PI / 4), Vector3d(0.5, 0.5, 0.5)};
   const Contact c = robossis::sat_contact(a, b);
@@ -122,11 +182,7 @@ TEST(SatProperties, SwapGivesSameDepthAndOppositeNormal) {
       EXPECT_NEAR(ab.depth, ba.depth, tol) << family_name(f);
       // Equal overlaps on two axes (a tie) may resolve to different axes after the swap; the normal
       // only has to match when the winner is unique.
-      double o[15];
-      robossis::sat_axis_overlaps(p.a, p.b, o);
-      int near = 0;
-      for (double v : o) near += v <= ab.depth + tol;
-      if (near == 1) {
+      if (reference_sat(p.a, p.b, tol).unique_min >= 0) {
         EXPECT_LE((ab.normal + ba.normal).norm(), 1e-12) << family_name(f);
         EXPECT_LE((ab.point - ba.point).norm(), 1e-9 * p.scale()) << family_name(f);
       }
@@ -192,23 +248,60 @@ TEST(SatProperties, ShallowContactPointLiesInTheContactRegion) {
   EXPECT_LT(outside_b, 25) << "of " << pairs.size();
 }
 
-TEST(SatProperties, OverlapAgreesWithContactAndWithTheAxisOverlaps) {
-  for (Family f : {Family::kMixed, Family::kTouching, Family::kParallelEdges}) {
+TEST(SatProperties, ContactAgreesWithABruteForceAxisSearch) {
+  int compared = 0, separated = 0, winners = 0;
+  for (Family f : {Family::kMixed, Family::kTouching, Family::kParallelEdges, Family::kGeneral}) {
     const auto pairs = robossis::test::make_pairs(f, 5000, 17);
     for (const auto& p : pairs) {
+      const double tol = 1e-12 * p.scale();
+      const ReferenceSat ref = reference_sat(p.a, p.b, 1e3 * tol);
       const Contact c = robossis::sat_contact(p.a, p.b);
       EXPECT_EQ(robossis::sat_overlap(p.a, p.b), c.colliding);
+      ASSERT_GE(c.axis, 0);
+      ASSERT_LT(c.axis, 15);
+      if (std::abs(ref.min_overlap) <= tol) continue;  // touching within rounding: either answer is right
+      ++compared;
+      EXPECT_EQ(c.colliding, ref.min_overlap >= 0.0) << family_name(f) << " min overlap " << ref.min_overlap;
+      const double axis_tol = tol / std::min(1.0, 1e3 * ref.sine[c.axis]);
+      if (c.colliding) {
+        EXPECT_NEAR(c.depth, ref.min_overlap, tol) << family_name(f);
+        EXPECT_NEAR(ref.overlap[c.axis], ref.min_overlap, axis_tol) << family_name(f) << " axis " << c.axis;
+      } else {
+        ++separated;
+        // The reported separating axis really separates, by the reported gap.
+        EXPECT_NEAR(c.separation, -ref.overlap[c.axis], axis_tol) << family_name(f) << " axis " << c.axis;
+        EXPECT_GT(c.separation, 0.0);
+      }
+      if (c.colliding && ref.unique_min >= 0) {
+        // A unique winner: same axis, and the normal is that axis oriented from a's centre toward b's.
+        ++winners;
+        EXPECT_EQ(c.axis, ref.unique_min) << family_name(f);
+        const Vector3d L = ref.axis[ref.unique_min];
+        const double d = L.dot(p.b.center - p.a.center);
+        if (std::abs(d) > tol) EXPECT_LE((c.normal - (d > 0 ? L : Vector3d(-L))).norm(), 1e-9) << family_name(f);
+      }
+    }
+  }
+  EXPECT_GT(compared, 15000);
+  EXPECT_GT(separated, 100);
+  EXPECT_GT(winners, 5000);
+}
+
+TEST(SatProperties, AxisOverlapsAgreeWithABruteForceProjection) {
+  // The diagnostic entry point, axis by axis, against the corner projections of the reference.
+  for (Family f : {Family::kMixed, Family::kParallelEdges, Family::kAligned}) {
+    const auto pairs = robossis::test::make_pairs(f, 2000, 23);
+    for (const auto& p : pairs) {
+      const ReferenceSat ref = reference_sat(p.a, p.b, 0.0);
       double o[15];
       robossis::sat_axis_overlaps(p.a, p.b, o);
-      double min_o = std::numeric_limits<double>::infinity();
-      for (double v : o) min_o = std::min(min_o, v);
-      EXPECT_EQ(c.colliding, min_o >= 0.0) << family_name(f);
-      if (c.colliding) {
-        EXPECT_NEAR(c.depth, min_o, 1e-12 * p.scale());
-        EXPECT_NEAR(o[c.axis], min_o, 1e-12 * p.scale());
-      } else {
-        EXPECT_NEAR(c.separation, -o[c.axis], 1e-12 * p.scale());
-        EXPECT_GT(c.separation, 0.0);
+      for (int k = 0; k < 15; ++k) {
+        if (std::isinf(ref.overlap[k])) {
+          EXPECT_TRUE(std::isinf(o[k]) && o[k] > 0) << family_name(f) << " axis " << k;
+        } else {
+          EXPECT_NEAR(o[k], ref.overlap[k], 1e-12 * p.scale() / std::min(1.0, 1e3 * ref.sine[k]))
+              << family_name(f) << " axis " << k;
+        }
       }
     }
   }

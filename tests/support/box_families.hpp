@@ -1,5 +1,5 @@
 /// @file
-/// Seeded families of box pairs for cross-checks and benchmarks (the families of the FCL brief, section 4):
+/// Seeded families of box pairs for cross-checks and benchmarks:
 /// GENERAL (deep), SHALLOW (just past first contact), ALIGNED (axis permutations with tiny perturbations),
 /// TOUCHING (within +-1e-5 L of first contact), PARALLEL_EDGES (exactly parallel edges), MIXED (anything).
 /// Box a always sits at the origin with a random rotation; L = sum of all six half extents.
