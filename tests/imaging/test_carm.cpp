@@ -1,4 +1,5 @@
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -71,6 +72,56 @@ TEST(CArm, ProjectionMatchesLinePlaneIntersection) {
     const Vector3d w = (p - r.origin).normalized();
     EXPECT_NEAR(w.cross(r.direction.normalized()).norm(), 0.0, 1e-12);
   }
+}
+
+TEST(CArm, PixelPitchAndDetectorPointInTheApView) {
+  // AP view (x_C = -x_W, y_C = z_W, beam along +y_W), isocenter c: the detector plane is y = c_y + SID - SOD,
+  // pixel coordinates (u, v) sit at (u - N/2) pitch along -x_W and (v - N/2) pitch along +z_W.
+  const Vector3d iso(0.01, -0.02, 0.15);
+  CArm c(1.2, 0.7, 0.24, 300, iso);
+  EXPECT_DOUBLE_EQ(c.pixel_pitch(), 0.24 / 300);
+  const double pitch = 0.0008;
+  for (const auto& [u, v] : {std::pair{150.0, 150.0}, std::pair{0.0, 0.0}, std::pair{300.0, 17.5}, std::pair{42.25, 280.0}}) {
+    const Vector3d expected(iso.x() - (u - 150.0) * pitch, iso.y() + 0.5, iso.z() + (v - 150.0) * pitch);
+    EXPECT_NEAR((c.detector_point(u, v) - expected).norm(), 0.0, 1e-14) << u << ", " << v;
+    // And the pixel ray ends there, starting SOD before the isocenter.
+    const auto r = c.pixel_ray(u, v);
+    EXPECT_NEAR((r.origin - Vector3d(iso.x(), iso.y() - 0.7, iso.z())).norm(), 0.0, 1e-14);
+    EXPECT_NEAR((r.origin + r.direction - expected).norm(), 0.0, 1e-14);
+  }
+  // Any view: the detector corners are SID from the source along the beam and span the detector size.
+  c.set_angles(0.6, -0.2);
+  const Vector3d s = c.source_position();
+  const Vector3d c00 = c.detector_point(0, 0), c10 = c.detector_point(300, 0), c01 = c.detector_point(0, 300);
+  EXPECT_NEAR((c00 - s).dot(c.beam_direction()), 1.2, 1e-14);
+  EXPECT_NEAR((c10 - c00).norm(), 0.24, 1e-14);
+  EXPECT_NEAR((c01 - c00).norm(), 0.24, 1e-14);
+  EXPECT_NEAR((c10 - c00).dot(c01 - c00), 0.0, 1e-16);
+  EXPECT_NEAR((c.detector_point(150, 150) - s).norm(), 1.2, 1e-14);
+}
+
+TEST(CArm, SetIsocenterMovesTheRotationCentre) {
+  CArm c;
+  const Vector3d iso(0.03, -0.01, 0.2), t(0.0, 0.0, 0.01);
+  c.set_isocenter(iso);
+  EXPECT_EQ(c.isocenter(), iso);
+  // The new isocenter projects to the image centre, SOD from the source.
+  auto p = c.project(iso);
+  EXPECT_NEAR(p.u, 256.0, 1e-12);
+  EXPECT_NEAR(p.v, 256.0, 1e-12);
+  EXPECT_NEAR(p.depth, 0.6, 1e-12);
+  EXPECT_NEAR((c.source_position() - Vector3d(0.03, -0.61, 0.2)).norm(), 0.0, 1e-15);  // AP: source at -y_W
+  // The C rotates about it: the lateral view still centres it, with the source on +x_W.
+  c.set_view(robossis::CArmView::kLateral);
+  p = c.project(iso);
+  EXPECT_NEAR(p.u, 256.0, 1e-12);
+  EXPECT_NEAR(p.v, 256.0, 1e-12);
+  EXPECT_NEAR((c.source_position() - Vector3d(0.63, -0.01, 0.2)).norm(), 0.0, 1e-15);
+  // A translation adds to it.
+  c.set_translation(t);
+  EXPECT_NEAR((c.rotation_center() - (iso + t)).norm(), 0.0, 1e-15);
+  EXPECT_THROW(c.set_isocenter(Vector3d(NAN, 0, 0)), robossis::InvalidArgument);
+  EXPECT_EQ(c.isocenter(), iso);
 }
 
 TEST(CArm, TranslationMovesTheImage) {

@@ -83,15 +83,37 @@ TEST(RobossisXrayScene, ImageShowsBoneDarkerThanThighAndMatchesReference) {
     for (int j = 0; j < 128; j += 7)
       ASSERT_NEAR(-std::log(static_cast<double>(img(i, j))), s.scene().optical_depth(c.pixel_ray(j + 0.5, i + 0.5)),
                   1e-5 * (1 + std::abs(std::log(static_cast<double>(img(i, j))))));
-  // The thigh alone (160 mm) transmits about 0.9 (the paper's opacity 0.1).
-  const auto edge = c.project(Vector3d(0, 0.06, 0.12));
-  (void)edge;
+}
+
+TEST(RobossisXrayScene, ThighRowIsTheBeerLambertIntegralOverItsChords) {
+  // The thigh alone: a cylinder of radius r = 80 mm about z_W (the proximal shaft axis), mu from the paper's
+  // opacity 0.1 through 160 mm. The AP image row through the isocenter (0, 0, 0.1525) holds the rays in the
+  // plane z = 0.1525, across the axis: from the source (0, -SOD, z) toward the detector point at
+  // x = -(u - N/2) pitch, y = SID - SOD. Each crosses the circle at distance b = SOD |x| / sqrt(x^2 + SID^2)
+  // from the axis, over the chord 2 sqrt(r^2 - b^2): I / I0 = exp(-mu 2 sqrt(r^2 - b^2)).
+  const auto model = robossis::make_robossis_model<double>();
+  const robossis::RobossisXrayScene s(model);
   robossis::XrayScene thigh_only;
-  const auto& t = s.scene().primitive(0);
-  thigh_only.add(t);
-  robossis::CArm ap = s.make_carm(robossis::CArmView::kAp, 129);
-  const auto timg = robossis::render_fluoroscopy(thigh_only, ap);
-  EXPECT_NEAR(timg(64, 64), 0.9, 0.005);
+  thigh_only.add(s.scene().primitive(0));
+  const int n = 129;
+  const robossis::CArm ap = s.make_carm(robossis::CArmView::kAp, n);
+  ASSERT_NEAR((ap.isocenter() - Vector3d(0, 0, 0.1525)).norm(), 0.0, 1e-12);
+  const auto img = robossis::render_fluoroscopy(thigh_only, ap);
+  const double mu = -std::log(1.0 - 0.1) / 0.160, r = 0.080;
+  const double sid = ap.source_to_detector(), sod = ap.source_to_isocenter(), pitch = ap.detector_size() / n;
+  const int row = n / 2;  // pixel centre v = 64.5 = N/2: the plane through the isocenter
+  int inside = 0, outside = 0;
+  for (int j = 0; j < n; ++j) {
+    const double x = -((j + 0.5) - n / 2.0) * pitch;
+    const double b = sod * std::abs(x) / std::sqrt(x * x + sid * sid);
+    const double expected = b < r ? std::exp(-mu * 2.0 * std::sqrt(r * r - b * b)) : 1.0;
+    EXPECT_NEAR(img(row, j), expected, 2e-6) << "column " << j << ", b = " << b;
+    (b < r ? inside : outside) += 1;
+  }
+  EXPECT_GT(inside, 10);
+  EXPECT_GT(outside, 10);
+  // The central column crosses the full diameter: the paper's 0.9.
+  EXPECT_NEAR(img(row, n / 2), 0.9, 2e-6);
 }
 
 TEST(RobossisXrayScene, WritesViews) {
