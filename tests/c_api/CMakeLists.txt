@@ -17,7 +17,7 @@ add_test(NAME c_api.header_c99
   COMMAND ${CMAKE_C_COMPILER} -std=c99 -Wall -Wextra -Wpedantic -Werror -fsyntax-only
           -I${PROJECT_SOURCE_DIR}/include -x c ${PROJECT_SOURCE_DIR}/include/robossis/c_api.h)
 
-# No allocation on the haptic-rate calls (counting operator new and malloc in the test program).
+# No allocation on the haptic-rate calls (the test program counts operator new and the malloc family).
 robossis_add_test(test_c_api_noalloc SOURCES test_c_api_noalloc.cpp LIBS robossis::c)
 
 # The ctypes test needs an interpreter with pytest; the Python bindings' search (bindings/python) found one

@@ -1,9 +1,12 @@
-// The C API's haptic-rate calls allocate nothing (a counting global operator new; the shared library's
-// allocations go through it too, by symbol interposition): the haptic loop tick, the bone-model force,
+// The C API's haptic-rate calls never touch the heap (operator new and the malloc family counted in this
+// program, tests/support/allocation_counter.hpp; the shared library's calls reach them by symbol
+// interposition): the haptic loop tick, the bone-model force,
 // OBB contact and IK/FK on valid input.
 #include <gtest/gtest.h>
 
 #include <cstring>
+
+#include <Eigen/Core>
 
 #include "robossis/c_api.h"
 #include "support/allocation_counter.hpp"
@@ -74,6 +77,13 @@ TEST(CApiNoAlloc, HapticRateCallsDoNotAllocate) {
     (void)robossis_obb_contact(&bad, &b, &c);
   });
   EXPECT_GT(m, 0);
+  // The counter sees Eigen's dynamic storage (malloc, not operator new).
+  const robossis::test::HeapCalls control = robossis::test::count_heap_calls([] {
+    Eigen::VectorXd v(100);
+    robossis::test::escape(v.data());
+  });
+  EXPECT_EQ(control.allocations, 1);
+  EXPECT_EQ(control.releases, 1);
 
   robossis_haptic_loop_free(loop);
   robossis_device_free(dev);

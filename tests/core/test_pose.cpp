@@ -33,6 +33,26 @@ TEST(Pose, CompositionAndInverseAgreeWithHomogeneousMatrices) {
   }
 }
 
+TEST(Pose, TransformVectorRotatesWithoutTranslating) {
+  // Hand case: 90 deg about z, translated by (1, 2, 3): x_B is y_A, and a direction ignores the translation.
+  const Pose X{Vector3d(1, 2, 3), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix()};
+  EXPECT_EIGEN_NEAR(X.transform_vector(Vector3d::UnitX()), Vector3d::UnitY(), 1e-15);
+  EXPECT_EIGEN_NEAR(X.transform_vector(Vector3d(0, 0, 2)), Vector3d(0, 0, 2), 1e-15);
+  EXPECT_EIGEN_NEAR(X.transform_point(Vector3d::UnitX()), Vector3d(1, 3, 3), 1e-15);
+  // A vector is the difference of two points, in the homogeneous form [v; 0].
+  robossis::test::Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    const Pose Y = random_pose(rng);
+    const Vector3d p = robossis::test::uniform_vector(rng, -1, 1), q = robossis::test::uniform_vector(rng, -1, 1);
+    Eigen::Matrix4d H = Eigen::Matrix4d::Identity();
+    H.topLeftCorner<3, 3>() = Y.rotation;
+    H.topRightCorner<3, 1>() = Y.position;
+    const Eigen::Vector4d v_h = H * Eigen::Vector4d(q.x() - p.x(), q.y() - p.y(), q.z() - p.z(), 0.0);
+    EXPECT_EIGEN_NEAR(Y.transform_vector(q - p), Vector3d(v_h.head<3>()), 1e-14);
+    EXPECT_NEAR(Y.transform_vector(q - p).norm(), (q - p).norm(), 1e-14);  // lengths kept
+  }
+}
+
 TEST(Pose, CheckedRejectsNonFinitePositionAndBadRotation) {
   EXPECT_NO_THROW(Pose::checked(Vector3d(1, 2, 3), Eigen::Matrix3d::Identity()));
   try {

@@ -1,7 +1,7 @@
-# Virtual C-arm and fluoroscopy (issue 9): header-only geometry and renderer, compiled PNG I/O.
+# Virtual C-arm and fluoroscopy: header-only geometry and renderer, compiled PNG I/O.
 robossis_add_test(test_imaging
   SOURCES test_carm.cpp test_primitives.cpp test_render.cpp test_png.cpp test_robossis_xray_scene.cpp
   LIBS robossis::imaging)
-# Rendering into an existing buffer and moving the Robossis scene never allocate (counting operator new,
-# so its own executable).
+# Rendering into an existing buffer and moving the Robossis scene never touch the heap (it replaces
+# operator new and the malloc family to count heap calls, so it is its own executable).
 robossis_add_test(test_imaging_noalloc SOURCES test_imaging_noalloc.cpp LIBS robossis::imaging)

@@ -1,5 +1,8 @@
-// Rendering into an existing image and moving the Robossis scene do not allocate.
+// Rendering into an existing image and moving the Robossis scene never touch the heap (operator new and the
+// malloc family counted: tests/support/allocation_counter.hpp).
 #include <gtest/gtest.h>
+
+#include <Eigen/Core>
 
 #include "support/allocation_counter.hpp"
 
@@ -18,6 +21,13 @@ TEST(ImagingNoAlloc, RenderAndSetPose) {
     int* volatile p = new int(1);
     delete p;
   }), 0);  // the counter works
+  // The counter sees Eigen's dynamic storage (malloc, not operator new).
+  const robossis::test::HeapCalls control = robossis::test::count_heap_calls([] {
+    Eigen::VectorXd v(100);
+    robossis::test::escape(v.data());
+  });
+  EXPECT_EQ(control.allocations, 1);
+  EXPECT_EQ(control.releases, 1);
   robossis::Pose X = model.home();
   const long n = robossis::test::count_allocations([&] {
     for (int k = 0; k < 3; ++k) {
@@ -28,6 +38,8 @@ TEST(ImagingNoAlloc, RenderAndSetPose) {
     }
   });
   EXPECT_EQ(n, 0);
+  // The counted renders really drew the moved scene (not an empty or unchanged image).
+  EXPECT_LT(img.minCoeff(), 0.5f);
 }
 
 }  // namespace

@@ -1,45 +1,36 @@
 /// The haptic-rate functions (IK, batch IK into preallocated outputs, FK, Jacobian, statics,
-/// conditioning, assembly modes) never allocate: a counting global operator new replaces the default
-/// in this executable only.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+/// conditioning, assembly modes) never touch the heap: this executable counts operator new and the malloc
+/// family (tests/support/allocation_counter.hpp), which Eigen's dynamic matrices use.
+#include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Core>
 
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/robot/robot.hpp"
 #include "robossis_test_util.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace {
 
 using namespace robossis;
 
 TEST(RobossisNoAlloc, CounterSeesAnAllocation) {
-  // The counter works: a std::vector allocates.
-  const long before = g_allocations.load();
-  auto* v = new std::vector<int>(100);
-  EXPECT_GT(g_allocations.load(), before);
-  delete v;
+  // The counter works: operator new, and an Eigen dynamic vector (malloc, not operator new).
+  EXPECT_EQ(robossis::test::count_heap_calls([] {
+              auto* v = new std::vector<int>(100);
+              robossis::test::escape(v->data());
+              delete v;
+            }).allocations,
+            2);  // the vector object and its storage
+  const robossis::test::HeapCalls eigen = robossis::test::count_heap_calls([] {
+    Eigen::VectorXd v(100);
+    robossis::test::escape(v.data());
+  });
+  EXPECT_EQ(eigen.allocations, 1);
+  EXPECT_EQ(eigen.releases, 1);
 }
 
 TEST(RobossisNoAlloc, HotPathDoesNotAllocate) {
@@ -59,20 +50,20 @@ TEST(RobossisNoAlloc, HotPathDoesNotAllocate) {
   AssemblyModes modes;
   double sink = 0;
 
-  const long before = g_allocations.load();
-  for (const Pose& X : poses) {
-    ik(m, X.position, X.rotation, r);
-    fk(m, r.lengths, r.angles, r.passive_angles, f);
-    const Matrix6d J = jacobian(r);
-    const Conditioning c = conditioning(m, r);
-    const EffortsResult e = efforts_from_wrench(J, Vector6d::Ones());
-    sink += f.position.sum() + c.condition + e.efforts.sum() + homogeneous_jacobian(m, r).sum();
-  }
-  assembly_modes(m, r.lengths, r.angles, modes, &r.passive_angles);
-  (void)ik_batch(m, P, R, ok, L, A, Ps);
-  const long after = g_allocations.load();
+  const long n_calls = robossis::test::count_allocations([&] {
+    for (const Pose& X : poses) {
+      ik(m, X.position, X.rotation, r);
+      fk(m, r.lengths, r.angles, r.passive_angles, f);
+      const Matrix6d J = jacobian(r);
+      const Conditioning c = conditioning(m, r);
+      const EffortsResult e = efforts_from_wrench(J, Vector6d::Ones());
+      sink += f.position.sum() + c.condition + e.efforts.sum() + homogeneous_jacobian(m, r).sum();
+    }
+    assembly_modes(m, r.lengths, r.angles, modes, &r.passive_angles);
+    (void)ik_batch(m, P, R, ok, L, A, Ps);
+  });
 
-  EXPECT_EQ(after - before, 0) << "allocations on the hot path";
+  EXPECT_EQ(n_calls, 0) << "heap calls on the hot path";
   EXPECT_TRUE(std::isfinite(sink));
   EXPECT_GE(modes.count, 1);
   EXPECT_TRUE(ok.all());

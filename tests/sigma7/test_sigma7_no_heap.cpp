@@ -1,28 +1,14 @@
-// The haptic-rate sigma.7 functions never touch the heap: the global operator new of this executable counts
-// allocations, and the count must not change across FK, IK, Jacobian, torques, wrist, grasp and state calls.
-#include <atomic>
+// The haptic-rate sigma.7 functions never touch the heap: this executable counts operator new and the malloc
+// family (tests/support/allocation_counter.hpp), and no call may happen across FK, IK, Jacobian, torques,
+// wrist, grasp and state calls.
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
+
 #include "robossis/sigma7/sigma7.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace {
 
@@ -36,32 +22,45 @@ TEST(Sigma7NoHeap, HotPathDoesNotAllocate) {
   robossis::Sigma7Joints j;
   j << 0.3, 0.4, 0.5, 0.1, 0.2, 0.3, 0.2;
   double sink = 0.0;
-  const long before = g_allocations.load();
-  for (int k = 0; k < 100; ++k) {
-    const auto ik = m.delta_ik(p);
-    const auto fk = m.delta_fk(ik.angles);
-    const Matrix3d J = m.delta_jacobian(ik.angles);
-    const auto jd = m.delta_jacobian_detailed(ik.angles);
-    const auto tau = m.delta_joint_torques(ik.angles, F);
-    const Matrix3d R = m.wrist_fk(qw);
-    const Vector3d qb = m.wrist_ik(R);
-    const auto wd = m.wrist_ik_detailed(R);
-    const Matrix3d Jw = m.wrist_jacobian(qw);
-    const auto st = robossis::state_from_joints(m, j);
-    const auto jb = robossis::joints_from_state(m, st.state);
-    const auto aj = robossis::delta_arm_joints(m.delta, ik.angles, m.device_to_delta_point(p));
-    const auto far = m.delta_ik(Vector3d(1.0, 1.0, 1.0));
-    sink += fk.position.sum() + J.sum() + jd.direct_measure + tau.torques.sum() + qb.sum() + wd.angles.sum() +
-            Jw.sum() + st.state.gripper_gap + jb.joints.sum() + aj.loop_error + far.angles.sum() + m.grasp_gap(0.2) +
-            m.grasp_angle(0.01);
-  }
-  const long after = g_allocations.load();
-  EXPECT_EQ(after - before, 0);
+  const long n = robossis::test::count_allocations([&] {
+    for (int k = 0; k < 100; ++k) {
+      const auto ik = m.delta_ik(p);
+      const auto fk = m.delta_fk(ik.angles);
+      const Matrix3d J = m.delta_jacobian(ik.angles);
+      const auto jd = m.delta_jacobian_detailed(ik.angles);
+      const auto tau = m.delta_joint_torques(ik.angles, F);
+      const Matrix3d R = m.wrist_fk(qw);
+      const Vector3d qb = m.wrist_ik(R);
+      const auto wd = m.wrist_ik_detailed(R);
+      const Matrix3d Jw = m.wrist_jacobian(qw);
+      const auto st = robossis::state_from_joints(m, j);
+      const auto jb = robossis::joints_from_state(m, st.state);
+      const auto aj = robossis::delta_arm_joints(m.delta, ik.angles, m.device_to_delta_point(p));
+      const auto far = m.delta_ik(Vector3d(1.0, 1.0, 1.0));
+      sink += fk.position.sum() + J.sum() + jd.direct_measure + tau.torques.sum() + qb.sum() + wd.angles.sum() +
+              Jw.sum() + st.state.gripper_gap + jb.joints.sum() + aj.loop_error + far.angles.sum() + m.grasp_gap(0.2) +
+              m.grasp_angle(0.01);
+    }
+  });
+  EXPECT_EQ(n, 0);
   EXPECT_TRUE(std::isfinite(sink));
-  // The counter works: an allocation is seen.
-  auto* probe = new int(3);
-  EXPECT_EQ(g_allocations.load() - after, 1);
-  delete probe;
+}
+
+TEST(Sigma7NoHeap, CounterSeesOperatorNewAndMalloc) {
+  const robossis::test::HeapCalls by_new = robossis::test::count_heap_calls([] {
+    int* p = new int(3);
+    robossis::test::escape(p);
+    delete p;
+  });
+  EXPECT_EQ(by_new.allocations, 1);
+  EXPECT_EQ(by_new.releases, 1);
+  // Eigen's dynamic storage goes through malloc, not operator new.
+  const robossis::test::HeapCalls by_eigen = robossis::test::count_heap_calls([] {
+    Eigen::VectorXd v(100);
+    robossis::test::escape(v.data());
+  });
+  EXPECT_EQ(by_eigen.allocations, 1);
+  EXPECT_EQ(by_eigen.releases, 1);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // Zero heap allocations per haptic tick (in contact, with the guard bisecting, faults, the latched fault and
-// the force enable wait, the recorder and the runner's snapshot cell): a counting global operator new
-// (tests/support/allocation_counter.hpp). reenable() is not real-time and runs outside the counted regions.
+// the force enable wait, the recorder and the runner's snapshot cell): operator new and the malloc family
+// counted (tests/support/allocation_counter.hpp). reenable() is not real-time and runs outside the counted regions.
 #include <cmath>
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Core>
 
 #include "loop_fixture.hpp"
 #include "robossis/sim/loop_runner.hpp"
@@ -14,6 +16,22 @@ namespace {
 
 using namespace robossis;
 using robossis::test::count_allocations;
+
+TEST(TeleopNoAlloc, CounterSeesOperatorNewAndMalloc) {
+  EXPECT_EQ(count_allocations([] {
+              int* p = new int(1);
+              robossis::test::escape(p);
+              delete p;
+            }),
+            2);
+  // The counter sees Eigen's dynamic storage (malloc, not operator new).
+  const robossis::test::HeapCalls control = robossis::test::count_heap_calls([] {
+    Eigen::VectorXd v(100);
+    robossis::test::escape(v.data());
+  });
+  EXPECT_EQ(control.allocations, 1);
+  EXPECT_EQ(control.releases, 1);
+}
 
 TEST(TeleopNoAlloc, HapticTickInContactDoesNotAllocate) {
   TeleopMapper m(0.02, 0.3, 0.5);
