@@ -1,4 +1,4 @@
-# Robossis 3-RRPS kinematics (issue 3): header-only kinematics + the URDF loader.
+# Robossis 3-RRPS kinematics: header-only kinematics + the URDF loader.
 robossis_add_test(test_robossis
   SOURCES test_ik.cpp test_fk.cpp test_jacobian.cpp test_workspace.cpp test_load_robossis.cpp
   LIBS robossis::urdf)

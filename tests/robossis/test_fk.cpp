@@ -1,4 +1,4 @@
-/// Robossis FK (kinematics.md 1.7): IK -> FK round trip, warm start, limits, and the cold-start
+/// Robossis FK (docs/robossis_kinematics.md): IK -> FK round trip, warm start, limits, and the cold-start
 /// enumeration of assembly modes.
 #include <cmath>
 #include <vector>
@@ -50,7 +50,7 @@ TEST(RobossisFk, RoundTripOnTenThousandReachablePoses) {
 }
 
 TEST(RobossisFk, ColdStartFromZeroConvergesNearHome) {
-  // kinematics.md 1.7: from psi = 0, Newton converges for poses within +-20 mm / +-30 mm / 17 deg / 11 deg.
+  // From psi = 0, Newton converges for poses within +-20 mm / +-30 mm / 17 deg / 11 deg.
   const RobossisModel m = load_robossis();
   Rng rng(21);
   for (int k = 0; k < 2000; ++k) {

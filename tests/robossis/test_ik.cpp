@@ -1,5 +1,5 @@
-/// Robossis IK (kinematics.md 1.5): lengths against |P + R b_i - A_i| computed here from the 1.3 table,
-/// angles against the leg-direction formula, loop closure against the URDF chain convention, limits.
+/// Robossis IK (docs/robossis_kinematics.md): lengths against |P + R b_i - A_i| computed here from the
+/// geometry table, angles against the leg-direction formula, loop closure against the URDF chain convention, limits.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ using robossis::test::Rng;
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Independent reference geometry, straight from the kinematics.md 1.3 table.
+// Independent reference geometry, straight from the geometry table of docs/robossis_kinematics.md.
 Eigen::Vector3d ref_A(int i) {
   const double phi = (90.0 * i) * kDeg;
   return 0.15 * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);

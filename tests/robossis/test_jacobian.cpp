@@ -1,5 +1,6 @@
-/// Robossis Jacobian, statics and conditioning (kinematics.md 1.6, 1.8).
+/// Robossis Jacobian, statics and conditioning (docs/robossis_kinematics.md).
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +44,30 @@ TEST(RobossisJacobian, MatchesCentralDifferencesOfTheIk) {
   }
 }
 
+TEST(RobossisJacobian, HomogeneousJacobianMatchesScaledCentralDifferences) {
+  // J_h maps the twist [v; L_c w] to (d_dot_i, d_i theta_dot_i): every entry is a length rate per length
+  // rate. By central differences: move along v, or turn about w by h / L_c, and scale the theta rows by d_i.
+  const RobossisModel m = load_robossis();
+  const double Lc = m.characteristic_length;
+  ASSERT_GT(Lc, 0.0);
+  Rng rng(31);
+  const double h = 1e-6;
+  const std::vector<Pose> poses = robossis::test::reachable_poses(rng, m, 200);
+  for (std::size_t trial = 0; trial < poses.size(); ++trial) {
+    const Pose& X = poses[trial];
+    const IkResult r = ik(m, X);
+    Matrix6d Jh_fd;
+    for (int c = 0; c < 6; ++c) {
+      const Vector6d e = Vector6d::Unit(c) * (c < 3 ? 1.0 : 1.0 / Lc);
+      const IkResult plus = ik(m, moved(X, e, h)), minus = ik(m, moved(X, e, -h));
+      Vector6d dq = (plus.q() - minus.q()) / (2 * h);
+      for (int i = 0; i < 3; ++i) dq[2 * i + 1] *= r.lengths[i];
+      Jh_fd.col(c) = dq;
+    }
+    EXPECT_EIGEN_NEAR(homogeneous_jacobian(m, r), Jh_fd, 1e-6) << "trial " << trial;
+  }
+}
+
 TEST(RobossisStatics, WrenchFromEffortsSatisfiesVirtualWork) {
   // tau . q_dot = w . t for every twist t, with q_dot = J t and w = J^T tau.
   const RobossisModel m = load_robossis();
@@ -66,7 +91,7 @@ TEST(RobossisStatics, WrenchFromEffortsSatisfiesVirtualWork) {
 
 TEST(RobossisStatics, ForcesAtTheSphericalJointsBalanceTheWrench) {
   // Independent of J: each linear actuator pushes f_i u_i at B_i, each rotary actuator pushes
-  // tau_i / (d_i cos psi_i) along -y'_i at B_i (kinematics.md 1.6); their resultant about the ring centre.
+  // tau_i / (d_i cos psi_i) along -y'_i at B_i; their resultant about the ring centre.
   const RobossisModel m = load_robossis();
   Rng rng(32);
   for (int trial = 0; trial < 100; ++trial) {
@@ -114,14 +139,14 @@ TEST(RobossisConditioning, HomeIsRegular) {
   const RobossisModel m = load_robossis();
   const Conditioning c = conditioning(m, m.home_position, m.home_rotation);
   EXPECT_FALSE(c.singular);
-  EXPECT_NEAR(c.condition, 1.0 + std::sqrt(2.0), 1e-9);  // kinematics.md 1.3: cond(J_h) = 2.41
+  EXPECT_NEAR(c.condition, 1.0 + std::sqrt(2.0), 1e-9);  // cond(J_h) = 2.41 at home
   EXPECT_GT(c.sigma_min, 0.5);
   EXPECT_FALSE(is_singular(m, m.home_position, m.home_rotation));
   EXPECT_NE(jacobian(ik(m, m.home())).determinant(), 0.0);
 }
 
 TEST(RobossisConditioning, TangentAxisVariantIsSingularAtHome) {
-  // kinematics.md 1.8: with the actuated axes tangent, three radial forces at home cannot produce a moment
+  // With the actuated axes tangent, three radial forces at home cannot produce a moment
   // about z: J has a null space (a pure twist about z moves no actuator to first order).
   const RobossisModel tangent = with_leg_axis_layout(load_robossis(), LegAxisLayout::kTangent);
   const IkResult r = ik(tangent, tangent.home());

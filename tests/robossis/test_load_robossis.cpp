@@ -1,4 +1,4 @@
-/// load_robossis: the bundled URDF equals the kinematics.md 1.3 defaults, edits propagate, and malformed
+/// load_robossis: the bundled URDF equals the documented defaults (docs/robossis_kinematics.md), edits propagate, and malformed
 /// files are rejected with the right exception naming the element.
 #include <cstdlib>
 #include <filesystem>
@@ -63,7 +63,7 @@ TEST(LoadRobossis, BundledUrdfHoldsTheDocumentedDefaults) {
   A << 0.15, 0, 0, 0, 0.15, 0, -0.15, 0, 0;
   EXPECT_EIGEN_NEAR(u.base_anchors(), A, 1e-15);
   EXPECT_EIGEN_NEAR(u.platform_anchors(), A, 1e-15);
-  // Bone boxes = the contact issue's defaults, now read from <collision><box>.
+  // Bone boxes = BoneModel::default_femur(), read from <collision><box>.
   const BoneModel ref = BoneModel::default_femur();
   ASSERT_EQ(u.bones.proximal_F.size(), ref.proximal_F.size());
   ASSERT_EQ(u.bones.distal_M.size(), ref.distal_M.size());

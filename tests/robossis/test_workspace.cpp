@@ -1,4 +1,4 @@
-/// Robossis workspace tool (kinematics.md 1.3 table): per-axis ranges against closed forms.
+/// Robossis workspace tool (the geometry table of docs/robossis_kinematics.md): per-axis ranges against closed forms.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -52,6 +52,31 @@ TEST(RobossisWorkspace, PerAxisRangesMatchClosedForms) {
   EXPECT_LT(w.reachable_fraction, 1.0);
   // Seeded: the same options give the same fraction.
   EXPECT_EQ(workspace_report(m, opt).reachable, w.reachable);
+}
+
+TEST(RobossisWorkspace, AxisExtentAgainstClosedForms) {
+  const RobossisModel m = load_robossis();
+  WorkspaceOptions opt;
+  opt.translation_step = 0.005;  // coarser marching, tighter bisection: the same boundary
+  opt.rotation_step = 0.05;
+  opt.tolerance = 1e-10;
+  // z: the stroke [0.18, 0.33] m from 0.25 m at home; x: the leg tilt limit, 0.25 tan 35 deg.
+  EXPECT_NEAR(workspace_axis_extent(m, WorkspaceAxis::kZ, +1, opt), 0.08, 1e-9);
+  EXPECT_NEAR(workspace_axis_extent(m, WorkspaceAxis::kZ, -1, opt), -0.07, 1e-9);
+  EXPECT_NEAR(workspace_axis_extent(m, WorkspaceAxis::kX, +1, opt), 0.25 * std::tan(35.0 * kDeg), 1e-9);
+  EXPECT_NEAR(workspace_axis_extent(m, WorkspaceAxis::kY, -1, opt), -0.25 * std::tan(35.0 * kDeg), 1e-9);
+  // rz: the spherical cone of 40 deg.
+  const double d = 0.25 / std::cos(40.0 * kDeg);
+  EXPECT_NEAR(workspace_axis_extent(m, WorkspaceAxis::kRz, -1, opt), -std::acos(1.0 - (d * d - 0.0625) / (2 * 0.0225)),
+              1e-9);
+  // A search bound inside the range is returned as is (the whole searched interval is reachable).
+  opt.max_translation = 0.05;
+  EXPECT_EQ(workspace_axis_extent(m, WorkspaceAxis::kZ, +1, opt), 0.05);
+  EXPECT_EQ(workspace_axis_extent(m, WorkspaceAxis::kZ, -1, opt), -0.05);
+  // Home out of reach: no extent.
+  RobossisModel out = m;
+  out.home_position.z() = 0.40;
+  EXPECT_EQ(workspace_axis_extent(out, WorkspaceAxis::kX, +1, opt), 0.0);
 }
 
 TEST(RobossisWorkspace, TighterStrokeShrinksTheZRange) {

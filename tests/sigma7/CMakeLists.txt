@@ -1,7 +1,6 @@
-# sigma.7 leader device (issue 4): header-only kinematics tests, URDF loader tests, check_urdf on the file.
+# sigma.7 leader device: header-only kinematics tests, URDF loader tests, check_urdf on the file.
 robossis_add_test(test_sigma7 SOURCES test_sigma7_delta.cpp test_sigma7_wrist.cpp)
 robossis_add_test(test_sigma7_no_heap SOURCES test_sigma7_no_heap.cpp)
-
 
 find_program(ROBOSSIS_CHECK_URDF check_urdf)
 if(ROBOSSIS_CHECK_URDF)
@@ -10,13 +9,10 @@ else()
   message(WARNING "check_urdf not found (Debian: liburdfdom-tools); the sigma7.check_urdf test is not registered")
 endif()
 
-# URDF loader (compiled robossis::urdf, owned by the Robossis/URDF engineer; load_sigma7.cpp is ours).
-if(TARGET robossis::urdf)
-  robossis_add_test(test_load_sigma7 SOURCES test_load_sigma7.cpp LIBS robossis::urdf GTest::gmock)
-endif()
+# URDF loader (compiled robossis::urdf).
+robossis_add_test(test_load_sigma7 SOURCES test_load_sigma7.cpp LIBS robossis::urdf GTest::gmock)
 
-# The file's loop-closure convention composed with urdfdom directly (independent of the loader).
-find_package(urdfdom QUIET)
-if(urdfdom_FOUND)
-  robossis_add_test(test_sigma7_urdf_chain SOURCES test_sigma7_urdf_chain.cpp LIBS urdfdom::urdfdom_model)
-endif()
+# The file's loop-closure convention composed with urdfdom directly (independent of the loader). urdfdom is
+# a required dependency (src/urdf), so a missing one is a configure error here too, never a missing test.
+find_package(urdfdom REQUIRED)
+robossis_add_test(test_sigma7_urdf_chain SOURCES test_sigma7_urdf_chain.cpp LIBS urdfdom::urdfdom_model)

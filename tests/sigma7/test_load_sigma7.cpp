@@ -1,5 +1,6 @@
 // robossis::load_sigma7: the bundled file gives the documented defaults, edits of a copy propagate, and
-// malformed files are rejected with an exception naming the element (issue 4).
+// malformed files are rejected with an exception naming the element.
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -72,7 +73,7 @@ class TempDir {
 
 TEST(LoadSigma7, BundledFileGivesTheDocumentedDefaults) {
   const Sigma7Model m = robossis::load_sigma7(kBundled);
-  const Sigma7Model d;  // kinematics.md 2.4 defaults, written independently in model.hpp
+  const Sigma7Model d;  // the documented defaults (docs/sigma7_kinematics.md), written independently in model.hpp
   EXPECT_NEAR(m.delta.base_radius(), 0.060, 1e-15);
   EXPECT_NEAR(m.delta.effector_radius(), 0.020, 1e-15);
   EXPECT_NEAR(m.delta.upper_arm(), 0.100, 1e-15);
@@ -112,6 +113,38 @@ TEST(LoadSigma7, DefaultLoadsTheBundledFileAndHonoursDataDir) {
   const Sigma7Model b = robossis::load_sigma7();
   ::unsetenv("ROBOSSIS_DATA_DIR");
   EXPECT_NEAR(b.delta.forearm(), 0.180, 1e-15);
+}
+
+// From text: the bundled file's text gives the documented lengths, an edit of the text propagates, and
+// errors name the given source instead of a path.
+TEST(LoadSigma7, FromStringParsesTheTextAndNamesTheSource) {
+  const std::string text = read_text(kBundled);
+  ASSERT_FALSE(text.empty());
+  const Sigma7Model m = robossis::load_sigma7_from_string(text);
+  EXPECT_NEAR(m.delta.base_radius(), 0.060, 1e-15);
+  EXPECT_NEAR(m.delta.effector_radius(), 0.020, 1e-15);
+  EXPECT_NEAR(m.delta.upper_arm(), 0.100, 1e-15);
+  EXPECT_NEAR(m.delta.forearm(), 0.160, 1e-15);
+  EXPECT_EIGEN_NEAR(m.workspace_centre, Vector3d(0.0, 0.0, -0.150), 1e-15);
+  EXPECT_EIGEN_NEAR(m.delta_upper, Vector3d::Constant(80.0 * kPi / 180), 1e-15);
+  const Sigma7Model e = robossis::load_sigma7_from_string(edit(text, "xyz=\"0.16 0 0\"", "xyz=\"0.175 0 0\"", 3));
+  EXPECT_NEAR(e.delta.forearm(), 0.175, 1e-15);
+  // The forearm constraint of the edited text at the workspace centre, from the geometry written here.
+  const auto ik = e.delta_ik(Vector3d::Zero());
+  ASSERT_TRUE(ik.ok()) << to_string(ik.status);
+  for (int i = 0; i < 3; ++i) {
+    const double phi = 2 * kPi * i / 3, th = ik.angles[i];
+    const Vector3d er(std::cos(phi), std::sin(phi), 0.0);
+    const Vector3d E = (0.060 + 0.100 * std::cos(th)) * er - 0.100 * std::sin(th) * Vector3d::UnitZ();
+    EXPECT_NEAR((Vector3d(0.0, 0.0, -0.150) + 0.020 * er - E).norm(), 0.175, 1e-12) << "arm " << i;
+  }
+  try {
+    (void)robossis::load_sigma7_from_string("<robot name=\"x\"><link", "my-sigma7-text");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::exception& ex) {
+    EXPECT_THAT(ex.what(), HasSubstr("my-sigma7-text"));
+  }
+  EXPECT_ANY_THROW((void)robossis::load_sigma7_from_string(""));
 }
 
 // A modified copy written at test time: the kinematics follow the file.

@@ -1,4 +1,4 @@
-// Wrist (kinematics.md 2.8), grasp (2.3), handedness and the full device state of the sigma.7 model.
+// Wrist, grasp (docs/sigma7_kinematics.md), handedness and the full device state of the sigma.7 model.
 #include <cmath>
 
 #include <Eigen/Geometry>
