@@ -46,7 +46,8 @@ class LatencyHistogram {
     const std::uint64_t c = count();
     return c ? sum_.load(std::memory_order_relaxed) / static_cast<double>(c) : 0.0;
   }
-  /// q-quantile (q in [0, 1]) as the upper edge of its bin [s] (capped at max()); 0 when empty.
+  /// q-quantile (q in [0, 1]) as the upper edge of its bin [s] (capped at max(); max() in the overflow
+  /// bin); 0 when empty.
   [[nodiscard]] double quantile(double q) const noexcept {
     std::uint64_t total = 0;
     for (std::size_t i = 0; i < n_; ++i) total += bins_[i].load(std::memory_order_relaxed);
@@ -56,7 +57,8 @@ class LatencyHistogram {
     std::uint64_t acc = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       acc += bins_[i].load(std::memory_order_relaxed);
-      if (acc >= rank) return std::min(static_cast<double>(i + 1) * width_, max());
+      // The overflow bin has no upper edge: the largest sample is the only bound it has.
+      if (acc >= rank) return i + 1 == n_ ? max() : std::min(static_cast<double>(i + 1) * width_, max());
     }
     return max();
   }
