@@ -1,4 +1,4 @@
-// Delta kinematics of the sigma.7 model (kinematics.md 2.4–2.7): round trips, loop constraints, Jacobian
+// Delta kinematics of the sigma.7 model (docs/sigma7_kinematics.md): round trips, loop constraints, Jacobian
 // against central differences, statics against virtual work, singularities, statuses, workspace radius.
 #include <cmath>
 #include <iostream>
@@ -29,6 +29,30 @@ Vector3d point_in_ball(Rng& rng, double r) {
   return p;
 }
 
+// Whether arm i can close its loop for the effector centre p (delta frame), from the geometry alone and
+// without the arm equation of delta_ik: the elbow runs on a circle of radius L_a about the motor point, in
+// the vertical plane of the arm; the forearm (length L_b) from the attachment p + r_E ê_r reaches it iff L_b
+// lies between the attachment's nearest and farthest distances to that circle.
+bool arm_reaches(const DeltaGeometry& g, int i, const Vector3d& p) {
+  const double phi = g.arm_angles()[i];
+  const Vector3d er(std::cos(phi), std::sin(phi), 0.0), et(-std::sin(phi), std::cos(phi), 0.0);
+  const Vector3d d = p + g.effector_radius() * er - g.base_radius() * er;  // from the motor point
+  const double out_of_plane = d.dot(et), in_plane = std::hypot(d.dot(er), d.z());
+  const double La = g.upper_arm(), Lb = g.forearm();
+  const double nearest2 = out_of_plane * out_of_plane + (in_plane - La) * (in_plane - La);
+  const double farthest2 = out_of_plane * out_of_plane + (in_plane + La) * (in_plane + La);
+  return nearest2 <= Lb * Lb && Lb * Lb <= farthest2;
+}
+
+// |p + r_E ê_r − E_i(θ)| − L_b with the elbow E_i(θ) = (R_B + L_a cos θ) ê_r − L_a sin θ ẑ written out here.
+double loop_error(const DeltaGeometry& g, int i, double theta, const Vector3d& p) {
+  const double phi = g.arm_angles()[i];
+  const Vector3d er(std::cos(phi), std::sin(phi), 0.0);
+  const Vector3d E =
+      (g.base_radius() + g.upper_arm() * std::cos(theta)) * er - g.upper_arm() * std::sin(theta) * Vector3d::UnitZ();
+  return (p + g.effector_radius() * er - E).norm() - g.forearm();
+}
+
 Vector3d angles_in_limits(Rng& rng, const Sigma7Model& m, double margin = 1e-6) {
   return {uniform(rng, m.delta_lower[0] + margin, m.delta_upper[0] - margin),
           uniform(rng, m.delta_lower[1] + margin, m.delta_upper[1] - margin),
@@ -36,7 +60,7 @@ Vector3d angles_in_limits(Rng& rng, const Sigma7Model& m, double margin = 1e-6) 
 }
 
 // Invariant: the workspace centre is the device-frame origin, and by symmetry every arm has the same angle
-// there; kinematics.md 2.4 gives θ_i = 30.82° at c_0 for the default geometry.
+// there; the default geometry gives θ_i = 30.82° at c_0.
 TEST(Sigma7Delta, WorkspaceCentreAnglesMatchKinematicsBrief) {
   const Sigma7Model m;
   const auto ik = m.delta_ik(Vector3d::Zero());
@@ -95,7 +119,7 @@ TEST(Sigma7Delta, ForearmLengthConstraintsHold) {
     const auto fk = robossis::delta_fk(g, q);
     ASSERT_TRUE(fk.ok());
     for (int i = 0; i < 3; ++i) {
-      // Independent evaluation from the symbols of kinematics.md 2.5.
+      // Independent evaluation from the symbols of docs/sigma7_kinematics.md.
       const double phi = g.arm_angles()[i];
       const Vector3d er(std::cos(phi), std::sin(phi), 0.0);
       const Vector3d Ei = (0.060 + 0.100 * std::cos(q[i])) * er - 0.100 * std::sin(q[i]) * Vector3d::UnitZ();
@@ -182,10 +206,16 @@ TEST(Sigma7Delta, SingularityFlags) {
   const Vector3d d = -Vector3d::UnitZ();
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
-    double t;
-    (robossis::delta_ik_arm(m.delta, 0, m.device_to_delta_point(mid * d), t) ? lo : hi) = mid;
+    (arm_reaches(m.delta, 0, m.device_to_delta_point(mid * d)) ? lo : hi) = mid;
   }
-  const Vector3d pb = m.device_to_delta_point(lo * d);
+  // The geometric reach test and the IK's agree up to rounding at the boundary: step inside by the few ulps
+  // it takes for the IK to accept.
+  double inside = lo;
+  for (double back = 1e-17; back < 1e-9 && !robossis::delta_ik(m.delta, m.device_to_delta_point(inside * d)).ok();
+       back *= 2)
+    inside = lo - back;
+  EXPECT_LT(lo - inside, 1e-12);
+  const Vector3d pb = m.device_to_delta_point(inside * d);
   const auto ikb = robossis::delta_ik(m.delta, pb);
   ASSERT_TRUE(ikb.ok());
   const auto jb = robossis::delta_jacobian(m.delta, ikb.angles, pb);
@@ -202,34 +232,41 @@ TEST(Sigma7Delta, UnreachableGivesStatusNotNaN) {
   EXPECT_FALSE(far.ok());
   EXPECT_GE(far.arm, 0);
   EXPECT_TRUE(far.angles.allFinite());
-  // The reported arm is the first whose own equation has no root (independent per-arm check).
+  // The reported arm is the first that cannot close its loop (per-arm check from the geometry).
   int first = -1;
-  for (int i = 0; i < 3 && first < 0; ++i) {
-    double t;
-    if (!robossis::delta_ik_arm(m.delta, i, m.device_to_delta_point(Vector3d(0.0, 1.0, 0.0)), t)) first = i;
-  }
+  for (int i = 0; i < 3 && first < 0; ++i)
+    if (!arm_reaches(m.delta, i, m.device_to_delta_point(Vector3d(0.0, 1.0, 0.0)))) first = i;
+  EXPECT_EQ(first, 0);
   EXPECT_EQ(far.arm, first);
 
   // Only arm 0 (at the top, +z_dev) fails for a target far below the device and slightly up... find one by
   // sampling: the status must name exactly the arm whose equation fails.
   Rng rng(9);
-  int checked = 0;
+  int checked = 0, reachable = 0;
   for (int k = 0; k < 5000; ++k) {
     const Vector3d p = robossis::test::uniform_vector(rng, -0.3, 0.3);
     const auto ik = m.delta_ik(p);
     ASSERT_TRUE(ik.angles.allFinite()) << p.transpose();
+    const Vector3d pd = m.device_to_delta_point(p);
     int expect = -1;
-    for (int i = 0; i < 3 && expect < 0; ++i) {
-      double t;
-      if (!robossis::delta_ik_arm(m.delta, i, m.device_to_delta_point(p), t)) expect = i;
-    }
+    for (int i = 0; i < 3 && expect < 0; ++i)
+      if (!arm_reaches(m.delta, i, pd)) expect = i;
     if (expect >= 0) {
-      EXPECT_EQ(ik.status, DeltaIkStatus::kUnreachable);
-      EXPECT_EQ(ik.arm, expect);
+      EXPECT_EQ(ik.status, DeltaIkStatus::kUnreachable) << p.transpose();
+      EXPECT_EQ(ik.arm, expect) << p.transpose();
       ++checked;
+    } else {
+      // Every arm reaches: no unreachable status, and each angle closes its arm's loop.
+      EXPECT_NE(ik.status, DeltaIkStatus::kUnreachable) << p.transpose();
+      for (int i = 0; i < 3; ++i) {
+        const double theta = m.delta_sign[i] * ik.angles[i] + m.delta_offset[i];  // model angle
+        EXPECT_NEAR(loop_error(m.delta, i, theta, pd), 0.0, 1e-12) << "arm " << i << " p " << p.transpose();
+      }
+      ++reachable;
     }
   }
   EXPECT_GT(checked, 1000);
+  EXPECT_GT(reachable, 50);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const auto bad = m.delta_ik(Vector3d(nan, 0.0, 0.0));
@@ -266,7 +303,7 @@ TEST(Sigma7Delta, UnreachableGivesStatusNotNaN) {
   EXPECT_TRUE(fnan.position.allFinite());
 }
 
-// kinematics.md 2.4: a sphere of radius ~0.075 m around c_0 is reachable with cond(J) <= 4.
+// docs/sigma7_kinematics.md: a sphere of radius ~0.075 m around c_0 is reachable with cond(J) <= 4.
 TEST(Sigma7Delta, ReachableWorkspaceRadius) {
   const Sigma7Model m;
   const auto w = robossis::reachable_workspace_radius(m, 4.0, 1000);

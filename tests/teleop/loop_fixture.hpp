@@ -41,4 +41,10 @@ inline std::shared_ptr<LineScript> push_script(double depth, double time = 1.0) 
   return std::make_shared<LineScript>(Pose{}, Pose{Vector3d(0.0, -depth, 0.0), Matrix3d::Identity()}, time);
 }
 
+/// Like push_script, but the hand also moves `lateral` along device +x (robot +x): the fragments meet off
+/// their common axis, so the contact has a torque about the ring centre (an on-axis push has none).
+inline std::shared_ptr<LineScript> offset_push_script(double depth, double lateral = 0.01, double time = 1.0) {
+  return std::make_shared<LineScript>(Pose{}, Pose{Vector3d(lateral, -depth, 0.0), Matrix3d::Identity()}, time);
+}
+
 }  // namespace robossis::test

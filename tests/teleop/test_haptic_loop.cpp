@@ -2,12 +2,15 @@
 // faults (stale, NaN, disconnect) zeroing the force within one tick while the robot holds (a disconnect
 // latches and needs reenable(); the latch and the enable wait are covered in test_haptic_loop_safety.cpp),
 // ideal-drive tracking, clutch from a button, and the recorder's tracking-error analysis.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include "loop_fixture.hpp"
 #include "robossis/sim/session_recorder.hpp"
@@ -83,8 +86,10 @@ TEST(HapticLoop, StiffContactSaturatesTheDeviceForce) {
 }
 
 TEST(HapticLoop, NoContactGivesZeroForce) {
+  HapticLoopConfig c = ideal_config();
+  c.torque_gain = 1.0;  // the torque must be zero too, not merely unrendered
   LoopSetup L(std::make_shared<LineScript>(Pose{}, Pose{Vector3d(0.01, 0.0, 0.0), Matrix3d::Identity()}, 1.0),
-              fast_mapper(), ideal_config());
+              fast_mapper(), c);
   for (int k = 0; k < 1500; ++k) {
     const HapticSnapshot& s = L.loop->tick(1e-3);
     ASSERT_EQ(s.status, LoopStatus::kOk);
@@ -96,13 +101,17 @@ TEST(HapticLoop, NoContactGivesZeroForce) {
 }
 
 // The force comes back in contact after the recovery only without the enable wait (threshold 0): with it,
-// the hand still pressing keeps the force at zero (test_haptic_loop_safety.cpp).
+// the hand still pressing keeps the force at zero (test_haptic_loop_safety.cpp). The torque is rendered
+// (gain 1) and the push is off-axis, so there is a torque to zero as well.
 void check_fault_zeroes_force(SimulatedFault fault, LoopStatus expected) {
   HapticLoopConfig c = ideal_config();
   c.force_enable_threshold = 0.0;
-  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), c);
+  c.torque_gain = 1.0;
+  LoopSetup L(robossis::test::offset_push_script(0.02), fast_mapper(), c);
   const HapticSnapshot& before = L.run(2500);
   ASSERT_GT(before.command.force_D.norm(), 0.5);
+  ASSERT_GT(before.command.torque_D.norm(), 1e-3);
+  ASSERT_GT(L.device->applied_torque().norm(), 1e-3);
   const Pose cmd = before.X_FM_command, achieved = before.X_FM;
   L.device->inject_fault(fault);
   // 15 ticks: a freeze shorter than the 20 ms stale_timeout does not latch (a disconnect latches at once).
@@ -110,12 +119,14 @@ void check_fault_zeroes_force(SimulatedFault fault, LoopStatus expected) {
     const HapticSnapshot& s = L.loop->tick(1e-3);
     EXPECT_EQ(s.status, expected);
     EXPECT_EQ(s.command.force_D, Vector3d::Zero()) << "tick " << k;  // zero from the first faulty tick
+    EXPECT_EQ(s.command.torque_D, Vector3d::Zero()) << "tick " << k;
     EXPECT_EQ(s.X_FM_command.position, cmd.position);
     EXPECT_EQ(s.X_FM.position, achieved.position);  // the robot holds
     EXPECT_TRUE(s.X_FM.rotation.isApprox(achieved.rotation, 1e-15));
   }
   L.device->advance(1e-3);
   EXPECT_EQ(L.device->applied_force(), Vector3d::Zero());
+  EXPECT_EQ(L.device->applied_torque(), Vector3d::Zero());
   // Recovery: re-anchored, no jump.
   L.device->clear_fault();
   if (fault == SimulatedFault::kDisconnect) {
@@ -124,6 +135,7 @@ void check_fault_zeroes_force(SimulatedFault fault, LoopStatus expected) {
     EXPECT_EQ(held.status, LoopStatus::kFaultLatched);
     EXPECT_EQ(held.latched_fault, LoopFault::kDisconnected);
     EXPECT_EQ(held.command.force_D, Vector3d::Zero());
+    EXPECT_EQ(held.command.torque_D, Vector3d::Zero());
     L.loop->reenable();
   }
   const Vector3d anchor = L.loop->snapshot().reading.X_DH.position;
@@ -135,6 +147,42 @@ void check_fault_zeroes_force(SimulatedFault fault, LoopStatus expected) {
   EXPECT_LE((s.X_FM_command.position - cmd.position).norm(), step + 1e-15);
   L.run(2000);
   EXPECT_GT(L.loop->snapshot().command.force_D.norm(), 0.5);  // forces back in contact
+  EXPECT_GT(L.loop->snapshot().command.torque_D.norm(), 1e-3);
+}
+
+TEST(HapticLoop, TorqueGainRendersTheContactTorqueAboutTheRingCentre) {
+  const double gain = 2.0;
+  HapticLoopConfig c = ideal_config();
+  c.torque_gain = gain;
+  LoopSetup L(robossis::test::offset_push_script(0.02), fast_mapper(), c);
+  const HapticSnapshot& s = L.run(2500);
+  ASSERT_EQ(s.status, LoopStatus::kOk);
+  ASSERT_EQ(s.contact_count, 1);
+  ASSERT_FALSE(s.torque_saturated);
+  ASSERT_FALSE(s.torque_slew_limited);
+  ASSERT_EQ(s.force_ramp, 1.0);
+  int hit = -1;
+  for (int k = 0; k < s.pair_count; ++k)
+    if (s.pairs[static_cast<std::size_t>(k)].colliding) hit = k;
+  ASSERT_GE(hit, 0);
+  // Lever arm: the single pair's spring force acts at its contact point, the torque is about the ring centre.
+  const Vector3d lever = s.pairs[static_cast<std::size_t>(hit)].point - s.X_FM.position;
+  EXPECT_LT((s.spring_F.torque - lever.cross(s.spring_F.force)).norm(), 1e-12 * s.spring_F.force.norm());
+  // The off-axis push: the fragments meet on the +x side, the force pushes along +z of {F}, so the torque
+  // is about -y of {F} with about |x offset| |F|.
+  EXPECT_GT(lever.x(), 1e-3);
+  EXPECT_LT(s.spring_F.torque.y(), -1e-3);
+  // Device torque = gain R_FD^T tau_F (the registration here is Rx(90 deg): robot -y is device +z).
+  const Matrix3d R_FD = robossis::test::test_registration();
+  EXPECT_LT((s.command.torque_D - gain * R_FD.transpose() * s.wrench_F.torque).norm(), 1e-12);
+  EXPECT_GT(s.command.torque_D.z(), 1e-3);
+  EXPECT_LT((L.device->applied_torque() - s.command.torque_D).norm(), 1e-15);
+  // Gain 0 (the default, the paper's force-only rendering): the same contact, no torque.
+  LoopSetup F(robossis::test::offset_push_script(0.02), fast_mapper(), ideal_config());
+  const HapticSnapshot& f = F.run(2500);
+  ASSERT_EQ(f.contact_count, 1);
+  EXPECT_GT(f.wrench_F.torque.norm(), 1e-3);
+  EXPECT_EQ(f.command.torque_D, Vector3d::Zero());
 }
 
 TEST(HapticLoop, FrozenDeviceGivesZeroForceWithinOneTickAndTheRobotHolds) {
@@ -155,8 +203,14 @@ TEST(HapticLoop, IdealDriveTracksTheMapperTarget) {
   auto sine = std::make_shared<SineScript>(Pose{}, a, f, ph, 10.0);
   TeleopMapper m(1.0, 10.0, 0.5);
   robossis::test::Rng rng(21);
-  m.set_registration(robossis::test::uniform_rotation(rng));
+  const Matrix3d R_FD = robossis::test::uniform_rotation(rng);
+  m.set_registration(R_FD);
   LoopSetup L(sine, m, ideal_config());
+  // Where the robot must be, from the device readings alone: below the caps the mapping is
+  // P = P0 + s R_FD (p - p0) and R = R_FD (R_D R_D0^T) R_FD^T R0 (the so3 increments compose).
+  const Pose X0 = L.loop->snapshot().X_FM;
+  const Pose D0 = L.loop->snapshot().reading.X_DH;
+  double max_moved = 0.0, max_turned = 0.0;
   SessionRecorder rec(4000);
   for (int k = 0; k < 3000; ++k) {
     const HapticSnapshot& s = L.loop->tick(1e-3);
@@ -164,14 +218,23 @@ TEST(HapticLoop, IdealDriveTracksTheMapperTarget) {
     ASSERT_EQ(s.contact_count, 0);
     EXPECT_LT(s.tracking_translation, 1e-9);
     EXPECT_LT(s.tracking_rotation, 1e-9);
+    const Vector3d P = X0.position + 0.5 * (R_FD * (s.reading.X_DH.position - D0.position));
+    const Matrix3d R = R_FD * s.reading.X_DH.rotation * D0.rotation.transpose() * R_FD.transpose() * X0.rotation;
+    ASSERT_LT((s.X_FM.position - P).norm(), 1e-9) << k;
+    ASSERT_LT(Eigen::AngleAxisd(Matrix3d(s.X_FM.rotation * R.transpose())).angle(), 1e-9) << k;
+    max_moved = std::max(max_moved, (s.X_FM.position - X0.position).norm());
+    max_turned = std::max(max_turned, Eigen::AngleAxisd(Matrix3d(s.X_FM.rotation * X0.rotation.transpose())).angle());
     rec.record(s);
   }
   const TrackingErrorSummary e = rec.tracking_error();
   EXPECT_EQ(e.samples, 3000u);
   EXPECT_LT(e.max_translation_mm, 1e-6);
   EXPECT_LT(e.max_rotation_deg, 1e-6);
-  // The robot really moved: the scaled device motion, rotation included.
-  EXPECT_GT(L.loop->snapshot().counters.ticks, 0u);
+  // The robot really moved: the scaled device motion (amplitudes 3-6 mm at the robot), rotation included
+  // (0.1-0.15 rad).
+  EXPECT_EQ(L.loop->snapshot().counters.ticks, 3000u);
+  EXPECT_GT(max_moved, 3e-3);
+  EXPECT_GT(max_turned, 0.1);
 }
 
 TEST(HapticLoop, DynamicDriveTrackingErrorIsSmallAndTheRecorderAgrees) {

@@ -1,4 +1,4 @@
-// HapticLoop quality layer (issue 8), measured through the loop with the simulated sigma.7: the force-rate
+// HapticLoop quality layer, measured through the loop with the simulated sigma.7: the force-rate
 // limit tick to tick (and a fault still zeroing at once), energy into the hand with one tick of delay with
 // and without the passivity controller, timing jitter during a motion into contact, the stability guard
 // re-run on a motion-scale change, the snapshot's command on an invalid dt, and the contact options.
@@ -308,9 +308,12 @@ TEST(HapticLoopQuality, RefuseThrowsAtTheCallAndZeroesAScaleChangedBehindTheLoop
 // Early returns: the snapshot's command is what was written.
 
 TEST(HapticLoopQuality, InvalidDtSnapshotShowsTheZeroThatWasWritten) {
-  LoopSetup L(robossis::test::push_script(0.03, 0.5), mapper_with(1.0, 0.5), ideal_config());
+  HapticLoopConfig c = ideal_config();
+  c.torque_gain = 1.0;  // an off-axis push with the torque rendered: there is a torque to zero
+  LoopSetup L(robossis::test::offset_push_script(0.03, 0.01, 0.5), mapper_with(1.0, 0.5), c);
   L.run(1500);
   ASSERT_GT(L.loop->snapshot().command.force_D.norm(), 0.5);
+  ASSERT_GT(L.loop->snapshot().command.torque_D.norm(), 1e-3);
   for (double dt : {0.0, -1e-3, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     const HapticSnapshot& s = L.loop->tick(dt);
     EXPECT_EQ(s.status, LoopStatus::kInvalidDt);
@@ -318,6 +321,7 @@ TEST(HapticLoopQuality, InvalidDtSnapshotShowsTheZeroThatWasWritten) {
     EXPECT_EQ(s.command.torque_D, Vector3d::Zero());
     EXPECT_EQ(s.command.expiry, L.device->last_command().expiry);
     EXPECT_EQ(L.device->last_command().force_D, Vector3d::Zero());
+    EXPECT_EQ(L.device->last_command().torque_D, Vector3d::Zero());
   }
   // The next good tick starts from that zero under the slew limit.
   const HapticSnapshot& s = L.loop->tick(1e-3);

@@ -1,4 +1,4 @@
-// HapticLoop safety layer (issue 8): the latched loop fault (stale for longer than stale_timeout, device
+// HapticLoop safety layer: the latched loop fault (stale for longer than stale_timeout, device
 // error, device fault, disconnect) with its explicit reenable(), and the force enable wait (CHAI3D's
 // wait-for-small-force before the force rise) after start() and reenable(), not after an automatic
 // recovery (only the rise). Closed forms: the latch tick from the timeout, the rise from the last zero tick.
@@ -98,13 +98,19 @@ TEST(HapticLoopSafety, FreezeShorterThanTheTimeoutDoesNotLatchAndRecovers) {
 TEST(HapticLoopSafety, LongFreezeLatchesStaysZeroAndReenableRecoversWithoutJump) {
   HapticLoopConfig c = ideal_config(0.0);  // the rise alone; the wait is tested below
   c.stale_timeout = 0.0105;
+  c.torque_gain = 1.0;  // an off-axis push with the torque rendered: the torque must go to zero too
   const double v_max = 1.0, dt = 1e-3, scale = 0.5;  // a fast mapper: the cap would not hide a jump
-  LoopSetup L(robossis::test::push_script(0.02), mapper_with(v_max, scale), c);
+  LoopSetup L(robossis::test::offset_push_script(0.02), mapper_with(v_max, scale), c);
   L.run(2500);
   ASSERT_GT(L.loop->snapshot().command.force_D.norm(), 0.5);
+  ASSERT_GT(L.loop->snapshot().command.torque_D.norm(), 1e-3);
   const Pose held = L.loop->snapshot().X_FM_command, achieved = L.loop->snapshot().X_FM;
   L.device->inject_fault(SimulatedFault::kFreeze);
-  for (int k = 1; k <= 10; ++k) ASSERT_EQ(L.loop->tick(dt).status, LoopStatus::kStaleData) << k;
+  for (int k = 1; k <= 10; ++k) {
+    const HapticSnapshot& f = L.loop->tick(dt);
+    ASSERT_EQ(f.status, LoopStatus::kStaleData) << k;
+    ASSERT_EQ(f.command.torque_D, Vector3d::Zero()) << k;
+  }
   const HapticSnapshot& t = L.loop->tick(dt);  // 11 ms > 10.5 ms
   EXPECT_EQ(t.status, LoopStatus::kFaultLatched);
   EXPECT_TRUE(t.fault_latched);
@@ -123,6 +129,7 @@ TEST(HapticLoopSafety, LongFreezeLatchesStaysZeroAndReenableRecoversWithoutJump)
     ASSERT_EQ(s.command.torque_D, Vector3d::Zero());
     ASSERT_EQ(s.command.expiry, s.reading.time);
     ASSERT_EQ(L.device->last_command().force_D, Vector3d::Zero());
+    ASSERT_EQ(L.device->last_command().torque_D, Vector3d::Zero());
     ASSERT_EQ(s.X_FM_command.position, held.position);
     ASSERT_EQ(s.X_FM.position, achieved.position);
     ASSERT_EQ(s.force_ramp, 0.0);

@@ -1,5 +1,6 @@
 // TeleopMapper: increments below the caps, speeds above them, the paper's eq. 1-2 on a hand-computed case,
 // clutch, locks, the workspace guard and refused steps.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,6 +24,16 @@ using robossis::Vector3d;
 using robossis::test::Rng;
 
 Matrix3d axis_angle(double a, const Vector3d& axis) { return Eigen::AngleAxisd(a, axis.normalized()).toRotationMatrix(); }
+
+// Roll-pitch-yaw (alpha, beta, gamma) of R = Rz(gamma) Ry(beta) Rx(alpha), read here from the matrix entries
+// (R20 = -sin beta, R21 / R22 = tan alpha, R10 / R00 = tan gamma) away from gimbal lock, as the reference
+// for the library's own conversion.
+Vector3d reference_rpy(const Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+}
+Matrix3d rz_ry_rx(double alpha, double beta, double gamma) {
+  return axis_angle(gamma, Vector3d::UnitZ()) * axis_angle(beta, Vector3d::UnitY()) * axis_angle(alpha, Vector3d::UnitX());
+}
 
 TEST(TeleopMapper, BelowCapsIncrementsEqualScaledDeviceIncrements) {
   Rng rng(11);
@@ -54,10 +65,10 @@ TEST(TeleopMapper, BelowCapsIncrementsEqualScaledDeviceIncrements) {
         EXPECT_LT((dR_robot - R_FD * dR_dev * R_FD.transpose()).cwiseAbs().maxCoeff(), 1e-12) << "step " << k;
       } else {
         // Eq. 1 on the registered roll-pitch-yaw angles.
-        const Vector3d a_dev1 = robossis::rpy_from_rotation(Matrix3d(R_FD * R * R_FD.transpose()));
-        const Vector3d a_dev0 = robossis::rpy_from_rotation(Matrix3d(R_FD * Rd0 * R_FD.transpose()));
-        const Vector3d a_rob1 = robossis::rpy_from_rotation(o.robot_rotation);
-        const Vector3d a_rob0 = robossis::rpy_from_rotation(R0);
+        const Vector3d a_dev1 = reference_rpy(R_FD * R * R_FD.transpose());
+        const Vector3d a_dev0 = reference_rpy(R_FD * Rd0 * R_FD.transpose());
+        const Vector3d a_rob1 = reference_rpy(o.robot_rotation);
+        const Vector3d a_rob0 = reference_rpy(R0);
         for (int i = 0; i < 3; ++i)
           EXPECT_NEAR(robossis::wrap_to_pi(a_rob1[i] - a_rob0[i]), robossis::wrap_to_pi(a_dev1[i] - a_dev0[i]), 1e-12);
       }
@@ -78,8 +89,8 @@ TEST(TeleopMapper, AboveCapsRobotSpeedEqualsCap) {
       const Vector3d dw = 0.01 * robossis::test::unit_vector(rng);  // 10 rad/s
       const Vector3d P0 = m.robot_position();
       const Matrix3d R0 = m.robot_rotation();
-      const Vector3d a0 = robossis::rpy_from_rotation(R0);
-      const Vector3d ad0 = robossis::rpy_from_rotation(R);
+      const Vector3d a0 = reference_rpy(R0);
+      const Vector3d ad0 = reference_rpy(R);
       p += dp;
       R = robossis::so3_exp(dw) * R;
       const MapperOutput o = m.step(p, R, dt);
@@ -95,11 +106,11 @@ TEST(TeleopMapper, AboveCapsRobotSpeedEqualsCap) {
         EXPECT_NEAR(phi.normalized().dot(dw.normalized()), 1.0, 1e-9);
       } else {
         // Paper: the capped quantity is the rpy increment.
-        const Vector3d a1 = robossis::rpy_from_rotation(o.robot_rotation);
+        const Vector3d a1 = reference_rpy(o.robot_rotation);
         Vector3d da;
         for (int i = 0; i < 3; ++i) da[i] = robossis::wrap_to_pi(a1[i] - a0[i]);
         EXPECT_NEAR(da.norm() / dt, wmax, 1e-9);
-        const Vector3d ad1 = robossis::rpy_from_rotation(R);
+        const Vector3d ad1 = reference_rpy(R);
         Vector3d dad;
         for (int i = 0; i < 3; ++i) dad[i] = robossis::wrap_to_pi(ad1[i] - ad0[i]);
         EXPECT_NEAR(o.angular_scale, wmax / (dad.norm() / dt), 1e-9);
@@ -300,6 +311,133 @@ TEST(MapperInput, OverflowingIncrementIsRefusedNotNaN) {
     const MapperOutput next = m.step(Vector3d(1e-6, 0, 0), Matrix3d::Identity(), 1e-3);
     EXPECT_TRUE(next.robot_position.allFinite());
   }
+}
+
+}  // namespace
+
+namespace {
+
+using robossis::Matrix3d;
+using robossis::MapperMode;
+using robossis::MapperOutput;
+using robossis::MapperStatus;
+using robossis::TeleopMapper;
+using robossis::Vector3d;
+using robossis::test::Rng;
+
+TEST(RollPitchYaw, RotationFromRpyIsRzRyRx) {
+  Rng rng(31);
+  for (int k = 0; k < 1000; ++k) {
+    const Vector3d a(robossis::test::uniform(rng, -3.1, 3.1), robossis::test::uniform(rng, -1.5, 1.5),
+                     robossis::test::uniform(rng, -3.1, 3.1));
+    const Matrix3d R = robossis::rotation_from_rpy(a);
+    EXPECT_LT((R - rz_ry_rx(a[0], a[1], a[2])).cwiseAbs().maxCoeff(), 1e-15) << a.transpose();
+    EXPECT_LT((reference_rpy(R) - a).cwiseAbs().maxCoeff(), 1e-12) << a.transpose();
+    // The library's inverse, against the angles the rotation was built from.
+    EXPECT_LT((robossis::rpy_from_rotation(rz_ry_rx(a[0], a[1], a[2])) - a).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  // A hand case: 90 deg of yaw maps x to y.
+  EXPECT_LT((robossis::rotation_from_rpy(Vector3d(0, 0, M_PI / 2)) * Vector3d::UnitX() - Vector3d::UnitY()).norm(), 1e-15);
+  // Gimbal lock (beta = 90 deg): alpha is folded into gamma, the rotation is kept.
+  const Matrix3d lock = rz_ry_rx(0.3, M_PI / 2, 0.2);
+  const Vector3d a = robossis::rpy_from_rotation(lock);
+  EXPECT_EQ(a[0], 0.0);
+  EXPECT_NEAR(a[1], M_PI / 2, 1e-7);
+  EXPECT_LT((robossis::rotation_from_rpy(a) - lock).cwiseAbs().maxCoeff(), 1e-7);
+}
+
+TEST(TeleopMapper, RotationScaleScalesTheRotationIncrement) {
+  Rng rng(32);
+  // so3: the robot turns by the scaled angle about the registered axis.
+  TeleopMapper m(1.0, 10.0, 1.0);
+  const Matrix3d R_FD = robossis::test::uniform_rotation(rng);
+  m.set_registration(R_FD);
+  m.set_rotation_scale(0.4);
+  EXPECT_EQ(m.rotation_scale(), 0.4);
+  const Matrix3d Rd0 = robossis::test::uniform_rotation(rng), Rr0 = axis_angle(0.2, Vector3d(1, 1, 0));
+  m.reset(Vector3d::Zero(), Rd0, Vector3d(0, 0, 0.25), Rr0);
+  const Vector3d axis = robossis::test::unit_vector(rng);
+  MapperOutput o = m.step(Vector3d::Zero(), Matrix3d(axis_angle(0.005, axis) * Rd0), 1e-3);
+  ASSERT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_rotation - axis_angle(0.4 * 0.005, R_FD * axis) * Rr0).cwiseAbs().maxCoeff(), 1e-14);
+  // Paper: the roll-pitch-yaw increments are scaled (identity registration, from the identity).
+  TeleopMapper p(1.0, 100.0, 1.0, MapperMode::kPaper);
+  p.set_rotation_scale(0.5);
+  p.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  o = p.step(Vector3d::Zero(), rz_ry_rx(0.01, 0.02, -0.03), 1e-3);
+  ASSERT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_rotation - rz_ry_rx(0.005, 0.01, -0.015)).cwiseAbs().maxCoeff(), 1e-15);
+  // The translation is not affected.
+  o = p.step(Vector3d(0.001, 0, 0), rz_ry_rx(0.01, 0.02, -0.03), 1e-3);
+  EXPECT_LT((o.robot_position - Vector3d(0.001, 0, 0.25)).norm(), 1e-15);
+  for (double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()})
+    EXPECT_THROW(p.set_rotation_scale(bad), robossis::InvalidArgument) << bad;
+  EXPECT_EQ(p.rotation_scale(), 0.5);
+}
+
+TEST(TeleopMapper, SetModeSwitchesWithoutMovingTheRobot) {
+  TeleopMapper m(1.0, 10.0, 1.0);  // so3
+  const Matrix3d R0 = rz_ry_rx(0.3, -0.4, 0.5);
+  m.reset(Vector3d::Zero(), R0, Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  Matrix3d Rd = axis_angle(0.004, Vector3d(1, -2, 1)) * R0;
+  m.step(Vector3d(1e-4, 0, 0), Rd, 1e-3);
+  const Vector3d P = m.robot_position();
+  const Matrix3d Rr = m.robot_rotation();
+  m.set_mode(MapperMode::kPaper);
+  EXPECT_EQ(m.mode(), MapperMode::kPaper);
+  EXPECT_EQ(m.robot_position(), P);
+  EXPECT_EQ(m.robot_rotation(), Rr);
+  // A step without device motion keeps the pose; the next increments are roll-pitch-yaw differences.
+  MapperOutput o = m.step(Vector3d(1e-4, 0, 0), Rd, 1e-3);
+  ASSERT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_position - P).norm(), 1e-15);
+  EXPECT_LT((o.robot_rotation - Rr).cwiseAbs().maxCoeff(), 1e-15);
+  const Vector3d ad = reference_rpy(Rd), ar = reference_rpy(Rr);
+  const Matrix3d Rd2 = rz_ry_rx(ad[0] + 0.002, ad[1] - 0.001, ad[2] + 0.003);
+  o = m.step(Vector3d(1e-4, 0, 0), Rd2, 1e-3);
+  ASSERT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_rotation - rz_ry_rx(ar[0] + 0.002, ar[1] - 0.001, ar[2] + 0.003)).cwiseAbs().maxCoeff(), 1e-12);
+  // And back: the same axis-angle increment as the device, seen from wherever the device is.
+  const Matrix3d Rr2 = m.robot_rotation();
+  m.set_mode(MapperMode::kSo3);
+  EXPECT_EQ(m.robot_rotation(), Rr2);
+  const Matrix3d dR = axis_angle(0.003, Vector3d(0, 1, 1));
+  o = m.step(Vector3d(1e-4, 0, 0), Matrix3d(dR * Rd2), 1e-3);
+  ASSERT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_rotation - dR * Rr2).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+TEST(TeleopMapper, DisablingTheWorkspaceGuardPassesUnreachableTargets) {
+  const robossis::RobossisModel model = robossis::make_robossis_model<double>();
+  TeleopMapper m(1000.0, 1000.0, 1.0);
+  m.set_workspace_guard(model, robossis::WorkspaceGuardMode::kHold);
+  m.reset(Vector3d::Zero(), Matrix3d::Identity(), model.home_position, model.home_rotation);
+  const Vector3d far(0.0, 0.0, 0.1);  // 100 mm up in one step: past the 80 mm of stroke
+  ASSERT_FALSE(robossis::ik(model, Vector3d(model.home_position + far), model.home_rotation).ok());
+  MapperOutput o = m.step(far, Matrix3d::Identity(), 1e-3);
+  EXPECT_EQ(o.status, MapperStatus::kGuardHeld);
+  EXPECT_EQ(o.robot_position, model.home_position);
+  m.disable_workspace_guard();
+  EXPECT_EQ(m.workspace_guard(), robossis::WorkspaceGuardMode::kOff);
+  EXPECT_EQ(m.last_target_ik(), nullptr);
+  o = m.step(Vector3d(0.0, 0.0, 0.2), Matrix3d::Identity(), 1e-3);  // the held step re-anchored at `far`
+  EXPECT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_position - (model.home_position + far)).norm(), 1e-15);
+  EXPECT_EQ(m.last_target_ik(), nullptr);
+}
+
+TEST(TeleopMapper, JumpThresholdIsReadBack) {
+  TeleopMapper m(1.0, 1.0);
+  EXPECT_EQ(m.jump_threshold(), std::numeric_limits<double>::infinity());  // off by default
+  m.set_jump_threshold(2.5);
+  EXPECT_EQ(m.jump_threshold(), 2.5);
+  EXPECT_THROW(m.set_jump_threshold(-1.0), robossis::InvalidArgument);
+  EXPECT_THROW(m.set_jump_threshold(std::nan("")), robossis::InvalidArgument);
+  EXPECT_EQ(m.jump_threshold(), 2.5);
+  // Below the threshold the step passes, above it the device jump is rejected.
+  m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  EXPECT_EQ(m.step(Vector3d(0.0020, 0, 0), Matrix3d::Identity(), 1e-3).status, MapperStatus::kOk);
+  EXPECT_EQ(m.step(Vector3d(0.0046, 0, 0), Matrix3d::Identity(), 1e-3).status, MapperStatus::kJumpRejected);
 }
 
 }  // namespace

@@ -25,6 +25,24 @@ std::shared_ptr<SineScript> sine_script() {
   return std::make_shared<SineScript>(Pose{}, a, f, ph, 10.0);
 }
 
+TEST(DeviceScript, InterpolatePoseIsLinearAndTheQuaternionSlerp) {
+  // Reference: a straight segment for the position, and Eigen's quaternion slerp (the constant-speed great
+  // arc between the two orientations) for the rotation.
+  const Pose a{Vector3d(0.01, -0.02, 0.03), Eigen::AngleAxisd(0.4, Vector3d(1, 2, -1).normalized()).toRotationMatrix()};
+  const Pose b{Vector3d(-0.03, 0.05, 0.0), Eigen::AngleAxisd(-1.1, Vector3d(0, 1, 3).normalized()).toRotationMatrix()};
+  const Eigen::Quaterniond qa(a.rotation), qb(b.rotation);
+  for (double s : {0.0, 0.1, 0.25, 0.5, 0.8, 1.0}) {
+    const Pose X = interpolate_pose(a, b, s);
+    EXPECT_LT((X.position - ((1 - s) * a.position + s * b.position)).norm(), 1e-15) << s;
+    EXPECT_LT((X.rotation - qa.slerp(s, qb).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-14) << s;
+  }
+  EXPECT_LT((interpolate_pose(a, b, 1.0).rotation - b.rotation).cwiseAbs().maxCoeff(), 1e-14);
+  // Hand case: halfway from the identity to 90 deg about z is 45 deg about z.
+  const Pose z90{Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix()};
+  EXPECT_LT((interpolate_pose(Pose{}, z90, 0.5).rotation -
+             Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitZ()).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
 TEST(SimulatedSigma7, JointsAreConsistentWithThePose) {
   const Sigma7Model model;
   SimulatedSigma7 dev(model, sine_script());
