@@ -278,7 +278,9 @@ TEST(SatProperties, ContactAgreesWithABruteForceAxisSearch) {
         EXPECT_EQ(c.axis, ref.unique_min) << family_name(f);
         const Vector3d L = ref.axis[ref.unique_min];
         const double d = L.dot(p.b.center - p.a.center);
-        if (std::abs(d) > tol) EXPECT_LE((c.normal - (d > 0 ? L : Vector3d(-L))).norm(), 1e-9) << family_name(f);
+        if (std::abs(d) > tol) {
+          EXPECT_LE((c.normal - (d > 0 ? L : Vector3d(-L))).norm(), 1e-9) << family_name(f);
+        }
       }
     }
   }
