@@ -1,4 +1,4 @@
-// Wrist (docs/sigma7_kinematics.md §8), grasp (§3, §8), handedness and the full device state of the sigma.7 model.
+// Wrist, grasp (docs/sigma7_kinematics.md), handedness and the full device state of the sigma.7 model.
 #include <cmath>
 
 #include <Eigen/Geometry>

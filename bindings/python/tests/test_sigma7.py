@@ -115,7 +115,7 @@ def test_model_values_from_the_urdf(sigma7):
 
 def test_urdf_forearm_edit_propagates(sigma7, tmp_path, rng):
     text = open(rb.default_sigma7_urdf_path()).read()
-    old = '<origin xyz="0.16 0 0" rpy="0 0 0"/>  <!-- L_b [ASM] -->'
+    old = '<origin xyz="0.16 0 0" rpy="0 0 0"/>'
     assert text.count(old) == 3
     edited = text.replace(old, old.replace("0.16", "0.17"))
     p = tmp_path / "long_forearms.urdf"
