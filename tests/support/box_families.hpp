@@ -2,17 +2,20 @@
 /// Seeded families of box pairs for cross-checks and benchmarks:
 /// GENERAL (deep), SHALLOW (just past first contact), ALIGNED (axis permutations with tiny perturbations),
 /// TOUCHING (within +-1e-5 L of first contact), PARALLEL_EDGES (exactly parallel edges), MIXED (anything).
-/// Box a always sits at the origin with a random rotation; L = sum of all six half extents.
+/// Box a always sits at the origin with a random rotation; L = sum of all six half extents. Pairs are
+/// selected by boxes_overlap_by_projection, never by the solver under test.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
-#include "robossis/contact/sat.hpp"
+#include "robossis/contact/obb.hpp"
 #include "support/random.hpp"
 
 namespace robossis::test {
@@ -59,6 +62,49 @@ inline Eigen::Matrix3d perturbation(Rng& rng, double angle) {
   return Eigen::AngleAxisd(angle, unit_vector(rng)).toRotationMatrix();
 }
 
+/// Do the boxes overlap? Written independently of the solver under test, so that pair selection does not
+/// depend on it: the 8 corners of each box are projected, in long double, on the 15 candidate axes (6 face
+/// normals, 9 edge cross products; an edge pair whose cross product is below 1e-12 of |a_i||b_j| is
+/// parallel and already covered by the face axes), and the boxes overlap when no axis separates the two
+/// corner intervals.
+inline bool boxes_overlap_by_projection(const Obb& a, const Obb& b) {
+  using V = Eigen::Matrix<long double, 3, 1>;
+  auto corners = [](const Obb& o) {
+    std::array<V, 8> c{};
+    for (int k = 0; k < 8; ++k) {
+      V p = o.center.cast<long double>();
+      for (int i = 0; i < 3; ++i) {
+        const long double s = (k >> i) & 1 ? 1.0L : -1.0L;
+        p += s * static_cast<long double>(o.half_extents[i]) * o.rotation.col(i).cast<long double>();
+      }
+      c[k] = p;
+    }
+    return c;
+  };
+  const auto ca = corners(a), cb = corners(b);
+  auto separates = [&](const V& axis) {
+    constexpr long double inf = std::numeric_limits<long double>::infinity();
+    long double lo_a = inf, hi_a = -inf, lo_b = inf, hi_b = -inf;
+    for (const V& c : ca) lo_a = std::min(lo_a, axis.dot(c)), hi_a = std::max(hi_a, axis.dot(c));
+    for (const V& c : cb) lo_b = std::min(lo_b, axis.dot(c)), hi_b = std::max(hi_b, axis.dot(c));
+    return hi_a < lo_b || hi_b < lo_a;
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (separates(a.rotation.col(i).cast<long double>()) || separates(b.rotation.col(i).cast<long double>())) {
+      return false;
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const V ai = a.rotation.col(i).cast<long double>(), bj = b.rotation.col(j).cast<long double>();
+      const V axis = ai.cross(bj);
+      if (axis.norm() <= 1e-12L * ai.norm() * bj.norm()) continue;
+      if (separates(axis)) return false;
+    }
+  }
+  return true;
+}
+
 inline double log_uniform(Rng& rng, double lo, double hi) {
   return std::exp(uniform(rng, std::log(lo), std::log(hi)));
 }
@@ -69,7 +115,7 @@ inline double first_contact_distance(const Obb& a, Obb b, const Eigen::Vector3d&
   for (int it = 0; it < 200 && outside - inside > 1e-16 * outside; ++it) {
     const double mid = 0.5 * (inside + outside);
     b.center = a.center + mid * dir;
-    (sat_overlap(a, b) ? inside : outside) = mid;
+    (boxes_overlap_by_projection(a, b) ? inside : outside) = mid;
   }
   return 0.5 * (inside + outside);
 }
@@ -136,7 +182,7 @@ inline BoxPair make_pair(Family family, Rng& rng) {
         break;
       }
     }
-    if (sat_overlap(p.a, p.b)) return p;
+    if (boxes_overlap_by_projection(p.a, p.b)) return p;
   }
 }
 
