@@ -5,6 +5,10 @@
 
 #include <pybind11/pybind11.h>
 
+namespace robossis {
+class HapticDevice;
+}
+
 namespace robossis::python {
 
 void bind_core(pybind11::module_& m);
@@ -21,5 +25,11 @@ void bind_imaging(pybind11::module_& m);
 /// Loader bindings record the path they were given, so the FileError translator can tell a missing file
 /// (FileNotFoundError) from a malformed one (ValueError).
 void set_last_path(const std::string& path);
+
+/// A KeyboardInterrupt or SystemExit raised inside a Python HapticDevice while C++ drives it is kept by the
+/// device, not turned into a device fault (device.cpp). device_interrupted: one is kept (false for C++
+/// devices; no GIL needed). raise_device_interrupt: re-raise it and forget it (GIL held); no-op without one.
+bool device_interrupted(const HapticDevice& device) noexcept;
+void raise_device_interrupt(HapticDevice& device);
 
 }  // namespace robossis::python

@@ -10,8 +10,10 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <pybind11/eigen.h>
@@ -171,13 +173,20 @@ inline py::array_t<double> to_numpy(const Eigen::Matrix<double, N, 1>& v) {
 
 namespace robossis::python {
 
-/// A filesystem path argument (str or os.PathLike) as a string; anything else raises ValueError.
+/// A filesystem path argument (str or os.PathLike) as a string; anything else raises ValueError, and so does
+/// an embedded NUL (the C++ loaders would silently open the path cut at the NUL).
 inline std::string path_string(const py::handle& obj, const char* name) {
-  if (py::isinstance<py::str>(obj)) return obj.cast<std::string>();
+  const auto checked = [name](std::string s) {
+    ROBOSSIS_THROW_UNLESS(s.find('\0') == std::string::npos,
+                          name << ": the path contains a NUL character at index " << s.find('\0')
+                               << "; expected a path without NUL");
+    return s;
+  };
+  if (py::isinstance<py::str>(obj)) return checked(obj.cast<std::string>());
   py::object os = py::module_::import("os");
   if (py::isinstance(obj, os.attr("PathLike"))) {
     py::object s = os.attr("fspath")(obj);
-    if (py::isinstance<py::str>(s)) return s.cast<std::string>();
+    if (py::isinstance<py::str>(s)) return checked(s.cast<std::string>());
   }
   ROBOSSIS_THROW_UNLESS(false, name << ": expected a str or os.PathLike file path, got "
                                     << py::str(py::type::of(obj)).cast<std::string>());
@@ -185,3 +194,75 @@ inline std::string path_string(const py::handle& obj, const char* name) {
 }
 
 }  // namespace robossis::python
+
+namespace robossis::python {
+
+/// An integer argument checked by the binding instead of by pybind11's integer caster, which raises TypeError
+/// for a negative value of an unsigned parameter or one that does not fit; the API promises ValueError naming
+/// the argument and the valid range (int_value). Shown as `int` in signatures; accepts anything with
+/// __index__ (int, numpy integers).
+struct IntArg {
+  py::object value;
+};
+
+/// The value of an integer argument in [lo, hi]; ValueError naming `name`, the value and the range otherwise.
+template <class T>
+T int_value(const py::handle& obj, const char* name, T lo = std::numeric_limits<T>::min(),
+            T hi = std::numeric_limits<T>::max()) {
+  static_assert(std::is_integral_v<T> && sizeof(T) <= sizeof(long long), "an integer type of at most 64 bits");
+  // +x: a one-byte type prints as a number, not a character.
+  if (!obj || !PyIndex_Check(obj.ptr())) {
+    ROBOSSIS_THROW_UNLESS(false, name << ": expected an integer in [" << +lo << ", " << +hi << "], got "
+                                      << (obj ? py::str(py::type::of(obj)).cast<std::string>() : std::string("nothing")));
+  }
+  py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
+  if (!v) throw py::error_already_set();
+  int overflow = 0;
+  const long long s = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
+  if (overflow == 0 && s == -1 && PyErr_Occurred()) throw py::error_already_set();
+  bool ok = false;
+  T out{};
+  if constexpr (std::is_signed_v<T>) {
+    ok = overflow == 0 && s >= static_cast<long long>(lo) && s <= static_cast<long long>(hi);
+    out = static_cast<T>(s);
+  } else {
+    unsigned long long u = 0;
+    if (overflow == 0 && s >= 0) {
+      u = static_cast<unsigned long long>(s);
+      ok = true;
+    } else if (overflow > 0) {
+      u = PyLong_AsUnsignedLongLong(v.ptr());
+      ok = !(u == static_cast<unsigned long long>(-1) && PyErr_Occurred());
+      if (!ok) PyErr_Clear();
+    }
+    ok = ok && u >= lo && u <= hi;
+    out = static_cast<T>(u);
+  }
+  ROBOSSIS_THROW_UNLESS(ok, name << " = " << py::repr(v).cast<std::string>() << "; expected an integer in [" << +lo
+                                  << ", " << +hi << "]");
+  return out;
+}
+
+template <class T>
+T int_value(const IntArg& a, const char* name, T lo = std::numeric_limits<T>::min(),
+            T hi = std::numeric_limits<T>::max()) {
+  return int_value<T>(a.value, name, lo, hi);
+}
+
+}  // namespace robossis::python
+
+namespace pybind11::detail {
+
+template <>
+struct type_caster<robossis::python::IntArg> {
+  PYBIND11_TYPE_CASTER(robossis::python::IntArg, const_name("int"));
+  // Takes any object: the range (and type) check is the binding's, with a message naming the argument.
+  bool load(handle src, bool) {
+    if (!src) return false;
+    value.value = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const robossis::python::IntArg& a, return_value_policy, handle) { return a.value.inc_ref(); }
+};
+
+}  // namespace pybind11::detail

@@ -5,9 +5,15 @@
 // no reading) and write(self, command) -> DeviceResult or None (None = ok). capabilities/open/close/
 // enable_forces/state/fault_reason have working defaults. The C++ read/write are noexcept: any Python
 // exception (or a wrong return type) turns into DeviceResult.FAULT with FaultReason.OTHER and the message in
-// fault_message(); it never reaches std::terminate.
+// fault_message(); it never reaches std::terminate. A failed write() is a fault until enable_forces(True), and
+// the following reads report it (as the C callback device does), so the loop sees it. KeyboardInterrupt and
+// SystemExit are not device faults: the device keeps them, answers that read() with its previous sample (a
+// stale tick for the loop) and the binding that drove it re-raises them.
+// Once the interpreter is finalizing no call takes the GIL (see python_alive).
+#include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -17,6 +23,17 @@
 
 namespace robossis::python {
 namespace {
+
+// Whether Python code may still run. A thread that asks a finalizing interpreter for the GIL is ended by
+// pthread_exit, whose unwinding through the noexcept device calls aborts the process; so a device call from
+// the C++ loop thread at exit must not try.
+bool python_alive() noexcept {
+#if PY_VERSION_HEX >= 0x030D0000
+  return Py_IsInitialized() && !Py_IsFinalizing();
+#else
+  return Py_IsInitialized() && !_Py_IsFinalizing();
+#endif
+}
 
 class PyHapticDevice : public HapticDevice {
  public:
@@ -38,6 +55,7 @@ class PyHapticDevice : public HapticDevice {
     if (r == DeviceResult::kOk) {
       state_ = DeviceState::kDisabled;
       fault_ = FaultReason::kNone;
+      write_fault_ = false;
     }
     return r;
   }
@@ -57,12 +75,14 @@ class PyHapticDevice : public HapticDevice {
     if (r == DeviceResult::kOk) {
       state_ = on ? DeviceState::kEnabled : DeviceState::kDisabled;
       fault_ = FaultReason::kNone;
+      write_fault_ = false;
       set_message("");
     }
     return r;
   }
 
   DeviceResult read(DeviceReading& out) noexcept override {
+    if (!python_alive()) return fail("read(): the Python interpreter is shutting down");
     try {
       py::gil_scoped_acquire gil;
       try {
@@ -70,11 +90,16 @@ class PyHapticDevice : public HapticDevice {
         if (!f) return fail("HapticDevice subclass does not implement read()");
         py::object r = f();
         if (py::isinstance<DeviceReading>(r)) {
+          // Non-finite values are reported as data, like a real device would deliver them: the loop's guards
+          // handle NaN.
           out = r.cast<DeviceReading>();
-          if (!out.X_DH.is_finite() || !out.V_D.is_finite() || !out.delta_joints.allFinite() ||
-              !out.wrist_joints.allFinite() || !std::isfinite(out.gripper_angle)) {
-            // Reported as data, like a real device would deliver it: the loop's guards handle NaN.
-            return DeviceResult::kOk;
+          last_reading_ = out;
+          has_last_reading_ = true;
+          if (write_fault_) {
+            // The write failed: report the fault with the data until enable_forces(True).
+            out.state = DeviceState::kFault;
+            out.fault = fault_;
+            return DeviceResult::kFault;
           }
           return DeviceResult::kOk;
         }
@@ -82,49 +107,64 @@ class PyHapticDevice : public HapticDevice {
         return fail("read() returned " + py::str(py::type::of(r)).cast<std::string>() +
                     "; expected a DeviceReading or a DeviceResult");
       } catch (py::error_already_set& e) {
+        if (keep_interrupt(e)) {
+          // The previous sample again: the loop sees one stale tick (zero force), not a device error.
+          if (!has_last_reading_) return DeviceResult::kRejected;
+          out = last_reading_;
+          return DeviceResult::kOk;
+        }
         return fail(std::string("read() raised ") + e.what());
       } catch (const std::exception& e) {
         return fail(std::string("read() failed: ") + e.what());
       }
-    } catch (...) {
-      return fail_nogil("read() failed with an unknown error");
+    } catch (const std::exception&) {
+      // Not catch (...): it would also catch the forced unwind that ends a cancelled thread, and swallowing
+      // that aborts the process ("exception not rethrown").
+      return fail_nogil("read() failed: the GIL could not be taken");
     }
   }
 
   DeviceResult write(const DeviceCommand& command) noexcept override {
+    if (!python_alive()) return write_fail("write(): the Python interpreter is shutting down");
     try {
       py::gil_scoped_acquire gil;
       try {
         py::function f = py::get_override(static_cast<const HapticDevice*>(this), "write");
         if (!f) return state_ == DeviceState::kClosed ? DeviceResult::kNotOpen : DeviceResult::kOk;
         py::object r = f(command);
-        if (r.is_none()) return DeviceResult::kOk;
-        if (py::isinstance<DeviceResult>(r)) return r.cast<DeviceResult>();
-        return fail("write() returned " + py::str(py::type::of(r)).cast<std::string>() +
-                    "; expected a DeviceResult or None");
+        if (r.is_none() || py::isinstance<DeviceResult>(r)) {
+          const DeviceResult res = r.is_none() ? DeviceResult::kOk : r.cast<DeviceResult>();
+          if (res == DeviceResult::kFault) return write_fail("write() returned DeviceResult.FAULT");
+          return write_fault_ ? DeviceResult::kFault : res;  // still in the fault of an earlier write
+        }
+        return write_fail("write() returned " + py::str(py::type::of(r)).cast<std::string>() +
+                          "; expected a DeviceResult or None");
       } catch (py::error_already_set& e) {
-        return fail(std::string("write() raised ") + e.what());
+        if (keep_interrupt(e)) return DeviceResult::kRejected;
+        return write_fail(std::string("write() raised ") + e.what());
       } catch (const std::exception& e) {
-        return fail(std::string("write() failed: ") + e.what());
+        return write_fail(std::string("write() failed: ") + e.what());
       }
-    } catch (...) {
-      return fail_nogil("write() failed with an unknown error");
+    } catch (const std::exception&) {
+      return write_fail("write() failed: the GIL could not be taken");  // not catch (...): see read()
     }
   }
 
   DeviceState state() const noexcept override {
+    if (!python_alive()) return state_;
     try {
       py::gil_scoped_acquire gil;
       if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "state")) return f().cast<DeviceState>();
-    } catch (...) {
+    } catch (const std::exception&) {  // not catch (...): see read()
     }
     return state_;
   }
   FaultReason fault_reason() const noexcept override {
+    if (!python_alive()) return fault_;
     try {
       py::gil_scoped_acquire gil;
       if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "fault_reason")) return f().cast<FaultReason>();
-    } catch (...) {
+    } catch (const std::exception&) {  // not catch (...): see read()
     }
     return fault_;
   }
@@ -133,6 +173,20 @@ class PyHapticDevice : public HapticDevice {
   // Base-class defaults callable from Python (super().open() etc.).
   DeviceState tracked_state() const noexcept { return state_; }
   FaultReason tracked_fault() const noexcept { return fault_; }
+
+  /// An interrupt kept by read()/write() (readable without the GIL).
+  bool interrupted() const noexcept { return interrupted_.load(std::memory_order_acquire); }
+  /// Re-raise (GIL held) and forget the kept interrupt; no-op without one.
+  void raise_interrupt() {
+    if (!interrupted()) return;
+    std::optional<py::error_already_set> e;
+    e.swap(interrupt_);
+    interrupted_.store(false, std::memory_order_release);
+    if (e) {
+      e->restore();
+      throw py::error_already_set();
+    }
+  }
 
  private:
   static DeviceResult result_of(const py::object& r) {
@@ -152,10 +206,31 @@ class PyHapticDevice : public HapticDevice {
     return DeviceResult::kFault;
   }
   DeviceResult fail_nogil(const char* msg) noexcept { return fail(msg); }
+  DeviceResult write_fail(const std::string& msg) noexcept {
+    write_fault_ = true;
+    return fail(msg);
+  }
+  // KeyboardInterrupt, SystemExit (a BaseException that is not an Exception) mean the user stops the program:
+  // kept for the binding to re-raise, the device state is untouched. GIL held.
+  bool keep_interrupt(const py::error_already_set& e) noexcept {
+    try {
+      if (e.matches(PyExc_Exception)) return false;
+      if (!interrupt_) interrupt_ = e;
+      interrupted_.store(true, std::memory_order_release);
+      return true;
+    } catch (...) {
+      return false;
+    }
+  }
 
   DeviceState state_ = DeviceState::kClosed;
   FaultReason fault_ = FaultReason::kNone;
+  bool write_fault_ = false;  // a write failed: reads report the fault until open() or enable_forces(True)
+  DeviceReading last_reading_;
+  bool has_last_reading_ = false;
   std::string message_;
+  std::atomic<bool> interrupted_{false};
+  std::optional<py::error_already_set> interrupt_;  // GIL held to touch it
 };
 
 py::object read_py(HapticDevice& d) {
@@ -165,6 +240,7 @@ py::object read_py(HapticDevice& d) {
     py::gil_scoped_release release;
     res = d.read(r);
   }
+  raise_device_interrupt(d);
   if (res == DeviceResult::kOk) return py::cast(r);
   return py::cast(res);
 }
@@ -177,6 +253,15 @@ std::string reading_repr(const DeviceReading& r) {
 }
 
 }  // namespace
+
+bool device_interrupted(const HapticDevice& device) noexcept {
+  const auto* d = dynamic_cast<const PyHapticDevice*>(&device);
+  return d != nullptr && d->interrupted();
+}
+
+void raise_device_interrupt(HapticDevice& device) {
+  if (auto* d = dynamic_cast<PyHapticDevice*>(&device)) d->raise_interrupt();
+}
 
 void bind_device(py::module_& m) {
   py::enum_<DeviceState>(m, "DeviceState", "State of a haptic device.")
@@ -233,17 +318,17 @@ void bind_device(py::module_& m) {
   py::class_<DeviceReading>(m, "DeviceReading",
                             "One timestamped device reading, in the device frame {D} (x toward the operator, y right, "
                             "z up). Set the fields from Python when implementing a HapticDevice.")
-      .def(py::init([](std::uint64_t sequence, double time, const py::object& position, const py::object& rotation,
-                       const py::object& linear_velocity, const py::object& angular_velocity, std::uint32_t buttons,
+      .def(py::init([](const IntArg& sequence, double time, const py::object& position, const py::object& rotation,
+                       const py::object& linear_velocity, const py::object& angular_velocity, const IntArg& buttons,
                        DeviceState state) {
              DeviceReading r;
-             r.sequence = sequence;
+             r.sequence = int_value<std::uint64_t>(sequence, "sequence");
              r.time = time;
              if (!position.is_none()) r.X_DH.position = vec3(position, "position");
              if (!rotation.is_none()) r.X_DH.rotation = rotation3(rotation, "rotation");
              if (!linear_velocity.is_none()) r.V_D.linear = vec3(linear_velocity, "linear_velocity");
              if (!angular_velocity.is_none()) r.V_D.angular = vec3(angular_velocity, "angular_velocity");
-             r.buttons = buttons;
+             r.buttons = int_value<std::uint32_t>(buttons, "buttons");
              r.state = state;
              return r;
            }),
@@ -252,7 +337,9 @@ void bind_device(py::module_& m) {
            "state"_a = DeviceState::kEnabled,
            "DeviceReading(sequence, time [s], position [m] (3,), rotation (3, 3), linear_velocity [m/s] (3,), "
            "angular_velocity [rad/s] (3,), buttons (bit mask), state).")
-      .def_readwrite("sequence", &DeviceReading::sequence, "Advances by >= 1 for every new sample.")
+      .def_property("sequence", [](const DeviceReading& r) { return r.sequence; },
+                    [](DeviceReading& r, const IntArg& v) { r.sequence = int_value<std::uint64_t>(v, "sequence"); },
+                    "Advances by >= 1 for every new sample.")
       .def_readwrite("time", &DeviceReading::time, "[s] device clock of the sample.")
       .def_property("position", [](const DeviceReading& r) { return to_numpy<3>(r.X_DH.position); },
                     [](DeviceReading& r, const py::object& p) { r.X_DH.position = vec3(p, "position"); },
@@ -271,10 +358,13 @@ void bind_device(py::module_& m) {
       .def_property("wrist_joints", [](const DeviceReading& r) { return to_numpy<3>(r.wrist_joints); },
                     [](DeviceReading& r, const py::object& v) { r.wrist_joints = vec3(v, "wrist_joints"); }, "[rad] (3,).")
       .def_readwrite("gripper_angle", &DeviceReading::gripper_angle, "[rad], signed by handedness.")
-      .def_readwrite("buttons", &DeviceReading::buttons, "Bit i = button i pressed.")
+      .def_property("buttons", [](const DeviceReading& r) { return r.buttons; },
+                    [](DeviceReading& r, const IntArg& v) { r.buttons = int_value<std::uint32_t>(v, "buttons"); },
+                    "Bit i = button i pressed.")
       .def_readwrite("state", &DeviceReading::state)
       .def_readwrite("fault", &DeviceReading::fault)
-      .def("button", &DeviceReading::button, "i"_a, "True when button i is pressed.")
+      .def("button", [](const DeviceReading& r, const IntArg& i) { return r.button(int_value<int>(i, "i", 0, 31)); }, "i"_a,
+           "True when button i (0..31) is pressed.")
       .def("__repr__", &reading_repr);
 
   py::class_<DeviceCommand>(m, "DeviceCommand", "A force command in {D}; the device applies zero after `expiry`.")
@@ -317,8 +407,13 @@ void bind_device(py::module_& m) {
            "Read one sample: a DeviceReading, or the DeviceResult (NOT_OPEN, FAULT, ...) when there is none.")
       .def("write",
            [](HapticDevice& d, const DeviceCommand& c) {
-             py::gil_scoped_release release;
-             return d.write(c);
+             DeviceResult r;
+             {
+               py::gil_scoped_release release;
+               r = d.write(c);
+             }
+             raise_device_interrupt(d);
+             return r;
            },
            "command"_a, "Send a DeviceCommand; returns a DeviceResult.")
       .def("state", &HapticDevice::state, "DeviceState.")
@@ -335,10 +430,9 @@ void bind_device(py::module_& m) {
 
   m.def(
       "poll_device",
-      [](HapticDevice& device, int ticks, const py::object& command) {
-        ROBOSSIS_THROW_UNLESS(ticks >= 0, "ticks = " << ticks << "; expected >= 0");
+      [](HapticDevice& device, const IntArg& ticks, const py::object& command) {
+        const auto n = int_value<py::ssize_t>(ticks, "ticks", 0, std::numeric_limits<std::int32_t>::max());
         const DeviceCommand cmd = command.is_none() ? DeviceCommand{} : command.cast<DeviceCommand>();
-        const auto n = static_cast<py::ssize_t>(ticks);
         py::array_t<std::uint8_t> read_results(n), write_results(n);
         py::array_t<std::uint64_t> sequences(n);
         py::array_t<double> times(n), positions({n, py::ssize_t(3)});
@@ -358,8 +452,10 @@ void bind_device(py::module_& m) {
             t[k] = r.time;
             for (int i = 0; i < 3; ++i) p[3 * k + i] = r.X_DH.position[i];
             wr[k] = static_cast<std::uint8_t>(device.write(cmd));
+            if (device_interrupted(device)) break;
           }
         }
+        raise_device_interrupt(device);
         py::dict out;
         out["read_results"] = read_results;
         out["write_results"] = write_results;

@@ -59,11 +59,12 @@ void bind_imaging(py::module_& m) {
            },
            "p0"_a, "p1"_a, "radius"_a, "mu"_a, "Cylinder from p0 to p1 [m] with radius [m].")
       .def("set_pose",
-           [](XrayScene& s, std::size_t i, const py::object& c, const py::object& R) {
-             s.set_pose(i, vec3(c, "center"), rotation3(R, "rotation"));
+           [](XrayScene& s, const IntArg& i, const py::object& c, const py::object& R) {
+             s.set_pose(int_value<std::size_t>(i, "index"), vec3(c, "center"), rotation3(R, "rotation"));
            },
            "index"_a, "center"_a, "rotation"_a, "Move primitive `index`.")
-      .def("set_mu", [](XrayScene& s, std::size_t i, double mu) { s.set_mu(i, mu_arg(mu)); }, "index"_a, "mu"_a)
+      .def("set_mu", [](XrayScene& s, const IntArg& i, double mu) { s.set_mu(int_value<std::size_t>(i, "index"), mu_arg(mu)); },
+           "index"_a, "mu"_a)
       .def("__len__", &XrayScene::size)
       .def("__repr__", [](const XrayScene& s) { return "XrayScene(" + std::to_string(s.size()) + " primitives)"; });
 
@@ -71,8 +72,8 @@ void bind_imaging(py::module_& m) {
                    "Virtual C-arm: point source and flat detector rotating about the isocenter. Distances in m; "
                    "angles in rad; pixel (0, 0) is the corner of the first pixel, the isocenter projects to "
                    "(pixels/2, pixels/2) at zero translation.")
-      .def(py::init([](double sid, double sod, double size, int pixels, const py::object& iso) {
-             return CArm(sid, sod, size, pixels, vec3(iso, "isocenter"));
+      .def(py::init([](double sid, double sod, double size, const IntArg& pixels, const py::object& iso) {
+             return CArm(sid, sod, size, int_value<int>(pixels, "pixels", 1, 16384), vec3(iso, "isocenter"));
            }),
            "source_to_detector"_a = 1.0, "source_to_isocenter"_a = 0.6, "detector_size"_a = 0.3, "pixels"_a = 512,
            "isocenter"_a = py::make_tuple(0.0, 0.0, 0.0),
@@ -138,7 +139,8 @@ void bind_imaging(py::module_& m) {
 
   m.def(
       "write_png",
-      [](const py::object& path, const py::object& image, int bit_depth, bool invert) {
+      [](const py::object& path, const py::object& image, const IntArg& depth, bool invert) {
+        const int bit_depth = int_value<int>(depth, "bit_depth", 8, 16);
         ROBOSSIS_THROW_UNLESS(bit_depth == 8 || bit_depth == 16, "bit_depth = " << bit_depth << "; expected 8 or 16");
         const std::string p = path_string(path, "path");
         ROBOSSIS_THROW_UNLESS(py::isinstance<py::array>(image), "image: expected a 2-D float32 or float64 numpy array");

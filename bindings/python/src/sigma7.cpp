@@ -165,8 +165,8 @@ void bind_sigma7(py::module_& m) {
       .def("delta_condition_at", [](const Sigma7Model& s, const py::object& p) { return delta_condition_at(s, vec3(p, "position")); },
            "position"_a, "2-norm condition number of the delta Jacobian at a device position [m] (inf if invalid).")
       .def("reachable_workspace_radius",
-           [](const Sigma7Model& s, double max_condition, int directions) {
-             ROBOSSIS_THROW_UNLESS(directions > 0, "directions = " << directions << "; expected > 0");
+           [](const Sigma7Model& s, double max_condition, const IntArg& directions_arg) {
+             const int directions = int_value<int>(directions_arg, "directions", 1, std::numeric_limits<int>::max());
              finite_scalar(max_condition, "max_condition", "");
              WorkspaceRadiusResult r;
              {

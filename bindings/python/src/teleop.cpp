@@ -1,8 +1,11 @@
 // Teleoperation and simulation: TeleopMapper, device scripts, SimulatedSigma7 (scripts, hand model, fault
 // injection), HapticLoop (tick by tick, or run N ticks in C++ with the GIL released) and the session
 // recorder (numpy arrays with the CSV's column names, CSV, summary, Fig. 5C tracking error).
+#include <chrono>
 #include <cstdint>
 #include <memory>
+#include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -171,20 +174,65 @@ struct PyHapticLoop {
   std::unique_ptr<HapticLoop> loop;
 };
 
-// The fixed-rate runner; destroyed (thread joined) with the GIL released, so a Python device called from the
+// Every live LoopRunner, so that the module's atexit hook stops them while the interpreter still runs: a
+// runner thread that calls a Python device once the interpreter is finalizing would be ended in mid-call.
+// Runners are started and stopped only under the mutex, with the GIL released (the runner thread may be
+// waiting for the GIL inside a tick while the mutex holder joins it).
+struct RunnerRegistry {
+  std::mutex mutex;
+  std::set<LoopRunner*> runners;
+};
+
+RunnerRegistry& runner_registry() {
+  static auto* r = new RunnerRegistry;  // never destroyed: the hook may run during static destruction
+  return *r;
+}
+
+void stop_all_runners() {
+  py::gil_scoped_release release;
+  RunnerRegistry& reg = runner_registry();
+  std::lock_guard<std::mutex> lock(reg.mutex);
+  for (LoopRunner* r : reg.runners) r->stop();
+}
+
+// The fixed-rate runner; stopped (thread joined) with the GIL released, so a Python device called from the
 // runner thread can finish its tick.
 struct PyLoopRunner {
   std::unique_ptr<LoopRunner> runner;
-  PyLoopRunner() = default;
+  explicit PyLoopRunner(std::unique_ptr<LoopRunner> r) : runner(std::move(r)) {
+    RunnerRegistry& reg = runner_registry();
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(reg.mutex);
+    reg.runners.insert(runner.get());
+  }
   PyLoopRunner(PyLoopRunner&&) = default;
-  PyLoopRunner& operator=(PyLoopRunner&&) = default;
+  PyLoopRunner& operator=(PyLoopRunner&&) = delete;
   ~PyLoopRunner() {
-    if (runner && runner->running()) {
-      py::gil_scoped_release release;
-      runner->stop();
-    }
+    if (!runner) return;
+    RunnerRegistry& reg = runner_registry();
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(reg.mutex);
+    reg.runners.erase(runner.get());
+    runner->stop();
+  }
+  void start() {
+    RunnerRegistry& reg = runner_registry();
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(reg.mutex);
+    ROBOSSIS_THROW_UNLESS(!runner->running(), "LoopRunner.start: the runner is already running; expected stop() first");
+    runner->start();
+  }
+  void stop() {
+    RunnerRegistry& reg = runner_registry();
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(reg.mutex);
+    runner->stop();
   }
 };
+
+// How often HapticLoop.run looks for a pending signal (Ctrl-C): often enough to feel immediate, rarely enough
+// to cost nothing (the check takes the GIL).
+constexpr auto kSignalCheckPeriod = std::chrono::milliseconds(50);
 
 }  // namespace
 
@@ -234,6 +282,7 @@ void bind_teleop(py::module_& m) {
       .def(
           "step_detailed",
           [](TeleopMapper& t, const py::object& p, const py::object& R, double dt, const py::object& v, const py::object& w) {
+            ROBOSSIS_THROW_UNLESS(t.is_reset(), "TeleopMapper.step_detailed: the mapper has no anchor; expected reset() first");
             ROBOSSIS_THROW_UNLESS(std::isfinite(dt) && dt > 0, "dt = " << dt << " s; expected a finite value > 0");
             const Vector3d pd = vec3(p, "device_position");
             const Matrix3d Rd = rotation3(R, "device_rotation");
@@ -245,21 +294,23 @@ void bind_teleop(py::module_& m) {
           "device_position"_a, "device_rotation"_a, "dt"_a, "device_linear_velocity"_a = py::none(),
           "device_angular_velocity"_a = py::none(),
           "One step from the device pose (position [m] (3,), rotation (3, 3)) after dt [s] > 0; returns "
-          "MapperOutput. With a device twist (velocities in {D}) paper mode takes |v|, |w| from it.")
+          "MapperOutput. With a device twist (velocities in {D}) paper mode takes |v|, |w| from it. ValueError before "
+          "reset().")
       .def(
           "step",
           [](TeleopMapper& t, const py::object& p, const py::object& R, double dt) {
+            ROBOSSIS_THROW_UNLESS(t.is_reset(), "TeleopMapper.step: the mapper has no anchor; expected reset() first");
             ROBOSSIS_THROW_UNLESS(std::isfinite(dt) && dt > 0, "dt = " << dt << " s; expected a finite value > 0");
             const MapperOutput o = t.step(vec3(p, "device_position"), rotation3(R, "device_rotation"), dt);
             return py::make_tuple(to_numpy<3>(o.robot_position), to_numpy(o.robot_rotation));
           },
           "device_position"_a, "device_rotation"_a, "dt"_a,
-          "One step; returns (robot_position [m] (3,), robot_rotation (3, 3)). See step_detailed for the status.")
+          "One step; returns (robot_position [m] (3,), robot_rotation (3, 3)). See step_detailed for the status. "
+          "ValueError before reset().")
       .def("set_registration", [](TeleopMapper& t, const py::object& R) { t.set_registration(rotation3(R, "R_FD")); }, "R_FD"_a,
            "Registration R_FD (3, 3): device directions in the robot frame (v_F = R_FD v_D).")
-      .def("set_locks", [](TeleopMapper& t, int mask) {
-             ROBOSSIS_THROW_UNLESS(mask >= 0 && mask < 64, "locks mask = " << mask << "; expected 0..63");
-             t.set_locks(static_cast<std::uint8_t>(mask));
+      .def("set_locks", [](TeleopMapper& t, const IntArg& mask) {
+             t.set_locks(int_value<std::uint8_t>(mask, "mask", 0, 63));
            }, "mask"_a, "Bit mask of locked components in {F}: 1 x, 2 y, 4 z, 8 rx, 16 ry, 32 rz (LOCK_* constants).")
       .def("set_clutch", &TeleopMapper::set_clutch, "engaged"_a, "Clutch: engaged -> the robot holds, the anchor follows.")
       .def("set_workspace_guard",
@@ -332,8 +383,15 @@ void bind_teleop(py::module_& m) {
                                                                      << n << ", " << rows(P) << ", " << rows(R));
              std::vector<std::uint32_t> b(static_cast<std::size_t>(n), 0u);
              if (!buttons.is_none()) {
-               b = buttons.cast<std::vector<std::uint32_t>>();
-               ROBOSSIS_THROW_UNLESS(static_cast<py::ssize_t>(b.size()) == n, "buttons: expected N = " << n << " values, got " << b.size());
+               ROBOSSIS_THROW_UNLESS(py::isinstance<py::sequence>(buttons) && !py::isinstance<py::str>(buttons),
+                                     "buttons: expected a sequence of N = " << n << " integers, got "
+                                                                            << py::str(py::type::of(buttons)).cast<std::string>());
+               const auto seq = py::reinterpret_borrow<py::sequence>(buttons);
+               ROBOSSIS_THROW_UNLESS(static_cast<py::ssize_t>(seq.size()) == n, "buttons: expected N = " << n << " values, got " << seq.size());
+               for (py::ssize_t k = 0; k < n; ++k) {
+                 const std::string name = "buttons[" + std::to_string(k) + "]";
+                 b[static_cast<std::size_t>(k)] = int_value<std::uint32_t>(seq[static_cast<std::size_t>(k)], name.c_str());
+               }
              }
              py::array_t<double, py::array::c_style> G;
              if (!gripper.is_none()) {
@@ -394,13 +452,13 @@ void bind_teleop(py::module_& m) {
       "so rendered forces change the motion; readings are kinematically consistent (joints <-> pose). Fault "
       "injection: 'freeze' (stale data), 'disconnect', 'nan', and timing jitter.")
       .def(py::init([](const Sigma7Model& model, std::shared_ptr<DeviceScript> script, double sample_period, bool auto_advance,
-                       bool hand_model, std::uint64_t seed, const py::object& capabilities) {
+                       bool hand_model, const IntArg& seed, const py::object& capabilities) {
              ROBOSSIS_THROW_UNLESS(script != nullptr, "script: expected a DeviceScript, got None");
              SimulatedSigma7Options o;
              o.sample_period = positive(sample_period, "sample_period", "s");
              o.auto_advance = auto_advance;
              o.hand_model = hand_model;
-             o.seed = seed;
+             o.seed = int_value<std::uint64_t>(seed, "seed");
              if (!capabilities.is_none()) o.capabilities = capabilities.cast<DeviceCapabilities>();
              return std::make_shared<SimulatedSigma7>(model, std::shared_ptr<const DeviceScript>(script), o);
            }),
@@ -487,7 +545,11 @@ void bind_teleop(py::module_& m) {
 
   py::class_<SessionRecorder, std::shared_ptr<SessionRecorder>>(
       m, "SessionRecorder", "One row per tick (preallocated); arrays(), write_csv(), summary(), tracking_error().")
-      .def(py::init<std::size_t>(), "capacity"_a, "Reserve `capacity` rows; later rows are dropped and counted.")
+      .def(py::init([](const IntArg& capacity) {
+             const std::size_t max_rows = std::vector<SessionRow>().max_size();
+             return std::make_shared<SessionRecorder>(int_value<std::size_t>(capacity, "capacity", 0, max_rows));
+           }),
+           "capacity"_a, "Reserve `capacity` rows; later rows are dropped and counted (MemoryError if they do not fit).")
       .def("record", &SessionRecorder::record, "snapshot"_a, "Append one HapticSnapshot.")
       .def("__len__", [](const SessionRecorder& r) { return r.rows().size(); })
       .def_property_readonly("dropped", &SessionRecorder::dropped)
@@ -560,7 +622,7 @@ void bind_teleop(py::module_& m) {
                            "the GIL released (a Python HapticDevice is called back with the GIL re-acquired).")
       .def(py::init([](const RobossisModel& model, std::shared_ptr<HapticDevice> device, const TeleopMapper& mapper,
                        double stiffness, double damping, const std::string& drive, double force_gain, double torque_gain,
-                       double command_lifetime, int clutch_button, const py::object& start_pose, double force_rate_limit,
+                       double command_lifetime, const IntArg& clutch_button, const py::object& start_pose, double force_rate_limit,
                        double torque_rate_limit, bool coherence, bool passivity, const std::string& stability,
                        double loop_rate_hz, double force_rise_time, double force_enable_threshold, double stale_timeout,
                        bool latch_device_faults) {
@@ -573,7 +635,7 @@ void bind_teleop(py::module_& m) {
              c.force_gain = force_gain;
              c.torque_gain = torque_gain;
              c.command_lifetime = command_lifetime;
-             c.clutch_button = clutch_button;
+             c.clutch_button = int_value<int>(clutch_button, "clutch_button", -1, 31);
              c.force_rate_limit = force_rate_limit;
              c.torque_rate_limit = torque_rate_limit;
              c.contact_quality.coherence = c.contact_quality.pop_through_guard = coherence;
@@ -602,6 +664,7 @@ void bind_teleop(py::module_& m) {
            "force_rise_time"_a = HapticLoopConfig{}.force_rise_time,
            "force_enable_threshold"_a = HapticLoopConfig{}.force_enable_threshold,
            "stale_timeout"_a = HapticLoopConfig{}.stale_timeout, "latch_device_faults"_a = HapticLoopConfig{}.latch_device_faults,
+           py::keep_alive<1, 3>(),  // the device's Python object (a Python subclass's overrides live there)
            "HapticLoop(model: RobossisModel (copied), device: HapticDevice (kept alive), mapper: TeleopMapper (copied), "
            "stiffness k [N/m], damping c [N s/m], drive 'dynamic' | 'ideal', force_gain, torque_gain, command_lifetime "
            "[s], clutch_button (-1 none), start_pose: Pose (default: home), force_rate_limit [N/s] and torque_rate_limit "
@@ -611,9 +674,18 @@ void bind_teleop(py::module_& m) {
            "requested force is at most this; 0: no wait), stale_timeout [s] (a sequence number not advancing for longer "
            "latches the loop fault; inf: never), latch_device_faults (a device error/fault/disconnect latches).")
       .def("start", [](PyHapticLoop& l) {
-             py::gil_scoped_release release;
-             l.loop->start();
-           }, "Open/enable the device, read a first sample, anchor the mapper (ValueError if no valid sample).")
+             ROBOSSIS_THROW_UNLESS(!l.loop->started(), "HapticLoop.start: the loop is already started; expected one start() "
+                                                       "per loop (reenable() clears a latched fault)");
+             try {
+               py::gil_scoped_release release;
+               l.loop->start();
+             } catch (const InvalidArgument&) {
+               raise_device_interrupt(*l.device);  // an interrupt, not the missing sample it caused, is the error
+               throw;
+             }
+             raise_device_interrupt(*l.device);
+           }, "Open/enable the device, read a first sample, anchor the mapper (ValueError if no valid sample, or if "
+              "the loop was already started).")
       .def("tick", [](PyHapticLoop& l, double dt) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.tick: call start() first");
              HapticSnapshot s;
@@ -621,28 +693,52 @@ void bind_teleop(py::module_& m) {
                py::gil_scoped_release release;
                s = l.loop->tick(dt);
              }
+             raise_device_interrupt(*l.device);
              return s;
            }, "dt"_a, "One cycle of dt [s]; returns a copy of the HapticSnapshot (dt <= 0: status 'invalid dt', zero force).")
-      .def("run", [](PyHapticLoop& l, std::size_t ticks, double dt, std::shared_ptr<SessionRecorder> recorder) {
+      .def("run", [](PyHapticLoop& l, const IntArg& ticks_arg, double dt, std::shared_ptr<SessionRecorder> recorder) {
+             const auto ticks = int_value<std::uint64_t>(ticks_arg, "ticks");
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.run: call start() first");
              positive(dt, "dt", "s");
              SessionRecorder* rec = recorder.get();
+             bool signalled = false;
              {
                py::gil_scoped_release release;
-               for (std::size_t k = 0; k < ticks; ++k) {
+               using Clock = std::chrono::steady_clock;
+               auto next_check = Clock::now() + kSignalCheckPeriod;
+               for (std::uint64_t k = 0; k < ticks; ++k) {
                  const HapticSnapshot& s = l.loop->tick(dt);
                  if (rec) rec->record(s);
+                 if (device_interrupted(*l.device)) break;
+                 // The clock is read every 16 ticks only: a tick of a C++ device takes a few microseconds.
+                 if ((k & 15u) == 15u && Clock::now() >= next_check) {
+                   next_check = Clock::now() + kSignalCheckPeriod;
+                   py::gil_scoped_acquire gil;
+                   if (PyErr_CheckSignals() != 0) {
+                     signalled = true;  // the exception stays set on this thread until the GIL is back
+                     break;
+                   }
+                 }
                }
              }
+             if (signalled) throw py::error_already_set();
+             raise_device_interrupt(*l.device);
              return l.loop->snapshot();
            }, "ticks"_a, "dt"_a = 0.001, "recorder"_a = nullptr,
            "Run `ticks` cycles of dt [s] in C++ with the GIL released, recording each into `recorder` if given; "
-           "returns the last HapticSnapshot.")
+           "returns the last HapticSnapshot. A signal (Ctrl-C: KeyboardInterrupt) ends the run within about 50 ms; "
+           "the ticks run so far stay recorded.")
       .def_property_readonly("snapshot", [](const PyHapticLoop& l) { return l.loop->snapshot(); }, "Last HapticSnapshot (copy).")
       .def("reenable", [](PyHapticLoop& l) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.reenable: call start() first");
-             py::gil_scoped_release release;
-             l.loop->reenable();
+             try {
+               py::gil_scoped_release release;
+               l.loop->reenable();
+             } catch (const InvalidArgument&) {
+               raise_device_interrupt(*l.device);  // an interrupt, not the missing sample it caused, is the error
+               throw;
+             }
+             raise_device_interrupt(*l.device);
            },
            "Clear a latched loop fault: enable the device forces if needed, read a fresh valid sample, re-anchor the "
            "mapper there (the robot does not move), restart the force enable wait and rise. ValueError naming the "
@@ -672,16 +768,12 @@ void bind_teleop(py::module_& m) {
                            "with statistics; latest() reads the newest snapshot without blocking the loop. Do not call "
                            "the loop's tick/run while the runner is running.")
       .def(py::init([](PyHapticLoop& loop, double rate_hz) {
-             PyLoopRunner r;
-             r.runner = std::make_unique<LoopRunner>(*loop.loop, rate_hz);
-             return r;
+             return PyLoopRunner(std::make_unique<LoopRunner>(*loop.loop, rate_hz));
            }),
            "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(), "LoopRunner(loop: HapticLoop (started), rate_hz in (0, 4000]).")
-      .def("start", [](PyLoopRunner& r) { r.runner->start(); }, "Start the thread (ValueError if the loop was not started).")
-      .def("stop", [](PyLoopRunner& r) {
-             py::gil_scoped_release release;
-             r.runner->stop();
-           }, "Stop and join the thread (GIL released while joining).")
+      .def("start", &PyLoopRunner::start,
+           "Start the thread (ValueError if the loop was not started or the runner is already running).")
+      .def("stop", &PyLoopRunner::stop, "Stop and join the thread (GIL released while joining).")
       .def_property_readonly("running", [](const PyLoopRunner& r) { return r.runner->running(); })
       .def("latest", [](const PyLoopRunner& r) -> py::object {
              HapticSnapshot s;
@@ -702,6 +794,8 @@ void bind_teleop(py::module_& m) {
              d["period"] = st.period;
              return d;
            }, "dict: ticks, elapsed [s], achieved_rate [Hz], latency_p50/p99/max/mean [s] of tick(), overruns, period [s].");
+  // Runs before the interpreter finalizes (a script that ends without stop(), or with an uncaught exception).
+  py::module_::import("atexit").attr("register")(py::cpp_function(&stop_all_runners));
 }
 
 }  // namespace robossis::python
