@@ -165,13 +165,13 @@ void bind_robot(py::module_& m) {
             return ik(model, vec3(position, "position"), rotation3(rotation, "rotation"));
           },
           "position"_a, "rotation"_a,
-          "Closed-form IK (kinematics.md 1.5) for the moving-ring pose: position [m] (3,), rotation (3, 3). "
+          "Closed-form IK (docs/robossis_kinematics.md, K 1.5) for the moving-ring pose: position [m] (3,), rotation (3, 3). "
           "Returns IkResult (.ok, .lengths [m], .angles [rad], .passive_angles [rad], per-leg limit status).")
       .def(
           "fk",
           [](const RobossisModel& model, const py::object& lengths, const py::object& angles, const py::object& seed,
-             int max_iterations, double tolerance, bool check_limits) {
-            ROBOSSIS_THROW_UNLESS(max_iterations > 0, "max_iterations = " << max_iterations << "; expected > 0");
+             const IntArg& iterations, double tolerance, bool check_limits) {
+            const int max_iterations = int_value<int>(iterations, "max_iterations", 1, std::numeric_limits<int>::max());
             ROBOSSIS_THROW_UNLESS(std::isfinite(tolerance) && tolerance > 0,
                                   "tolerance = " << tolerance << " m^2; expected a finite value > 0");
             const Vector3d d = vec3(lengths, "lengths");
@@ -184,7 +184,7 @@ void bind_robot(py::module_& m) {
           },
           "lengths"_a, "angles"_a, "seed"_a = py::none(), "max_iterations"_a = 40, "tolerance"_a = 1e-14,
           "check_limits"_a = true,
-          "Numerical FK (kinematics.md 1.7): lengths d_i [m] (3,), active angles theta_i [rad] (3,) -> FkResult "
+          "Numerical FK (docs/robossis_kinematics.md, K 1.7): lengths d_i [m] (3,), active angles theta_i [rad] (3,) -> FkResult "
           "(.ok, .position, .rotation). seed = passive angles psi (3,) to warm start from (default zeros = home "
           "branch); tolerance on max |g_ij| [m^2].")
       .def(
@@ -429,7 +429,7 @@ void bind_robot(py::module_& m) {
       },
       "layout"_a = "radial",
       "The documented default model built in code; layout 'tangent' moves the actuated axes to the ring "
-      "tangent (singular at home, kinematics.md 1.8).");
+      "tangent (singular at home, docs/robossis_kinematics.md, K 1.8).");
 }
 
 }  // namespace robossis::python

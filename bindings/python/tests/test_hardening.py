@@ -303,6 +303,34 @@ def test_keyboard_interrupt_in_a_python_device_is_re_raised(robot):
     assert not loop.fault_latched
 
 
+def test_interrupt_in_start_tick_and_poll_is_re_raised(robot):
+    class InterruptAt(LineDevice):
+        def __init__(self, at):
+            super().__init__()
+            self.at = at
+
+        def read(self):
+            if self.n + 1 == self.at:
+                self.at = None
+                raise KeyboardInterrupt
+            return super().read()
+
+    d = InterruptAt(1)  # the first read, in start()
+    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    with pytest.raises(KeyboardInterrupt):
+        loop.start()
+    assert not loop.started
+    loop.start()  # the interrupt was not a fault: start() works the next time
+    d.at = d.n + 1
+    with pytest.raises(KeyboardInterrupt):
+        loop.tick(0.001)
+    assert loop.tick(0.001).status == "ok"
+    d.at = d.n + 3
+    with pytest.raises(KeyboardInterrupt):
+        rb.poll_device(d, 100)
+    assert d.n == 4 and d.state() == rb.DeviceState.ENABLED  # poll_device stopped at the interrupted read
+
+
 # ---- 5. bad integers raise ValueError naming the argument and the range ------------------------------------------
 
 U64 = 2**64
@@ -337,6 +365,8 @@ BAD_INTEGERS = [
     ("workspace_report seed -1", lambda ctx: ctx["robot"].workspace_report(samples=10, seed=-1), r"seed = -1; expected an integer in \[0, 18446744073709551615\]"),
     ("assembly_modes samples 2**40", lambda ctx: ctx["robot"].assembly_modes([0.1] * 3, [0.0] * 3, samples=2**40), r"samples = 1099511627776; expected an integer in \[8, 2147483647\]"),
     ("reachable_workspace_radius directions -1", lambda ctx: ctx["sigma7"].reachable_workspace_radius(100.0, -1), r"directions = -1; expected an integer in \[1, 2147483647\]"),
+    ("fk max_iterations 0", lambda ctx: ctx["robot"].fk([0.1] * 3, [0.0] * 3, max_iterations=0), r"max_iterations = 0; expected an integer in \[1, 2147483647\]"),
+    ("fk max_iterations 2**40", lambda ctx: ctx["robot"].fk([0.1] * 3, [0.0] * 3, max_iterations=2**40), r"max_iterations = 1099511627776"),
     ("poll_device ticks -1", lambda ctx: rb.poll_device(rb.NullDevice(), -1), r"ticks = -1; expected an integer in \[0, 2147483647\]"),
     ("poll_device ticks 2**31", lambda ctx: rb.poll_device(rb.NullDevice(), 2**31), r"ticks = 2147483648"),
     ("TeleopMapper.set_locks(64)", lambda ctx: ctx["mapper"].set_locks(64), r"mask = 64; expected an integer in \[0, 63\]"),
