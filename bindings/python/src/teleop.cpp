@@ -172,7 +172,14 @@ struct PyHapticLoop {
   std::shared_ptr<const RobossisModel> model;
   std::shared_ptr<HapticDevice> device;
   std::unique_ptr<HapticLoop> loop;
+  int running_runners = 0;  // LoopRunners ticking the loop now; read and changed with the GIL held
 };
+
+// The loop is not thread-safe: while a runner thread ticks it, Python must not.
+void check_no_runner(const PyHapticLoop& l, const char* what) {
+  ROBOSSIS_THROW_UNLESS(l.running_runners == 0,
+                        what << ": a LoopRunner is running this loop; expected LoopRunner.stop() first");
+}
 
 // Every live LoopRunner, so that the module's atexit hook stops them while the interpreter still runs: a
 // runner thread that calls a Python device once the interpreter is finalizing would be ended in mid-call.
@@ -199,7 +206,9 @@ void stop_all_runners() {
 // runner thread can finish its tick.
 struct PyLoopRunner {
   std::unique_ptr<LoopRunner> runner;
-  explicit PyLoopRunner(std::unique_ptr<LoopRunner> r) : runner(std::move(r)) {
+  PyHapticLoop* owner = nullptr;  // kept alive by the runner (keep_alive)
+  bool counted = false;           // counted in owner->running_runners
+  PyLoopRunner(std::unique_ptr<LoopRunner> r, PyHapticLoop& loop) : runner(std::move(r)), owner(&loop) {
     RunnerRegistry& reg = runner_registry();
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(reg.mutex);
@@ -210,23 +219,38 @@ struct PyLoopRunner {
   ~PyLoopRunner() {
     if (!runner) return;
     RunnerRegistry& reg = runner_registry();
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(reg.mutex);
-    reg.runners.erase(runner.get());
-    runner->stop();
+    {
+      py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(reg.mutex);
+      reg.runners.erase(runner.get());
+      runner->stop();
+    }
+    uncount();
   }
   void start() {
+    ROBOSSIS_THROW_UNLESS(!counted, "LoopRunner.start: the runner is already running; expected stop() first");
+    check_no_runner(*owner, "LoopRunner.start");
     RunnerRegistry& reg = runner_registry();
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(reg.mutex);
-    ROBOSSIS_THROW_UNLESS(!runner->running(), "LoopRunner.start: the runner is already running; expected stop() first");
-    runner->start();
+    {
+      py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(reg.mutex);
+      runner->start();
+    }
+    counted = true;
+    ++owner->running_runners;
   }
   void stop() {
     RunnerRegistry& reg = runner_registry();
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(reg.mutex);
-    runner->stop();
+    {
+      py::gil_scoped_release release;
+      std::lock_guard<std::mutex> lock(reg.mutex);
+      runner->stop();
+    }
+    uncount();
+  }
+  void uncount() noexcept {
+    if (counted) --owner->running_runners;
+    counted = false;
   }
 };
 
@@ -674,6 +698,7 @@ void bind_teleop(py::module_& m) {
            "requested force is at most this; 0: no wait), stale_timeout [s] (a sequence number not advancing for longer "
            "latches the loop fault; inf: never), latch_device_faults (a device error/fault/disconnect latches).")
       .def("start", [](PyHapticLoop& l) {
+             check_no_runner(l, "HapticLoop.start");
              ROBOSSIS_THROW_UNLESS(!l.loop->started(), "HapticLoop.start: the loop is already started; expected one start() "
                                                        "per loop (reenable() clears a latched fault)");
              try {
@@ -688,6 +713,7 @@ void bind_teleop(py::module_& m) {
               "the loop was already started).")
       .def("tick", [](PyHapticLoop& l, double dt) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.tick: call start() first");
+             check_no_runner(l, "HapticLoop.tick");
              HapticSnapshot s;
              {
                py::gil_scoped_release release;
@@ -699,6 +725,7 @@ void bind_teleop(py::module_& m) {
       .def("run", [](PyHapticLoop& l, const IntArg& ticks_arg, double dt, std::shared_ptr<SessionRecorder> recorder) {
              const auto ticks = int_value<std::uint64_t>(ticks_arg, "ticks");
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.run: call start() first");
+             check_no_runner(l, "HapticLoop.run");
              positive(dt, "dt", "s");
              SessionRecorder* rec = recorder.get();
              bool signalled = false;
@@ -731,6 +758,7 @@ void bind_teleop(py::module_& m) {
       .def_property_readonly("snapshot", [](const PyHapticLoop& l) { return l.loop->snapshot(); }, "Last HapticSnapshot (copy).")
       .def("reenable", [](PyHapticLoop& l) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.reenable: call start() first");
+             check_no_runner(l, "HapticLoop.reenable");
              try {
                py::gil_scoped_release release;
                l.loop->reenable();
@@ -746,6 +774,7 @@ void bind_teleop(py::module_& m) {
            "while a LoopRunner runs the loop.")
       .def_property_readonly("fault_latched", [](const PyHapticLoop& l) { return l.loop->fault_latched(); })
       .def("set_motion_scale", [](PyHapticLoop& l, double scale) {
+             check_no_runner(l, "HapticLoop.set_motion_scale");
              (void)l.loop->set_motion_scale(scale);
              return stability_dict(l.loop->snapshot());
            }, "scale"_a,
@@ -765,10 +794,10 @@ void bind_teleop(py::module_& m) {
 
   py::class_<PyLoopRunner>(m, "LoopRunner",
                            "Runs a started HapticLoop on its own C++ thread at a fixed rate (1 kHz default, up to 4 kHz), "
-                           "with statistics; latest() reads the newest snapshot without blocking the loop. Do not call "
-                           "the loop's tick/run while the runner is running.")
+                           "with statistics; latest() reads the newest snapshot without blocking the loop. While it runs, "
+                           "the loop's start/tick/run/reenable/set_motion_scale raise ValueError.")
       .def(py::init([](PyHapticLoop& loop, double rate_hz) {
-             return PyLoopRunner(std::make_unique<LoopRunner>(*loop.loop, rate_hz));
+             return PyLoopRunner(std::make_unique<LoopRunner>(*loop.loop, rate_hz), loop);
            }),
            "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(), "LoopRunner(loop: HapticLoop (started), rate_hz in (0, 4000]).")
       .def("start", &PyLoopRunner::start,

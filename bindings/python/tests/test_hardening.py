@@ -433,11 +433,23 @@ def test_start_twice_is_an_error(robot):
     try:
         with pytest.raises(ValueError, match=r"LoopRunner.start: the runner is already running"):
             runner.start()
+        with pytest.raises(ValueError, match=r"LoopRunner.start: a LoopRunner is running this loop"):
+            rb.LoopRunner(loop).start()
+        # The runner thread ticks the loop: Python must not tick it at the same time.
+        for name, call in [("tick", lambda: loop.tick(0.001)), ("run", lambda: loop.run(5)),
+                           ("reenable", loop.reenable), ("set_motion_scale", lambda: loop.set_motion_scale(1.0))]:
+            with pytest.raises(ValueError, match=rf"HapticLoop.{name}: a LoopRunner is running this loop; "
+                                                 r"expected LoopRunner.stop\(\) first"):
+                call()
     finally:
         runner.stop()
+    assert loop.tick(0.001).status == "ok"  # allowed again once stopped
     runner.start()  # after stop() it may start again
     runner.stop()
     assert not runner.running
+    del runner
+    gc.collect()
+    assert loop.run(5).status == "ok"
 
 
 def test_workspace_report_needs_samples(robot):
