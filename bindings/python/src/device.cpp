@@ -397,7 +397,8 @@ void bind_device(py::module_& m) {
       "DeviceReading (or a DeviceResult when there is no reading) and write(self, command) -> DeviceResult or None. "
       "Optional overrides: capabilities, open, close, enable_forces, state, fault_reason. A Python exception in "
       "read/write becomes DeviceResult.FAULT with FaultReason.OTHER and the message in fault_message(); C++ "
-      "callers (the haptic loop) never see an exception.")
+      "callers (the haptic loop) never see an exception. A failed write stays a fault (reads return FAULT) until "
+      "enable_forces(True). KeyboardInterrupt/SystemExit are re-raised by the call that drove the device, not faults.")
       .def(py::init<>())
       .def("capabilities", &HapticDevice::capabilities, "DeviceCapabilities of this device.")
       .def("open", &HapticDevice::open, "Open the device (state DISABLED on success).")

@@ -191,7 +191,7 @@ struct RunnerRegistry {
 };
 
 RunnerRegistry& runner_registry() {
-  static auto* r = new RunnerRegistry;  // never destroyed: the hook may run during static destruction
+  static auto* r = new RunnerRegistry;  // never destroyed: no order of destruction at process exit matters
   return *r;
 }
 

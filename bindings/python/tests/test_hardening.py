@@ -7,6 +7,7 @@ abort of the whole process, which a test in this process could not report.
 import gc
 import json
 import os
+import signal
 import subprocess
 import sys
 import textwrap
@@ -105,6 +106,20 @@ def test_exit_with_runner_in_a_module_global_cycle_is_clean(run):
     '''))
     assert_no_abort(p)
     assert p.returncode == 0, p.stderr
+
+
+@pytest.mark.parametrize("run", range(RUNS))
+def test_ctrl_c_while_a_runner_runs_is_clean(run):
+    # The usual script: the runner ticks, the main thread sleeps, the user presses Ctrl-C.
+    p = run_child(RUNNER_SCRIPT + textwrap.dedent('''
+        import os, signal, threading
+        threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT)).start()
+        time.sleep(30)
+    '''))
+    assert "FATAL" not in p.stderr and "Aborted" not in p.stderr and "terminate" not in p.stderr, p.stderr
+    # An uncaught KeyboardInterrupt ends Python by SIGINT (not SIGABRT), after its traceback.
+    assert p.returncode == -signal.SIGINT, (p.returncode, p.stderr)
+    assert "KeyboardInterrupt" in p.stderr
 
 
 def test_garbage_collected_runner_stops_calling_the_device(robot):
