@@ -30,6 +30,8 @@ void set_last_path(const std::string& path);
 /// device, not turned into a device fault (device.cpp). device_interrupted: one is kept (false for C++
 /// devices; no GIL needed). raise_device_interrupt: re-raise it and forget it (GIL held); no-op without one.
 bool device_interrupted(const HapticDevice& device) noexcept;
+/// A HapticDevice implemented in Python (only those keep interrupts).
+bool is_python_device(const HapticDevice& device) noexcept;
 void raise_device_interrupt(HapticDevice& device);
 
 }  // namespace robossis::python

@@ -259,6 +259,10 @@ bool device_interrupted(const HapticDevice& device) noexcept {
   return d != nullptr && d->interrupted();
 }
 
+bool is_python_device(const HapticDevice& device) noexcept {
+  return dynamic_cast<const PyHapticDevice*>(&device) != nullptr;
+}
+
 void raise_device_interrupt(HapticDevice& device) {
   if (auto* d = dynamic_cast<PyHapticDevice*>(&device)) d->raise_interrupt();
 }

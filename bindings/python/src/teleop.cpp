@@ -728,6 +728,7 @@ void bind_teleop(py::module_& m) {
              check_no_runner(l, "HapticLoop.run");
              positive(dt, "dt", "s");
              SessionRecorder* rec = recorder.get();
+             const bool python_device = is_python_device(*l.device);
              bool signalled = false;
              {
                py::gil_scoped_release release;
@@ -736,7 +737,7 @@ void bind_teleop(py::module_& m) {
                for (std::uint64_t k = 0; k < ticks; ++k) {
                  const HapticSnapshot& s = l.loop->tick(dt);
                  if (rec) rec->record(s);
-                 if (device_interrupted(*l.device)) break;
+                 if (python_device && device_interrupted(*l.device)) break;
                  // The clock is read every 16 ticks only: a tick of a C++ device takes a few microseconds.
                  if ((k & 15u) == 15u && Clock::now() >= next_check) {
                    next_check = Clock::now() + kSignalCheckPeriod;
