@@ -738,7 +738,7 @@ void bind_teleop(py::module_& m) {
                  const HapticSnapshot& s = l.loop->tick(dt);
                  if (rec) rec->record(s);
                  if (python_device && device_interrupted(*l.device)) break;
-                 // The clock is read every 16 ticks only: a tick of a C++ device takes a few microseconds.
+                 // The clock is read every 16 ticks only: a tick of a C++ device takes about a microsecond.
                  if ((k & 15u) == 15u && Clock::now() >= next_check) {
                    next_check = Clock::now() + kSignalCheckPeriod;
                    py::gil_scoped_acquire gil;
@@ -749,8 +749,8 @@ void bind_teleop(py::module_& m) {
                  }
                }
              }
+             raise_device_interrupt(*l.device);  // first: it replaces (clears) a pending signal's exception
              if (signalled) throw py::error_already_set();
-             raise_device_interrupt(*l.device);
              return l.loop->snapshot();
            }, "ticks"_a, "dt"_a = 0.001, "recorder"_a = nullptr,
            "Run `ticks` cycles of dt [s] in C++ with the GIL released, recording each into `recorder` if given; "
