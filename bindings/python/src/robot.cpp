@@ -171,8 +171,8 @@ void bind_robot(py::module_& m) {
       .def(
           "fk",
           [](const RobossisModel& model, const py::object& lengths, const py::object& angles, const py::object& seed,
-             int max_iterations, double tolerance, bool check_limits) {
-            ROBOSSIS_THROW_UNLESS(max_iterations > 0, "max_iterations = " << max_iterations << "; expected > 0");
+             const IntArg& iterations, double tolerance, bool check_limits) {
+            const int max_iterations = int_value<int>(iterations, "max_iterations", 1, std::numeric_limits<int>::max());
             ROBOSSIS_THROW_UNLESS(std::isfinite(tolerance) && tolerance > 0,
                                   "tolerance = " << tolerance << " m^2; expected a finite value > 0");
             const Vector3d d = vec3(lengths, "lengths");
@@ -350,11 +350,12 @@ void bind_robot(py::module_& m) {
           "exp(offset[3:]) R0.")
       .def(
           "workspace_report",
-          [](const RobossisModel& model, std::size_t samples, std::uint64_t seed, double max_translation,
+          [](const RobossisModel& model, const IntArg& samples, const IntArg& seed, double max_translation,
              double max_rotation, double translation_step, double rotation_step) {
             WorkspaceOptions opt;
-            opt.samples = samples;
-            opt.seed = seed;
+            // At most 1e9: the sampling runs without the GIL and cannot be interrupted (about 1 us a sample).
+            opt.samples = int_value<std::size_t>(samples, "samples", 1, 1000000000);
+            opt.seed = int_value<std::uint64_t>(seed, "seed");
             ROBOSSIS_THROW_UNLESS(std::isfinite(max_translation) && max_translation > 0,
                                   "max_translation = " << max_translation << " m; expected > 0");
             ROBOSSIS_THROW_UNLESS(std::isfinite(max_rotation) && max_rotation > 0,
@@ -373,12 +374,12 @@ void bind_robot(py::module_& m) {
           "samples"_a = 20000, "seed"_a = 42, "max_translation"_a = 0.5, "max_rotation"_a = 3.141592653589793,
           "translation_step"_a = 0.002, "rotation_step"_a = 0.01,
           "Per-axis reachable ranges around home (marching + bisection) and the reachable fraction by seeded "
-          "uniform sampling of the 6-D box (GIL released).")
+          "uniform sampling of the 6-D box with samples in [1, 1e9] (GIL released).")
       .def(
           "assembly_modes",
           [](const RobossisModel& model, const py::object& lengths, const py::object& angles, const py::object& reference,
-             int samples) {
-            ROBOSSIS_THROW_UNLESS(samples >= 8, "samples = " << samples << "; expected >= 8");
+             const IntArg& samples_arg) {
+            const int samples = int_value<int>(samples_arg, "samples", 8, std::numeric_limits<int>::max());
             const Vector3d d = vec3(lengths, "lengths");
             ROBOSSIS_THROW_UNLESS((d.array() > 0.0).all(), "lengths = " << fmt(d) << " m; expected every d_i > 0");
             const Vector3d th = vec3(angles, "angles");
