@@ -87,19 +87,8 @@ if(MODE STREQUAL "find_package")
     if(IS_ABSOLUTE "${PYTHON_INSTALL_DIR}")
       set(pydir "${PYTHON_INSTALL_DIR}")
     endif()
-    set(code "import os, robossis as rb\n"
-             "pkg = os.path.realpath(os.path.dirname(rb.__file__))\n"
-             "urdf = os.path.realpath(rb.default_robossis_urdf_path())\n"
-             "print('package', pkg)\nprint('urdf', urdf)\n"
-             "prefix = os.path.realpath(os.environ['PREFIX'])\n"
-             "assert pkg.startswith(prefix + os.sep), ('package not from the prefix', pkg)\n"
-             "assert urdf.startswith(prefix + os.sep), ('URDF not from the prefix', urdf)\n"
-             "m = rb.load_robossis()\n"
-             "ik = rb.ik(m, m.home_position, m.home_rotation)\n"
-             "assert ik.ok, ik\n")
-    file(WRITE "${WORK_DIR}/check_python.py" "${code}")
     run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "PYTHONPATH=${pydir}" "PREFIX=${prefix}"
-        "${PYTHON}" "${WORK_DIR}/check_python.py")
+        "${PYTHON}" "${ROBOSSIS_SOURCE_DIR}/tests/packaging/check_installed_python.py")
   endif()
   # The build tree's pkg-config file is usable before any install: a program built from it alone (headers
   # from the source tree, libraries from the build tree) runs and finds the source tree's urdf/.

@@ -33,7 +33,9 @@ def test_mapper_cap_limits_speed():
 
 def test_mapper_clutch_holds():
     m = rb.TeleopMapper(1.0, 1.0)
-    assert not m.is_reset and m.step_detailed([0.001, 0, 0], np.eye(3), 0.001).status == "not reset"
+    assert not m.is_reset
+    with pytest.raises(ValueError, match="reset"):
+        m.step_detailed([0.001, 0, 0], np.eye(3), 0.001)
     m.reset(np.zeros(3), np.eye(3), np.zeros(3), np.eye(3))
     assert m.is_reset and not m.clutched
     m.set_clutch(True)
@@ -122,7 +124,7 @@ def test_mapper_locks_zero_components_in_robot_frame():
     m.set_locks(rb.LOCK_TRANSLATION)
     p2, _ = m.step(2 * dp, rodrigues(w), 0.001)
     np.testing.assert_array_equal(p2, p)
-    with pytest.raises(ValueError, match="locks mask = 64"):
+    with pytest.raises(ValueError, match="mask = 64"):
         m.set_locks(64)
 
 
