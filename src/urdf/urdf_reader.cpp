@@ -2,6 +2,7 @@
 /// Internal URDF reading helpers (see urdf_reader.hpp for the error policy).
 #include "urdf_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -256,7 +257,80 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
   }
 }
 
+/// Lines ('\n') in xml[from, to).
+int lines_in(const std::string& xml, std::size_t from, std::size_t to) {
+  return static_cast<int>(std::count(xml.begin() + static_cast<std::ptrdiff_t>(from),
+                                     xml.begin() + static_cast<std::ptrdiff_t>(to), '\n'));
+}
+
+/// TinyXML (and urdfdom's own parse on top of it) recurses once per nesting level, so a deep enough
+/// document overflows the stack. One flat pass over the text counts the element depth first, splitting the
+/// markup as TinyXML does: comments end at "-->", CDATA at "]]>", a start tag (a letter, '_' or a non-ASCII
+/// byte after '<') at the first '>' outside quotes (deeper unless it ends in "/>"), and anything else
+/// (end tags, processing instructions, declarations) at the first '>', an end tag one level up. Where the
+/// two could differ the scan ends a construct no later than TinyXML, so it may count more levels, never
+/// fewer. Malformed markup is left for TinyXML to report.
+void check_depth(const std::string& xml, const std::string& source) {
+  const std::size_t n = xml.size();
+  std::size_t i = 0;
+  int line = 1;
+  int depth = 0;
+  // Moves i past the next `end` (or to the end of the text), counting lines.
+  const auto skip_past = [&](const char* end) {
+    const std::size_t k = xml.find(end, i);
+    const std::size_t stop = k == std::string::npos ? n : k + std::strlen(end);
+    line += lines_in(xml, i, stop);
+    i = stop;
+  };
+  while (i < n) {
+    const std::size_t lt = xml.find('<', i);
+    if (lt == std::string::npos) break;
+    line += lines_in(xml, i, lt);
+    i = lt;
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i += 4;
+      skip_past("-->");
+      continue;
+    }
+    if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i += 9;
+      skip_past("]]>");
+      continue;
+    }
+    const unsigned char next = i + 1 < n ? static_cast<unsigned char>(xml[i + 1]) : 0;
+    if (!(next >= 127 || std::isalpha(next) || next == '_')) {
+      if (next == '/') depth = std::max(0, depth - 1);
+      i += 1;
+      skip_past(">");
+      continue;
+    }
+    const int tag_line = line;
+    char quote = 0;
+    std::size_t k = i + 1;
+    for (; k < n; ++k) {
+      const char c = xml[k];
+      if (c == '\n') ++line;
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '>') {
+        break;
+      }
+    }
+    if (!(k < n && xml[k - 1] == '/') && ++depth > kMaxElementDepth) {
+      std::size_t e = i + 1;
+      while (e < n && e < i + 64 && !std::isspace(static_cast<unsigned char>(xml[e])) && xml[e] != '>' && xml[e] != '/') ++e;
+      ROBOSSIS_THROW_UNLESS(false, source << ":" << tag_line << ": element <" << xml.substr(i + 1, e - i - 1)
+                                          << "> is nested " << depth << " elements deep; expected at most "
+                                          << kMaxElementDepth << " (a URDF is a flat list of links and joints)");
+    }
+    i = k + 1;
+  }
+}
+
 void check_raw(const std::string& xml, const std::string& source) {
+  check_depth(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {

@@ -5,6 +5,9 @@
 /// Error policy (core/check.hpp):
 /// - the file is missing or unreadable, or the text is not well-formed XML -> robossis::FileError naming
 ///   the path (and tinyxml's row/column);
+/// - elements nested deeper than kMaxElementDepth (checked by a flat scan of the text before any parser
+///   runs: TinyXML recurses per level and a deep document would overflow the stack) -> robossis::
+///   InvalidArgument naming the source, line, element and depth;
 /// - a well-formed file with bad content (missing link or joint by name, wrong joint type, a revolute or
 ///   prismatic joint without <limit>, an empty or non-finite numeric attribute, a joint whose parent/child
 ///   link does not exist, ...) -> robossis::InvalidArgument naming the element (link/joint name, tag,
@@ -26,6 +29,10 @@
 #include "robossis/core/types.hpp"
 
 namespace robossis::urdf_detail {
+
+/// Deepest element nesting a URDF may have (the bundled files need 5: robot/link/collision/geometry/box;
+/// the margin is for extension elements such as <gazebo> plugins). Deeper text is refused before parsing.
+inline constexpr int kMaxElementDepth = 64;
 
 /// A parsed URDF: the urdfdom model plus the name used in error messages (the path, or "<string>").
 struct UrdfDocument {

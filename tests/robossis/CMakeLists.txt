@@ -17,3 +17,6 @@ if(ROBOSSIS_CHECK_URDF)
 else()
   message(WARNING "robossis: check_urdf not found (Debian package liburdfdom-tools); urdf.robossis.check_urdf not registered")
 endif()
+
+# Hostile URDF text (nesting depth bound of both loaders); its own executable so it runs on its own.
+robossis_add_test(test_urdf_hardening SOURCES test_urdf_hardening.cpp LIBS robossis::urdf)
