@@ -443,6 +443,7 @@ robossis_status robossis_device_from_callbacks(const robossis_device_callbacks* 
                             "caps: max_force = " << c.max_force << ", max_torque = " << c.max_torque
                                                  << ", max_gripper_force = " << c.max_gripper_force
                                                  << "; expected finite values >= 0");
+      c.validate("caps");
     }
     *out = new robossis_device{robossis::c_api_detail::CallbackDevice(*callbacks, c)};
     return ROBOSSIS_OK;

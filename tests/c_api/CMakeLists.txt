@@ -20,6 +20,9 @@ add_test(NAME c_api.header_c99
 # No allocation on the haptic-rate calls (counting operator new and malloc in the test program).
 robossis_add_test(test_c_api_noalloc SOURCES test_c_api_noalloc.cpp LIBS robossis::c)
 
+# Hostile input through the C entry points (deep URDF, dt beyond the loop's maximum, a rewound sequence).
+robossis_add_test(test_c_api_hardening SOURCES test_c_api_hardening.cpp LIBS robossis::c)
+
 # The ctypes test needs an interpreter with pytest; the Python bindings' search (bindings/python) found one
 # or said why not.
 if(NOT ROBOSSIS_PYTHON_WITH_PYTEST)

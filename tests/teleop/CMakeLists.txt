@@ -5,3 +5,6 @@ robossis_add_test(test_teleop SOURCES test_mapper.cpp test_simulated_sigma7.cpp 
 robossis_add_test(test_teleop_noalloc SOURCES test_teleop_noalloc.cpp)
 find_package(Threads REQUIRED)
 robossis_add_test(test_loop_runner SOURCES test_loop_runner.cpp LIBS Threads::Threads)
+# Bad input to the loop, its drives and its runner (capabilities, device clock and sequence, dt, joint
+# limits, runner exclusivity and stop, latency overflow).
+robossis_add_test(test_loop_hardening SOURCES test_loop_hardening.cpp LIBS Threads::Threads)

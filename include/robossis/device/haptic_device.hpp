@@ -10,9 +10,11 @@
 /// the wrist-axes intersection and equals {D}'s orientation when every wrist joint is zero.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
+#include "robossis/core/check.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/core/spatial.hpp"
 #include "robossis/core/types.hpp"
@@ -80,6 +82,40 @@ struct DeviceCapabilities {
   Handedness handedness = Handedness::kRight;
   bool has_wrist = true, has_active_wrist = true, has_gripper = true, has_active_gripper = true;
   int button_count = 1;
+
+  /// Throws InvalidArgument naming the field (prefixed by `where`) unless the force/torque limits are
+  /// finite and >= 0 (the loop saturates to them: a NaN or negative one would send NaN forces), the
+  /// stiffness/damping limits and the workspace radius are >= 0 (inf: unlimited), rated_rate_hz > 0 and
+  /// button_count in 0..32.
+  void validate(const char* where = "DeviceCapabilities") const {
+    const struct {
+      const char* name;
+      double value;
+      const char* unit;
+    } finite_fields[] = {{"max_force", max_force, "N"}, {"max_torque", max_torque, "N m"},
+                         {"max_gripper_force", max_gripper_force, "N"}};
+    for (const auto& f : finite_fields) {
+      ROBOSSIS_THROW_UNLESS(std::isfinite(f.value) && f.value >= 0.0,
+                            where << ": " << f.name << " = " << f.value << " " << f.unit << "; expected a finite value >= 0");
+    }
+    const struct {
+      const char* name;
+      double value;
+      const char* unit;
+    } limit_fields[] = {{"max_linear_stiffness", max_linear_stiffness, "N/m"},
+                        {"max_angular_stiffness", max_angular_stiffness, "N m/rad"},
+                        {"max_linear_damping", max_linear_damping, "N s/m"},
+                        {"max_angular_damping", max_angular_damping, "N m s/rad"},
+                        {"workspace_radius", workspace_radius, "m"}};
+    for (const auto& f : limit_fields) {
+      ROBOSSIS_THROW_UNLESS(f.value >= 0.0, where << ": " << f.name << " = " << f.value << " " << f.unit
+                                                  << "; expected >= 0 (inf: unlimited)");
+    }
+    ROBOSSIS_THROW_UNLESS(std::isfinite(rated_rate_hz) && rated_rate_hz > 0.0,
+                          where << ": rated_rate_hz = " << rated_rate_hz << " Hz; expected a finite value > 0");
+    ROBOSSIS_THROW_UNLESS(button_count >= 0 && button_count <= 32,
+                          where << ": button_count = " << button_count << "; expected 0..32");
+  }
 };
 
 /// One timestamped reading of the device.

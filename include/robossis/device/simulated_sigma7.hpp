@@ -63,13 +63,14 @@ inline bool saturate_norm(Vector3d& v, double max) noexcept {
 
 class SimulatedSigma7 final : public HapticDevice {
  public:
-  /// Throws InvalidArgument for a null script, a bad period, hand parameters or model.
+  /// Throws InvalidArgument for a null script, a bad period, hand parameters, capabilities or model.
   SimulatedSigma7(const Sigma7Model& model, std::shared_ptr<const DeviceScript> script, SimulatedSigma7Options options = {})
       : model_(model), script_(std::move(script)), opt_(std::move(options)), rng_(opt_.seed) {
     ROBOSSIS_THROW_UNLESS(script_ != nullptr, "SimulatedSigma7: script is null; expected a DeviceScript");
     ROBOSSIS_THROW_UNLESS(std::isfinite(opt_.sample_period) && opt_.sample_period > 0,
                           "sample_period = " << opt_.sample_period << " s; expected > 0");
     opt_.hand.validate();
+    opt_.capabilities.validate("SimulatedSigma7: capabilities");
     model_.validate();
     max_force_ = opt_.capabilities.max_force;
     max_torque_ = opt_.capabilities.max_torque;

@@ -18,9 +18,11 @@
 /// - force/torque-rate limit on what is written, after saturation and the force rise.
 ///
 /// Safety behaviour (each tick, before anything moves; also a force rise after start and recoveries):
-/// - the device read fails or reports a fault, the sequence number did not advance (stale), or the data is
-///   non-finite / not a rotation: the force written is zero in that same tick, the robot target holds
-///   (the drives settle on the last target) and the mapper is re-anchored when good data returns (no jump);
+/// - the device read fails or reports a fault, the sequence number did not advance or went backwards
+///   (stale), or the data is non-finite / not a rotation (a non-finite sample time is a device error,
+///   latched like one, and no command ever expires at it): the force written is zero in that same tick,
+///   the robot target holds (the drives settle on the last target) and the mapper is re-anchored when good
+///   data returns (no jump);
 /// - latched loop fault (issue 8): a device error or fault (latch_device_faults, default on), or a sequence
 ///   number that has not advanced for longer than stale_timeout, latches: every tick writes zero force, the
 ///   robot holds, LoopStatus::kFaultLatched with the reason in snapshot.latched_fault, and it stays so when
@@ -31,7 +33,8 @@
 ///   snapshot.force_waiting), so enabling with the hand pressed into the bone gives no force step; an
 ///   automatic recovery from a short glitch only rises again (no wait: the hand would sink into the bone);
 /// - an IK-refused target (guard off) keeps the last reachable joint targets;
-/// - dt <= 0 or non-finite: nothing moves, zero force (the snapshot's command is that zero);
+/// - dt <= 0, dt > kMaxTickDt or non-finite: nothing moves, zero force (the snapshot's command is that zero);
+/// - the joint drives stop at the joint limits (snapshot.drive_limited, counters.drive_limited);
 /// - these zero writes bypass the slew limit: safety beats smoothness.
 /// Departure from the paper: the force is rendered from the pose the driven joints actually reach (FK),
 /// not from the commanded pose, and the torque of the contact can be rendered too (torque_gain, 0 by
@@ -40,6 +43,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 
@@ -63,9 +67,9 @@ namespace robossis {
 enum class LoopStatus : std::uint8_t {
   kOk,
   kNotStarted,     ///< start() was not called
-  kInvalidDt,      ///< dt <= 0 or non-finite
-  kDeviceError,    ///< read() failed or the device is in fault
-  kStaleData,      ///< the sequence number did not advance
+  kInvalidDt,      ///< dt <= 0, dt > kMaxTickDt or non-finite
+  kDeviceError,    ///< read() failed, the device is in fault, or the sample time is not finite
+  kStaleData,      ///< the sequence number did not advance (or went backwards)
   kNonFiniteData,  ///< NaN/Inf pose or twist, or a non-rotation
   kIkRefused,      ///< the commanded pose has no valid IK (guard off): last joint targets kept
   kFkFailed,       ///< FK of the driven joints did not converge: last achieved pose kept
@@ -74,6 +78,9 @@ enum class LoopStatus : std::uint8_t {
   kStabilityRefused,
   /// A latched loop fault (snapshot.latched_fault): zero force, the robot holds, until reenable()
   kFaultLatched,
+  /// A LoopRunner is running this loop: a tick() from anywhere else is refused and changes nothing (the
+  /// returned snapshot is not the loop's; read the runner's latest() instead)
+  kRunnerActive,
 };
 
 [[nodiscard]] inline const char* to_string(LoopStatus s) noexcept {
@@ -88,6 +95,7 @@ enum class LoopStatus : std::uint8_t {
     case LoopStatus::kFkFailed: return "FK failed";
     case LoopStatus::kStabilityRefused: return "stability refused";
     case LoopStatus::kFaultLatched: return "fault latched";
+    case LoopStatus::kRunnerActive: return "runner active";
   }
   return "?";
 }
@@ -155,6 +163,11 @@ struct LoopStabilitySettings {
                           "stability.action = " << static_cast<int>(action) << "; expected warn, clamp or refuse");
   }
 };
+
+/// [s] largest dt tick() accepts (a larger one is LoopStatus::kInvalidDt: nothing moves, zero force). The
+/// loop runs at 1-4 kHz; 0.1 s is 100 periods at 1 kHz, far beyond any scheduling hiccup, and beyond it the
+/// mapper's velocity cap and the contact force (a penetration step of v dt) no longer describe one cycle.
+inline constexpr double kMaxTickDt = 0.1;
 
 struct HapticLoopConfig {
   PenaltyParameters penalty{};           ///< k, c of eq. 6-7 (paper: 1000 N/m, 10 N s/m)
@@ -282,6 +295,7 @@ struct LoopCounters {
   std::uint64_t latched_ticks = 0;   ///< ticks spent latched (the latching tick included)
   std::uint64_t reenables = 0;       ///< successful reenable() calls
   std::uint64_t force_wait_ticks = 0;  ///< ticks the force enable wait held the force at zero
+  std::uint64_t drive_limited = 0;   ///< ticks a joint drive was stopped at its joint limit
 };
 
 /// Everything one tick computed (trivially copyable Eigen fixed-size members only).
@@ -303,6 +317,7 @@ struct HapticSnapshot {
   Vector6d q_target = Vector6d::Zero();  ///< (d1, theta1, d2, theta2, d3, theta3)
   Vector6d q = Vector6d::Zero(), qd = Vector6d::Zero(), effort = Vector6d::Zero();
   std::uint8_t drive_saturated = 0;
+  std::uint8_t drive_limited = 0;      ///< bit i: joint i (q order) was stopped at its joint limit this tick
   Pose X_FM{};                         ///< achieved (FK of the driven joints)
   Twist V_F{};                         ///< achieved twist (finite difference)
   FkStatus fk_status = FkStatus::kConverged;
@@ -342,6 +357,8 @@ struct HapticSnapshot {
   LoopCounters counters{};
 };
 
+class LoopRunner;
+
 class HapticLoop {
  public:
   /// The model and device must outlive the loop. Throws InvalidArgument for a bad config, or (stability
@@ -352,6 +369,16 @@ class HapticLoop {
     config_.validate();
     model_.validate();
     const DeviceCapabilities caps = device_.capabilities();
+    caps.validate("HapticLoop: device capabilities");
+    Vector6d lower, upper;
+    for (int i = 0; i < 3; ++i) {
+      const Leg& leg = model_.legs[static_cast<std::size_t>(i)];
+      lower[2 * i] = leg.length.lower;
+      upper[2 * i] = leg.length.upper;
+      lower[2 * i + 1] = leg.active.lower;
+      upper[2 * i + 1] = leg.active.upper;
+    }
+    drive_.set_limits(lower, upper);
     max_force_ = caps.max_force;
     max_torque_ = caps.max_torque;
     const LoopStabilitySettings& st = config_.stability;
@@ -374,6 +401,7 @@ class HapticLoop {
   /// robot at its start pose. Throws InvalidArgument if the device gives no valid sample or the start pose
   /// is unreachable, or (kRefuse) if the stability guard refuses. Not real-time.
   void start() {
+    require_no_runner("HapticLoop::start");
     if (device_.state() == DeviceState::kClosed) (void)device_.open();
     const DeviceResult e = device_.enable_forces(true);
     ROBOSSIS_THROW_UNLESS(e == DeviceResult::kOk, "HapticLoop::start: enable_forces failed (device state "
@@ -421,8 +449,23 @@ class HapticLoop {
     snap_.counters = counters_;
   }
 
-  /// One cycle. Noexcept, no heap allocation.
+  /// One cycle of dt in (0, kMaxTickDt] seconds. Noexcept, no heap allocation. While a LoopRunner runs this
+  /// loop it is refused (LoopStatus::kRunnerActive, nothing changes).
   const HapticSnapshot& tick(double dt) noexcept {
+    if (runner_active_.load(std::memory_order_acquire)) {
+      refused_.dt = dt;
+      refused_.status = LoopStatus::kRunnerActive;
+      return refused_;
+    }
+    return step(dt);
+  }
+
+  /// True while a LoopRunner runs this loop (tick, start, reenable and set_motion_scale are refused).
+  [[nodiscard]] bool runner_active() const noexcept { return runner_active_.load(std::memory_order_acquire); }
+
+ private:
+  friend class LoopRunner;
+  const HapticSnapshot& step(double dt) noexcept {
     HapticSnapshot& s = snap_;
     s.dt = dt;
     s.force_saturated = s.torque_saturated = false;
@@ -436,9 +479,9 @@ class HapticLoop {
       s.status = LoopStatus::kNotStarted;
       return s;
     }
-    if (!(dt > 0.0) || !std::isfinite(dt)) {
+    if (!(dt > 0.0) || !(dt <= kMaxTickDt)) {
       s.status = LoopStatus::kInvalidDt;
-      s.write_result = write_zero(s.reading.time);
+      s.write_result = write_zero(last_finite_time());
       s.command = last_written_;  // what reached the device, not the previous tick's force
       return s;
     }
@@ -458,12 +501,12 @@ class HapticLoop {
     bool good = true;
     const bool answered = s.read_result == DeviceResult::kOk && r.state != DeviceState::kFault;
     // Summed per tick (not a difference of loop times) so that its rounding does not grow with the session.
-    stale_for_ = answered && r.sequence != last_sequence_ ? 0.0 : stale_for_ + dt;
+    stale_for_ = answered && r.sequence > last_sequence_ ? 0.0 : stale_for_ + dt;
     s.stale_time = stale_for_;
     if (latched_) {
       // Only reenable() clears it; the sequence is still followed so that reenable() can tell a fresh sample.
       good = false;
-      if (answered) last_sequence_ = r.sequence;
+      if (answered) last_sequence_ = std::max(last_sequence_, r.sequence);
     } else if (!answered) {
       status = LoopStatus::kDeviceError;
       ++counters_.device_errors;
@@ -474,7 +517,17 @@ class HapticLoop {
         latch(why == FaultReason::kDisconnected ? LoopFault::kDisconnected : fault ? LoopFault::kDeviceFault : LoopFault::kDeviceError,
               why);
       }
-    } else if (r.sequence == last_sequence_) {
+    } else if (!std::isfinite(r.time)) {
+      // The device clock is not a number: nothing it reports can be timed (mapper dt, command expiry), so
+      // it is a device fault, not bad data of one sample.
+      status = LoopStatus::kDeviceError;
+      ++counters_.device_errors;
+      good = false;
+      last_sequence_ = std::max(last_sequence_, r.sequence);
+      if (config_.latch_device_faults) latch(LoopFault::kDeviceFault, FaultReason::kNonFiniteData);
+    } else if (r.sequence <= last_sequence_) {
+      // Not advanced, or gone backwards (an old sample replayed, or a device that restarted its counter:
+      // start() again): no fresh data either way.
       status = LoopStatus::kStaleData;
       ++counters_.stale;
       good = false;
@@ -558,6 +611,8 @@ class HapticLoop {
     s.qd = js.qd;
     s.effort = js.effort;
     s.drive_saturated = js.saturated;
+    s.drive_limited = js.limited;
+    if (js.limited != 0) ++counters_.drive_limited;
     const Vector3d lengths(js.q[0], js.q[2], js.q[4]), angles(js.q[1], js.q[3], js.q[5]);
     fk(model_, lengths, angles, psi_, fk_);
     s.fk_status = fk_.status;
@@ -660,7 +715,7 @@ class HapticLoop {
     } else {
       // Zero at once, not slewed down: safety beats smoothness (a stale or NaN sample means the force is
       // no longer grounded in where the hand is).
-      c.expiry = s.reading.time;  // zero force; expires at once
+      c.expiry = last_finite_time();  // zero force; expires at once
       s.force_ramp = 0.0;
       pc_observable_ = false;
     }
@@ -679,11 +734,13 @@ class HapticLoop {
     return s;
   }
 
+ public:
   /// Change the mapper's motion scale and re-run the stability guard at once. Not real-time. Throws
   /// InvalidArgument for a bad scale, or (StabilityAction::kRefuse) for a scale the guard refuses, naming
   /// the values; then the previous scale is kept. A scale set through mapper() is detected by the next
   /// tick() instead (which cannot throw: under kRefuse it writes zero force, LoopStatus::kStabilityRefused).
   const StabilityGuardResult& set_motion_scale(double scale) {
+    require_no_runner("HapticLoop::set_motion_scale");
     const double old = mapper_.scale();
     mapper_.set_scale(scale);
     if (!run_stability_guard() && config_.stability.action == StabilityAction::kRefuse) {
@@ -705,10 +762,13 @@ class HapticLoop {
   /// (this clears a device-level fault where the device allows it), reads one sample, which must be valid
   /// and newer than the last one a tick saw, and re-anchors the mapper there: the robot target stays where
   /// it held. Then the force enable wait and the force rise start again, from zero. Without a latch it does
-  /// the same (a deliberate re-enable). Throws InvalidArgument naming the latched reason and what is still
-  /// wrong (enable refused, read failed, device in fault, sequence not advancing, non-finite data); then
-  /// the latch stays.
+  /// the same (a deliberate re-enable). If the driven joints give no pose (FK failed), the robot is put back
+  /// at rest at its last achieved pose, the mapper's target with it. Throws InvalidArgument naming the
+  /// latched reason and what is still wrong (a LoopRunner runs the loop, enable refused, read failed,
+  /// device in fault, sequence not advancing, non-finite data or time, no IK at the last achieved pose);
+  /// then the latch stays.
   void reenable() {
+    require_no_runner("HapticLoop::reenable");
     ROBOSSIS_THROW_UNLESS(started_, "HapticLoop::reenable: the loop was not started; expected start() first");
     const char* latched = latched_ ? to_string(latched_fault_) : "none";
     if (device_.state() != DeviceState::kEnabled) {
@@ -725,11 +785,36 @@ class HapticLoop {
                                                                   << to_string(device_.state()) << ", fault "
                                                                   << to_string(device_.fault_reason())
                                                                   << "); expected a valid fresh sample");
-    ROBOSSIS_THROW_UNLESS(r.sequence != last_sequence_, "HapticLoop::reenable: latched fault '"
-                                                            << latched << "'; the device is still stale (sequence " << r.sequence
-                                                            << " did not advance); expected a fresh sample");
+    ROBOSSIS_THROW_UNLESS(r.sequence > last_sequence_, "HapticLoop::reenable: latched fault '"
+                                                           << latched << "'; the device is still stale (sequence " << r.sequence
+                                                           << " did not advance past " << last_sequence_
+                                                           << "); expected a fresh sample with a larger sequence number "
+                                                              "(start() again if the device restarted its counter)");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(r.time), "HapticLoop::reenable: latched fault '"
+                                                     << latched << "'; the device sample time = " << r.time
+                                                     << " s; expected a finite device clock");
     ROBOSSIS_THROW_UNLESS(valid(r), "HapticLoop::reenable: latched fault '"
                                         << latched << "'; the device sample is non-finite or not a rotation; expected a valid sample");
+    // The driven joints must give a pose: after an FK failure the robot is put back (at rest) where it was
+    // last achieved, and the mapper's target with it; if even that has no IK, only start() can recover.
+    const bool robot_ok = drive_.state().q.allFinite() && drive_.state().qd.allFinite() &&
+                          (snap_.fk_status == FkStatus::kConverged || snap_.fk_status == FkStatus::kJointLimit);
+    if (!robot_ok) {
+      const Pose X = snap_.X_FM;
+      ik(model_, X.position, X.rotation, ik_);
+      ROBOSSIS_THROW_UNLESS(ik_.ok(), "HapticLoop::reenable: latched fault '"
+                                          << latched << "'; FK " << to_string(snap_.fk_status)
+                                          << " and the last achieved pose [" << X.position.transpose() << "] m has no IK ("
+                                          << to_string(ik_.status) << "); expected start() to restart from the start pose");
+      mapper_.reset(r.X_DH.position, r.X_DH.rotation, X.position, X.rotation);
+      drive_.reset(ik_.q());
+      psi_ = ik_.passive_angles;
+      snap_.q_target = ik_.q();
+      snap_.q = ik_.q();
+      snap_.qd.setZero();
+      snap_.X_FM_command = X;
+      snap_.fk_status = FkStatus::kConverged;
+    }
     mapper_.reanchor(r.X_DH.position, r.X_DH.rotation);  // the robot target is not touched
     reanchor_ = false;
     last_sequence_ = r.sequence;
@@ -832,8 +917,15 @@ class HapticLoop {
     }
     return true;
   }
+  void require_no_runner(const char* where) const {
+    ROBOSSIS_THROW_UNLESS(!runner_active(), where << ": a LoopRunner is running this loop; expected it stopped first");
+  }
+  // The device time of the last sample that had one (a zero command expires at once, never at NaN).
+  [[nodiscard]] double last_finite_time() const noexcept {
+    return std::isfinite(snap_.reading.time) ? snap_.reading.time : last_time_;
+  }
   static bool valid(const DeviceReading& r) noexcept {
-    return r.X_DH.position.allFinite() && is_rotation(r.X_DH.rotation, 1e-6) && r.V_D.is_finite();
+    return std::isfinite(r.time) && r.X_DH.position.allFinite() && is_rotation(r.X_DH.rotation, 1e-6) && r.V_D.is_finite();
   }
   static bool saturate(Vector3d& v, double max) noexcept {
     const double n = v.norm();
@@ -884,6 +976,8 @@ class HapticLoop {
   FkResult fk_{};
   Vector3d psi_ = Vector3d::Zero();
   HapticSnapshot snap_{};
+  HapticSnapshot refused_{};  // what tick() returns while a LoopRunner runs the loop
+  std::atomic<bool> runner_active_{false};  // set and cleared by LoopRunner (start/stop)
   LoopCounters counters_{};
   double max_force_ = 0.0, max_torque_ = 0.0, guard_v_max_ = 0.0;
   std::uint64_t last_sequence_ = 0, guard_version_ = 0;

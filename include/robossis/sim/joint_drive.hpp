@@ -4,7 +4,10 @@
 /// linear/angular position drives with stiffness, damping and a maximum force. Each joint is a PD drive on
 /// an inertia with a saturated effort,
 ///   u = clamp(k (q_t - q) + b (qd_t - qd), -u_max, u_max),   m qdd = u,
-/// integrated by semi-implicit Euler in substeps with omega_n h <= 0.25 (stable for any dt). The target
+/// integrated by semi-implicit Euler in substeps with omega_n h <= 0.25 (stable for any accepted dt: up to
+/// JointDrive::kMaxSubsteps substeps, beyond which step() refuses the dt). Optional joint limits (set_limits;
+/// the HapticLoop sets the model's) are hard stops: a joint that reaches one stops there (q clamped, qd = 0)
+/// and is flagged in JointDriveState::limited, so the drives never leave the joint ranges. The target
 /// velocity qd_t is the finite difference of the targets when `velocity_feedforward` (a departure: Unreal's
 /// drive uses qd_t = 0, which lags by b v / k; turn it off to reproduce that). kIdeal mode puts the joints on
 /// their targets (kinematic robot). Defaults are assumptions (no actuator data is published); the effort
@@ -14,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/types.hpp"
@@ -68,6 +72,7 @@ struct JointDriveState {
   Vector6d qd = Vector6d::Zero();
   Vector6d effort = Vector6d::Zero();  ///< u of the last substep [N or N*m]
   std::uint8_t saturated = 0;          ///< bit i: joint i hit u_max in the last step
+  std::uint8_t limited = 0;            ///< bit i: joint i was stopped at a joint limit in the last step
 };
 
 class JointDrive {
@@ -78,25 +83,50 @@ class JointDrive {
     const double wr = std::sqrt(p_.rotary.stiffness / p_.rotary.inertia);
     omega_max_ = std::max(wl, wr);
   }
+  /// Largest substep count of one step(): with omega_n h <= 0.25 this bounds the accepted dt at
+  /// kMaxSubsteps * 0.25 / omega_n (36 s for the defaults), and the work of a step.
+  static constexpr int kMaxSubsteps = 1 << 16;
+
+  /// Hard stops for the six joints (q order); lower <= upper, finite. Throws InvalidArgument naming the
+  /// joint otherwise. Not real-time.
+  void set_limits(const Vector6d& lower, const Vector6d& upper) {
+    for (int i = 0; i < 6; ++i) {
+      ROBOSSIS_THROW_UNLESS(std::isfinite(lower[i]) && std::isfinite(upper[i]) && lower[i] <= upper[i],
+                            "JointDrive::set_limits: joint " << i << " limits [" << lower[i] << ", " << upper[i]
+                                                             << "]; expected finite with lower <= upper");
+    }
+    lower_ = lower;
+    upper_ = upper;
+  }
+  [[nodiscard]] const Vector6d& lower_limits() const noexcept { return lower_; }
+  [[nodiscard]] const Vector6d& upper_limits() const noexcept { return upper_; }
+  /// The largest dt step() accepts (kMaxSubsteps substeps of omega_n h = 0.25) [s].
+  [[nodiscard]] double max_step() const noexcept { return kMaxSubsteps * 0.25 / omega_max_; }
+
   /// Put the joints at q at rest and make q the previous target.
   void reset(const Vector6d& q) noexcept {
     s_ = JointDriveState{};
     s_.q = q;
     prev_target_ = q;
   }
-  /// Advance by dt toward the target q_t. Returns false (and does nothing) for a non-finite target or dt <= 0.
+  /// Advance by dt toward the target q_t. Returns false (and does nothing) for a non-finite target, dt <= 0
+  /// or dt > max_step() (which would need more than kMaxSubsteps substeps to stay stable).
   bool step(const Vector6d& q_target, double dt) noexcept {
-    if (!(dt > 0.0) || !std::isfinite(dt) || !q_target.allFinite()) return false;
+    if (!(dt > 0.0) || !(dt <= max_step()) || !q_target.allFinite()) return false;
     const Vector6d qd_t = p_.velocity_feedforward ? Vector6d((q_target - prev_target_) / dt) : Vector6d::Zero();
     prev_target_ = q_target;
+    s_.limited = 0;
     if (p_.mode == DriveMode::kIdeal) {
-      s_.qd = (q_target - s_.q) / dt;
-      s_.q = q_target;
+      const Vector6d q = q_target.cwiseMax(lower_).cwiseMin(upper_);
+      for (int i = 0; i < 6; ++i)
+        if (q[i] != q_target[i]) s_.limited = static_cast<std::uint8_t>(s_.limited | (1u << i));
+      s_.qd = (q - s_.q) / dt;
+      s_.q = q;
       s_.effort.setZero();
       s_.saturated = 0;
       return true;
     }
-    const int n = std::clamp(static_cast<int>(std::ceil(dt * omega_max_ / 0.25)), 1, 256);
+    const int n = std::clamp(static_cast<int>(std::ceil(dt * omega_max_ / 0.25)), 1, kMaxSubsteps);
     const double h = dt / n;
     s_.saturated = 0;
     for (int k = 0; k < n; ++k) {
@@ -110,6 +140,11 @@ class JointDrive {
         s_.effort[i] = u;
         s_.qd[i] += h * u / d.inertia;
         s_.q[i] += h * s_.qd[i];
+        if (s_.q[i] < lower_[i] || s_.q[i] > upper_[i]) {  // hard stop: no bounce, no push through
+          s_.q[i] = std::clamp(s_.q[i], lower_[i], upper_[i]);
+          s_.qd[i] = 0.0;
+          s_.limited = static_cast<std::uint8_t>(s_.limited | (1u << i));
+        }
       }
     }
     return true;
@@ -121,6 +156,8 @@ class JointDrive {
   JointDriveParameters p_;
   JointDriveState s_{};
   Vector6d prev_target_ = Vector6d::Zero();
+  Vector6d lower_ = Vector6d::Constant(-std::numeric_limits<double>::infinity());
+  Vector6d upper_ = Vector6d::Constant(std::numeric_limits<double>::infinity());
   double omega_max_ = 0.0;
 };
 

@@ -1,7 +1,8 @@
 /// @file
 /// Fixed-bin latency histogram (allocated once; add() is noexcept, heap-free and safe to call from one
 /// thread while others read percentiles). Bins of `bin_width` seconds up to `range`; larger values go to
-/// an overflow bin and still count in max().
+/// an overflow bin (counted by overflow(); a quantile that falls there is reported as max(), the upper
+/// edge of that bin, never as the range) and still count in max() and mean().
 #pragma once
 
 #include <algorithm>
@@ -21,6 +22,7 @@ class LatencyHistogram {
     ROBOSSIS_THROW_UNLESS(std::isfinite(bin_width) && bin_width > 0, "bin_width = " << bin_width << " s; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(range) && range > bin_width, "range = " << range << " s; expected > bin_width");
     n_ = static_cast<std::size_t>(std::ceil(range / bin_width)) + 1;  // last = overflow
+    range_ = static_cast<double>(n_ - 1) * width_;
     bins_ = std::make_unique<std::atomic<std::uint64_t>[]>(n_);
     clear();
   }
@@ -46,7 +48,10 @@ class LatencyHistogram {
     const std::uint64_t c = count();
     return c ? sum_.load(std::memory_order_relaxed) / static_cast<double>(c) : 0.0;
   }
-  /// q-quantile (q in [0, 1]) as the upper edge of its bin [s] (capped at max()); 0 when empty.
+  /// Values recorded at or beyond range() (the overflow bin).
+  [[nodiscard]] std::uint64_t overflow() const noexcept { return bins_[n_ - 1].load(std::memory_order_relaxed); }
+  /// q-quantile (q in [0, 1]) as the upper edge of its bin [s] (capped at max()); max() when it falls in the
+  /// overflow bin; 0 when empty.
   [[nodiscard]] double quantile(double q) const noexcept {
     std::uint64_t total = 0;
     for (std::size_t i = 0; i < n_; ++i) total += bins_[i].load(std::memory_order_relaxed);
@@ -56,14 +61,17 @@ class LatencyHistogram {
     std::uint64_t acc = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       acc += bins_[i].load(std::memory_order_relaxed);
-      if (acc >= rank) return std::min(static_cast<double>(i + 1) * width_, max());
+      if (acc >= rank) return i == n_ - 1 ? max() : std::min(static_cast<double>(i + 1) * width_, max());
     }
     return max();
   }
   [[nodiscard]] double bin_width() const noexcept { return width_; }
+  /// [s] where the bins end: the requested range rounded up to a whole bin.
+  [[nodiscard]] double range() const noexcept { return range_; }
 
  private:
   double width_;
+  double range_ = 0.0;
   std::size_t n_ = 0;
   std::unique_ptr<std::atomic<std::uint64_t>[]> bins_;
   std::atomic<std::uint64_t> count_{0};

@@ -1,7 +1,9 @@
 /// @file
-/// Fixed-rate runner: HapticLoop::tick on its own thread (1 kHz default, up to 4 kHz), absolute deadlines
-/// (sleep_until the next period; a late tick is an overrun and the schedule skips the missed periods
-/// instead of bursting), statistics (achieved rate, tick latency p50/p99/max, overruns), and the latest
+/// Fixed-rate runner: HapticLoop::tick on its own thread (1 kHz default, 10 Hz to 4 kHz: the period is the
+/// loop's dt, at most kMaxTickDt), absolute deadlines (wait until the next period on a condition variable,
+/// so stop() returns at once; a late tick is an overrun and the schedule skips the missed periods instead
+/// of bursting). One runner per loop: while it runs, the loop refuses tick() (LoopStatus::kRunnerActive),
+/// start(), reenable() and set_motion_scale(), and a second runner's start() throws. Statistics (achieved rate, tick latency p50/p99/max, overruns), and the latest
 /// snapshot for any number of reader threads through a seqlock: the writer never waits, a reader retries
 /// while a copy was torn. The seqlock stores the snapshot's bytes in relaxed atomic words, so there is no
 /// data race; HapticSnapshot holds only fixed-size values, so its bytes are a complete copy.
@@ -10,9 +12,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <type_traits>
 
@@ -64,17 +68,25 @@ struct RunnerStatistics {
   std::uint64_t ticks = 0;
   double elapsed = 0.0;         ///< [s] wall time since start
   double achieved_rate = 0.0;   ///< [Hz] ticks / elapsed
-  double latency_p50 = 0.0, latency_p99 = 0.0, latency_max = 0.0, latency_mean = 0.0;  ///< tick() duration [s]
+  /// tick() duration [s]. A quantile among the ticks longer than latency_range is reported as latency_max
+  /// (it lies between latency_range and latency_max; latency_overflows says how many ticks are there).
+  double latency_p50 = 0.0, latency_p99 = 0.0, latency_max = 0.0, latency_mean = 0.0;
+  double latency_range = 0.0;            ///< [s] range of the latency histogram's bins
+  std::uint64_t latency_overflows = 0;   ///< ticks that took longer than latency_range
   std::uint64_t overruns = 0;   ///< ticks that ended after the next deadline
   double period = 0.0;          ///< [s] nominal
 };
 
 class LoopRunner {
  public:
-  /// The loop must be started (HapticLoop::start) and outlive the runner. rate in (0, 4000] Hz.
+  static constexpr double kMaxRateHz = 4000.0;
+  static constexpr double kMinRateHz = 1.0 / kMaxTickDt;  ///< the period is the loop's dt
+
+  /// The loop must be started (HapticLoop::start) and outlive the runner. rate in [10, 4000] Hz.
   explicit LoopRunner(HapticLoop& loop, double rate_hz = 1000.0) : loop_(loop), hist_(25e-9, 5e-3) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz > 0 && rate_hz <= 4000.0,
-                          "rate = " << rate_hz << " Hz; expected in (0, 4000]");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz >= kMinRateHz && rate_hz <= kMaxRateHz,
+                          "rate = " << rate_hz << " Hz; expected in [" << kMinRateHz << ", " << kMaxRateHz
+                                    << "] (the period is the loop's dt, at most kMaxTickDt = " << kMaxTickDt << " s)");
     period_ = 1.0 / rate_hz;
     auto cell = std::make_unique<SeqlockCell<HapticSnapshot>>();
     cell_ = std::move(cell);
@@ -83,22 +95,44 @@ class LoopRunner {
   LoopRunner& operator=(const LoopRunner&) = delete;
   ~LoopRunner() { stop(); }
 
-  /// Start the thread (no-op if running). Throws InvalidArgument if the loop was not started.
+  /// Start the thread (no-op if running). Throws InvalidArgument if the loop was not started or another
+  /// runner is running it.
   void start() {
     if (thread_.joinable()) return;
     ROBOSSIS_THROW_UNLESS(loop_.started(), "LoopRunner::start: HapticLoop::start() was not called");
+    bool free = false;
+    ROBOSSIS_THROW_UNLESS(loop_.runner_active_.compare_exchange_strong(free, true, std::memory_order_acq_rel),
+                          "LoopRunner::start: another LoopRunner is running this loop; expected one runner per loop");
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_requested_ = false;
+    }
     running_.store(true);
     hist_.clear();
     overruns_.store(0);
     ticks_.store(0);
     start_time_ = Clock::now();
-    thread_ = std::thread([this] { run(); });
+    try {
+      thread_ = std::thread([this] { run(); });
+    } catch (...) {
+      running_.store(false);
+      loop_.runner_active_.store(false, std::memory_order_release);
+      throw;
+    }
   }
-  /// Stop and join (no-op if not running).
+  /// Stop and join (no-op if not running); returns as soon as the current tick ends, at any rate.
   void stop() {
-    running_.store(false);
-    if (thread_.joinable()) thread_.join();
-    stop_time_ = Clock::now();
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_requested_ = true;
+      running_.store(false);
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) {
+      thread_.join();
+      stop_time_ = Clock::now();
+      loop_.runner_active_.store(false, std::memory_order_release);
+    }
   }
   [[nodiscard]] bool running() const noexcept { return running_.load(); }
 
@@ -115,6 +149,8 @@ class LoopRunner {
     s.latency_p99 = hist_.quantile(0.99);
     s.latency_max = hist_.max();
     s.latency_mean = hist_.mean();
+    s.latency_range = hist_.range();
+    s.latency_overflows = hist_.overflow();
     s.overruns = overruns_.load();
     s.period = period_;
     return s;
@@ -128,7 +164,7 @@ class LoopRunner {
     auto deadline = Clock::now() + period;
     while (running_.load(std::memory_order_relaxed)) {
       const auto t0 = Clock::now();
-      const HapticSnapshot& s = loop_.tick(period_);
+      const HapticSnapshot& s = loop_.step(period_);
       const auto t1 = Clock::now();
       hist_.add(std::chrono::duration<double>(t1 - t0).count());
       cell_->publish(s);
@@ -139,7 +175,8 @@ class LoopRunner {
         const auto missed = (now - deadline) / period;  // skip the missed periods
         deadline += period * (missed + 1);
       }
-      std::this_thread::sleep_until(deadline);
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (wake_.wait_until(lock, deadline, [this] { return stop_requested_; })) break;
       deadline += period;
     }
   }
@@ -149,6 +186,9 @@ class LoopRunner {
   double period_ = 1e-3;
   std::unique_ptr<SeqlockCell<HapticSnapshot>> cell_;
   std::atomic<bool> running_{false};
+  std::mutex mutex_;                 // guards stop_requested_ (the wait's predicate)
+  std::condition_variable wake_;
+  bool stop_requested_ = false;
   std::atomic<std::uint64_t> overruns_{0}, ticks_{0};
   Clock::time_point start_time_{}, stop_time_{};
   std::thread thread_;

@@ -1,0 +1,436 @@
+/// The haptic loop, its drives and its runner on bad input: device capabilities that would make NaN forces,
+/// readings with a NaN clock or a sequence number that goes backwards, a dt beyond kMaxTickDt, joints driven
+/// toward (or past) their limits, a second runner or a tick while a runner runs, a runner rate below
+/// 1 / kMaxTickDt, and tick latencies beyond the histogram's range.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "loop_fixture.hpp"
+#include "robossis/sim/joint_drive.hpp"
+#include "robossis/sim/latency_histogram.hpp"
+#include "robossis/sim/loop_runner.hpp"
+
+namespace {
+
+using namespace robossis;
+using robossis::test::push_script;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A device in front of a SimulatedSigma7 that can spoil what it reports: its capabilities, the sample
+/// time (NaN), the sequence number (going backwards) and the time a read takes. Records every command.
+class TamperedDevice final : public HapticDevice {
+ public:
+  explicit TamperedDevice(HapticDevice& inner) : caps(inner.capabilities()), inner_(inner) { written.reserve(1 << 14); }
+
+  DeviceCapabilities caps;
+  bool nan_time = false;
+  bool rewind = false;                ///< each read reports a sequence number 1 below the previous one
+  std::chrono::milliseconds read_delay{0};
+  double last_good_time = kNaN;       ///< time of the last reading passed through unspoiled
+  std::uint64_t last_sequence = 0;    ///< sequence number of the last reading reported
+  std::vector<DeviceCommand> written;
+
+  [[nodiscard]] DeviceCapabilities capabilities() const override { return caps; }
+  DeviceResult open() override { return inner_.open(); }
+  void close() override { inner_.close(); }
+  DeviceResult enable_forces(bool on) override { return inner_.enable_forces(on); }
+  DeviceResult read(DeviceReading& out) noexcept override {
+    if (read_delay.count() > 0) std::this_thread::sleep_for(read_delay);
+    const DeviceResult r = inner_.read(out);
+    if (rewind) {
+      out.sequence = last_sequence - 1;
+    } else if (!nan_time) {
+      last_good_time = out.time;
+    }
+    if (nan_time) out.time = kNaN;
+    last_sequence = out.sequence;
+    return r;
+  }
+  DeviceResult write(const DeviceCommand& c) noexcept override {
+    if (written.size() < written.capacity()) written.push_back(c);
+    return inner_.write(c);
+  }
+  [[nodiscard]] DeviceState state() const noexcept override { return inner_.state(); }
+  [[nodiscard]] FaultReason fault_reason() const noexcept override { return inner_.fault_reason(); }
+
+ private:
+  HapticDevice& inner_;
+};
+
+std::shared_ptr<const DeviceScript> still_hand() { return std::make_shared<LineScript>(Pose{}, Pose{}, 1.0); }
+
+struct Rig {
+  RobossisModel robot = make_robossis_model<double>();
+  Sigma7Model sigma7{};
+  SimulatedSigma7 sim;
+  TamperedDevice dev;
+  HapticLoop loop;
+  explicit Rig(std::shared_ptr<const DeviceScript> script, HapticLoopConfig config = {}, SimulatedSigma7Options o = {})
+      : sim(sigma7, std::move(script), o), dev(sim), loop(robot, dev, TeleopMapper(0.05, 0.5, 0.5), config) {
+    loop.start();
+  }
+};
+
+/// True when every joint of q (d1, theta1, ...) is within the model's ranges.
+bool within_limits(const RobossisModel& m, const Vector6d& q) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Leg& l = m.legs[i];
+    if (!(q[2 * i] >= l.length.lower && q[2 * i] <= l.length.upper)) return false;
+    if (!(q[2 * i + 1] >= l.active.lower && q[2 * i + 1] <= l.active.upper)) return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------- 2. capabilities
+
+TEST(LoopHardening, CapabilitiesThatWouldGiveNanForcesAreRefused) {
+  const Sigma7Model s7{};
+  for (const double bad : {-1.0, kNaN, kInf}) {
+    for (const char* field : {"max_force", "max_torque"}) {
+      SCOPED_TRACE(std::string(field) + " = " + std::to_string(bad));
+      DeviceCapabilities c;
+      (std::string(field) == "max_force" ? c.max_force : c.max_torque) = bad;
+      try {
+        c.validate("caps");
+        ADD_FAILURE() << "no InvalidArgument";
+      } catch (const InvalidArgument& e) {
+        EXPECT_NE(std::string(e.what()).find(std::string("caps: ") + field + " = "), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("expected a finite value >= 0"), std::string::npos) << e.what();
+      }
+      SimulatedSigma7Options o;
+      o.capabilities = c;
+      EXPECT_THROW(SimulatedSigma7(s7, still_hand(), o), InvalidArgument);
+      // A device that reports such capabilities cannot drive a loop.
+      SimulatedSigma7 sim(s7, still_hand());
+      TamperedDevice dev(sim);
+      dev.caps = c;
+      const RobossisModel robot = make_robossis_model<double>();
+      try {
+        HapticLoop loop(robot, dev, TeleopMapper(0.05, 0.5));
+        ADD_FAILURE() << "HapticLoop accepted " << field << " = " << bad;
+      } catch (const InvalidArgument& e) {
+        EXPECT_NE(std::string(e.what()).find(std::string("HapticLoop: device capabilities: ") + field),
+                  std::string::npos)
+            << e.what();
+      }
+    }
+  }
+  DeviceCapabilities zero;  // a device that renders nothing is valid
+  zero.max_force = zero.max_torque = zero.max_gripper_force = 0.0;
+  EXPECT_NO_THROW(zero.validate());
+}
+
+// ---------------------------------------------------------------- 3. reading time and sequence
+
+TEST(LoopHardening, ANanDeviceClockIsADeviceFaultAndNoCommandExpiresAtNan) {
+  Rig r(push_script(0.03));
+  for (int k = 0; k < 300; ++k) ASSERT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+  const double T = r.dev.last_good_time;
+  ASSERT_TRUE(std::isfinite(T));
+  r.dev.nan_time = true;
+  const std::size_t first_bad = r.dev.written.size();
+  const HapticSnapshot& s = r.loop.tick(1e-3);
+  EXPECT_EQ(s.status, LoopStatus::kFaultLatched);  // a device fault latches in the tick that sees it
+  EXPECT_EQ(s.counters.device_errors, 1u);
+  EXPECT_TRUE(s.fault_latched);
+  EXPECT_EQ(s.latched_fault, LoopFault::kDeviceFault);
+  EXPECT_EQ(s.latched_device_reason, FaultReason::kNonFiniteData);
+  EXPECT_EQ(s.command.force_D, Vector3d::Zero());
+  EXPECT_EQ(s.command.expiry, T);  // the last finite device time: expires at once
+  for (int k = 0; k < 20; ++k) EXPECT_EQ(r.loop.tick(1e-3).status, LoopStatus::kFaultLatched);
+  ASSERT_GT(r.dev.written.size(), first_bad + 20);
+  for (std::size_t k = first_bad; k < r.dev.written.size(); ++k) {
+    EXPECT_TRUE(std::isfinite(r.dev.written[k].expiry)) << "command " << k;
+    EXPECT_EQ(r.dev.written[k].force_D, Vector3d::Zero()) << "command " << k;
+  }
+  // reenable() names the clock while it is still NaN, and recovers once it is back.
+  try {
+    r.loop.reenable();
+    ADD_FAILURE() << "reenable accepted a NaN device time";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("time = nan s; expected a finite device clock"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(r.loop.fault_latched());
+  r.dev.nan_time = false;
+  r.loop.reenable();
+  EXPECT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+  EXPECT_GT(r.loop.snapshot().command.expiry, T);
+}
+
+TEST(LoopHardening, ANanClockWithoutLatchingRecoversWhenTheClockReturns) {
+  HapticLoopConfig c;
+  c.latch_device_faults = false;
+  Rig r(still_hand(), c);
+  for (int k = 0; k < 10; ++k) ASSERT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+  r.dev.nan_time = true;
+  for (int k = 0; k < 5; ++k) {
+    const HapticSnapshot& s = r.loop.tick(1e-3);
+    EXPECT_EQ(s.status, LoopStatus::kDeviceError);
+    EXPECT_FALSE(s.fault_latched);
+    EXPECT_EQ(s.command.expiry, r.dev.last_good_time);
+  }
+  EXPECT_EQ(r.loop.snapshot().counters.device_errors, 5u);
+  r.dev.nan_time = false;
+  EXPECT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+}
+
+TEST(LoopHardening, ASequenceGoingBackwardsIsStaleThenLatches) {
+  Rig r(push_script(0.03));
+  for (int k = 0; k < 200; ++k) ASSERT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+  const Vector6d q_target = r.loop.snapshot().q_target;
+  r.dev.rewind = true;
+  // Every sample is older than the last: stale (zero force, target held) until stale_timeout (20 ms), then
+  // the stale fault latches.
+  int stale = 0, latched = 0;
+  for (int k = 0; k < 40; ++k) {
+    const HapticSnapshot& s = r.loop.tick(1e-3);
+    stale += s.status == LoopStatus::kStaleData;
+    latched += s.status == LoopStatus::kFaultLatched;
+    EXPECT_EQ(s.command.force_D, Vector3d::Zero()) << "tick " << k;
+    EXPECT_EQ(s.q_target, q_target) << "tick " << k;
+  }
+  EXPECT_EQ(stale, 20);
+  EXPECT_EQ(latched, 20);
+  EXPECT_EQ(r.loop.latched_fault(), LoopFault::kStale);
+  try {
+    r.loop.reenable();
+    ADD_FAILURE() << "reenable accepted an older sample";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("still stale (sequence " + std::to_string(r.dev.last_sequence)),
+              std::string::npos)
+        << e.what();
+  }
+  r.dev.rewind = false;  // the simulator's own counter is far ahead of the rewound numbers again
+  r.loop.reenable();
+  EXPECT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+}
+
+// ---------------------------------------------------------------- 4. dt and joint limits
+
+TEST(LoopHardening, ADtBeyondTheMaximumChangesNothing) {
+  Rig r(push_script(0.03));
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+  const HapticSnapshot before = r.loop.snapshot();
+  for (const double dt : {std::nextafter(kMaxTickDt, 1.0), 5.0, 10.0, 100.0, 1e308, kInf, kNaN, 0.0, -1e-3}) {
+    SCOPED_TRACE("dt = " + std::to_string(dt));
+    const HapticSnapshot& s = r.loop.tick(dt);
+    EXPECT_EQ(s.status, LoopStatus::kInvalidDt);
+    EXPECT_EQ(s.tick, before.tick);
+    EXPECT_EQ(s.time, before.time);
+    EXPECT_EQ(s.q, before.q);
+    EXPECT_EQ(s.qd, before.qd);
+    EXPECT_EQ(s.X_FM.position, before.X_FM.position);
+    EXPECT_EQ(s.counters.ticks, before.counters.ticks);
+    EXPECT_EQ(s.command.force_D, Vector3d::Zero());
+    EXPECT_TRUE(std::isfinite(s.command.expiry));
+  }
+  // The largest accepted dt is accepted, and the loop carries on; reenable() has nothing to repair.
+  EXPECT_EQ(r.loop.tick(kMaxTickDt).status, LoopStatus::kOk);
+  EXPECT_EQ(r.loop.tick(1e-3).status, LoopStatus::kOk);
+  EXPECT_NO_THROW(r.loop.reenable());
+  const HapticSnapshot& s = r.loop.tick(1e-3);
+  EXPECT_EQ(s.status, LoopStatus::kOk);
+  EXPECT_EQ(s.fk_status, FkStatus::kConverged);
+  EXPECT_TRUE(within_limits(r.robot, s.q));
+}
+
+TEST(LoopHardening, JointsStayWithinTheirLimitsAtTheLargestDt) {
+  // Device and loop both at 10 Hz with a wide, fast hand motion: every tick is kMaxTickDt long.
+  SimulatedSigma7Options o;
+  o.sample_period = kMaxTickDt;
+  Vector6d amp, freq;
+  amp << 0.06, 0.06, 0.06, 0.5, 0.5, 0.5;
+  freq << 0.7, 0.9, 1.1, 0.8, 1.0, 1.2;
+  Rig r(std::make_shared<SineScript>(Pose{}, amp, freq, Vector6d::Zero(), 60.0), {}, o);
+  for (int k = 0; k < 300; ++k) {
+    const HapticSnapshot& s = r.loop.tick(kMaxTickDt);
+    ASSERT_TRUE(within_limits(r.robot, s.q)) << "tick " << k << " q = " << s.q.transpose();
+    ASSERT_TRUE(s.q.allFinite() && s.X_FM.position.allFinite());
+  }
+}
+
+TEST(JointDriveHardening, LargeStepsStayStableAndTooLargeOnesAreRefused) {
+  const RobossisModel m = make_robossis_model<double>();
+  const JointDriveParameters p = JointDriveParameters::for_model(m);
+  JointDrive d(p);
+  // The documented bound: kMaxSubsteps substeps with omega_n h = 0.25, omega_n of the stiffer drive.
+  const double omega = std::max(std::sqrt(p.linear.stiffness / p.linear.inertia),
+                                std::sqrt(p.rotary.stiffness / p.rotary.inertia));
+  EXPECT_DOUBLE_EQ(d.max_step(), JointDrive::kMaxSubsteps * 0.25 / omega);
+  Vector6d q0, qt;
+  q0 << 0.2, -0.3, 0.2, -0.3, 0.2, -0.3;
+  qt << 0.3, 0.5, 0.31, 0.55, 0.29, 0.45;
+  for (const double dt : {5.0, 10.0}) {
+    d.reset(q0);
+    d.step(q0, 1e-3);  // previous target = q0: no feed-forward surprise in the long step
+    ASSERT_TRUE(d.step(qt, dt));
+    // After 5 s or more the damped drive sits at its equilibrium, not blown up: with the feed-forward
+    // target velocity v = (qt - q0) / dt held over the step, k (qt - q) + b v = 0, q = qt + (b / k) v.
+    for (int i = 0; i < 6; ++i) {
+      const ActuatorDrive& a = i % 2 == 0 ? p.linear : p.rotary;
+      const double expected = qt[i] + a.damping / a.stiffness * (qt[i] - q0[i]) / dt;
+      EXPECT_NEAR(d.state().q[i], expected, 1e-9) << "dt " << dt << " joint " << i;
+      EXPECT_NEAR(d.state().qd[i], 0.0, 1e-9) << "dt " << dt << " joint " << i;
+    }
+  }
+  const JointDriveState before = d.state();
+  for (const double dt : {100.0, 1e308, kInf}) {
+    EXPECT_FALSE(d.step(q0, dt)) << dt;
+    EXPECT_EQ(d.state().q, before.q);
+    EXPECT_EQ(d.state().qd, before.qd);
+  }
+}
+
+TEST(JointDriveHardening, JointLimitsAreHardStops) {
+  Vector6d lower, upper;
+  lower << 0.18, -0.61, 0.18, -0.61, 0.18, -0.61;
+  upper << 0.33, 0.61, 0.33, 0.61, 0.33, 0.61;
+  Vector6d q0 = (lower + upper) / 2;
+  Vector6d beyond = q0;
+  beyond[0] = 0.5;    // d1 past its upper limit
+  beyond[3] = -1.0;   // theta2 past its lower limit
+  for (const DriveMode mode : {DriveMode::kDynamic, DriveMode::kIdeal}) {
+    JointDriveParameters p;
+    p.mode = mode;
+    JointDrive d(p);
+    d.set_limits(lower, upper);
+    d.reset(q0);
+    for (int k = 0; k < 500; ++k) {
+      d.step(beyond, 1e-3);
+      ASSERT_TRUE((d.state().q.array() >= lower.array()).all() && (d.state().q.array() <= upper.array()).all())
+          << "step " << k << ": " << d.state().q.transpose();
+    }
+    EXPECT_EQ(d.state().q[0], upper[0]);
+    EXPECT_EQ(d.state().q[3], lower[3]);
+    EXPECT_EQ(d.state().qd[0], 0.0);
+    EXPECT_EQ(d.state().limited, (1u << 0) | (1u << 3));
+    for (int i : {1, 2, 4, 5}) EXPECT_NEAR(d.state().q[i], q0[i], 1e-12);
+    d.step(q0, 1e-3);  // back inside: the stop releases
+    if (mode == DriveMode::kIdeal) {
+      EXPECT_EQ(d.state().limited, 0u);
+    }
+  }
+  JointDrive d;
+  Vector6d bad = upper;
+  bad[4] = -1.0;  // upper < lower
+  EXPECT_THROW(d.set_limits(lower, bad), InvalidArgument);
+}
+
+// ---------------------------------------------------------------- 5. runner exclusivity and stop
+
+TEST(LoopRunnerHardening, RatesBelowTheLoopsLargestDtAreRefused) {
+  Rig r(still_hand());
+  for (const double rate : {1e-9, 9.99, 0.0, kNaN, 4001.0}) {
+    try {
+      LoopRunner runner(r.loop, rate);
+      ADD_FAILURE() << "rate " << rate << " accepted";
+    } catch (const InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("expected in [10, 4000]"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(LoopRunner(r.loop, 1.0 / kMaxTickDt));
+}
+
+TEST(LoopRunnerHardening, OneRunnerAtATimeAndNoTickBesideIt) {
+  Rig r(still_hand());
+  LoopRunner a(r.loop, 1000.0), b(r.loop, 1000.0);
+  a.start();
+  EXPECT_TRUE(r.loop.runner_active());
+  EXPECT_THROW(b.start(), InvalidArgument);
+  EXPECT_FALSE(b.running());
+  const HapticSnapshot& refused = r.loop.tick(1e-3);
+  EXPECT_EQ(refused.status, LoopStatus::kRunnerActive);
+  EXPECT_EQ(refused.tick, 0u);  // not the loop's snapshot
+  EXPECT_THROW(r.loop.start(), InvalidArgument);
+  EXPECT_THROW(r.loop.reenable(), InvalidArgument);
+  EXPECT_THROW((void)r.loop.set_motion_scale(0.4), InvalidArgument);
+  HapticSnapshot s;
+  while (!a.latest(s)) std::this_thread::yield();
+  a.stop();
+  EXPECT_FALSE(r.loop.runner_active());
+  const std::uint64_t ticks = a.statistics().ticks;
+  EXPECT_GT(ticks, 0u);
+  // After the stop the loop is the caller's again, and another runner may take it.
+  const HapticSnapshot& own = r.loop.tick(1e-3);
+  EXPECT_EQ(own.status, LoopStatus::kOk);
+  EXPECT_EQ(own.counters.ticks, ticks + 1);
+  EXPECT_NO_THROW(r.loop.reenable());
+  b.start();
+  EXPECT_TRUE(b.running());
+  b.stop();
+  EXPECT_FALSE(r.loop.runner_active());
+}
+
+TEST(LoopRunnerHardening, StopDoesNotWaitForTheNextPeriod) {
+  // At the slowest rate the period is 100 ms. A stop right after the first tick that slept out its period
+  // would take ~100 ms; waking the runner takes microseconds. The bound (half a period) only tells the two
+  // apart; it is no speed measurement.
+  Rig r(still_hand());
+  LoopRunner runner(r.loop, 1.0 / kMaxTickDt);
+  runner.start();
+  HapticSnapshot s;
+  while (!runner.latest(s)) std::this_thread::yield();
+  const auto t0 = std::chrono::steady_clock::now();
+  runner.stop();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(took, 0.5 * runner.period());
+  EXPECT_EQ(runner.statistics().ticks, 1u);
+}
+
+// ---------------------------------------------------------------- 6. latencies beyond the histogram
+
+TEST(LatencyHistogramHardening, QuantilesBeyondTheRangeReportTheTrueMaximum) {
+  LatencyHistogram h(25e-9, 5e-3);
+  EXPECT_DOUBLE_EQ(h.range(), 5e-3);
+  for (int k = 0; k < 100; ++k) h.add(0.05);
+  EXPECT_EQ(h.overflow(), 100u);
+  EXPECT_EQ(h.quantile(0.5), 0.05);
+  EXPECT_EQ(h.quantile(0.99), 0.05);
+  // Mixed: brute-force quantiles of the sorted sample (rank ceil(q n)); in range the reported value is the
+  // upper edge of the bin, so it lies within one bin above the true one.
+  LatencyHistogram g(25e-9, 5e-3);
+  std::vector<double> v;
+  for (int k = 0; k < 97; ++k) v.push_back(1e-6 + 1e-8 * k);
+  v.push_back(0.02);
+  v.push_back(0.03);
+  v.push_back(0.07);
+  for (double x : v) g.add(x);
+  std::sort(v.begin(), v.end());
+  const auto brute = [&](double q) { return v[static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1]; };
+  EXPECT_EQ(g.overflow(), 3u);
+  EXPECT_GE(g.quantile(0.5), brute(0.5));
+  EXPECT_LE(g.quantile(0.5), brute(0.5) + g.bin_width());
+  EXPECT_EQ(brute(0.98), 0.02);
+  EXPECT_EQ(g.quantile(0.98), 0.07);  // beyond the range: the bin's upper edge is the true maximum
+  EXPECT_EQ(g.quantile(1.0), 0.07);
+  EXPECT_EQ(g.max(), 0.07);
+}
+
+TEST(LoopRunnerHardening, StatisticsOfSlowTicksAreNotCappedAtTheRange) {
+  Rig r(still_hand());
+  r.dev.read_delay = std::chrono::milliseconds(20);  // every tick takes >= 20 ms, beyond the 5 ms range
+  LoopRunner runner(r.loop, 1.0 / kMaxTickDt);
+  runner.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(350));
+  runner.stop();
+  const RunnerStatistics st = runner.statistics();
+  ASSERT_GE(st.ticks, 2u);
+  EXPECT_EQ(st.latency_range, 5e-3);
+  EXPECT_EQ(st.latency_overflows, st.ticks);
+  EXPECT_GE(st.latency_p50, 0.02);
+  EXPECT_GE(st.latency_p99, 0.02);
+  EXPECT_EQ(st.latency_p99, st.latency_max);
+  EXPECT_GE(st.latency_mean, 0.02);
+}
+
+}  // namespace
