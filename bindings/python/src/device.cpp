@@ -6,6 +6,7 @@
 // enable_forces/state/fault_reason have working defaults. The C++ read/write are noexcept: any Python
 // exception (or a wrong return type) turns into DeviceResult.FAULT with FaultReason.OTHER and the message in
 // fault_message(); it never reaches std::terminate.
+#include <cmath>
 #include <cstdint>
 #include <mutex>
 #include <sstream>
@@ -158,6 +159,11 @@ class PyHapticDevice : public HapticDevice {
   std::string message_;
 };
 
+double non_negative_limit(double v, const char* name, const char* unit) {
+  ROBOSSIS_THROW_UNLESS(std::isfinite(v) && v >= 0.0, name << " = " << v << " " << unit << "; expected a finite value >= 0");
+  return v;
+}
+
 py::object read_py(HapticDevice& d) {
   DeviceReading r;
   DeviceResult res;
@@ -204,9 +210,19 @@ void bind_device(py::module_& m) {
                                  "What a device can render (defaults: Sigma.7 as configured by CHAI3D).")
       .def(py::init<>())
       .def_readwrite("name", &DeviceCapabilities::name)
-      .def_readwrite("max_force", &DeviceCapabilities::max_force, "[N]")
-      .def_readwrite("max_torque", &DeviceCapabilities::max_torque, "[N m]")
-      .def_readwrite("max_gripper_force", &DeviceCapabilities::max_gripper_force, "[N]")
+      .def_property("max_force", [](const DeviceCapabilities& c) { return c.max_force; },
+                    [](DeviceCapabilities& c, double v) { c.max_force = non_negative_limit(v, "max_force", "N"); },
+                    "[N], finite and >= 0.")
+      .def_property("max_torque", [](const DeviceCapabilities& c) { return c.max_torque; },
+                    [](DeviceCapabilities& c, double v) { c.max_torque = non_negative_limit(v, "max_torque", "N m"); },
+                    "[N m], finite and >= 0.")
+      .def_property("max_gripper_force", [](const DeviceCapabilities& c) { return c.max_gripper_force; },
+                    [](DeviceCapabilities& c, double v) {
+                      c.max_gripper_force = non_negative_limit(v, "max_gripper_force", "N");
+                    },
+                    "[N], finite and >= 0.")
+      .def("validate", [](const DeviceCapabilities& c) { c.validate(); },
+           "ValueError naming the field unless every limit is valid (the HapticLoop checks this too).")
       .def_readwrite("max_linear_stiffness", &DeviceCapabilities::max_linear_stiffness, "[N/m] at rated_rate_hz")
       .def_readwrite("max_angular_stiffness", &DeviceCapabilities::max_angular_stiffness, "[N m/rad]")
       .def_readwrite("max_linear_damping", &DeviceCapabilities::max_linear_damping, "[N s/m]")
@@ -238,7 +254,7 @@ void bind_device(py::module_& m) {
                        DeviceState state) {
              DeviceReading r;
              r.sequence = sequence;
-             r.time = time;
+             r.time = finite_scalar(time, "time", "s");
              if (!position.is_none()) r.X_DH.position = vec3(position, "position");
              if (!rotation.is_none()) r.X_DH.rotation = rotation3(rotation, "rotation");
              if (!linear_velocity.is_none()) r.V_D.linear = vec3(linear_velocity, "linear_velocity");
@@ -253,7 +269,9 @@ void bind_device(py::module_& m) {
            "DeviceReading(sequence, time [s], position [m] (3,), rotation (3, 3), linear_velocity [m/s] (3,), "
            "angular_velocity [rad/s] (3,), buttons (bit mask), state).")
       .def_readwrite("sequence", &DeviceReading::sequence, "Advances by >= 1 for every new sample.")
-      .def_readwrite("time", &DeviceReading::time, "[s] device clock of the sample.")
+      .def_property("time", [](const DeviceReading& r) { return r.time; },
+                    [](DeviceReading& r, double t) { r.time = finite_scalar(t, "time", "s"); },
+                    "[s] device clock of the sample (finite).")
       .def_property("position", [](const DeviceReading& r) { return to_numpy<3>(r.X_DH.position); },
                     [](DeviceReading& r, const py::object& p) { r.X_DH.position = vec3(p, "position"); },
                     "Handle position [m] in {D}, numpy (3,).")
@@ -283,7 +301,7 @@ void bind_device(py::module_& m) {
              if (!force.is_none()) c.force_D = vec3(force, "force");
              if (!torque.is_none()) c.torque_D = vec3(torque, "torque");
              c.gripper_force = finite_scalar(gripper_force, "gripper_force", "N");
-             c.expiry = expiry;
+             c.expiry = finite_scalar(expiry, "expiry", "s");
              return c;
            }),
            "force"_a = py::none(), "torque"_a = py::none(), "gripper_force"_a = 0.0, "expiry"_a = 0.0,
@@ -293,7 +311,9 @@ void bind_device(py::module_& m) {
       .def_property("torque", [](const DeviceCommand& c) { return to_numpy<3>(c.torque_D); },
                     [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque"); }, "[N m] in {D}, numpy (3,).")
       .def_readwrite("gripper_force", &DeviceCommand::gripper_force, "[N], positive closes.")
-      .def_readwrite("expiry", &DeviceCommand::expiry, "[s] device clock.")
+      .def_property("expiry", [](const DeviceCommand& c) { return c.expiry; },
+                    [](DeviceCommand& c, double t) { c.expiry = finite_scalar(t, "expiry", "s"); },
+                    "[s] device clock (finite).")
       .def("__repr__", [](const DeviceCommand& c) {
         std::ostringstream s;
         s << "DeviceCommand(force=" << fmt(c.force_D) << ", torque=" << fmt(c.torque_D) << ", gripper_force=" << c.gripper_force

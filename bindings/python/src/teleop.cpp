@@ -616,16 +616,20 @@ void bind_teleop(py::module_& m) {
            }, "Open/enable the device, read a first sample, anchor the mapper (ValueError if no valid sample).")
       .def("tick", [](PyHapticLoop& l, double dt) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.tick: call start() first");
+             ROBOSSIS_THROW_UNLESS(!l.loop->runner_active(), "HapticLoop.tick: a LoopRunner is running this loop; expected it stopped first");
              HapticSnapshot s;
              {
                py::gil_scoped_release release;
                s = l.loop->tick(dt);
              }
              return s;
-           }, "dt"_a, "One cycle of dt [s]; returns a copy of the HapticSnapshot (dt <= 0: status 'invalid dt', zero force).")
+           }, "dt"_a, "One cycle of dt [s]; returns a copy of the HapticSnapshot (dt <= 0 or > 0.1 s: status 'invalid dt', zero "
+                  "force, nothing moves). ValueError while a LoopRunner runs the loop.")
       .def("run", [](PyHapticLoop& l, std::size_t ticks, double dt, std::shared_ptr<SessionRecorder> recorder) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.run: call start() first");
+             ROBOSSIS_THROW_UNLESS(!l.loop->runner_active(), "HapticLoop.run: a LoopRunner is running this loop; expected it stopped first");
              positive(dt, "dt", "s");
+             ROBOSSIS_THROW_UNLESS(dt <= kMaxTickDt, "dt = " << dt << " s; expected at most " << kMaxTickDt << " s");
              SessionRecorder* rec = recorder.get();
              {
                py::gil_scoped_release release;
@@ -668,16 +672,18 @@ void bind_teleop(py::module_& m) {
       });
 
   py::class_<PyLoopRunner>(m, "LoopRunner",
-                           "Runs a started HapticLoop on its own C++ thread at a fixed rate (1 kHz default, up to 4 kHz), "
-                           "with statistics; latest() reads the newest snapshot without blocking the loop. Do not call "
-                           "the loop's tick/run while the runner is running.")
+                           "Runs a started HapticLoop on its own C++ thread at a fixed rate (1 kHz default, 10 Hz to 4 kHz), "
+                           "with statistics; latest() reads the newest snapshot without blocking the loop. One runner per "
+                           "loop; while it runs, the loop's tick/run/start/reenable/set_motion_scale raise ValueError.")
       .def(py::init([](PyHapticLoop& loop, double rate_hz) {
              PyLoopRunner r;
              r.runner = std::make_unique<LoopRunner>(*loop.loop, rate_hz);
              return r;
            }),
-           "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(), "LoopRunner(loop: HapticLoop (started), rate_hz in (0, 4000]).")
-      .def("start", [](PyLoopRunner& r) { r.runner->start(); }, "Start the thread (ValueError if the loop was not started).")
+           "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(),
+           "LoopRunner(loop: HapticLoop (started), rate_hz in [10, 4000] (the period is the loop's dt, at most 0.1 s)).")
+      .def("start", [](PyLoopRunner& r) { r.runner->start(); },
+           "Start the thread (ValueError if the loop was not started or another LoopRunner runs it).")
       .def("stop", [](PyLoopRunner& r) {
              py::gil_scoped_release release;
              r.runner->stop();
@@ -698,10 +704,14 @@ void bind_teleop(py::module_& m) {
              d["latency_p99"] = st.latency_p99;
              d["latency_max"] = st.latency_max;
              d["latency_mean"] = st.latency_mean;
+             d["latency_range"] = st.latency_range;
+             d["latency_overflows"] = st.latency_overflows;
              d["overruns"] = st.overruns;
              d["period"] = st.period;
              return d;
-           }, "dict: ticks, elapsed [s], achieved_rate [Hz], latency_p50/p99/max/mean [s] of tick(), overruns, period [s].");
+           }, "dict: ticks, elapsed [s], achieved_rate [Hz], latency_p50/p99/max/mean [s] of tick(), latency_range [s] (a "
+                  "quantile among ticks longer than this is reported as latency_max), latency_overflows (ticks longer "
+                  "than latency_range), overruns, period [s].");
 }
 
 }  // namespace robossis::python

@@ -3,10 +3,11 @@
 /// loop's dt, at most kMaxTickDt), absolute deadlines (wait until the next period on a condition variable,
 /// so stop() returns at once; a late tick is an overrun and the schedule skips the missed periods instead
 /// of bursting). One runner per loop: while it runs, the loop refuses tick() (LoopStatus::kRunnerActive),
-/// start(), reenable() and set_motion_scale(), and a second runner's start() throws. Statistics (achieved rate, tick latency p50/p99/max, overruns), and the latest
-/// snapshot for any number of reader threads through a seqlock: the writer never waits, a reader retries
-/// while a copy was torn. The seqlock stores the snapshot's bytes in relaxed atomic words, so there is no
-/// data race; HapticSnapshot holds only fixed-size values, so its bytes are a complete copy.
+/// start(), reenable() and set_motion_scale(), and a second runner's start() throws. Statistics (achieved
+/// rate, tick latency p50/p99/max, overruns), and the latest snapshot for any number of reader threads
+/// through a seqlock: the writer never waits, a reader retries while a copy was torn. The seqlock stores
+/// the snapshot's bytes in relaxed atomic words, so there is no data race; HapticSnapshot holds only
+/// fixed-size values, so its bytes are a complete copy.
 #pragma once
 
 #include <atomic>
