@@ -291,6 +291,23 @@ TEST(JointDriveHardening, LargeStepsStayStableAndTooLargeOnesAreRefused) {
   }
 }
 
+TEST(JointDriveHardening, ALoopRefusesDrivesTooStiffForItsLargestDt) {
+  // omega_n = sqrt(k / m) beyond kMaxSubsteps * 0.25 / kMaxTickDt = 163840 rad/s: a 0.1 s tick could not be
+  // integrated stably, so the loop would silently not move.
+  const RobossisModel robot = make_robossis_model<double>();
+  SimulatedSigma7 sim(Sigma7Model{}, still_hand());
+  HapticLoopConfig c;
+  c.drive.rotary.stiffness = 3e10 * c.drive.rotary.inertia;
+  try {
+    HapticLoop loop(robot, sim, TeleopMapper(0.05, 0.5), c);
+    ADD_FAILURE() << "accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("expected at least kMaxTickDt = 0.1 s"), std::string::npos) << e.what();
+  }
+  c.drive.rotary.stiffness = 2e10 * c.drive.rotary.inertia;  // omega_n = 141421 rad/s: accepted
+  EXPECT_NO_THROW(HapticLoop(robot, sim, TeleopMapper(0.05, 0.5), c));
+}
+
 TEST(JointDriveHardening, JointLimitsAreHardStops) {
   Vector6d lower, upper;
   lower << 0.18, -0.61, 0.18, -0.61, 0.18, -0.61;

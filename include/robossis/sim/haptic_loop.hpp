@@ -379,6 +379,11 @@ class HapticLoop {
       upper[2 * i + 1] = leg.active.upper;
     }
     drive_.set_limits(lower, upper);
+    ROBOSSIS_THROW_UNLESS(drive_.max_step() >= kMaxTickDt,
+                          "HapticLoop: drive.linear/rotary stiffness / inertia give a largest stable step of "
+                              << drive_.max_step() << " s; expected at least kMaxTickDt = " << kMaxTickDt
+                              << " s (stiffness / inertia <= " << std::pow(JointDrive::kMaxSubsteps * 0.25 / kMaxTickDt, 2)
+                              << " s^-2)");
     max_force_ = caps.max_force;
     max_torque_ = caps.max_torque;
     const LoopStabilitySettings& st = config_.stability;
