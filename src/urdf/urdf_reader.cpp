@@ -245,15 +245,20 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
   // One parent per link and one root still allow a cycle away from the root (a -> b -> a, or a joint
   // whose parent is its child). urdfdom would link such links into a cycle of shared pointers (leaked; found
   // by fuzz_urdf): every link must reach the root.
-  for (const auto& [link, first_parent] : parent_of) {
-    std::string at = first_parent;
-    std::size_t steps = 1;
-    for (auto up = parent_of.find(at); up != parent_of.end() && steps <= links.size(); up = parent_of.find(at)) {
-      at = up->second;
-      ++steps;
+  // Each walk up stops at the root or at a link an earlier walk saw reach it, so a long chain of links costs
+  // one walk, not one per link.
+  std::set<std::string> reaches_root;
+  std::vector<const std::string*> walked;
+  for (const auto& entry : parent_of) {
+    const std::string& link = entry.first;
+    walked.clear();
+    for (auto at = parent_of.find(link); at != parent_of.end() && reaches_root.count(at->first) == 0;
+         at = parent_of.find(at->second)) {
+      walked.push_back(&at->first);
+      ROBOSSIS_THROW_UNLESS(walked.size() <= links.size(), source << ": link '" << link << "' is in a cycle of joints "
+                                                                     "(its parents never reach the root); expected a tree");
     }
-    ROBOSSIS_THROW_UNLESS(steps <= links.size(), source << ": link '" << link << "' is in a cycle of joints (its "
-                                                        "parents never reach the root); expected a tree");
+    for (const std::string* w : walked) reaches_root.insert(*w);
   }
 }
 

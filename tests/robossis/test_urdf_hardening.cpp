@@ -125,4 +125,38 @@ TEST(UrdfHardening, MarkupThatDoesNotNestIsNotCounted) {
   EXPECT_NE(message_of_robossis(over).find("is nested 65 elements deep"), std::string::npos);
 }
 
+/// A robot of `n` links in one chain of fixed joints, l0 the root, plus `extra` before </robot>.
+std::string chain(int n, const std::string& extra = "") {
+  std::string xml = "<robot name=\"chain\">\n<link name=\"l0\"/>\n";
+  for (int k = 1; k < n; ++k) {
+    const std::string l = "l" + std::to_string(k), p = "l" + std::to_string(k - 1);
+    xml += "<link name=\"" + l + "\"/><joint name=\"j" + std::to_string(k) + "\" type=\"fixed\"><parent link=\"" + p +
+           "\"/><child link=\"" + l + "\"/></joint>\n";
+  }
+  return xml + extra + "</robot>\n";
+}
+
+TEST(UrdfHardening, ALongChainOfLinksIsATreeAndACycleBesideItIsFound) {
+  // 20,000 links deep as a kinematic chain (flat as XML): the structure check accepts the tree (the model
+  // is then refused for lacking the Robossis links, past that check), and still finds a cycle.
+  std::string m;
+  try {
+    (void)load_robossis_from_string(chain(20000), "chain.urdf");
+  } catch (const InvalidArgument& e) {
+    m = e.what();
+  }
+  EXPECT_NE(m.find("chain.urdf: missing link 'fixed_ring'"), std::string::npos) << m;
+  const std::string cycle =
+      "<link name=\"c1\"/><link name=\"c2\"/>"
+      "<joint name=\"x1\" type=\"fixed\"><parent link=\"c2\"/><child link=\"c1\"/></joint>"
+      "<joint name=\"x2\" type=\"fixed\"><parent link=\"c1\"/><child link=\"c2\"/></joint>\n";
+  m.clear();
+  try {
+    (void)load_robossis_from_string(chain(20000, cycle), "chain.urdf");
+  } catch (const InvalidArgument& e) {
+    m = e.what();
+  }
+  EXPECT_NE(m.find("link 'c1' is in a cycle of joints"), std::string::npos) << m;
+}
+
 }  // namespace
