@@ -397,6 +397,7 @@ class HapticLoop {
     guard_input_.safety = st.safety;
     guard_input_.policy = StabilityPolicy::kClamp;  // always ask for the clamped values; the action decides
     penalty_ = config_.penalty;
+    refused_.status = LoopStatus::kRunnerActive;
     update_guard_model_check();
     run_stability_guard_or_throw("HapticLoop");
     copy_guard_state(snap_);
@@ -457,11 +458,7 @@ class HapticLoop {
   /// One cycle of dt in (0, kMaxTickDt] seconds. Noexcept, no heap allocation. While a LoopRunner runs this
   /// loop it is refused (LoopStatus::kRunnerActive, nothing changes).
   const HapticSnapshot& tick(double dt) noexcept {
-    if (runner_active_.load(std::memory_order_acquire)) {
-      refused_.dt = dt;
-      refused_.status = LoopStatus::kRunnerActive;
-      return refused_;
-    }
+    if (runner_active_.load(std::memory_order_acquire)) return refused_;  // never written: no race between callers
     return step(dt);
   }
 
@@ -981,7 +978,7 @@ class HapticLoop {
   FkResult fk_{};
   Vector3d psi_ = Vector3d::Zero();
   HapticSnapshot snap_{};
-  HapticSnapshot refused_{};  // what tick() returns while a LoopRunner runs the loop
+  HapticSnapshot refused_{};  // what tick() returns while a LoopRunner runs the loop (set once, constructor)
   std::atomic<bool> runner_active_{false};  // set and cleared by LoopRunner (start/stop)
   LoopCounters counters_{};
   double max_force_ = 0.0, max_torque_ = 0.0, guard_v_max_ = 0.0;
