@@ -7,3 +7,6 @@ find_package(Threads REQUIRED)
 robossis_add_test(test_loop_runner SOURCES test_loop_runner.cpp LIBS Threads::Threads)
 # SessionRecorder's tracking error and device deviation (Fig. 5C) against closed forms.
 robossis_add_test(test_session_recorder SOURCES test_session_recorder.cpp)
+# Bad input to the loop, its drives and its runner (capabilities, device clock and sequence, dt, joint
+# limits, runner exclusivity and stop, latency overflow).
+robossis_add_test(test_loop_hardening SOURCES test_loop_hardening.cpp LIBS Threads::Threads)

@@ -743,12 +743,14 @@ void bind_teleop(py::module_& m) {
              }
              raise_device_interrupt(*l.device);
              return s;
-           }, "dt"_a, "One cycle of dt [s]; returns a copy of the HapticSnapshot (dt <= 0: status 'invalid dt', zero force).")
+           }, "dt"_a, "One cycle of dt [s]; returns a copy of the HapticSnapshot (dt <= 0 or > 0.1 s: status 'invalid dt', zero "
+                  "force, nothing moves). ValueError while a LoopRunner runs the loop.")
       .def("run", [](PyHapticLoop& l, const IntArg& ticks_arg, double dt, std::shared_ptr<SessionRecorder> recorder) {
              const auto ticks = int_value<std::uint64_t>(ticks_arg, "ticks");
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.run: call start() first");
              check_no_runner(l, "HapticLoop.run");
              positive(dt, "dt", "s");
+             ROBOSSIS_THROW_UNLESS(dt <= kMaxTickDt, "dt = " << dt << " s; expected at most " << kMaxTickDt << " s");
              SessionRecorder* rec = recorder.get();
              const bool python_device = is_python_device(*l.device);
              bool signalled = false;
@@ -816,13 +818,14 @@ void bind_teleop(py::module_& m) {
       });
 
   py::class_<PyLoopRunner>(m, "LoopRunner",
-                           "Runs a started HapticLoop on its own C++ thread at a fixed rate (1 kHz default, up to 4 kHz), "
-                           "with statistics; latest() reads the newest snapshot without blocking the loop. While it runs, "
-                           "the loop's start/tick/run/reenable/set_motion_scale raise ValueError.")
+                           "Runs a started HapticLoop on its own C++ thread at a fixed rate (1 kHz default, 10 Hz to 4 kHz), "
+                           "with statistics; latest() reads the newest snapshot without blocking the loop. One runner per "
+                           "loop; while it runs, the loop's tick/run/start/reenable/set_motion_scale raise ValueError.")
       .def(py::init([](PyHapticLoop& loop, double rate_hz) {
              return PyLoopRunner(std::make_unique<LoopRunner>(*loop.loop, rate_hz), loop);
            }),
-           "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(), "LoopRunner(loop: HapticLoop (started), rate_hz in (0, 4000]).")
+           "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(),
+           "LoopRunner(loop: HapticLoop (started), rate_hz in [10, 4000] (the period is the loop's dt, at most 0.1 s)).")
       .def("start", &PyLoopRunner::start,
            "Start the thread (ValueError if the loop was not started or the runner is already running).")
       .def("stop", &PyLoopRunner::stop, "Stop and join the thread (GIL released while joining).")
@@ -842,10 +845,14 @@ void bind_teleop(py::module_& m) {
              d["latency_p99"] = st.latency_p99;
              d["latency_max"] = st.latency_max;
              d["latency_mean"] = st.latency_mean;
+             d["latency_range"] = st.latency_range;
+             d["latency_overflows"] = st.latency_overflows;
              d["overruns"] = st.overruns;
              d["period"] = st.period;
              return d;
-           }, "dict: ticks, elapsed [s], achieved_rate [Hz], latency_p50/p99/max/mean [s] of tick(), overruns, period [s].");
+           }, "dict: ticks, elapsed [s], achieved_rate [Hz], latency_p50/p99/max/mean [s] of tick(), latency_range [s] (a "
+                  "quantile among ticks longer than this is reported as latency_max), latency_overflows (ticks longer "
+                  "than latency_range), overruns, period [s].");
   // Runs before the interpreter finalizes (a script that ends without stop(), or with an uncaught exception).
   py::module_::import("atexit").attr("register")(py::cpp_function(&stop_all_runners));
 }
