@@ -85,7 +85,7 @@ def test_runner_rate_and_exclusive_use_of_the_loop(robot, sigma7):
     b = rb.LoopRunner(loop, rate_hz=1000.0)
     a.start()
     try:
-        with pytest.raises(ValueError, match="another LoopRunner is running this loop"):
+        with pytest.raises(ValueError, match="a LoopRunner is running this loop"):
             b.start()
         for call in (lambda: loop.tick(0.001), lambda: loop.run(2, 0.001), loop.start, loop.reenable,
                      lambda: loop.set_motion_scale(0.5)):

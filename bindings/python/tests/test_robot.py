@@ -183,7 +183,7 @@ def test_urdf_edit_leg_stroke_propagates(tmp_path):
         assert vertical_pose_reachable(m, 0.29).ok
         # Straight up from home (z0 = 0.25 m) the stroke is what ends the z range: 0.33 - z0 -> 0.30 - z0; the
         # downward range (0.18 - z0) stays.
-        rd, re = default.workspace_report(samples=0), m.workspace_report(samples=0)
+        rd, re = default.workspace_report(samples=1), m.workspace_report(samples=1)
         assert rd.upper[2] == pytest.approx(0.33 - 0.25, abs=1e-6)
         assert re.upper[2] == pytest.approx(0.30 - 0.25, abs=1e-6)
         assert re.lower[2] == pytest.approx(rd.lower[2], abs=1e-9) == pytest.approx(0.18 - 0.25, abs=1e-6)
