@@ -1,4 +1,5 @@
 // SAT contact: closed-form cases, symmetry, invariance, batch, bad input.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -242,7 +243,17 @@ TEST(SatProperties, ShallowContactPointLiesInTheContactRegion) {
     const bool in_a = p.a.contains(c.point, tol), in_b = p.b.contains(c.point, tol);
     if (c.axis_kind() == SatAxisKind::kFaceA) { EXPECT_TRUE(in_a); }
     if (c.axis_kind() == SatAxisKind::kFaceB) { EXPECT_TRUE(in_b); }
-    if (c.axis_kind() == SatAxisKind::kEdge) { EXPECT_TRUE(in_a && in_b); }
+    if (c.axis_kind() == SatAxisKind::kEdge) {
+      // Within kEdgePointBlend of the best face the point blends toward that face's point (inside its box).
+      const ReferenceSat ref = reference_sat(p.a, p.b, 0.0);
+      const double* o = ref.overlap;
+      const int f = static_cast<int>(std::min_element(o, o + 6) - o);
+      if (o[f] >= (1.0 + robossis::kEdgePointBlend) * c.depth) {
+        EXPECT_TRUE(in_a && in_b);
+      } else {
+        EXPECT_TRUE(f < 3 ? in_a : in_b);
+      }
+    }
     outside_b += !(in_a && in_b);
   }
   EXPECT_LT(outside_b, 25) << "of " << pairs.size();

@@ -155,7 +155,17 @@ TEST(HapticLoop, TorqueGainRendersTheContactTorqueAboutTheRingCentre) {
   HapticLoopConfig c = ideal_config();
   c.torque_gain = gain;
   LoopSetup L(robossis::test::offset_push_script(0.02), fast_mapper(), c);
-  const HapticSnapshot& s = L.run(2500);
+  // The steady push: the torque holds still from tick to tick (no alternation between contact points).
+  L.run(2400);
+  Vector3d prev = L.loop->snapshot().spring_F.torque;
+  double max_change = 0.0;
+  for (int k = 0; k < 99; ++k) {
+    const Vector3d t = L.loop->tick(1e-3).spring_F.torque;
+    max_change = std::max(max_change, (t - prev).norm());
+    prev = t;
+  }
+  const HapticSnapshot& s = L.loop->tick(1e-3);
+  EXPECT_LT(max_change, 1e-3 * s.spring_F.torque.norm());
   ASSERT_EQ(s.status, LoopStatus::kOk);
   ASSERT_EQ(s.contact_count, 1);
   ASSERT_FALSE(s.torque_saturated);
@@ -166,16 +176,43 @@ TEST(HapticLoop, TorqueGainRendersTheContactTorqueAboutTheRingCentre) {
     if (s.pairs[static_cast<std::size_t>(k)].colliding) hit = k;
   ASSERT_GE(hit, 0);
   // Lever arm: the single pair's spring force acts at its contact point, the torque is about the ring centre.
-  const Vector3d lever = s.pairs[static_cast<std::size_t>(hit)].point - s.X_FM.position;
+  const SnapshotPair& sp = s.pairs[static_cast<std::size_t>(hit)];
+  const Vector3d lever = sp.point - s.X_FM.position;
   EXPECT_LT((s.spring_F.torque - lever.cross(s.spring_F.force)).norm(), 1e-12 * s.spring_F.force.norm());
-  // The off-axis push: the fragments meet on the +x side, the force pushes along +z of {F}, so the torque
-  // is about -y of {F} with about |x offset| |F|.
-  EXPECT_GT(lever.x(), 1e-3);
-  EXPECT_LT(s.spring_F.torque.y(), -1e-3);
+  // The contact point against the centroid of the two boxes' intersection, by brute force over a grid.
+  // The fragments meet on the +x side of the proximal shaft, but the ring centre sits over the distal
+  // shaft's axis, 5 mm further along +x: the patch (x in [-9, 14] mm) is centred 2.5 mm on the -x side of it.
+  const BoneModel& bones = L.robot.bones;
+  const Obb& a = bones.proximal_F[static_cast<std::size_t>(sp.proximal)];
+  const Obb b = bones.distal_M[static_cast<std::size_t>(sp.distal)].transformed(s.X_FM);
+  const auto inside = [](const Obb& o, const Vector3d& p) {
+    return ((o.rotation.transpose() * (p - o.center)).cwiseAbs() - o.half_extents).maxCoeff() <= 0.0;
+  };
+  Vector3d sum = Vector3d::Zero();
+  int count = 0;
+  const int n = 100;
+  const Vector3d lo(-0.015, -0.015, 0.147), hi(0.020, 0.015, 0.153);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Vector3d p = lo + (hi - lo).cwiseProduct(Vector3d(i + 0.5, j + 0.5, k + 0.5) / static_cast<double>(n));
+        if (inside(a, p) && inside(b, p)) {
+          sum += p;
+          ++count;
+        }
+      }
+  ASSERT_GT(count, 1000);
+  const Vector3d centroid_lever = sum / static_cast<double>(count) - s.X_FM.position;
+  EXPECT_NEAR(centroid_lever.x(), -0.0025, 0.5e-3);
+  EXPECT_LT((lever - centroid_lever).head<2>().norm(), 0.5e-3);
+  // So the force along +z of {F} turns the fragment about +y of {F}, with about 2.5 mm |F|.
+  EXPECT_LT(lever.x(), -1e-3);
+  EXPECT_GT(s.spring_F.torque.y(), 1e-3);
+  EXPECT_NEAR(s.spring_F.torque.y(), -centroid_lever.x() * s.spring_F.force.z(), 0.5e-3 * s.spring_F.force.norm());
   // Device torque = gain R_FD^T tau_F (the registration here is Rx(90 deg): robot -y is device +z).
   const Matrix3d R_FD = robossis::test::test_registration();
   EXPECT_LT((s.command.torque_D - gain * R_FD.transpose() * s.wrench_F.torque).norm(), 1e-12);
-  EXPECT_GT(s.command.torque_D.z(), 1e-3);
+  EXPECT_LT(s.command.torque_D.z(), -1e-3);  // +y of {F} is -z of {D}
   EXPECT_LT((L.device->applied_torque() - s.command.torque_D).norm(), 1e-15);
   // Gain 0 (the default, the paper's force-only rendering): the same contact, no torque.
   LoopSetup F(robossis::test::offset_push_script(0.02), fast_mapper(), ideal_config());

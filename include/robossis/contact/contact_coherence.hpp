@@ -16,7 +16,8 @@
 /// - Hunt-Crossley: lambda = k d^p + lambda_c d^p d_dot per pair, F = max(lambda, 0) n, with
 ///   d_dot = -v . n the penetration rate (v: the ring's linear velocity). It replaces eq. 7's -c v.
 /// Departures: with a kept axis the contact point is sat_contact's estimate for its own winning axis (only
-/// the torque arm uses it). Defaults (all off) give exactly compute_bone_contact (paper eq. 6-7).
+/// the torque arm uses it; near a face-edge tie that estimate is the face's, so it does not alternate with
+/// the argmin). Defaults (all off) give exactly compute_bone_contact (paper eq. 6-7).
 #pragma once
 
 #include <algorithm>

@@ -86,6 +86,11 @@ namespace robossis {
 /// error that can cause is at most 3 * kParallelEdgeEpsilon * (sum of the six half extents), see @file.
 inline constexpr double kParallelEdgeEpsilon = 1e-6;
 
+/// Relative margin by which an edge axis's overlap must undercut every face overlap before sat_contact's
+/// contact point is the edges' crossing alone; closer to the best face it blends toward that face's point
+/// (see sat_contact_from_core). The same 5 % as the handicap FCL's boxBox2 gives edge axes.
+inline constexpr double kEdgePointBlend = 0.05;
+
 /// Which kind of feature the winning (or separating) axis belongs to.
 enum class SatAxisKind : std::uint8_t {
   kNone,   ///< no axis (non-finite input)
@@ -765,18 +770,21 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
   if (!c.result_finite()) return degenerate();
   if (output == SatOutput::kDepthNormal) return out;
 
-  if (axis < 6) {
-    // Reference box a (axes 0-2): incident centre t, axes R. Reference box b (3-5): a's centre in b's axes
-    // is -tb and a's axes are the columns of R^T; b's face that faces a has outward normal -s * e_k.
-    const bool ref_a = axis < 3;
+  // Face point of face axis f < 6 with orientation sign sf (from a toward b) and overlap o.
+  // Reference box a (axes 0-2): incident centre t, axes R. Reference box b (3-5): a's centre in b's axes
+  // is -tb and a's axes are the columns of R^T; b's face that faces a has outward normal -sf * e_k.
+  const auto face_contact_point = [&a, &b, &c](int f, S sf, S o) {
+    const bool ref_a = f < 3;
     const S minus_tb[3] = {-c.t_b()[0], -c.t_b()[1], -c.t_b()[2]};
     const S* ea = a.half_extents.data();
     const S* eb = b.half_extents.data();
     const ObbT<S>& ref = ref_a ? a : b;
-    const Vector3<S> local = face_point(ref_a ? c.t_a() : minus_tb, c.R, ref_a ? 1 : 3, ref_a ? 3 : 1,
-                                                ref_a ? ea : eb, ref_a ? eb : ea, ref_a ? axis : axis - 3,
-                                                ref_a ? s : -s, out.depth);
-    out.point = ref.center + ref.rotation * local;
+    const Vector3<S> local = face_point(ref_a ? c.t_a() : minus_tb, c.R, ref_a ? 1 : 3, ref_a ? 3 : 1, ref_a ? ea : eb,
+                                        ref_a ? eb : ea, ref_a ? f : f - 3, ref_a ? sf : -sf, o);
+    return Vector3<S>(ref.center + ref.rotation * local);
+  };
+  if (axis < 6) {
+    out.point = face_contact_point(axis, s, out.depth);
   } else {
     // The unit axis in a's axes (edge_point works there): s L / |L| with L from R by table (R[9] = 0).
     S n_a[3];
@@ -787,6 +795,20 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
     }
     out.point = a.center + a.rotation * edge_point(c.R, c.t_a(), best_len2, a.half_extents.data(), b.half_extents.data(),
                                                    (axis - 6) / 3, (axis - 6) % 3, n_a);
+    // Where two faces press flat together, an edge axis a_i x b_j can equal a face normal (edges crossing in
+    // the face plane) or undercut it by a hair once the faces tilt; the edges' crossing is then a corner of
+    // the contact patch, not its middle, and the point would jump by the patch size whenever the argmin
+    // passes between the edge and the face. So the point moves from the best face's estimate (edge overlap
+    // equal to the face's) to the edge estimate (edge overlap kEdgePointBlend below it) linearly: continuous
+    // through the change of winner.
+    int f = 0;
+    for (int k = 1; k < 6; ++k) f = c.face_overlap(k) < c.face_overlap(f) ? k : f;
+    const S excess = c.face_overlap(f) - out.depth, band = S(kEdgePointBlend) * out.depth;
+    if (excess < band) {
+      const S w = excess > S(0) ? excess / band : S(0);
+      const Vector3<S> pf = face_contact_point(f, sign_of(f < 3 ? c.t_a()[f] : c.t_b()[f - 3]), c.face_overlap(f));
+      out.point = pf + w * (out.point - pf);
+    }
   }
   if (!out.point.allFinite()) return degenerate();
   return out;
