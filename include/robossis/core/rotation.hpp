@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/Core>
@@ -52,19 +53,44 @@ template <class S>
 }
 
 /// SO(3) exponential: rotation by angle |w| about w/|w| (Rodrigues), with a Taylor branch near 0.
+/// Contract for every finite w: the result is a rotation about w by the angle |w| taken modulo 2 pi (std::sin
+/// and std::cos reduce any finite angle exactly). Beyond |w| ~ 1e15 rad one ulp of |w| exceeds a turn, so
+/// the angle carries no information, but the axis does and the result is still a rotation. Where |w|^2
+/// (about 1.3e154 per component) or |w| itself (about 1e308) would overflow, the axis and angle come from w
+/// scaled by its largest component, and sin, 1 - cos of an angle that overflows come from the half angle.
+/// Non-finite w gives a matrix with NaN entries (is_rotation rejects it). Noexcept, no heap.
 template <class S>
 [[nodiscard]] Matrix3<S> so3_exp(const Vector3<S>& w) noexcept {
   const S theta2 = w.squaredNorm();
-  const Matrix3<S> K = hat(w);
   S a, b;  // R = I + a K + b K^2
   if (theta2 < S(1e-12)) {
     a = S(1) - theta2 / S(6);
     b = S(0.5) - theta2 / S(24);
-  } else {
+  } else if (theta2 < S(1e200)) {  // also false for NaN: the scaled branch propagates it
     const S theta = std::sqrt(theta2);
     a = std::sin(theta) / theta;
     b = (S(1) - std::cos(theta)) / theta2;
+  } else {
+    // Unit axis u = v / |v| with v = w / max|w_i| (|v| in [1, sqrt 3]: no overflow), R = I + sin U + (1 - cos) U^2.
+    const S m = w.cwiseAbs().maxCoeff();
+    const Vector3<S> v = w / m;
+    const S n = v.norm();
+    const Vector3<S> u = v / n;
+    const S half = (S(0.5) * m) * n;  // |w| / 2, finite even where |w| is not
+    S sin_t, one_minus_cos;
+    if (half < std::numeric_limits<S>::max() / S(2)) {
+      const S theta = S(2) * half;
+      sin_t = std::sin(theta);
+      one_minus_cos = S(1) - std::cos(theta);
+    } else {
+      const S sh = std::sin(half), ch = std::cos(half);
+      sin_t = S(2) * sh * ch;
+      one_minus_cos = S(2) * sh * sh;
+    }
+    const Matrix3<S> U = hat(u);
+    return Matrix3<S>::Identity() + sin_t * U + one_minus_cos * (U * U);
   }
+  const Matrix3<S> K = hat(w);
   return Matrix3<S>::Identity() + a * K + b * K * K;
 }
 
