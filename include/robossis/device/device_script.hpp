@@ -33,7 +33,8 @@ struct ScriptSample {
   std::uint32_t buttons = 0;   ///< bit i = button i held
 };
 
-/// A hand motion: sample(t) for t >= 0 (times past duration() hold the last sample).
+/// A hand motion: sample(t) for t >= 0 (times past duration() hold the last sample, times before 0 and a NaN
+/// time hold the first one: sample() has no status, so it never returns a non-finite pose).
 class DeviceScript {
  public:
   virtual ~DeviceScript() = default;
@@ -42,8 +43,9 @@ class DeviceScript {
 };
 
 /// Minimum-jerk blend s(u) = 10u^3 - 15u^4 + 6u^5 on u in [0, 1] (zero velocity and acceleration at both ends).
+/// A NaN u (a NaN sample time) gives 0: the script holds its start rather than returning a NaN pose.
 [[nodiscard]] inline double min_jerk(double u) noexcept {
-  u = std::clamp(u, 0.0, 1.0);
+  u = u > 0.0 ? std::min(u, 1.0) : 0.0;
   return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
 }
 
@@ -72,8 +74,16 @@ class LineScript final : public DeviceScript {
   double duration_;
 };
 
+/// Bounds of SineScript, per axis: |a_i| <= kSineScriptMaxAmplitude [m or rad], peak rate 2 pi |f_i a_i| <=
+/// kSineScriptMaxRate [m/s or rad/s], and the sine's argument 2 pi |f_i| duration + |phase_i| <=
+/// kSineScriptMaxArgument [rad] (far beyond any hand motion; they keep every sample finite and accurate).
+inline constexpr double kSineScriptMaxAmplitude = 10.0;
+inline constexpr double kSineScriptMaxRate = 100.0;
+inline constexpr double kSineScriptMaxArgument = 1e9;
+
 /// 6-DOF sine about `centre`: p = p_c + a_lin (.) sin(2 pi f_lin t + phase), R = exp(a_ang (.) sin(...)) R_c,
-/// per axis of {D}; amplitudes [m], [rad], frequencies [Hz], phases [rad]. Runs for `duration`.
+/// per axis of {D}; amplitudes [m], [rad], frequencies [Hz], phases [rad]. Runs for `duration`; t is clamped
+/// to [0, duration] (a NaN t samples t = 0).
 class SineScript final : public DeviceScript {
  public:
   SineScript(const Pose& centre, const Vector6d& amplitude, const Vector6d& frequency_hz, const Vector6d& phase,
@@ -82,11 +92,26 @@ class SineScript final : public DeviceScript {
     ROBOSSIS_THROW_UNLESS(amplitude.allFinite() && frequency_hz.allFinite() && phase.allFinite(),
                           "sine amplitude/frequency/phase must be finite");
     ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0, "sine duration = " << duration << " s; expected > 0");
+    for (int i = 0; i < 6; ++i) {
+      const double a = std::abs(amplitude[i]), f = std::abs(frequency_hz[i]);
+      ROBOSSIS_THROW_UNLESS(a <= kSineScriptMaxAmplitude, "sine amplitude[" << i << "] = " << amplitude[i]
+                                                                           << (i < 3 ? " m" : " rad") << "; expected |a| <= "
+                                                                           << kSineScriptMaxAmplitude);
+      ROBOSSIS_THROW_UNLESS(2.0 * EIGEN_PI * f * a <= kSineScriptMaxRate,
+                            "sine axis " << i << " peak rate 2 pi f a = " << 2.0 * EIGEN_PI * f * a << (i < 3 ? " m/s" : " rad/s")
+                                         << " (amplitude " << amplitude[i] << ", frequency " << frequency_hz[i]
+                                         << " Hz); expected <= " << kSineScriptMaxRate);
+      ROBOSSIS_THROW_UNLESS(2.0 * EIGEN_PI * f * duration <= kSineScriptMaxArgument,
+                            "sine frequency_hz[" << i << "] = " << frequency_hz[i] << " Hz over duration " << duration
+                                                 << " s; expected 2 pi f duration <= " << kSineScriptMaxArgument << " rad");
+      ROBOSSIS_THROW_UNLESS(std::abs(phase[i]) <= kSineScriptMaxArgument,
+                            "sine phase[" << i << "] = " << phase[i] << " rad; expected |phase| <= " << kSineScriptMaxArgument);
+    }
     (void)Pose::checked(centre.position, centre.rotation, "sine centre");
   }
   void sample(double t, ScriptSample& out) const noexcept override {
     out = ScriptSample{};
-    t = std::min(t, duration_);
+    t = t > 0.0 ? std::min(t, duration_) : 0.0;
     Vector6d x;
     for (int i = 0; i < 6; ++i) x[i] = amplitude_[i] * std::sin(2.0 * EIGEN_PI * frequency_[i] * t + phase_[i]);
     out.X_DH.position = centre_.position + x.head<3>();
@@ -99,6 +124,10 @@ class SineScript final : public DeviceScript {
   Vector6d amplitude_, frequency_, phase_;
   double duration_;
 };
+
+/// Largest |gripper angle| a script may ask for [rad]: the grasp model's chord 2 L_g sin(q / 2) is monotonic
+/// only up to pi.
+inline constexpr double kScriptMaxGripperAngle = EIGEN_PI;
 
 /// One waypoint: reach `pose` at `time` (minimum-jerk from the previous one); `buttons` and `gripper_angle`
 /// hold from the previous waypoint's time until this one's.
@@ -119,11 +148,14 @@ class WaypointScript : public DeviceScript {
                             "waypoint " << i << " time = " << wp_[i].time
                                         << " s; expected finite, >= 0 and after the previous waypoint");
       (void)Pose::checked(wp_[i].pose.position, wp_[i].pose.rotation, "waypoint " + std::to_string(i));
+      ROBOSSIS_THROW_UNLESS(std::abs(wp_[i].gripper_angle) <= kScriptMaxGripperAngle,
+                            "waypoint " << i << " gripper_angle = " << wp_[i].gripper_angle << " rad; expected |angle| <= "
+                                        << kScriptMaxGripperAngle);
     }
   }
   void sample(double t, ScriptSample& out) const noexcept override {
     out = ScriptSample{};
-    if (t <= wp_.front().time) {
+    if (!(t > wp_.front().time)) {  // also a NaN t: hold the first waypoint
       out.X_DH = wp_.front().pose;
       out.buttons = wp_.front().buttons;
       out.gripper_angle = wp_.front().gripper_angle;
@@ -169,6 +201,10 @@ struct FractureReductionParameters {
 [[nodiscard]] inline std::shared_ptr<WaypointScript> fracture_reduction_script(const FractureReductionParameters& p = {}) {
   ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < 1e-9, "femur_axis_D must be a unit vector");
   ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < 1e-9, "lateral_D must be a unit vector");
+  // The lateral correction must leave the femur axis: a direction along it would double the traction.
+  ROBOSSIS_THROW_UNLESS(p.femur_axis_D.cross(p.lateral_D).norm() >= 1e-6,
+                        "lateral_D = [" << p.lateral_D.transpose() << "] is parallel to femur_axis_D = ["
+                                        << p.femur_axis_D.transpose() << "]; expected a direction across the femur axis");
   std::vector<Waypoint> w;
   double t = 0.0;
   Pose x = p.start;
@@ -243,6 +279,9 @@ class CsvReplayScript final : public DeviceScript {
                                            << " s does not increase");
       w.pose = {p, q.normalized().toRotationMatrix()};
       if (ig >= 0 && std::isfinite(at(ig))) w.gripper_angle = at(ig);
+      ROBOSSIS_THROW_UNLESS(std::abs(w.gripper_angle) <= kScriptMaxGripperAngle,
+                            "replay CSV '" << path << "' line " << lineno << ": gripper " << w.gripper_angle
+                                           << " rad; expected |angle| <= " << kScriptMaxGripperAngle);
       if (ib >= 0 && std::isfinite(at(ib))) w.buttons = static_cast<std::uint32_t>(at(ib));
       rows_.push_back(w);
     }
@@ -252,7 +291,7 @@ class CsvReplayScript final : public DeviceScript {
   /// t = 0 is the first row's time.
   void sample(double t, ScriptSample& out) const noexcept override {
     out = ScriptSample{};
-    t += t0_;
+    t = (t > 0.0 ? t : 0.0) + t0_;  // a NaN t holds the first row
     const auto it = std::upper_bound(rows_.begin(), rows_.end(), t, [](double x, const Waypoint& w) { return x < w.time; });
     const Waypoint& b = it == rows_.end() ? rows_.back() : *it;
     const Waypoint& a = it == rows_.begin() ? rows_.front() : (it == rows_.end() ? rows_.back() : *(it - 1));

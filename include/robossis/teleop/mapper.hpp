@@ -66,7 +66,7 @@ enum class MapperStatus : std::uint8_t {
   kClutched,       ///< clutch engaged: target held, anchor follows the device
   kNotReset,       ///< reset() was never called: nothing to map from
   kInvalidDt,      ///< dt <= 0 or non-finite: step refused, target held
-  kInvalidInput,   ///< device pose (or twist) non-finite or not a rotation: refused, target held
+  kInvalidInput,   ///< device pose (or twist) non-finite or not a rotation, or a target that overflows: refused, held
   kGuardHeld,      ///< the target was unreachable (IK): the last reachable target is held
   kGuardBoundary,  ///< the target was unreachable: moved to the reachable boundary along the increment
   kJumpRejected,   ///< the device moved faster than the jump threshold (a tracking jump): re-anchored, held
@@ -128,9 +128,14 @@ struct MapperOutput {
   }
 };
 
+/// Largest motion scale and rotation scale of TeleopMapper. A scale beyond it would turn sensor noise of the
+/// device (micrometres) into robot jumps, and keeps scale * increment far from overflow.
+inline constexpr double kTeleopMaxScale = 1e3;
+
 class TeleopMapper {
  public:
-  /// Caps [m/s], [rad/s] > 0 (may be +inf: no cap), motion scale > 0. Throws InvalidArgument otherwise.
+  /// Caps [m/s], [rad/s] > 0 (may be +inf: no cap), motion scale in (0, kTeleopMaxScale]. Throws
+  /// InvalidArgument otherwise.
   TeleopMapper(double max_linear_velocity, double max_angular_velocity, double scale = 1.0,
                MapperMode mode = MapperMode::kSo3) {
     set_max_velocities(max_linear_velocity, max_angular_velocity);
@@ -153,13 +158,15 @@ class TeleopMapper {
   /// Motion scale of the translation: robot increment = scale * registered device increment. Changing it
   /// never moves the robot (the mapping is incremental).
   void set_scale(double scale) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(scale) && scale > 0, "scale = " << scale << "; expected a finite value > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(scale) && scale > 0 && scale <= kTeleopMaxScale,
+                          "scale = " << scale << "; expected 0 < scale <= " << kTeleopMaxScale);
     scale_ = scale;
   }
-  /// Scale of the rotation increment (default 1: the surgeon's rotations are reproduced 1:1).
+  /// Scale of the rotation increment (default 1: the surgeon's rotations are reproduced 1:1), at most
+  /// kTeleopMaxScale.
   void set_rotation_scale(double scale) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(scale) && scale > 0,
-                          "rotation_scale = " << scale << "; expected a finite value > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(scale) && scale > 0 && scale <= kTeleopMaxScale,
+                          "rotation_scale = " << scale << "; expected 0 < rotation_scale <= " << kTeleopMaxScale);
     rotation_scale_ = scale;
   }
   /// Switching modes never moves the robot: the paper-mode angles are re-read from the current poses.
@@ -342,6 +349,10 @@ class TeleopMapper {
     Vector3d P, rpy = robot_rpy_;
     Matrix3d Rt;
     candidate(1.0, dp, dang, P, Rt, rpy);
+    if (!P.allFinite() || !Rt.allFinite() || !rpy.allFinite()) {  // finite increments whose sum with the target overflows
+      out.status = MapperStatus::kInvalidInput;
+      return out;
+    }
     out.status = MapperStatus::kOk;
     guard_ik_valid_ = false;
     if (guard_ != WorkspaceGuardMode::kOff) {
