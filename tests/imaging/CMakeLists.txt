@@ -5,3 +5,5 @@ robossis_add_test(test_imaging
 # Rendering into an existing buffer and moving the Robossis scene never allocate (counting operator new,
 # so its own executable).
 robossis_add_test(test_imaging_noalloc SOURCES test_imaging_noalloc.cpp LIBS robossis::imaging)
+# Finite input never gives a non-finite projection with a success status.
+robossis_add_test(test_imaging_finite SOURCES test_imaging_finite.cpp)

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -39,13 +40,18 @@ enum class CArmView {
   kLateral,  ///< orbital = +90 deg, angular = 0 (beam along -x_W, source on the +x_W side)
 };
 
-/// Pixel coordinates and depth of a projected point.
+/// Pixel coordinates and depth of a projected point. ok() is the status: false for a point on or behind the
+/// source plane (depth <= 0) or whose coordinates overflow; then u and v are NaN (never Inf).
 template <class S>
 struct ProjectionT {
-  S u = S(0);      ///< [pixels], along x_C
-  S v = S(0);      ///< [pixels], along y_C
+  S u = S(0);      ///< [pixels], along x_C; NaN unless ok()
+  S v = S(0);      ///< [pixels], along y_C; NaN unless ok()
   S depth = S(0);  ///< distance from the source along the central ray [m]; <= 0: behind the source
   [[nodiscard]] bool in_front() const noexcept { return depth > S(0); }
+  /// In front of the source, with finite depth and image coordinates.
+  [[nodiscard]] bool ok() const noexcept {
+    return in_front() && std::isfinite(depth) && std::isfinite(u) && std::isfinite(v);
+  }
 };
 
 template <class S>
@@ -122,7 +128,9 @@ class CArmT {
     return rotation_center() + (sid_ - sod_) * R_WC_.col(2);
   }
 
-  /// Project a world point (noexcept; for depth <= 0 u and v are meaningless, see in_front()).
+  /// Project a world point (noexcept). Status in ProjectionT::ok(): a point on or behind the source plane,
+  /// or one whose depth or image coordinates overflow, gives u = v = NaN (never Inf) and a depth that is
+  /// finite whenever p_W - rotation_center() is.
   [[nodiscard]] ProjectionT<S> project(const Vector3<S>& p_W) const noexcept {
     const Vector3<S> p = R_WC_.transpose() * (p_W - rotation_center());
     ProjectionT<S> r;
@@ -130,6 +138,7 @@ class CArmT {
     const S k = sid_ / (r.depth * pixel_pitch());
     r.u = S(pixels_) / S(2) + k * p.x();
     r.v = S(pixels_) / S(2) + k * p.y();
+    if (!r.ok()) r.u = r.v = std::numeric_limits<S>::quiet_NaN();
     return r;
   }
 
