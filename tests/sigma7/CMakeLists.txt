@@ -20,3 +20,5 @@ find_package(urdfdom QUIET)
 if(urdfdom_FOUND)
   robossis_add_test(test_sigma7_urdf_chain SOURCES test_sigma7_urdf_chain.cpp LIBS urdfdom::urdfdom_model)
 endif()
+# Garbage joint values are a status (delta FK beyond one turn, device state outside the limits).
+robossis_add_test(test_sigma7_finite SOURCES test_sigma7_finite.cpp)

@@ -14,13 +14,21 @@ enum class DeltaFkStatus {
   kOk,          ///< position holds the branch below the base
   kNoSolution,  ///< the three spheres do not meet (h² < 0): no assembly for these angles
   kDegenerate,  ///< two sphere centres coincide or the three are collinear (no unique circle)
+  kInvalidInput,  ///< an angle is NaN, infinite or beyond one turn (|θ| > kDeltaMaxAngle): not a joint reading
+  kJointLimit,    ///< device state (state_from_joints): a joint outside the model's limits
 };
+
+/// Largest |model angle| delta_fk accepts [rad]: one turn. The motors' ranges are far inside it; a larger
+/// value (1e308, a unit mix-up) is garbage, not an angle to reduce.
+inline constexpr double kDeltaMaxAngle = 6.283185307179586;
 
 [[nodiscard]] inline const char* to_string(DeltaFkStatus s) noexcept {
   switch (s) {
     case DeltaFkStatus::kOk: return "ok";
     case DeltaFkStatus::kNoSolution: return "no_solution";
     case DeltaFkStatus::kDegenerate: return "degenerate";
+    case DeltaFkStatus::kInvalidInput: return "invalid_input";
+    case DeltaFkStatus::kJointLimit: return "joint_limit";
   }
   return "unknown";
 }
@@ -90,8 +98,14 @@ template <class S>
 /// Effector centre p_Δ [m] in {Δ} for model angles θ [rad] (docs/sigma7_kinematics.md §6).
 /// Sphere i has centre c_i = E_i(θ_i) − r_E ê_ri and radius L_b; of the two intersections the one with the
 /// smaller z_Δ (below the base) is returned.
+/// Angles that are NaN, infinite or beyond one turn give kInvalidInput (position zero). No limit check.
 template <class S>
 [[nodiscard]] DeltaFkResultT<S> delta_fk(const DeltaGeometryT<S>& g, const Vector3In<S>& theta) noexcept {
+  if (!(theta.cwiseAbs().array() <= S(kDeltaMaxAngle)).all()) {  // also NaN
+    DeltaFkResultT<S> out;
+    out.status = DeltaFkStatus::kInvalidInput;
+    return out;
+  }
   S st[3], ct[3];
   for (int i = 0; i < 3; ++i) {
     st[i] = std::sin(theta[i]);

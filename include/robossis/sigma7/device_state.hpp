@@ -7,6 +7,9 @@
 /// axes, so position and orientation are decoupled. Noexcept, no heap.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "robossis/core/pose.hpp"
 #include "robossis/sigma7/model.hpp"
 
@@ -28,7 +31,11 @@ using Sigma7State = Sigma7StateT<double>;
 template <class S>
 struct Sigma7StateResultT {
   Sigma7StateT<S> state{};
-  DeltaFkStatus status = DeltaFkStatus::kNoSolution;  ///< of the delta FK; pose.position is zero unless ok
+  /// Of the delta FK, or kJointLimit when the FK succeeded but a joint is outside the model's limits (then
+  /// the state is still the FK of the joints). pose.position is zero for the other failures; the state is
+  /// always finite.
+  DeltaFkStatus status = DeltaFkStatus::kNoSolution;
+  int joint = -1;  ///< first joint (0-2 delta, 3-5 wrist, 6 gripper) outside its limits or non-finite, or -1
   [[nodiscard]] bool ok() const noexcept { return status == DeltaFkStatus::kOk; }
 };
 
@@ -47,7 +54,9 @@ struct Sigma7JointsResultT {
 using Sigma7StateResult = Sigma7StateResultT<double>;
 using Sigma7JointsResult = Sigma7JointsResultT<double>;
 
-/// Device state (pose in {D} + gripper) for the 7 joint angles.
+/// Device state (pose in {D} + gripper) for the 7 joint angles. A real device cannot report a joint outside
+/// its range: such a joint (delta motor range, wrist range, gripper range of the hand) gives kJointLimit
+/// naming it, a non-finite one kInvalidInput; non-finite parts of the state are replaced by zero / identity.
 template <class S>
 [[nodiscard]] Sigma7StateResultT<S> state_from_joints(const Sigma7ModelT<S>& model,
                                                       const Sigma7JointsT<S>& joints) noexcept {
@@ -58,11 +67,27 @@ template <class S>
   out.state.pose.rotation = model.wrist_fk(joints.template segment<3>(3));
   out.state.gripper_angle = joints[6];
   out.state.gripper_gap = model.grasp_gap(joints[6]);
+  int k = model.delta_limit_violation(joints.template head<3>());
+  if (k < 0) {
+    k = model.wrist_limit_violation(joints.template segment<3>(3));
+    if (k >= 0) k += 3;
+  }
+  if (k < 0 && !(joints[6] >= model.grasp_lower() && joints[6] <= model.grasp_upper())) k = 6;
+  out.joint = k;
+  if (k >= 0 && out.status == DeltaFkStatus::kOk) {
+    out.status = std::isfinite(joints[k]) ? DeltaFkStatus::kJointLimit : DeltaFkStatus::kInvalidInput;
+  }
+  if (!out.state.pose.rotation.allFinite()) out.state.pose.rotation.setIdentity();
+  if (!std::isfinite(out.state.gripper_angle) || !std::isfinite(out.state.gripper_gap)) {
+    out.state.gripper_angle = S(0);
+    out.state.gripper_gap = S(0);
+  }
   return out;
 }
 
 /// The 7 joint angles for a handle pose X_DH in {D} and a signed gripper angle [rad]: delta IK (elbow-out),
-/// wrist IK (cos q_2 >= 0 branch), gripper copied. Statuses name the failing arm / wrist joint.
+/// wrist IK (cos q_2 >= 0 branch), the gripper clamped to the hand's range [grasp_lower, grasp_upper] (the
+/// finger's mechanical stops; NaN gives 0). Statuses name the failing arm / wrist joint.
 template <class S>
 [[nodiscard]] Sigma7JointsResultT<S> joints_from_state(const Sigma7ModelT<S>& model, const PoseT<S>& X_DH,
                                                        ScalarIn<S> gripper_angle) noexcept {
@@ -71,7 +96,7 @@ template <class S>
   const WristIkResultT<S> wk = model.wrist_ik_detailed(X_DH.rotation);
   out.joints.template head<3>() = ik.angles;
   out.joints.template segment<3>(3) = wk.angles;
-  out.joints[6] = std::isfinite(gripper_angle) ? gripper_angle : S(0);
+  out.joints[6] = std::isnan(gripper_angle) ? S(0) : std::clamp(S(gripper_angle), model.grasp_lower(), model.grasp_upper());
   out.delta_status = ik.status;
   out.arm = ik.arm;
   out.wrist_status = wk.status;
