@@ -4,3 +4,6 @@ robossis_add_test(test_contact SOURCES test_sat.cpp test_sat_paths.cpp test_bone
 # Debian libfcl's ABI (default flags, never -march=native).
 find_package(fcl 0.7 REQUIRED)
 robossis_add_test(test_contact_fcl SOURCES test_fcl_crosscheck.cpp LIBS fcl)
+
+# Finite input never gives non-finite output with a success status; the SAT entry points agree on every input.
+robossis_add_test(test_contact_finite SOURCES test_contact_finite.cpp)

@@ -145,7 +145,8 @@ using ContactCoherenceState = ContactCoherenceStateT<double>;
 
 /// compute_bone_contact (eq. 6-7) with the quality options of this header. `state` must be made for the
 /// same model (else kSizeMismatch). Noexcept, no heap. With default options the result equals
-/// compute_bone_contact(model, params, X_FM, V_F, data) bit for bit.
+/// compute_bone_contact(model, params, X_FM, V_F, data) bit for bit, including kNonFiniteInput for a
+/// wrench that overflows (then the pair memory is reset too).
 template <class S>
 BoneContactStatus compute_bone_contact(const BoneModelT<S>& model, const PenaltyParametersT<S>& params,
                                        const ContactQualityOptionsT<S>& opt, const PoseT<S>& X_FM, const TwistT<S>& V_F,
@@ -206,6 +207,10 @@ BoneContactStatus compute_bone_contact(const BoneModelT<S>& model, const Penalty
       data.wrench_F.force -= params.damping * V_F.linear;
       data.wrench_F.torque -= params.angular_damping * V_F.angular;
     }
+  }
+  if (!detail::bone_wrench_finite(data)) {
+    state.reset();
+    return data.status;
   }
   return data.status = BoneContactStatus::kOk;
 }

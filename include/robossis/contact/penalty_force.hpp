@@ -58,7 +58,8 @@ struct PairContactT {
 
 enum class BoneContactStatus : std::uint8_t {
   kOk,
-  kNonFiniteInput,  ///< X_FM or the twist had NaN/Inf: zero wrench, no contacts
+  kNonFiniteInput,  ///< X_FM or the twist had NaN/Inf, or finite values so large that the wrench
+                    ///< overflows (e.g. a velocity near 1e308 m/s): zero wrench, no contacts
   kSizeMismatch,    ///< the data was made for a model with other box counts: zero wrench
 };
 
@@ -82,9 +83,28 @@ struct BoneContactDataT {
 using PairContact = PairContactT<double>;
 using BoneContactData = BoneContactDataT<double>;
 
+namespace detail {
+/// The wrench of a finished update is finite, else the update becomes kNonFiniteInput: zero wrench, no
+/// contacts (a finite input may still overflow, e.g. c v with v near the double range).
+template <class S>
+[[nodiscard]] inline bool bone_wrench_finite(BoneContactDataT<S>& data) noexcept {
+  if (data.wrench_F.force.allFinite() && data.wrench_F.torque.allFinite() && data.spring_F.force.allFinite() &&
+      data.spring_F.torque.allFinite()) {
+    return true;
+  }
+  data.contact_count = 0;
+  data.max_depth = S(0);
+  data.spring_F = {};
+  data.wrench_F = {};
+  for (auto& pair : data.pairs) pair.contact = {};
+  data.status = BoneContactStatus::kNonFiniteInput;
+  return false;
+}
+}  // namespace detail
+
 /// Contact and penalty wrench on the distal fragment for the moving-ring pose X_FM and its twist V_F
 /// (linear = velocity of the ring centre, angular = angular velocity, both in {F}). Noexcept, no heap.
-/// On failure the wrench is zero and the status says why.
+/// On failure the wrench is zero and the status says why; a wrench that overflows is a failure too.
 template <class S>
 BoneContactStatus compute_bone_contact(const BoneModelT<S>& model, const PenaltyParametersT<S>& params,
                                        const PoseT<S>& X_FM, const TwistT<S>& V_F,
@@ -124,6 +144,7 @@ BoneContactStatus compute_bone_contact(const BoneModelT<S>& model, const Penalty
     data.wrench_F.force -= params.damping * V_F.linear;
     data.wrench_F.torque -= params.angular_damping * V_F.angular;
   }
+  if (!detail::bone_wrench_finite(data)) return data.status;
   return data.status = BoneContactStatus::kOk;
 }
 

@@ -96,8 +96,9 @@ enum class SatAxisKind : std::uint8_t {
 enum class ContactStatus : std::uint8_t {
   kOk,               ///< result valid
   kNonFiniteInput,   ///< a centre, rotation or extent was NaN/Inf: not colliding, zero normal
-  kDegenerateInput,  ///< finite input whose result overflowed (e.g. a matrix that is not a rotation, or
-                     ///< values near the double range): not colliding, zero outputs. Never a NaN.
+  kDegenerateInput,  ///< finite input outside the documented range (a centre or half extent beyond
+                     ///< kSatMaxMagnitude), or whose result overflowed (a matrix that is not a rotation):
+                     ///< not colliding, zero outputs. Never a NaN.
 };
 
 /// Result of sat_contact. All vectors are in the frame the two boxes are expressed in.
@@ -917,15 +918,78 @@ inline const SatSimd kSatSimd = sat_avx512_available() ? SatSimd::kAvx512
 #endif
 }
 
+}  // namespace detail
+
+/// Largest |centre coordinate| and half extent [m] the SAT entry points accept (sat_contact, sat_overlap,
+/// the batch functions of sat_batch.hpp, and every path of detail::sat_contact_on / sat_overlap_on). Inside
+/// it nothing in the contact computation (squared overlaps, the contact point) can overflow for rotation
+/// matrices, so all entry points agree on every input; a finite value beyond it is refused by all of them
+/// alike: not colliding, status kDegenerateInput (sat_contact), false (sat_overlap). 1e100 m is far beyond
+/// any scene; for float the bound is 1e15 m. Rotation entries are not range-checked: a matrix that is not a
+/// rotation breaks the precondition (Obb::checked), and what overflows from it is kDegenerateInput as before.
+inline constexpr double kSatMaxMagnitude = 1e100;
+
+namespace detail {
+
+template <class S>
+[[nodiscard]] constexpr S sat_max_magnitude() noexcept {
+  return std::is_same_v<S, double> ? S(kSatMaxMagnitude) : S(1e15);
+}
+
+/// True when every centre coordinate and half extent of a and b is within sat_max_magnitude(). A NaN may
+/// pass (the cores report it as kNonFiniteInput); +-Inf never does. One max over the twelve values, so the
+/// hot path pays a few instructions.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_in_range(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  S m = S(0);
+  for (int i = 0; i < 3; ++i) {
+    m = std::max(m, std::abs(a.center[i]));
+    m = std::max(m, std::abs(b.center[i]));
+    m = std::max(m, std::abs(a.half_extents[i]));
+    m = std::max(m, std::abs(b.half_extents[i]));
+  }
+  return m <= sat_max_magnitude<S>();
+}
+#if ROBOSSIS_SAT_SSE2
+template <>
+[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_in_range(const ObbT<double>& a, const ObbT<double>& b) noexcept {
+  // Overlapping loads (x0, x1), (x1, x2) cover each 3-vector; |x| by clearing the sign bit.
+  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+  const auto abs2 = [abs_mask](const double* p) noexcept {
+    return _mm_max_pd(_mm_and_pd(_mm_loadu_pd(p), abs_mask), _mm_and_pd(_mm_loadu_pd(p + 1), abs_mask));
+  };
+  const __m128d m = _mm_max_pd(_mm_max_pd(abs2(a.center.data()), abs2(b.center.data())),
+                               _mm_max_pd(abs2(a.half_extents.data()), abs2(b.half_extents.data())));
+  return _mm_movemask_pd(_mm_cmple_pd(m, _mm_set1_pd(kSatMaxMagnitude))) == 3;
+}
+#endif
+
+/// What every entry point returns for boxes outside sat_in_range (out of line: the rare path).
+#if defined(__GNUC__) || defined(__clang__)
+#define ROBOSSIS_SAT_COLD __attribute__((noinline, cold))
+#else
+#define ROBOSSIS_SAT_COLD
+#endif
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_COLD ContactT<S> sat_refused(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  ContactT<S> out;
+  const bool finite = a.center.allFinite() && a.rotation.allFinite() && a.half_extents.allFinite() &&
+                      b.center.allFinite() && b.rotation.allFinite() && b.half_extents.allFinite();
+  out.status = finite ? ContactStatus::kDegenerateInput : ContactStatus::kNonFiniteInput;
+  return out;
+}
+
 /// Whether `path` can run here (kScalar and kSse2 always can: kSse2 falls back to the scalar code).
 [[nodiscard]] inline bool sat_path_available(SatPath path) noexcept {
   return path == SatPath::kAvx512 ? sat_avx512_available() : path != SatPath::kAvx2 || sat_avx2_available();
 }
 
-/// sat_contact on a given path (tests compare the paths bit for bit). `path` must be available.
+/// sat_contact on a given path (tests compare the paths bit for bit), with the range check of sat_contact.
+/// `path` must be available.
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b,
                                          SatOutput output = SatOutput::kWithPoint) noexcept {
+  if (!sat_in_range(a, b)) return sat_refused(a, b);
   if constexpr (std::is_same_v<S, double>) {
     if (path == SatPath::kAvx2) return sat_contact_simd(SatSimd::kAvx2, a, b, output);
     if (path == SatPath::kAvx512) return sat_contact_simd(SatSimd::kAvx512, a, b, output);
@@ -934,6 +998,7 @@ template <class S>
 }
 template <class S>
 [[nodiscard]] bool sat_overlap_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  if (!sat_in_range(a, b)) return false;
   if constexpr (std::is_same_v<S, double>) {
     if (path == SatPath::kAvx2) return sat_overlap_simd(SatSimd::kAvx2, a, b);
     if (path == SatPath::kAvx512) return sat_overlap_simd(SatSimd::kAvx512, a, b);
@@ -955,10 +1020,11 @@ template <class S>
 }
 
 /// Boolean overlap test with early exit after the face axes; touching counts as overlapping.
-/// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding.
-/// Returns false for non-finite input. Noexcept, no heap.
+/// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding for every input.
+/// Returns false for non-finite input and beyond kSatMaxMagnitude. Noexcept, no heap.
 template <class S>
 [[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  if (!detail::sat_in_range(a, b)) return false;
   if constexpr (std::is_same_v<S, double>) {
     return detail::sat_overlap_simd(detail::sat_simd(), a, b);
   } else {
@@ -970,10 +1036,12 @@ template <class S>
 /// normal from a toward b, winning axis and (unless `output` is kDepthNormal) a contact point estimate.
 /// Ties keep the lower axis index (as FCL). Noexcept, no heap, no loops over data: O(1).
 /// For double on x86 with GCC/Clang it runs the AVX-512 or AVX2 build of the SIMD core when the CPU has
-/// it (chosen once at run time; same bits as the SSE2 and scalar cores).
+/// it (chosen once at run time; same bits as the SSE2 and scalar cores). A centre coordinate or half extent
+/// beyond kSatMaxMagnitude gives kDegenerateInput (kNonFiniteInput for NaN / Inf), not colliding.
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
                                       SatOutput output = SatOutput::kWithPoint) noexcept {
+  if (!detail::sat_in_range(a, b)) return detail::sat_refused(a, b);
   if constexpr (std::is_same_v<S, double>) {
     return detail::sat_contact_simd(detail::sat_simd(), a, b, output);
   } else {
