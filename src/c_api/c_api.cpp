@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <new>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -192,6 +193,13 @@ robossis_status robossis_robot_ik(const robossis_robot* robot, const double posi
     require_finite(position, 3, "position", "m");
     const Matrix3d R = checked_rotation(rotation, "rotation");
     const robossis::IkResult r = robossis::ik(robot->model, vec3(position), R);
+    if (!r.lengths.allFinite() || !r.angles.allFinite() || !r.passive_angles.allFinite()) {
+      // A finite position so far away that the solution overflows: never an Inf or NaN to the caller.
+      std::ostringstream msg;
+      msg << "robossis_robot_ik: position = [" << position[0] << ", " << position[1] << ", " << position[2]
+          << "] m gives non-finite joint values; expected a pose near the robot";
+      return fail(ROBOSSIS_ERROR_INVALID_ARGUMENT, msg.str());
+    }
     put3(r.lengths, out->lengths);
     put3(r.angles, out->angles);
     put3(r.passive_angles, out->passive_angles);
@@ -228,6 +236,13 @@ robossis_status robossis_robot_fk(const robossis_robot* robot, const double leng
       seed = vec3(seed_passive_angles);
     }
     const robossis::FkResult r = robossis::fk(robot->model, vec3(lengths), vec3(angles), seed);
+    if (!r.position.allFinite() || !r.rotation.allFinite() || !r.passive_angles.allFinite() ||
+        !std::isfinite(r.residual)) {
+      std::ostringstream msg;
+      msg << "robossis_robot_fk: non-finite pose for lengths = [" << lengths[0] << ", " << lengths[1] << ", "
+          << lengths[2] << "] m; expected lengths near the robot's";
+      return fail(ROBOSSIS_ERROR_NOT_CONVERGED, msg.str());
+    }
     put3(r.position, out->position);
     put9(r.rotation, out->rotation);
     put3(r.passive_angles, out->passive_angles);
@@ -356,6 +371,8 @@ robossis_status robossis_bone_contact_box(const robossis_bone_contact* bones, in
   return guard(__func__, [&]() -> robossis_status {
     ROBOSSIS_C_REQUIRE(bones);
     ROBOSSIS_C_REQUIRE(out);
+    ROBOSSIS_THROW_UNLESS(distal == 0 || distal == 1,
+                          "distal = " << distal << "; expected 0 (proximal fragment) or 1 (distal fragment)");
     const std::vector<robossis::Obb>& boxes = distal ? bones->bones.distal_M : bones->bones.proximal_F;
     ROBOSSIS_THROW_UNLESS(index >= 0 && static_cast<std::size_t>(index) < boxes.size(),
                           "index = " << index << "; expected 0 <= index < " << boxes.size() << " ("

@@ -36,3 +36,6 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_NM)
   add_test(NAME c_api.exports_only_c_symbols
     COMMAND sh -c "! '${CMAKE_NM}' -D --defined-only '$<TARGET_FILE:robossis_c>' | grep -E ' [TWDBR] ' | grep -v ' robossis_'")
 endif()
+
+# Outputs are never NaN or Inf: IK / FK of absurd finite input, and the fragment index of bone_contact_box.
+robossis_add_test(test_c_api_finite SOURCES test_c_api_finite.cpp LIBS robossis::c)
