@@ -17,3 +17,6 @@ if(ROBOSSIS_CHECK_URDF)
 else()
   message(WARNING "robossis: check_urdf not found (Debian package liburdfdom-tools); urdf.robossis.check_urdf not registered")
 endif()
+
+# Finite input never gives non-finite output with a success status (FK, statics).
+robossis_add_test(test_robossis_finite SOURCES test_robossis_finite.cpp)

@@ -92,7 +92,8 @@ enum class FkStatus : std::uint8_t {
   kJointLimit,    ///< converged, but a joint (input d/theta, or psi / cone) is outside its limits
   kMaxIterations, ///< not converged within max_iterations (pose holds the best iterate)
   kSingular,      ///< no step could reduce |g| (singular configuration / no assembly near the seed)
-  kInvalidInput,  ///< non-finite lengths, angles or seed, or a length <= 0
+  kInvalidInput,  ///< non-finite lengths, angles or seed, a length <= 0, or lengths so large that the
+                  ///< iterates overflow (outputs zero / identity, never Inf or NaN)
 };
 
 [[nodiscard]] inline const char* to_string(FkStatus s) noexcept {
@@ -142,7 +143,8 @@ template <class S>
   return a;
 }
 
-/// Solve g(psi) = 0 from `psi` (in/out); returns iterations (negative: failed, -1 singular, -2 max iter).
+/// Solve g(psi) = 0 from `psi` (in/out); returns iterations (negative: failed, -1 singular, -2 max iter,
+/// -3 the residual or its Jacobian overflowed: finite input far beyond the robot's size).
 template <class S>
 inline int fk_solve_passive(const std::array<LegCircleT<S>, 3>& c, const Vector3<NonDeduced<S>>& l2, Vector3<S>& psi,
                             const FkOptionsT<S>& opt, std::array<Vector3<S>, 3>& B) noexcept {
@@ -150,6 +152,7 @@ inline int fk_solve_passive(const std::array<LegCircleT<S>, 3>& c, const Vector3
   Matrix3<S> J;
   fk_residual(c, l2, psi, g, J, B);
   S r2 = g.squaredNorm();
+  if (!std::isfinite(r2) || !J.allFinite()) return -3;
   S lambda = S(0);
   int it = 0;
   for (; it < opt.max_iterations; ++it) {
@@ -175,7 +178,7 @@ inline int fk_solve_passive(const std::array<LegCircleT<S>, 3>& c, const Vector3
       std::array<Vector3<S>, 3> B_new;
       fk_residual(c, l2, psi_new, g_new, J_new, B_new);
       const S r2_new = g_new.squaredNorm();
-      if (r2_new < r2 || g_new.cwiseAbs().maxCoeff() <= opt.tolerance) {
+      if (std::isfinite(r2_new) && J_new.allFinite() && (r2_new < r2 || g_new.cwiseAbs().maxCoeff() <= opt.tolerance)) {
         psi = psi_new;
         g = g_new;
         J = J_new;
@@ -228,6 +231,16 @@ inline void fk(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& len
   out.residual = std::max({std::abs((B[0] - B[1]).norm() - std::sqrt(tri.l2[0])),
                            std::abs((B[1] - B[2]).norm() - std::sqrt(tri.l2[1])),
                            std::abs((B[0] - B[2]).norm() - std::sqrt(tri.l2[2]))});
+  bool finite = it != -3 && out.position.allFinite() && out.rotation.allFinite() && std::isfinite(out.residual) &&
+                psi.allFinite() && std::isfinite(out.seed_distance);
+  for (const Vector3<S>& b : B) finite = finite && b.allFinite();
+  if (!finite) {  // lengths far beyond the robot: no pose, and never an Inf or NaN in the result
+    const int iterations = out.iterations;
+    out = FkResultT<S>{};
+    out.iterations = iterations;
+    out.status = FkStatus::kInvalidInput;
+    return;
+  }
   if (it == -1) {
     out.status = FkStatus::kSingular;
     return;

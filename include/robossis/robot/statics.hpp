@@ -18,16 +18,37 @@
 
 namespace robossis {
 
-/// w = J^T tau.
+/// w = J^T tau. No status: where the efforts may come near the double range (the product can overflow),
+/// use wrench_from_efforts_checked.
 template <class S>
 [[nodiscard]] inline Vector6<S> wrench_from_efforts(const Matrix6<S>& J, const Vector6<NonDeduced<S>>& efforts) noexcept {
   return J.transpose() * efforts;
 }
 
 template <class S>
+struct WrenchResultT {
+  Vector6<S> wrench = Vector6<S>::Zero();  ///< [f; m] on the moving ring in {F}; zero unless ok
+  bool ok = false;                         ///< false for non-finite J or efforts, or a wrench that overflows
+};
+
+/// w = J^T tau with a status: a non-finite J or efforts, or a product that overflows, gives ok = false and
+/// a zero wrench (never an Inf or NaN with ok = true).
+template <class S>
+[[nodiscard]] inline WrenchResultT<S> wrench_from_efforts_checked(const Matrix6<S>& J,
+                                                                  const Vector6<NonDeduced<S>>& efforts) noexcept {
+  WrenchResultT<S> r;
+  if (!J.allFinite() || !efforts.allFinite()) return r;
+  const Vector6<S> w = J.transpose() * efforts;
+  if (!w.allFinite()) return r;
+  r.wrench = w;
+  r.ok = true;
+  return r;
+}
+
+template <class S>
 struct EffortsResultT {
   Vector6<S> efforts = Vector6<S>::Zero();  ///< (f1, tau_th1, f2, tau_th2, f3, tau_th3)
-  bool ok = false;                          ///< false at a singular J (efforts meaningless)
+  bool ok = false;                          ///< false at a singular J (efforts meaningless) or on overflow
 };
 
 /// Efforts that balance the wrench: J^T tau = wrench (FullPivLU on the fixed 6x6, no heap).
@@ -38,7 +59,9 @@ template <class S>
   Eigen::FullPivLU<Matrix6<S>> lu(J.transpose());
   lu.setThreshold(S(1e-10));
   if (!lu.isInvertible()) return r;
-  r.efforts = lu.solve(wrench);
+  const Vector6<S> efforts = lu.solve(wrench);
+  if (!efforts.allFinite()) return r;  // a finite wrench near the double range can overflow the solve
+  r.efforts = efforts;
   r.ok = true;
   return r;
 }
@@ -54,5 +77,6 @@ template <class S>
 }
 
 using EffortsResult = EffortsResultT<double>;
+using WrenchResult = WrenchResultT<double>;
 
 }  // namespace robossis
