@@ -1,5 +1,5 @@
 /// Finite input never gives a non-finite output with a success status, and the entry points of the SAT
-/// solver agree on every input: boxes beyond the documented range (kSatMaxMagnitude) are refused the same
+/// solver agree on every input: pairs outside the documented range (kSatMaxMagnitude) are refused the same
 /// way by sat_contact (both outputs), sat_overlap, the batch functions and every path; the penalty wrench
 /// of a finite but huge twist is a status with a zero wrench. References: closed-form depths of
 /// axis-aligned boxes, and eq. 6-7 by hand.
@@ -104,7 +104,7 @@ TEST(SatFinite, EachOutOfRangeCentreOrExtentIsRefusedAlike) {
 TEST(SatFinite, LargeBoxesInsideTheRangeGiveTheClosedFormDepth) {
   // Axis-aligned boxes, half extents (s/2, s, s) and (s/4, s, s), centres s/2 apart along x: the overlaps
   // are s/4 along x and 2 s along y and z, so depth = s/4 on axis 0.
-  for (const double s : {1.0, 1e50, 1e99, kSatMaxMagnitude}) {
+  for (const double s : {1.0, 1e50, 1e99, kSatMaxMagnitude / 4}) {  // extents and distance <= 1/4 of the range
     const Obb a{Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0.5 * s, s, s)};
     const Obb b{Vector3d(0.5 * s, 0, 0), Matrix3d::Identity(), Vector3d(0.25 * s, s, s)};
     ASSERT_TRUE(expect_entry_points_agree(a, b, "scale " + std::to_string(s)));

@@ -80,6 +80,16 @@ namespace robossis {
 /// Edge pairs whose |a_i x b_j| (sine of the angle between the edges) is below this are not tested.
 inline constexpr double kParallelEdgeEpsilon = 1e-6;
 
+/// The documented input range of the SAT solver [m]: every face-axis overlap and every component of the
+/// centre difference in a's axes, t = R_a^T (c_b - c_a), within +-kSatMaxMagnitude. Boxes with half extents
+/// up to kSatMaxMagnitude / 4 and centres up to kSatMaxMagnitude / 4 apart are always inside. Inside it
+/// nothing in the contact computation (squared overlaps, the contact point) can overflow for rotation
+/// matrices, so every entry point (sat_contact with either output, sat_overlap, the batch functions, every
+/// path) gives the same answer; a finite pair outside it is refused by all of them alike: not colliding,
+/// kDegenerateInput, sat_overlap false. The cores test it together with NaN / Inf, on values they compute
+/// anyway (a few instructions). 1e100 m is far beyond any scene.
+inline constexpr double kSatMaxMagnitude = 1e100;
+
 /// Which kind of feature the winning (or separating) axis belongs to.
 enum class SatAxisKind : std::uint8_t {
   kNone,   ///< no axis (non-finite input)
@@ -96,9 +106,8 @@ enum class SatAxisKind : std::uint8_t {
 enum class ContactStatus : std::uint8_t {
   kOk,               ///< result valid
   kNonFiniteInput,   ///< a centre, rotation or extent was NaN/Inf: not colliding, zero normal
-  kDegenerateInput,  ///< finite input outside the documented range (a centre or half extent beyond
-                     ///< kSatMaxMagnitude), or whose result overflowed (a matrix that is not a rotation):
-                     ///< not colliding, zero outputs. Never a NaN.
+  kDegenerateInput,  ///< finite input outside the documented range (kSatMaxMagnitude), or whose result
+                     ///< overflowed (a matrix that is not a rotation): not colliding, zero outputs. Never a NaN.
 };
 
 /// Result of sat_contact. All vectors are in the frame the two boxes are expressed in.
@@ -173,6 +182,7 @@ inline constexpr double kAxisSign[15][3] = {
 /// SIMD core's layout of the same quantities), so all give the same bits.
 template <class S>
 struct SatCore {
+  /// kNonFinite: NaN / Inf in the input, or a pair outside the documented range (sat_out_of_range).
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
   S R[9];  ///< column-major: R[3 j + i] = R(i, j)
   S t[6];  ///< t (0-2), then tb (3-5): the projections of the face axes
@@ -208,13 +218,22 @@ enum class SatCoreMode {
   kAll,      ///< all 15 axes, no early exit, no argmin
 };
 
-/// True when one of the six face overlaps is NaN or Inf. Every entry of R, t, tb and both extents enters
-/// them, so this catches NaN/Inf anywhere in the inputs (and overflow); edge overlaps derive from the same.
+/// kSatMaxMagnitude for double; 1e15 for float (whose squares overflow beyond 1.8e19).
 template <class S>
-[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_non_finite(S f0, S f1, S f2, S f3, S f4, S f5) noexcept {
-  // x - x is 0 for finite x and NaN for NaN and Inf; NaN propagates through the sum.
-  const S z = (f0 - f0) + (f1 - f1) + (f2 - f2) + (f3 - f3) + (f4 - f4) + (f5 - f5);
-  return !(z == S(0));
+[[nodiscard]] constexpr S sat_max_magnitude() noexcept {
+  return std::is_same_v<S, double> ? S(kSatMaxMagnitude) : S(1e15);
+}
+
+/// True when one of the six face overlaps or the three components of t is NaN, Inf or beyond
+/// +-sat_max_magnitude() (the documented range, see kSatMaxMagnitude). Every entry of R, t, tb and both
+/// extents enters the overlaps, so this catches NaN/Inf anywhere in the inputs; edge overlaps derive from
+/// the same values. |t| = |c_b - c_a| and overlap + |t| >= each extent bound the rest.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_out_of_range(const S* face, const S* t) noexcept {
+  bool out = false;
+  for (int k = 0; k < 6; ++k) out |= !(std::abs(face[k]) <= sat_max_magnitude<S>());
+  for (int k = 0; k < 3; ++k) out |= !(std::abs(t[k]) <= sat_max_magnitude<S>());
+  return out;
 }
 
 /// Keys of the minimum search (colliding pairs: every tested overlap >= 0). A face's key is its overlap
@@ -316,7 +335,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
     c.face[3 + i] = eb[i] + absR[3 * i] * ea[0] + absR[3 * i + 1] * ea[1] + absR[3 * i + 2] * ea[2] - std::abs(c.t[3 + i]);
   }
   if (kMode != SatCoreMode::kAll) {
-    if (sat_non_finite(c.face[0], c.face[1], c.face[2], c.face[3], c.face[4], c.face[5])) {
+    if (sat_out_of_range(c.face, c.t)) {
       c.state = SatCore<S>::kNonFinite;
       return;
     }
@@ -438,8 +457,12 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const __m128d zero = _mm_setzero_pd();
   const __m128d F25 = _mm_set_pd(fb2, fa2);
   if (kMode != SatCoreMode::kAll) {
-    // x - x is NaN exactly for NaN and Inf.
-    if (_mm_movemask_pd(_mm_cmpunord_pd(sub(FA, FA), sub(FB, FB))) | _mm_movemask_pd(_mm_cmpunord_pd(sub(F25, F25), F25))) {
+    // NaN, Inf or beyond the documented range in a face overlap or a projection (not <= is true for NaN).
+    const __m128d lim = _mm_set1_pd(kSatMaxMagnitude);
+    const __m128d out = _mm_or_pd(_mm_or_pd(_mm_cmpnle_pd(abs(FA), lim), _mm_cmpnle_pd(abs(FB), lim)),
+                                  _mm_or_pd(_mm_or_pd(_mm_cmpnle_pd(abs(F25), lim), _mm_cmpnle_pd(abs(T01), lim)),
+                                            _mm_cmpnle_sd(abs(_mm_set_sd(t2)), lim)));
+    if (_mm_movemask_pd(out)) {
       c.state = SatCore<double>::kNonFinite;
       return;
     }
@@ -716,6 +739,20 @@ enum class SatOutput : std::uint8_t {
 
 namespace detail {
 
+#if defined(__GNUC__) || defined(__clang__)
+#define ROBOSSIS_SAT_COLD __attribute__((noinline, cold))
+#else
+#define ROBOSSIS_SAT_COLD
+#endif
+/// The status of a pair the core refused: kNonFiniteInput for NaN / Inf anywhere in the boxes, else
+/// kDegenerateInput (finite but outside the range of kSatMaxMagnitude). Out of line: the rare path.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_COLD ContactStatus sat_input_status(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  const bool finite = a.center.allFinite() && a.rotation.allFinite() && a.half_extents.allFinite() &&
+                      b.center.allFinite() && b.rotation.allFinite() && b.half_extents.allFinite();
+  return finite ? ContactStatus::kDegenerateInput : ContactStatus::kNonFiniteInput;
+}
+
 /// sat_contact's result from a core computed by any path (Core = SatCore<S> or SatCoreAvx2).
 template <class S, class Core>
 ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const ObbT<S>& b, const Core& c,
@@ -723,7 +760,7 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
   ContactT<S> out;
   if (c.state != Core::kColliding) {
     if (c.state == Core::kNonFinite) {
-      out.status = ContactStatus::kNonFiniteInput;
+      out.status = sat_input_status(a, b);
     } else {  // report the first separating axis and its gap
       for (int k = 0; k < 6; ++k) {
         if (c.face_overlap(k) < S(0)) {
@@ -918,78 +955,15 @@ inline const SatSimd kSatSimd = sat_avx512_available() ? SatSimd::kAvx512
 #endif
 }
 
-}  // namespace detail
-
-/// Largest |centre coordinate| and half extent [m] the SAT entry points accept (sat_contact, sat_overlap,
-/// the batch functions of sat_batch.hpp, and every path of detail::sat_contact_on / sat_overlap_on). Inside
-/// it nothing in the contact computation (squared overlaps, the contact point) can overflow for rotation
-/// matrices, so all entry points agree on every input; a finite value beyond it is refused by all of them
-/// alike: not colliding, status kDegenerateInput (sat_contact), false (sat_overlap). 1e100 m is far beyond
-/// any scene; for float the bound is 1e15 m. Rotation entries are not range-checked: a matrix that is not a
-/// rotation breaks the precondition (Obb::checked), and what overflows from it is kDegenerateInput as before.
-inline constexpr double kSatMaxMagnitude = 1e100;
-
-namespace detail {
-
-template <class S>
-[[nodiscard]] constexpr S sat_max_magnitude() noexcept {
-  return std::is_same_v<S, double> ? S(kSatMaxMagnitude) : S(1e15);
-}
-
-/// True when every centre coordinate and half extent of a and b is within sat_max_magnitude(). A NaN may
-/// pass (the cores report it as kNonFiniteInput); +-Inf never does. One max over the twelve values, so the
-/// hot path pays a few instructions.
-template <class S>
-[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_in_range(const ObbT<S>& a, const ObbT<S>& b) noexcept {
-  S m = S(0);
-  for (int i = 0; i < 3; ++i) {
-    m = std::max(m, std::abs(a.center[i]));
-    m = std::max(m, std::abs(b.center[i]));
-    m = std::max(m, std::abs(a.half_extents[i]));
-    m = std::max(m, std::abs(b.half_extents[i]));
-  }
-  return m <= sat_max_magnitude<S>();
-}
-#if ROBOSSIS_SAT_SSE2
-template <>
-[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_in_range(const ObbT<double>& a, const ObbT<double>& b) noexcept {
-  // Overlapping loads (x0, x1), (x1, x2) cover each 3-vector; |x| by clearing the sign bit.
-  const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
-  const auto abs2 = [abs_mask](const double* p) noexcept {
-    return _mm_max_pd(_mm_and_pd(_mm_loadu_pd(p), abs_mask), _mm_and_pd(_mm_loadu_pd(p + 1), abs_mask));
-  };
-  const __m128d m = _mm_max_pd(_mm_max_pd(abs2(a.center.data()), abs2(b.center.data())),
-                               _mm_max_pd(abs2(a.half_extents.data()), abs2(b.half_extents.data())));
-  return _mm_movemask_pd(_mm_cmple_pd(m, _mm_set1_pd(kSatMaxMagnitude))) == 3;
-}
-#endif
-
-/// What every entry point returns for boxes outside sat_in_range (out of line: the rare path).
-#if defined(__GNUC__) || defined(__clang__)
-#define ROBOSSIS_SAT_COLD __attribute__((noinline, cold))
-#else
-#define ROBOSSIS_SAT_COLD
-#endif
-template <class S>
-[[nodiscard]] ROBOSSIS_SAT_COLD ContactT<S> sat_refused(const ObbT<S>& a, const ObbT<S>& b) noexcept {
-  ContactT<S> out;
-  const bool finite = a.center.allFinite() && a.rotation.allFinite() && a.half_extents.allFinite() &&
-                      b.center.allFinite() && b.rotation.allFinite() && b.half_extents.allFinite();
-  out.status = finite ? ContactStatus::kDegenerateInput : ContactStatus::kNonFiniteInput;
-  return out;
-}
-
 /// Whether `path` can run here (kScalar and kSse2 always can: kSse2 falls back to the scalar code).
 [[nodiscard]] inline bool sat_path_available(SatPath path) noexcept {
   return path == SatPath::kAvx512 ? sat_avx512_available() : path != SatPath::kAvx2 || sat_avx2_available();
 }
 
-/// sat_contact on a given path (tests compare the paths bit for bit), with the range check of sat_contact.
-/// `path` must be available.
+/// sat_contact on a given path (tests compare the paths bit for bit). `path` must be available.
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b,
                                          SatOutput output = SatOutput::kWithPoint) noexcept {
-  if (!sat_in_range(a, b)) return sat_refused(a, b);
   if constexpr (std::is_same_v<S, double>) {
     if (path == SatPath::kAvx2) return sat_contact_simd(SatSimd::kAvx2, a, b, output);
     if (path == SatPath::kAvx512) return sat_contact_simd(SatSimd::kAvx512, a, b, output);
@@ -998,7 +972,6 @@ template <class S>
 }
 template <class S>
 [[nodiscard]] bool sat_overlap_on(SatPath path, const ObbT<S>& a, const ObbT<S>& b) noexcept {
-  if (!sat_in_range(a, b)) return false;
   if constexpr (std::is_same_v<S, double>) {
     if (path == SatPath::kAvx2) return sat_overlap_simd(SatSimd::kAvx2, a, b);
     if (path == SatPath::kAvx512) return sat_overlap_simd(SatSimd::kAvx512, a, b);
@@ -1021,10 +994,9 @@ template <class S>
 
 /// Boolean overlap test with early exit after the face axes; touching counts as overlapping.
 /// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding for every input.
-/// Returns false for non-finite input and beyond kSatMaxMagnitude. Noexcept, no heap.
+/// Returns false for non-finite input and outside the range of kSatMaxMagnitude. Noexcept, no heap.
 template <class S>
 [[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
-  if (!detail::sat_in_range(a, b)) return false;
   if constexpr (std::is_same_v<S, double>) {
     return detail::sat_overlap_simd(detail::sat_simd(), a, b);
   } else {
@@ -1036,12 +1008,11 @@ template <class S>
 /// normal from a toward b, winning axis and (unless `output` is kDepthNormal) a contact point estimate.
 /// Ties keep the lower axis index (as FCL). Noexcept, no heap, no loops over data: O(1).
 /// For double on x86 with GCC/Clang it runs the AVX-512 or AVX2 build of the SIMD core when the CPU has
-/// it (chosen once at run time; same bits as the SSE2 and scalar cores). A centre coordinate or half extent
-/// beyond kSatMaxMagnitude gives kDegenerateInput (kNonFiniteInput for NaN / Inf), not colliding.
+/// it (chosen once at run time; same bits as the SSE2 and scalar cores). A pair outside the range of
+/// kSatMaxMagnitude gives kDegenerateInput (kNonFiniteInput for NaN / Inf), not colliding.
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
                                       SatOutput output = SatOutput::kWithPoint) noexcept {
-  if (!detail::sat_in_range(a, b)) return detail::sat_refused(a, b);
   if constexpr (std::is_same_v<S, double>) {
     return detail::sat_contact_simd(detail::sat_simd(), a, b, output);
   } else {

@@ -168,18 +168,24 @@ ROBOSSIS_AVX2_FN void sat_core_avx2(const ObbT<double>& a, const ObbT<double>& b
     _mm256_storeu_pd(c.l2 + 3, _mm256_set1_pd(1.0));
   }
 
-  // NaN/Inf in any face overlap (x - x is NaN exactly for NaN and Inf); then separation by a sign bit
-  // (an overlap is never -0, see sat.hpp).
+  // NaN, Inf or beyond the documented range (sat_out_of_range in sat.hpp) in a face overlap or a
+  // projection (not <= is true for NaN); then separation by a sign bit (an overlap is never -0, see sat.hpp).
+  const __m256d lim = _mm256_set1_pd(kSatMaxMagnitude);
+  const __m256d out_of_range =
+      _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(avx2_abs(FA), lim, _CMP_NLE_UQ), _mm256_cmp_pd(avx2_abs(FB), lim, _CMP_NLE_UQ)),
+                   _mm256_cmp_pd(avx2_abs(T), lim, _CMP_NLE_UQ));
 #if ROBOSSIS_SAT_SIMD_AVX512
-  // One test for both: NaN, +-Inf or a sign bit in lanes 0-2 (vfpclasspd); which one, only then.
-  if (_mm256_mask_fpclass_pd_mask(0x7, FA, 0xDD) | _mm256_mask_fpclass_pd_mask(0x7, FB, 0xDD)) {
-    c.state = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(FA, FA), _mm256_sub_pd(FB, FB), _CMP_UNORD_Q)) & 7
-                  ? SatCoreAvx2::kNonFinite
-                  : SatCoreAvx2::kFaceSeparated;
+  if (_mm256_movemask_pd(out_of_range) & 7) {
+    c.state = SatCoreAvx2::kNonFinite;
+    return;
+  }
+  // A sign bit in lanes 0-2: -0 or negative (vfpclasspd 0x44; NaN and Inf are gone by now).
+  if (_mm256_mask_fpclass_pd_mask(0x7, FA, 0x44) | _mm256_mask_fpclass_pd_mask(0x7, FB, 0x44)) {
+    c.state = SatCoreAvx2::kFaceSeparated;
     return;
   }
 #else
-  if (_mm256_movemask_pd(_mm256_cmp_pd(_mm256_sub_pd(FA, FA), _mm256_sub_pd(FB, FB), _CMP_UNORD_Q)) & 7) {
+  if (_mm256_movemask_pd(out_of_range) & 7) {
     c.state = SatCoreAvx2::kNonFinite;
     return;
   }
