@@ -60,8 +60,8 @@ bool expect_entry_points_agree(const Obb& a, const Obb& b, const std::string& wh
 }
 
 TEST(SatFinite, BoxesNear1e154AreRefusedAlikeByEveryEntryPoint) {
-  // The reported case: half extents near 1e154 (squares overflow in the contact point) made sat_contact
-  // say "not colliding" while sat_overlap and the depth-normal batch said "colliding, depth 2e154".
+  // Half extents near 1e154: squares overflow in the contact point, so without the range the full contact
+  // (not colliding) and the overlap test or the depth-normal output (colliding, depth 2e154) would differ.
   for (const double e : {1e101, 1e154, 1.3e154, 1e200, 1e300, std::numeric_limits<double>::max()}) {
     const Obb a{Vector3d::Zero(), Matrix3d::Identity(), Vector3d::Constant(e)};
     const Obb b{Vector3d(0.5 * e, 0, 0), Matrix3d::Identity(), Vector3d::Constant(e)};
