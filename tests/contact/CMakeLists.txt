@@ -7,3 +7,5 @@ robossis_add_test(test_contact_fcl SOURCES test_fcl_crosscheck.cpp LIBS fcl)
 
 # Which face normal the bone contact reports (Fig. 6, Algorithm 2's axis order and tie rule), eq. 4-5.
 robossis_add_test(test_contact_normal SOURCES test_contact_normal.cpp)
+# Finite input never gives non-finite output with a success status; the SAT entry points agree on every input.
+robossis_add_test(test_contact_finite SOURCES test_contact_finite.cpp)

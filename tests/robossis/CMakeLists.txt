@@ -20,3 +20,5 @@ endif()
 
 # Hostile URDF text (nesting depth bound of both loaders); its own executable so it runs on its own.
 robossis_add_test(test_urdf_hardening SOURCES test_urdf_hardening.cpp LIBS robossis::urdf)
+# Finite input never gives non-finite output with a success status (FK, statics).
+robossis_add_test(test_robossis_finite SOURCES test_robossis_finite.cpp)

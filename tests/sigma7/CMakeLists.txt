@@ -16,3 +16,5 @@ robossis_add_test(test_load_sigma7 SOURCES test_load_sigma7.cpp LIBS robossis::u
 # a required dependency (src/urdf), so a missing one is a configure error here too, never a missing test.
 find_package(urdfdom REQUIRED)
 robossis_add_test(test_sigma7_urdf_chain SOURCES test_sigma7_urdf_chain.cpp LIBS urdfdom::urdfdom_model)
+# Garbage joint values are a status (delta FK beyond one turn, device state outside the limits).
+robossis_add_test(test_sigma7_finite SOURCES test_sigma7_finite.cpp)

@@ -10,3 +10,5 @@ robossis_add_test(test_session_recorder SOURCES test_session_recorder.cpp)
 # Bad input to the loop, its drives and its runner (capabilities, device clock and sequence, dt, joint
 # limits, runner exclusivity and stop, latency overflow).
 robossis_add_test(test_loop_hardening SOURCES test_loop_hardening.cpp LIBS Threads::Threads)
+# Finite input never gives non-finite output with a success status (scripts, mapper).
+robossis_add_test(test_teleop_finite SOURCES test_teleop_finite.cpp)

@@ -91,6 +91,16 @@ inline constexpr double kParallelEdgeEpsilon = 1e-6;
 /// (see sat_contact_from_core). The same 5 % as the handicap FCL's boxBox2 gives edge axes.
 inline constexpr double kEdgePointBlend = 0.05;
 
+/// The documented input range of the SAT solver [m]: every face-axis overlap and every component of the
+/// centre difference in a's axes, t = R_a^T (c_b - c_a), within +-kSatMaxMagnitude. Boxes with half extents
+/// up to kSatMaxMagnitude / 4 and centres up to kSatMaxMagnitude / 4 apart are always inside. Inside it
+/// nothing in the contact computation (squared overlaps, the contact point) can overflow for rotation
+/// matrices, so every entry point (sat_contact with either output, sat_overlap, the batch functions, every
+/// path) gives the same answer; a finite pair outside it is refused by all of them alike: not colliding,
+/// kDegenerateInput, sat_overlap false. The cores test it together with NaN / Inf, on values they compute
+/// anyway (a few instructions). 1e100 m is far beyond any scene.
+inline constexpr double kSatMaxMagnitude = 1e100;
+
 /// Which kind of feature the winning (or separating) axis belongs to.
 enum class SatAxisKind : std::uint8_t {
   kNone,   ///< no axis (non-finite input)
@@ -107,8 +117,8 @@ enum class SatAxisKind : std::uint8_t {
 enum class ContactStatus : std::uint8_t {
   kOk,               ///< result valid
   kNonFiniteInput,   ///< a centre, rotation or extent was NaN/Inf: not colliding, zero normal
-  kDegenerateInput,  ///< finite input whose result overflowed (e.g. a matrix that is not a rotation, or
-                     ///< values near the double range): not colliding, zero outputs. Never a NaN.
+  kDegenerateInput,  ///< finite input outside the documented range (kSatMaxMagnitude), or whose result
+                     ///< overflowed (a matrix that is not a rotation): not colliding, zero outputs. Never a NaN.
 };
 
 /// Result of sat_contact. All vectors are in the frame the two boxes are expressed in.
@@ -183,6 +193,7 @@ inline constexpr double kAxisSign[15][3] = {
 /// SIMD core's layout of the same quantities), so all give the same bits.
 template <class S>
 struct SatCore {
+  /// kNonFinite: NaN / Inf in the input, or a pair outside the documented range (sat_out_of_range).
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
   S R[9];  ///< column-major: R[3 j + i] = R(i, j)
   S t[6];  ///< t (0-2), then tb (3-5): the projections of the face axes
@@ -218,13 +229,22 @@ enum class SatCoreMode {
   kAll,      ///< all 15 axes, no early exit, no argmin
 };
 
-/// True when one of the six face overlaps is NaN or Inf. Every entry of R, t, tb and both extents enters
-/// them, so this catches NaN/Inf anywhere in the inputs (and overflow); edge overlaps derive from the same.
+/// kSatMaxMagnitude for double; 1e15 for float (whose squares overflow beyond 1.8e19).
 template <class S>
-[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_non_finite(S f0, S f1, S f2, S f3, S f4, S f5) noexcept {
-  // x - x is 0 for finite x and NaN for NaN and Inf; NaN propagates through the sum.
-  const S z = (f0 - f0) + (f1 - f1) + (f2 - f2) + (f3 - f3) + (f4 - f4) + (f5 - f5);
-  return !(z == S(0));
+[[nodiscard]] constexpr S sat_max_magnitude() noexcept {
+  return std::is_same_v<S, double> ? S(kSatMaxMagnitude) : S(1e15);
+}
+
+/// True when one of the six face overlaps or the three components of t is NaN, Inf or beyond
+/// +-sat_max_magnitude() (the documented range, see kSatMaxMagnitude). Every entry of R, t, tb and both
+/// extents enters the overlaps, so this catches NaN/Inf anywhere in the inputs; edge overlaps derive from
+/// the same values. |t| = |c_b - c_a| and overlap + |t| >= each extent bound the rest.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_INLINE bool sat_out_of_range(const S* face, const S* t) noexcept {
+  bool out = false;
+  for (int k = 0; k < 6; ++k) out |= !(std::abs(face[k]) <= sat_max_magnitude<S>());
+  for (int k = 0; k < 3; ++k) out |= !(std::abs(t[k]) <= sat_max_magnitude<S>());
+  return out;
 }
 
 /// Keys of the minimum search (colliding pairs: every tested overlap >= 0). A face's key is its overlap
@@ -326,7 +346,7 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<S>& a, const ObbT<S>& b, SatCore<S>
     c.face[3 + i] = eb[i] + absR[3 * i] * ea[0] + absR[3 * i + 1] * ea[1] + absR[3 * i + 2] * ea[2] - std::abs(c.t[3 + i]);
   }
   if (kMode != SatCoreMode::kAll) {
-    if (sat_non_finite(c.face[0], c.face[1], c.face[2], c.face[3], c.face[4], c.face[5])) {
+    if (sat_out_of_range(c.face, c.t)) {
       c.state = SatCore<S>::kNonFinite;
       return;
     }
@@ -448,8 +468,12 @@ ROBOSSIS_SAT_INLINE void sat_core(const ObbT<double>& a, const ObbT<double>& b, 
   const __m128d zero = _mm_setzero_pd();
   const __m128d F25 = _mm_set_pd(fb2, fa2);
   if (kMode != SatCoreMode::kAll) {
-    // x - x is NaN exactly for NaN and Inf.
-    if (_mm_movemask_pd(_mm_cmpunord_pd(sub(FA, FA), sub(FB, FB))) | _mm_movemask_pd(_mm_cmpunord_pd(sub(F25, F25), F25))) {
+    // NaN, Inf or beyond the documented range in a face overlap or a projection (not <= is true for NaN).
+    const __m128d lim = _mm_set1_pd(kSatMaxMagnitude);
+    const __m128d out = _mm_or_pd(_mm_or_pd(_mm_cmpnle_pd(abs(FA), lim), _mm_cmpnle_pd(abs(FB), lim)),
+                                  _mm_or_pd(_mm_or_pd(_mm_cmpnle_pd(abs(F25), lim), _mm_cmpnle_pd(abs(T01), lim)),
+                                            _mm_cmpnle_sd(abs(_mm_set_sd(t2)), lim)));
+    if (_mm_movemask_pd(out)) {
       c.state = SatCore<double>::kNonFinite;
       return;
     }
@@ -726,6 +750,20 @@ enum class SatOutput : std::uint8_t {
 
 namespace detail {
 
+#if defined(__GNUC__) || defined(__clang__)
+#define ROBOSSIS_SAT_COLD __attribute__((noinline, cold))
+#else
+#define ROBOSSIS_SAT_COLD
+#endif
+/// The status of a pair the core refused: kNonFiniteInput for NaN / Inf anywhere in the boxes, else
+/// kDegenerateInput (finite but outside the range of kSatMaxMagnitude). Out of line: the rare path.
+template <class S>
+[[nodiscard]] ROBOSSIS_SAT_COLD ContactStatus sat_input_status(const ObbT<S>& a, const ObbT<S>& b) noexcept {
+  const bool finite = a.center.allFinite() && a.rotation.allFinite() && a.half_extents.allFinite() &&
+                      b.center.allFinite() && b.rotation.allFinite() && b.half_extents.allFinite();
+  return finite ? ContactStatus::kDegenerateInput : ContactStatus::kNonFiniteInput;
+}
+
 /// sat_contact's result from a core computed by any path (Core = SatCore<S> or SatCoreAvx2).
 template <class S, class Core>
 ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const ObbT<S>& b, const Core& c,
@@ -733,7 +771,7 @@ ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const Ob
   ContactT<S> out;
   if (c.state != Core::kColliding) {
     if (c.state == Core::kNonFinite) {
-      out.status = ContactStatus::kNonFiniteInput;
+      out.status = sat_input_status(a, b);
     } else {  // report the first separating axis and its gap
       for (int k = 0; k < 6; ++k) {
         if (c.face_overlap(k) < S(0)) {
@@ -983,8 +1021,8 @@ template <class S>
 }
 
 /// Boolean overlap test with early exit after the face axes; touching counts as overlapping.
-/// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding.
-/// Returns false for non-finite input. Noexcept, no heap.
+/// Same axes and epsilon as sat_contact, so sat_overlap(a, b) == sat_contact(a, b).colliding for every input.
+/// Returns false for non-finite input and outside the range of kSatMaxMagnitude. Noexcept, no heap.
 template <class S>
 [[nodiscard]] bool sat_overlap(const ObbT<S>& a, const ObbT<S>& b) noexcept {
   if constexpr (std::is_same_v<S, double>) {
@@ -998,7 +1036,8 @@ template <class S>
 /// normal from a toward b, winning axis and (unless `output` is kDepthNormal) a contact point estimate.
 /// Ties keep the lower axis index (as FCL). Noexcept, no heap, no loops over data: O(1).
 /// For double on x86 with GCC/Clang it runs the AVX-512 or AVX2 build of the SIMD core when the CPU has
-/// it (chosen once at run time; same bits as the SSE2 and scalar cores).
+/// it (chosen once at run time; same bits as the SSE2 and scalar cores). A pair outside the range of
+/// kSatMaxMagnitude gives kDegenerateInput (kNonFiniteInput for NaN / Inf), not colliding.
 template <class S>
 [[nodiscard]] ContactT<S> sat_contact(const ObbT<S>& a, const ObbT<S>& b,
                                       SatOutput output = SatOutput::kWithPoint) noexcept {
