@@ -12,3 +12,5 @@ robossis_add_test(test_session_recorder SOURCES test_session_recorder.cpp)
 robossis_add_test(test_loop_hardening SOURCES test_loop_hardening.cpp LIBS Threads::Threads)
 # Finite input never gives non-finite output with a success status (scripts, mapper).
 robossis_add_test(test_teleop_finite SOURCES test_teleop_finite.cpp)
+# The replay reader on malformed CSV cells (buttons masks, trailing garbage, empty optional cells).
+robossis_add_test(test_csv_replay SOURCES test_csv_replay.cpp LIBS GTest::gmock)

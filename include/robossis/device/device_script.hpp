@@ -254,35 +254,63 @@ class CsvReplayScript final : public DeviceScript {
       ROBOSSIS_THROW_UNLESS(col.count(r) != 0, "replay CSV '" << path << "' has no column '" << r << "'");
     const int ig = col.count("gripper") ? col["gripper"] : -1, ib = col.count("buttons") ? col["buttons"] : -1;
     int lineno = 1;
-    std::vector<double> v;
+    std::vector<std::string> cells;
     while (std::getline(in, line)) {
       ++lineno;
       if (trim(line).empty()) continue;
-      v.clear();
+      cells.clear();
       std::stringstream ss(line);
       std::string cell;
-      while (std::getline(ss, cell, ',')) {
+      while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+      auto where = [&](const char* name) {
+        std::ostringstream o;
+        o << "replay CSV '" << path << "' line " << lineno << " column '" << name << "'";
+        return o.str();
+      };
+      // A number the column needs: the whole cell must parse (no "1.5abc"); a missing or empty cell is NaN and
+      // is judged by the caller (required columns refuse it, optional ones keep their default).
+      auto at_col = [&](const char* name) {
+        const int k = col.count(name) ? col[name] : -1;
+        if (k < 0 || k >= static_cast<int>(cells.size()) || cells[static_cast<std::size_t>(k)].empty()) return std::nan("");
+        const std::string& c = cells[static_cast<std::size_t>(k)];
         char* end = nullptr;
-        const std::string c = trim(cell);
         const double d = std::strtod(c.c_str(), &end);
-        v.push_back(end != c.c_str() ? d : std::nan(""));
-      }
-      auto at = [&](int k) { return k >= 0 && k < static_cast<int>(v.size()) ? v[static_cast<std::size_t>(k)] : std::nan(""); };
+        ROBOSSIS_THROW_UNLESS(end == c.c_str() + c.size(), where(name) << ": '" << c << "' is not a number");
+        return d;
+      };
       Waypoint w;
-      w.time = at(col["time"]);
-      const Vector3d p(at(col["dev_x"]), at(col["dev_y"]), at(col["dev_z"]));
-      const Eigen::Quaterniond q(at(col["dev_qw"]), at(col["dev_qx"]), at(col["dev_qy"]), at(col["dev_qz"]));
+      w.time = at_col("time");
+      const Vector3d p(at_col("dev_x"), at_col("dev_y"), at_col("dev_z"));
+      const Eigen::Quaterniond q(at_col("dev_qw"), at_col("dev_qx"), at_col("dev_qy"), at_col("dev_qz"));
       ROBOSSIS_THROW_UNLESS(std::isfinite(w.time) && p.allFinite() && q.coeffs().allFinite() && q.norm() > 1e-9,
                             "replay CSV '" << path << "' line " << lineno << ": non-finite time, position or quaternion");
       ROBOSSIS_THROW_UNLESS(rows_.empty() || w.time > rows_.back().time,
                             "replay CSV '" << path << "' line " << lineno << ": time " << w.time
                                            << " s does not increase");
       w.pose = {p, q.normalized().toRotationMatrix()};
-      if (ig >= 0 && std::isfinite(at(ig))) w.gripper_angle = at(ig);
+      if (ig >= 0) {
+        const double g = at_col("gripper");
+        if (!std::isnan(g)) w.gripper_angle = g;
+      }
       ROBOSSIS_THROW_UNLESS(std::abs(w.gripper_angle) <= kScriptMaxGripperAngle,
                             "replay CSV '" << path << "' line " << lineno << ": gripper " << w.gripper_angle
                                            << " rad; expected |angle| <= " << kScriptMaxGripperAngle);
-      if (ib >= 0 && std::isfinite(at(ib))) w.buttons = static_cast<std::uint32_t>(at(ib));
+      if (ib >= 0 && ib < static_cast<int>(cells.size()) && !cells[static_cast<std::size_t>(ib)].empty()) {
+        // A bit mask: decimal digits only, at most 2^32 - 1 (no sign, no fraction, no exponent).
+        const std::string& c = cells[static_cast<std::size_t>(ib)];
+        std::uint64_t mask = 0;
+        bool digits = true;
+        for (const char ch : c) {
+          if (ch < '0' || ch > '9' || mask > 0xFFFFFFFFull) {
+            digits = false;
+            break;
+          }
+          mask = mask * 10 + static_cast<std::uint64_t>(ch - '0');
+        }
+        ROBOSSIS_THROW_UNLESS(digits && mask <= 0xFFFFFFFFull,
+                              where("buttons") << ": '" << c << "'; expected a bit mask, an integer in [0, 4294967295]");
+        w.buttons = static_cast<std::uint32_t>(mask);
+      }
       rows_.push_back(w);
     }
     ROBOSSIS_THROW_UNLESS(!rows_.empty(), "replay CSV '" << path << "' has no data rows");
