@@ -313,18 +313,6 @@ TEST(MapperInput, OverflowingIncrementIsRefusedNotNaN) {
   }
 }
 
-}  // namespace
-
-namespace {
-
-using robossis::Matrix3d;
-using robossis::MapperMode;
-using robossis::MapperOutput;
-using robossis::MapperStatus;
-using robossis::TeleopMapper;
-using robossis::Vector3d;
-using robossis::test::Rng;
-
 TEST(RollPitchYaw, RotationFromRpyIsRzRyRx) {
   Rng rng(31);
   for (int k = 0; k < 1000; ++k) {

@@ -260,6 +260,17 @@ struct PyLoopRunner {
 // to cost nothing (the check takes the GIL).
 constexpr auto kSignalCheckPeriod = std::chrono::milliseconds(50);
 
+/// The recorder's TrackingErrorSummary (tracking error or device deviation) as a Python dict.
+py::dict tracking_summary_dict(const TrackingErrorSummary& e) {
+  py::dict d;
+  d["samples"] = e.samples;
+  d["max_translation_mm"] = e.max_translation_mm;
+  d["rms_translation_mm"] = e.rms_translation_mm;
+  d["max_rotation_deg"] = e.max_rotation_deg;
+  d["rms_rotation_deg"] = e.rms_rotation_deg;
+  return d;
+}
+
 }  // namespace
 
 void bind_teleop(py::module_& m) {
@@ -640,25 +651,11 @@ void bind_teleop(py::module_& m) {
              return d;
            }, "Session summary (dict): ticks, duration [s], peak_force [N], contact_time [s], max_penetration [m], ...")
       .def("tracking_error", [](const SessionRecorder& r, double from_time) {
-             const TrackingErrorSummary e = r.tracking_error(finite_scalar(from_time, "from_time", "s"));
-             py::dict d;
-             d["samples"] = e.samples;
-             d["max_translation_mm"] = e.max_translation_mm;
-             d["rms_translation_mm"] = e.rms_translation_mm;
-             d["max_rotation_deg"] = e.max_rotation_deg;
-             d["rms_rotation_deg"] = e.rms_rotation_deg;
-             return d;
+             return tracking_summary_dict(r.tracking_error(finite_scalar(from_time, "from_time", "s")));
            }, "from_time"_a = 0.0,
            "Max/RMS deviation of the robot from the mapper's target, after the velocity caps (mm, deg): the drives' lag.")
       .def("device_deviation", [](const SessionRecorder& r, double from_time) {
-             const TrackingErrorSummary e = r.device_deviation(finite_scalar(from_time, "from_time", "s"));
-             py::dict d;
-             d["samples"] = e.samples;
-             d["max_translation_mm"] = e.max_translation_mm;
-             d["rms_translation_mm"] = e.rms_translation_mm;
-             d["max_rotation_deg"] = e.max_rotation_deg;
-             d["rms_rotation_deg"] = e.rms_rotation_deg;
-             return d;
+             return tracking_summary_dict(r.device_deviation(finite_scalar(from_time, "from_time", "s")));
            }, "from_time"_a = 0.0,
            "Fig. 5C: max/RMS deviation of the robot from the scaled device motion before the velocity caps (mm, deg).");
 
