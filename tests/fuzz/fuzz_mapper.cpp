@@ -1,25 +1,36 @@
-// Fuzz target: teleoperation mapper steps from raw doubles. The first 3 doubles pick the caps and scale,
-// then each step takes 8 doubles (device position, device rotation as a quaternion, dt). Checks on every
-// step: the robot target stays finite and a rotation; a refused or guarded step keeps the previous target;
-// an accepted step moves the robot no faster than the caps (paper eq. 1-2: the increment is scaled to
-// Max_v and Max_w) allow.
+// Fuzz target: teleoperation mapper steps from raw doubles. The first 4 doubles are the caps, the scale and
+// the rotation scale, passed as they are (NaN, inf, negative, huge): the constructor and the setters either
+// take them or throw InvalidArgument, and a mapper with refused values keeps its previous (default) ones.
+// The sign of the 4th picks the mode. Then each step takes 8 doubles (device position, device rotation as a
+// quaternion, dt). Checks on every step: the robot target stays finite and a rotation whatever the status
+// (a step that cannot give one must say so in its status and hold); a refused or guarded step keeps the
+// previous target; an accepted step moves the robot no faster than the caps (paper eq. 1-2: the increment
+// is scaled to Max_v and Max_w) allow.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Geometry>
 
+#include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
 #include "robossis/teleop/mapper.hpp"
 
 namespace {
-double clamp_positive(double x, double lo, double hi) {
-  if (!std::isfinite(x)) return lo;
-  x = std::abs(x);
-  return x < lo ? lo : (x > hi ? hi : x);
+// Runs a configuration call; only InvalidArgument may come out of it (anything else reaches libFuzzer as
+// an uncaught exception, a crash). Returns whether the value was taken.
+template <class F>
+bool accepts(F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const robossis::InvalidArgument&) {
+    return false;
+  }
 }
 }  // namespace
 
@@ -28,10 +39,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   double v[kHeader + kStep * kMaxSteps] = {};
   std::memcpy(v, data, size < sizeof v ? size : sizeof v);
   const std::size_t steps = size <= kHeader * sizeof(double) ? 0 : (size / sizeof(double) - kHeader) / kStep;
-  const double max_v = clamp_positive(v[0], 1e-4, 1.0), max_w = clamp_positive(v[1], 1e-3, 10.0);
-  const double scale = clamp_positive(v[2], 1e-2, 10.0);
-  robossis::TeleopMapper mapper(max_v, max_w, scale,
-                                std::isfinite(v[3]) && v[3] > 0 ? robossis::MapperMode::kPaper : robossis::MapperMode::kSo3);
+  const robossis::MapperMode mode = std::signbit(v[3]) ? robossis::MapperMode::kSo3 : robossis::MapperMode::kPaper;
+  std::optional<robossis::TeleopMapper> built;
+  if (!accepts([&] { built.emplace(v[0], v[1], v[2], mode); })) {
+    // Refused in the constructor: the same values through the setters of a default mapper, one by one.
+    built.emplace(0.025, 0.3, 1.0, mode);
+    const bool velocities = accepts([&] { built->set_max_velocities(v[0], v[1]); });
+    const bool scale = accepts([&] { built->set_scale(v[2]); });
+    if (velocities && scale) std::abort();  // the constructor refused what the setters take
+    if (!velocities && (built->max_linear_velocity() != 0.025 || built->max_angular_velocity() != 0.3)) std::abort();
+    if (!scale && built->scale() != 1.0) std::abort();
+  }
+  robossis::TeleopMapper& mapper = *built;
+  const double before = mapper.rotation_scale();
+  if (!accepts([&] { mapper.set_rotation_scale(std::abs(v[3])); }) && mapper.rotation_scale() != before) std::abort();
+  const double max_v = mapper.max_linear_velocity();
   Eigen::Vector3d robot_p(0, 0, 0.25);
   Eigen::Matrix3d robot_R = Eigen::Matrix3d::Identity();
   mapper.reset(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), robot_p, robot_R);
