@@ -50,9 +50,12 @@ class DeviceScript {
 }
 
 /// Pose a -> b: position along the segment, rotation along the geodesic, both with the blend s in [0, 1].
+/// The position is (1 - s) a + s b, not a + s (b - a): b - a overflows for finite far-apart positions (a
+/// replay CSV may hold any finite number) and 0 * inf would then give a NaN pose; this form also returns a
+/// and b exactly at s = 0 and 1.
 [[nodiscard]] inline Pose interpolate_pose(const Pose& a, const Pose& b, double s) noexcept {
   const Vector3d w = so3_log(Matrix3d(b.rotation * a.rotation.transpose()));
-  return {a.position + s * (b.position - a.position), so3_exp(Vector3d(s * w)) * a.rotation};
+  return {(1.0 - s) * a.position + s * b.position, so3_exp(Vector3d(s * w)) * a.rotation};
 }
 
 /// Straight line from `start` to `end` in `duration` seconds (minimum jerk), then holds.
