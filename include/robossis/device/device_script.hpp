@@ -62,6 +62,10 @@ class LineScript final : public DeviceScript {
     ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0, "line duration = " << duration << " s; expected > 0");
     (void)Pose::checked(start.position, start.rotation, "line start");
     (void)Pose::checked(end.position, end.rotation, "line end");
+    // sample() interpolates start + s (end - start): that difference must be finite for every sample to be.
+    ROBOSSIS_THROW_UNLESS((end.position - start.position).allFinite(),
+                          "line end - start = [" << (end.position - start.position).transpose()
+                                                 << "] m overflows; expected finite positions closer than 1.8e308 m");
   }
   void sample(double t, ScriptSample& out) const noexcept override {
     out = ScriptSample{};
