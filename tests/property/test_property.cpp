@@ -3,7 +3,7 @@
 /// vectors and rotations valid, scaled, NaN-filled or not orthonormal. The promise checked: no exception on
 /// a noexcept path (a throw there terminates the program), throwing entry points throw only
 /// robossis::InvalidArgument, and a success status never comes with a non-finite or out-of-limit output.
-/// ROBOSSIS_PROPERTY_CASES sets the cases per entry point (default 2000); the seed is fixed, so a failure
+/// ROBOSSIS_PROPERTY_CASES sets the cases per entry point (default 20000); the seed is fixed, so a failure
 /// repeats. The references are the documented contracts (limits, unit norms, is_rotation on the output).
 #include <cmath>
 #include <cstdint>
@@ -56,7 +56,7 @@ std::size_t property_cases() {
     const long long n = std::atoll(s);
     if (n > 0) return static_cast<std::size_t>(n);
   }
-  return 2000;
+  return 20000;
 }
 
 /// Seeded source of hostile values. About half of the draws are ordinary (near a nominal value), the rest
