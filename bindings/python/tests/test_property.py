@@ -100,6 +100,14 @@ class Tally:
         assert not self.violations, f"{self.name}: first violation: {self.violations[0]}"
 
 
+def is_rot(M):
+    """rb.is_rotation, with the binding's ValueError for a non-finite array read as False."""
+    try:
+        return rb.is_rotation(M)
+    except ValueError:
+        return False
+
+
 def finite(*xs):
     return all(np.isfinite(np.asarray(x, dtype=float)).all() for x in xs)
 
@@ -117,7 +125,7 @@ def test_core_so3_and_pose():
             t.check(not finite(w) or rb.is_rotation(R), f"so3_exp({w}) is not a rotation")
         M = h.rotation()
         _, valid = t.call(lambda: rb.validate_rotation(M))
-        t.check(valid == rb.is_rotation(M), f"validate_rotation and is_rotation disagree on {M}")
+        t.check(valid == is_rot(M), f"validate_rotation and is_rotation disagree on {M}")
         if valid:
             l, _ = t.call(lambda: rb.so3_log(M))
             t.check(l is not None and finite(l) and np.linalg.norm(l) <= math.pi + 1e-12, f"so3_log gave {l}")
@@ -143,7 +151,8 @@ def test_contact_sat_and_bone_contact():
             sat.ok += 1
             sat.check(finite(c.depth, c.normal, c.point), f"non-finite contact {c.depth} {c.normal}")
             sat.check(rb.sat_overlap(a, b) == c.colliding, "sat_overlap disagrees with sat_contact")
-            if c.colliding:
+            # A unit normal is promised for rotation matrices; other matrices only promise finite outputs.
+            if c.colliding and is_rot(a.rotation) and is_rot(b.rotation):
                 sat.check(c.depth >= 0 and abs(np.linalg.norm(c.normal) - 1) < 1e-9, f"colliding, |n| {c.normal}")
             arrays = [np.array([x]) for x in (a.center, a.rotation, a.half_extents, b.center, b.rotation, b.half_extents)]
             colliding, depth, normal = rb.sat_contact_batch(*arrays)
