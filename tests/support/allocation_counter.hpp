@@ -6,6 +6,11 @@
 /// operator new alone would miss it. The executable's definitions interpose the shared libraries' calls
 /// too (libstdc++, robossis_c). Calls are counted only inside count_allocations(), so the test framework's
 /// own allocations elsewhere do not matter.
+///
+/// Under AddressSanitizer or ThreadSanitizer the sanitizer's runtime owns malloc and operator new (its
+/// interceptors must stay in place), so nothing is replaced there: the counter installs the sanitizer's
+/// allocation hooks instead (__sanitizer_install_malloc_and_free_hooks), which see the same calls, malloc
+/// family and operator new alike.
 #pragma once
 
 #include <atomic>
@@ -14,10 +19,22 @@
 #include <cstdlib>
 #include <new>
 
-#if !defined(__GLIBC__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define ROBOSSIS_TEST_SANITIZER_HEAP 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define ROBOSSIS_TEST_SANITIZER_HEAP 1
+#endif
+#endif
+
+#if !defined(ROBOSSIS_TEST_SANITIZER_HEAP) && !defined(__GLIBC__)
 #error "allocation_counter.hpp forwards to glibc's __libc_malloc family; it needs glibc"
 #endif
 
+#if defined(ROBOSSIS_TEST_SANITIZER_HEAP)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+#else
 extern "C" {
 void* __libc_malloc(std::size_t n);
 void* __libc_calloc(std::size_t count, std::size_t n);
@@ -25,6 +42,7 @@ void* __libc_realloc(void* p, std::size_t n);
 void* __libc_memalign(std::size_t alignment, std::size_t n);
 void __libc_free(void* p);
 }
+#endif
 
 namespace robossis::test {
 
@@ -69,6 +87,14 @@ inline void escape(const void* p) noexcept { asm volatile("" : : "g"(p) : "memor
 
 }  // namespace robossis::test
 
+#if defined(ROBOSSIS_TEST_SANITIZER_HEAP)
+namespace robossis::test {
+inline void sanitizer_malloc_hook(const volatile void*, std::size_t) { note_allocation(); }
+inline void sanitizer_free_hook(const volatile void* p) { note_release(const_cast<void*>(p)); }
+inline const int g_sanitizer_hooks_installed =
+    __sanitizer_install_malloc_and_free_hooks(&sanitizer_malloc_hook, &sanitizer_free_hook);
+}  // namespace robossis::test
+#else
 extern "C" {
 void* malloc(std::size_t n) noexcept {
   robossis::test::note_allocation();
@@ -119,3 +145,4 @@ void operator delete(void* p) noexcept {
 void operator delete[](void* p) noexcept { operator delete(p); }
 void operator delete(void* p, std::size_t) noexcept { operator delete(p); }
 void operator delete[](void* p, std::size_t) noexcept { operator delete(p); }
+#endif  // ROBOSSIS_TEST_SANITIZER_HEAP
