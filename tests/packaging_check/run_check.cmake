@@ -11,6 +11,20 @@ function(run)
 endfunction()
 
 string(REPLACE "|" ";" EIGEN_INCLUDE_DIRS "${EIGEN_INCLUDE_DIRS_BAR}")
+# Builds tests/packaging/main.cpp from `pkg-config --cflags --libs robossis` alone (PKG_CONFIG_PATH as set
+# by the caller) and runs it without ROBOSSIS_DATA_DIR: it must find `expected_data_dir` by itself.
+function(build_and_run_from_pkgconfig expected_data_dir program)
+  execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs robossis OUTPUT_VARIABLE pc_flags
+                  RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "pkg-config robossis failed (PKG_CONFIG_PATH=$ENV{PKG_CONFIG_PATH})")
+  endif()
+  separate_arguments(pc_list UNIX_COMMAND "${pc_flags}")
+  run("${CXX_COMPILER}" -std=c++17 -O1 "${ROBOSSIS_SOURCE_DIR}/tests/packaging/main.cpp" ${pc_list}
+      "-DROBOSSIS_EXPECTED_DATA_DIR=\"${expected_data_dir}\"" -o "${program}")
+  run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${program}")
+endfunction()
+
 if(NOT JOBS)
   set(JOBS 1)
 endif()
@@ -70,15 +84,7 @@ if(MODE STREQUAL "find_package")
   endif()
   # The C++ program from robossis.pc alone (static components and their dependencies through Requires).
   if(PKG_CONFIG)
-    execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs robossis OUTPUT_VARIABLE pc_flags
-                    RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
-    if(NOT rc EQUAL 0)
-      message(FATAL_ERROR "pkg-config robossis failed")
-    endif()
-    separate_arguments(pc_list UNIX_COMMAND "${pc_flags}")
-    run("${CXX_COMPILER}" -std=c++17 -O1 "${ROBOSSIS_SOURCE_DIR}/tests/packaging/main.cpp" ${pc_list}
-        "-DROBOSSIS_EXPECTED_DATA_DIR=\"${prefix}/share/robossis/urdf\"" -o "${prefix}/bin/consumer_pkgconfig")
-    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${prefix}/bin/consumer_pkgconfig")
+    build_and_run_from_pkgconfig("${prefix}/share/robossis/urdf" "${prefix}/bin/consumer_pkgconfig")
   endif()
   # The installed Python package: imported from the prefix by a fresh interpreter started elsewhere, it must
   # be the prefix's copy and read its URDFs from the prefix, never from the source or build tree.
@@ -95,15 +101,7 @@ if(MODE STREQUAL "find_package")
   find_program(PKG_CONFIG pkg-config)
   if(PKG_CONFIG)
     set(ENV{PKG_CONFIG_PATH} "${ROBOSSIS_BUILD_DIR}/pkgconfig")
-    execute_process(COMMAND "${PKG_CONFIG}" --cflags --libs robossis OUTPUT_VARIABLE pc_flags
-                    RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
-    if(NOT rc EQUAL 0)
-      message(FATAL_ERROR "pkg-config robossis failed on the build tree's ${ROBOSSIS_BUILD_DIR}/pkgconfig")
-    endif()
-    separate_arguments(pc_list UNIX_COMMAND "${pc_flags}")
-    run("${CXX_COMPILER}" -std=c++17 -O1 "${ROBOSSIS_SOURCE_DIR}/tests/packaging/main.cpp" ${pc_list}
-        "-DROBOSSIS_EXPECTED_DATA_DIR=\"${ROBOSSIS_SOURCE_DIR}/urdf\"" -o "${WORK_DIR}/consumer_buildtree_pkgconfig")
-    run(${CMAKE_COMMAND} -E env --unset=ROBOSSIS_DATA_DIR "${WORK_DIR}/consumer_buildtree_pkgconfig")
+    build_and_run_from_pkgconfig("${ROBOSSIS_SOURCE_DIR}/urdf" "${WORK_DIR}/consumer_buildtree_pkgconfig")
   endif()
   # The plain source tree: `-I include` alone finds every public header, version.hpp among them.
   file(WRITE "${WORK_DIR}/version_only.cpp"
