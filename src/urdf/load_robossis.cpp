@@ -7,6 +7,7 @@
 #include <sstream>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "robossis/contact/obb.hpp"
@@ -140,6 +141,11 @@ RobossisModel build(const UrdfDocument& doc) {
     leg.max_torque = lt.effort;
     leg.max_force = ld.effort;
     leg.cone_limit = std::min(tilt_limit(doc, jy), tilt_limit(doc, jx));
+    // The actuators' ratings carry the load (statics): a zero rating cannot hold the fragment.
+    for (const auto& [name, effort] : {std::pair<std::string, double>{jt.name, lt.effort}, {jd.name, ld.effort}}) {
+      ROBOSSIS_THROW_UNLESS(effort > 0.0, doc.source << ": joint '" << name << "' <limit effort=\"" << effort
+                                                     << "\">: expected > 0 (the actuator's rating)");
+    }
     ROBOSSIS_THROW_UNLESS(ld.lower > 0.0, doc.source << ": joint '" << jd.name << "' <limit lower=\"" << ld.lower
                                                      << "\">: expected > 0 m (pivot-to-pivot length)");
     ROBOSSIS_THROW_UNLESS(lp.lower > -kPi / 2 && lp.upper < kPi / 2,

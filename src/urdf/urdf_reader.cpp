@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <utility>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <dlfcn.h>
@@ -473,6 +474,26 @@ JointLimits require_limits(const UrdfDocument& doc, const urdf::Joint& joint) {
   ROBOSSIS_THROW_UNLESS(joint.limits != nullptr,
                         doc.source << ": joint '" << joint.name << "' has no <limit>; expected lower/upper limits");
   JointLimits l{joint.limits->lower, joint.limits->upper, joint.limits->effort, joint.limits->velocity};
+  auto limit_text = [&](const char* attribute, double value) {
+    std::ostringstream o;
+    o << doc.source << ": joint '" << joint.name << "' <limit " << attribute << "=\"" << value << "\">";
+    return o.str();
+  };
+  // Values that make no physical sense are refused here, once for every loader: a limit is a finite number,
+  // a rating (effort, velocity) is not negative, and a range is one a real joint can have (an angle within
+  // one turn either way, a travel within kMaxPrismaticTravel).
+  ROBOSSIS_THROW_UNLESS(std::isfinite(l.lower), limit_text("lower", l.lower) << ": expected a finite number");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(l.upper), limit_text("upper", l.upper) << ": expected a finite number");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(l.effort) && l.effort >= 0.0,
+                        limit_text("effort", l.effort) << ": expected a finite rating >= 0 [N or N m]");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(l.velocity) && l.velocity >= 0.0,
+                        limit_text("velocity", l.velocity) << ": expected a finite rating >= 0 [m/s or rad/s]");
+  const bool angular = joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS;
+  const double bound = angular ? kMaxRevoluteLimit : kMaxPrismaticTravel;
+  for (const auto& [attribute, value] : {std::pair<const char*, double>{"lower", l.lower}, {"upper", l.upper}}) {
+    ROBOSSIS_THROW_UNLESS(std::abs(value) <= bound, limit_text(attribute, value) << ": expected |" << attribute << "| <= "
+                                                        << bound << (angular ? " rad (one turn)" : " m"));
+  }
   ROBOSSIS_THROW_UNLESS(l.lower <= l.upper, doc.source << ": joint '" << joint.name << "' <limit lower=\"" << l.lower
                                                        << "\" upper=\"" << l.upper << "\">: expected lower <= upper");
   return l;

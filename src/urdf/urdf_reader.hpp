@@ -78,7 +78,15 @@ struct JointLimits {
   double velocity = 0.0;
 };
 
-/// The <limit> of a joint; InvalidArgument naming the joint if it has none or lower > upper.
+/// Largest |lower| / |upper| of a revolute joint's <limit> [rad]: one turn either way.
+inline constexpr double kMaxRevoluteLimit = 6.283185307179586;
+/// Largest |lower| / |upper| of a prismatic joint's <limit> [m]: far beyond any surgical robot's stroke, and
+/// small enough that no length computed from it overflows.
+inline constexpr double kMaxPrismaticTravel = 10.0;
+
+/// The <limit> of a joint; InvalidArgument naming the joint, the attribute and its value if it has none, a
+/// limit is not finite or beyond kMaxRevoluteLimit / kMaxPrismaticTravel, effort or velocity is negative or
+/// not finite, or lower > upper.
 [[nodiscard]] JointLimits require_limits(const UrdfDocument& doc, const urdf::Joint& joint);
 
 /// Human-readable joint type ("revolute", "prismatic", ...).

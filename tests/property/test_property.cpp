@@ -14,6 +14,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -130,6 +131,10 @@ class Hostile {
 
 /// Cases, successes, refusals (a failure status or InvalidArgument) and violations of one entry point.
 struct Tally {
+  explicit Tally(std::string entry_point) : name(std::move(entry_point)) {}
+  Tally(const Tally&) = delete;
+  Tally& operator=(const Tally&) = delete;
+
   std::string name;
   std::size_t cases = 0, ok = 0, refused = 0, violations = 0;
   std::string first;

@@ -159,4 +159,52 @@ TEST(UrdfHardening, ALongChainOfLinksIsATreeAndACycleBesideItIsFound) {
   EXPECT_NE(m.find("link 'c1' is in a cycle of joints"), std::string::npos) << m;
 }
 
+/// `text` with the first occurrence of `from` replaced by `to` (the test fails if `from` is absent).
+std::string replaced_once(const std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+std::string load_error(const std::string& text) {
+  try {
+    (void)load_robossis_from_string(text, "edited.urdf");
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return {};
+}
+
+TEST(UrdfHardening, JointLimitsThatMakeNoPhysicalSenseAreRefused) {
+  const std::string text = robossis_text();
+  const std::string linear = R"(<limit lower="0.18" upper="0.33" effort="500" velocity="0.05"/>)";
+  const std::string rotary = R"(<limit lower="-0.6108652381980153" upper="0.6108652381980153" effort="50" velocity="1.0"/>)";
+  struct Case {
+    std::string from, to, expected;
+  };
+  const Case cases[] = {
+      {linear, R"(<limit lower="0.18" upper="0.33" effort="-500" velocity="0.05"/>)",
+       "<limit effort=\"-500\">: expected a finite rating >= 0"},
+      {linear, R"(<limit lower="0.18" upper="0.33" effort="0" velocity="0.05"/>)",
+       "<limit effort=\"0\">: expected > 0 (the actuator's rating)"},
+      {linear, R"(<limit lower="0.18" upper="1e300" effort="500" velocity="0.05"/>)",
+       "<limit upper=\"1e+300\">: expected |upper| <= 10 m"},
+      {linear, R"(<limit lower="0.18" upper="0.33" effort="500" velocity="-1"/>)",
+       "<limit velocity=\"-1\">: expected a finite rating >= 0"},
+      {rotary, R"(<limit lower="-1e6" upper="0.6108652381980153" effort="50" velocity="1.0"/>)",
+       "<limit lower=\"-1e+06\">: expected |lower| <= 6.28319 rad (one turn)"},
+      {rotary, R"(<limit lower="-0.6108652381980153" upper="0.6108652381980153" effort="inf" velocity="1.0"/>)",
+       "effort=\"inf\": 'inf' is not a finite number"},  // refused already by the attribute reader
+  };
+  for (const Case& c : cases) {
+    const std::string msg = load_error(replaced_once(text, c.from, c.to));
+    EXPECT_NE(msg.find(c.expected), std::string::npos) << msg;
+    EXPECT_NE(msg.find("edited.urdf"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("joint 'leg1_"), std::string::npos) << msg;
+  }
+  // The bundled values themselves are accepted, and a limit right at one turn is a range, not an error.
+  EXPECT_NO_THROW((void)load_robossis_from_string(text));
+}
+
 }  // namespace
