@@ -260,6 +260,21 @@ struct PyLoopRunner {
 // to cost nothing (the check takes the GIL).
 constexpr auto kSignalCheckPeriod = std::chrono::milliseconds(50);
 
+/// Runs start() or reenable() (which read a first sample from the device) with the GIL released, then
+/// raises a KeyboardInterrupt / SystemExit the Python device held; when the call failed for want of that
+/// sample, the interrupt, not the missing sample it caused, is the error.
+template <class Call>
+void run_reading_a_sample(PyHapticLoop& l, Call&& call) {
+  try {
+    py::gil_scoped_release release;
+    call(*l.loop);
+  } catch (const InvalidArgument&) {
+    raise_device_interrupt(*l.device);
+    throw;
+  }
+  raise_device_interrupt(*l.device);
+}
+
 /// The recorder's TrackingErrorSummary (tracking error or device deviation) as a Python dict.
 py::dict tracking_summary_dict(const TrackingErrorSummary& e) {
   py::dict d;
@@ -720,14 +735,7 @@ void bind_teleop(py::module_& m) {
              check_no_runner(l, "HapticLoop.start");
              ROBOSSIS_THROW_UNLESS(!l.loop->started(), "HapticLoop.start: the loop is already started; expected one start() "
                                                        "per loop (reenable() clears a latched fault)");
-             try {
-               py::gil_scoped_release release;
-               l.loop->start();
-             } catch (const InvalidArgument&) {
-               raise_device_interrupt(*l.device);  // an interrupt, not the missing sample it caused, is the error
-               throw;
-             }
-             raise_device_interrupt(*l.device);
+             run_reading_a_sample(l, [](HapticLoop& loop) { loop.start(); });
            }, "Open/enable the device, read a first sample, anchor the mapper (ValueError if no valid sample, or if "
               "the loop was already started).")
       .def("tick", [](PyHapticLoop& l, double dt) {
@@ -781,14 +789,7 @@ void bind_teleop(py::module_& m) {
       .def("reenable", [](PyHapticLoop& l) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.reenable: call start() first");
              check_no_runner(l, "HapticLoop.reenable");
-             try {
-               py::gil_scoped_release release;
-               l.loop->reenable();
-             } catch (const InvalidArgument&) {
-               raise_device_interrupt(*l.device);  // an interrupt, not the missing sample it caused, is the error
-               throw;
-             }
-             raise_device_interrupt(*l.device);
+             run_reading_a_sample(l, [](HapticLoop& loop) { loop.reenable(); });
            },
            "Clear a latched loop fault: enable the device forces if needed, read a fresh valid sample, re-anchor the "
            "mapper there (the robot does not move), restart the force enable wait and rise. ValueError naming the "
