@@ -196,6 +196,12 @@ TEST(CArm, RejectsBadInput) {
   CArm c;
   EXPECT_THROW(c.set_angles(INFINITY, 0), robossis::InvalidArgument);
   EXPECT_THROW(c.set_translation(Vector3d(0, NAN, 0)), robossis::InvalidArgument);
+  // Lengths far outside an operating room's scale (the renderer's float sums overflow there).
+  EXPECT_THROW(CArm(1e7, 0.6), robossis::InvalidArgument);
+  EXPECT_THROW(CArm(1.0, 1e-300), robossis::InvalidArgument);
+  EXPECT_THROW(CArm(1.0, 0.6, 1e9), robossis::InvalidArgument);
+  EXPECT_THROW(c.set_isocenter(Vector3d(0, 0, 1e15)), robossis::InvalidArgument);
+  EXPECT_THROW(c.set_translation(Vector3d(-2e3, 0, 0)), robossis::InvalidArgument);
   try {
     (void)CArm(1.0, 1.5);
     FAIL();

@@ -198,6 +198,11 @@ TEST(XrayScene, RejectsBadInput) {
   EXPECT_THROW(s.add_tube(Vector3d::Zero(), I, 0.01, 0.01, 0.05, 1), robossis::InvalidArgument);
   EXPECT_THROW(s.add_tube(Vector3d::Zero(), I, 0.01, 0.0, 0.05, 1), robossis::InvalidArgument);
   EXPECT_THROW(s.add_cylinder_between(Vector3d::Zero(), Vector3d::Zero(), 0.01, 1), robossis::InvalidArgument);
+  // Outside imaging_limits.hpp: sizes near the smallest double, lengths beyond 1 km, mu beyond 1e6 /m.
+  EXPECT_THROW(s.add_box(Vector3d::Zero(), I, Vector3d(0.01, 1e-300, 0.01), 1), robossis::InvalidArgument);
+  EXPECT_THROW(s.add_ellipsoid(Vector3d::Zero(), I, Vector3d(1e16, 0.01, 0.01), 1), robossis::InvalidArgument);
+  EXPECT_THROW(s.add_box(Vector3d(0, 0, 1e20), I, Vector3d::Constant(0.01), 1), robossis::InvalidArgument);
+  EXPECT_THROW(s.add_box(Vector3d::Zero(), I, Vector3d::Constant(0.01), 1e30), robossis::InvalidArgument);
   EXPECT_EQ(s.size(), 0u);
   try {
     s.add_box(Vector3d::Zero(), I, Vector3d::Constant(0.01), -2.5);
@@ -210,6 +215,8 @@ TEST(XrayScene, RejectsBadInput) {
   EXPECT_NEAR(s.primitive(id).size.z(), 0.05, 1e-15);
   EXPECT_THROW(s.set_pose(5, Vector3d::Zero(), I), robossis::InvalidArgument);
   EXPECT_THROW(s.set_mu(id, NAN), robossis::InvalidArgument);
+  EXPECT_THROW(s.set_mu(id, 2e6), robossis::InvalidArgument);
+  EXPECT_THROW(s.set_pose(id, Vector3d(5e3, 0, 0), I), robossis::InvalidArgument);
 }
 
 }  // namespace

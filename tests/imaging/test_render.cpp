@@ -146,4 +146,28 @@ TEST(Attenuation, DefaultsGiveThePapersOpacities) {
   EXPECT_THROW((void)robossis::mu_from_opacity(0.5, 0.0), robossis::InvalidArgument);
 }
 
+// The corners of the ranges CArm and XrayScene accept (imaging_limits.hpp) render finite pixels in [0, 1]:
+// the limits are there so that the renderer's float sums cannot overflow, so test them at their extremes.
+TEST(Render, ExtremesOfTheAcceptedRangesRenderFinitePixels) {
+  const double L = robossis::kMaxImagingLength, m = robossis::kMinImagingSize, mu = robossis::kMaxAttenuation;
+  const CArm arms[] = {CArm(2 * m, m, m, 9), CArm(L, 0.999 * L, L, 9, Vector3d(L, -L, L)), CArm(L, m, m, 9),
+                       CArm(1.0, 0.6, L, 9, Vector3d(0, 0, -L))};
+  for (const CArm& c0 : arms) {
+    for (const double size : {m, 1e-3, L}) {
+      for (const double centre : {0.0, L, -L}) {
+        CArm c = c0;
+        c.set_translation(Vector3d(-L, L, 0));
+        XrayScene s;
+        s.add_box(Vector3d(centre, -centre, centre), Matrix3d::Identity(), Vector3d::Constant(size), mu);
+        s.add_ellipsoid(Vector3d(0, centre, 0), Matrix3d::Identity(), Vector3d(size, L, m), mu);
+        if (size >= 2 * m) s.add_tube(Vector3d::Zero(), Matrix3d::Identity(), size, size / 2, L, mu);
+        const robossis::FluoroImage img = robossis::render_fluoroscopy(s, c);
+        ASSERT_TRUE(img.allFinite()) << "SID " << c.source_to_detector() << " size " << size << " centre " << centre;
+        EXPECT_GE(img.minCoeff(), 0.0f);
+        EXPECT_LE(img.maxCoeff(), 1.0f);
+      }
+    }
+  }
+}
+
 }  // namespace

@@ -571,7 +571,6 @@ TEST(PropertyImaging, CArmProjectAndRender) {
                    std::to_string(pr.depth) + ")");
     if (pr.ok()) ++proj.ok; else ++proj.refused;
   }
-  std::size_t known_render = 0;
   const std::size_t runs = property_cases() / 100 + 1;
   for (std::size_t run = 0; run < runs; ++run) {
     h.next_case();
@@ -596,22 +595,6 @@ TEST(PropertyImaging, CArmProjectAndRender) {
     const RenderStats stats = render_fluoroscopy(scene, *carm, img);
     (void)stats;
     ++rend.ok;
-    const bool good = img.rows() == carm->pixels() && img.allFinite() && img.minCoeff() >= 0.0f && img.maxCoeff() <= 1.0f;
-    // Known gap: CArm and XrayScene accept any finite length and mu, and the renderer's float sums overflow
-    // to NaN pixels for lengths beyond about 1e15 m, sizes near 1e-300 m or mu beyond float range. Those
-    // cases are counted and printed as expected failures; any other bad image is a violation.
-    const XrayPrimitive& b = scene.primitive(0);
-    const auto plausible = [](double x, double lo, double hi) { return x == 0 || (std::abs(x) >= lo && std::abs(x) <= hi); };
-    bool in_range = plausible(carm->source_to_detector(), 1e-6, 1e6) && plausible(carm->source_to_isocenter(), 1e-6, 1e6) &&
-                    plausible(carm->detector_size(), 1e-6, 1e6) && plausible(b.mu, 1e-6, 1e6);
-    for (int k = 0; k < 3; ++k) {
-      in_range = in_range && plausible(carm->isocenter()[k], 1e-30, 1e6) && plausible(b.center[k], 1e-30, 1e6) &&
-                 plausible(b.size[k], 1e-6, 1e6);
-    }
-    if (!good && !in_range) {
-      ++known_render;
-      continue;
-    }
     rend.check(img.rows() == carm->pixels() && img.allFinite() && img.minCoeff() >= 0.0f && img.maxCoeff() <= 1.0f,
                "render produced values in [" + std::to_string(img.minCoeff()) + ", " + std::to_string(img.maxCoeff()) +
                    "] (expected [0, 1]) with the box at " + str(scene.primitive(0).center) + " size " +
@@ -619,9 +602,6 @@ TEST(PropertyImaging, CArmProjectAndRender) {
                    num(carm->source_to_detector()) + " SOD " + num(carm->source_to_isocenter()) + " detector " +
                    num(carm->detector_size()) + " isocenter " + str(carm->isocenter()));
   }
-  std::cout << "[property] render_fluoroscopy: expected failures (NaN image, a length beyond 1e6 m or below 1e-6 m, "
-               "or mu outside [1e-6, 1e6] 1/m accepted by the constructors): "
-            << known_render << "\n";
 }
 
 // ---- haptic loop --------------------------------------------------------------------------------------

@@ -29,6 +29,7 @@
 #include <Eigen/Geometry>
 
 #include "robossis/core/check.hpp"
+#include "robossis/imaging/imaging_limits.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/imaging/xray_primitives.hpp"
 
@@ -63,13 +64,15 @@ class CArmT {
   explicit CArmT(S source_to_detector = S(1.0), S source_to_isocenter = S(0.6), S detector_size = S(0.3),
                  int pixels = 512, const Vector3<S>& isocenter = Vector3<S>::Zero())
       : sid_(source_to_detector), sod_(source_to_isocenter), size_(detector_size), pixels_(pixels) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(sid_) && sid_ > S(0),
-                          "C-arm source_to_detector = " << sid_ << " m; expected finite > 0");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(sod_) && sod_ > S(0) && sod_ < sid_,
-                          "C-arm source_to_isocenter = " << sod_ << " m; expected 0 < SOD < source_to_detector = "
-                                                         << sid_ << " m");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(size_) && size_ > S(0),
-                          "C-arm detector_size = " << size_ << " m; expected finite > 0");
+    ROBOSSIS_THROW_UNLESS(imaging_size_in_range(double(sid_)),
+                          "C-arm source_to_detector = " << sid_ << " m; expected " << kMinImagingSize << " to "
+                                                        << kMaxImagingLength << " m");
+    ROBOSSIS_THROW_UNLESS(imaging_size_in_range(double(sod_)) && sod_ < sid_,
+                          "C-arm source_to_isocenter = " << sod_ << " m; expected " << kMinImagingSize
+                                                         << " m <= SOD < source_to_detector = " << sid_ << " m");
+    ROBOSSIS_THROW_UNLESS(imaging_size_in_range(double(size_)),
+                          "C-arm detector_size = " << size_ << " m; expected " << kMinImagingSize << " to "
+                                                   << kMaxImagingLength << " m");
     ROBOSSIS_THROW_UNLESS(pixels_ >= 1 && pixels_ <= 16384, "C-arm pixels = " << pixels_ << "; expected 1..16384");
     set_isocenter(isocenter);
     update();
@@ -96,12 +99,15 @@ class CArmT {
   }
   /// World point the C-arm rotates about at zero translation [m].
   void set_isocenter(const Vector3<S>& p) {
-    ROBOSSIS_THROW_UNLESS(p.allFinite(), "C-arm isocenter = [" << p.transpose() << "]; expected finite values in m");
+    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(p), "C-arm isocenter = [" << p.transpose() << "] m; expected each within +-"
+                                                                            << kMaxImagingLength << " m");
     isocenter_ = p;
   }
   /// Translation of the whole C-arm in {W} [m]: the rotation centre becomes isocenter + translation.
   void set_translation(const Vector3<S>& t) {
-    ROBOSSIS_THROW_UNLESS(t.allFinite(), "C-arm translation = [" << t.transpose() << "]; expected finite values in m");
+    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(t), "C-arm translation = [" << t.transpose()
+                                                                              << "] m; expected each within +-"
+                                                                              << kMaxImagingLength << " m");
     translation_ = t;
   }
 

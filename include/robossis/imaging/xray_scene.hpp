@@ -18,6 +18,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/imaging/imaging_limits.hpp"
 #include "robossis/imaging/xray_primitives.hpp"
 
 namespace robossis {
@@ -119,8 +120,9 @@ class XrayScene {
   /// Move primitive `index` (validated; throws InvalidArgument for a bad index or pose).
   void set_pose(std::size_t index, const Vector3d& center, const Matrix3d& rotation) {
     check_index(index);
-    ROBOSSIS_THROW_UNLESS(center.allFinite(), "primitive " << index << " center = [" << center.transpose()
-                                                           << "]; expected finite values in m");
+    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(center), "primitive " << index << " center = ["
+                                                                          << center.transpose() << "] m; expected each within +-"
+                                                                          << kMaxImagingLength << " m");
     if (!is_rotation(rotation, 1e-6)) validate_rotation(rotation, "primitive " + std::to_string(index) + " rotation", 1e-6);
     prims_[index].center = center;
     prims_[index].rotation = rotation;
@@ -128,8 +130,9 @@ class XrayScene {
   /// Change a primitive's mu (finite >= 0; 0 hides it).
   void set_mu(std::size_t index, double mu) {
     check_index(index);
-    ROBOSSIS_THROW_UNLESS(std::isfinite(mu) && mu >= 0, "primitive " << index << " mu = " << mu
-                                                                     << " 1/m; expected finite >= 0");
+    ROBOSSIS_THROW_UNLESS(mu >= 0 && mu <= kMaxAttenuation, "primitive " << index << " mu = " << mu
+                                                                          << " 1/m; expected 0 to " << kMaxAttenuation
+                                                                          << " 1/m");
     prims_[index].mu = mu;
   }
 
@@ -156,14 +159,18 @@ class XrayScene {
     ROBOSSIS_THROW_UNLESS(i < prims_.size(), "primitive index " << i << "; expected < " << prims_.size());
   }
   static void validate(const XrayPrimitive& p, const std::string& what) {
-    ROBOSSIS_THROW_UNLESS(p.center.allFinite(), what << " center = [" << p.center.transpose()
-                                                     << "]; expected finite values in m");
+    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(p.center), what << " center = [" << p.center.transpose()
+                                                                    << "] m; expected each within +-"
+                                                                    << kMaxImagingLength << " m");
     validate_rotation(p.rotation, what + " rotation", 1e-6);
     const bool capsule = p.shape == XrayShape::kCapsule;  // half_length 0 is a sphere
-    ROBOSSIS_THROW_UNLESS(p.size.allFinite() && p.size.x() > 0 && p.size.y() > 0 && (capsule || p.size.z() > 0),
-                          what << " size = [" << p.size.transpose()
-                               << "] m; expected finite values > 0 (half extents, radii or radius/half_length)");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(p.mu) && p.mu >= 0, what << " mu = " << p.mu << " 1/m; expected finite >= 0");
+    ROBOSSIS_THROW_UNLESS(imaging_size_in_range(p.size.x()) && imaging_size_in_range(p.size.y()) &&
+                              (imaging_size_in_range(p.size.z()) || (capsule && p.size.z() == 0)),
+                          what << " size = [" << p.size.transpose() << "] m; expected each " << kMinImagingSize
+                               << " to " << kMaxImagingLength
+                               << " m (half extents, radii or radius/half_length; a capsule's half_length may be 0)");
+    ROBOSSIS_THROW_UNLESS(p.mu >= 0 && p.mu <= kMaxAttenuation,
+                          what << " mu = " << p.mu << " 1/m; expected 0 to " << kMaxAttenuation << " 1/m");
   }
   std::size_t add_between(XrayShape shape, const Vector3d& p0, const Vector3d& p1, double radius, double mu) {
     ROBOSSIS_THROW_UNLESS(p0.allFinite() && p1.allFinite(), "rod end points [" << p0.transpose() << "], ["
