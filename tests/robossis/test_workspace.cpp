@@ -1,5 +1,6 @@
 /// Robossis workspace tool (the geometry table of docs/robossis_kinematics.md): per-axis ranges against closed forms.
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -86,6 +87,39 @@ TEST(RobossisWorkspace, TighterStrokeShrinksTheZRange) {
   EXPECT_NEAR(w.upper[2], 0.04, 1e-6);
   m.home_position.z() = 0.40;  // home outside the stroke
   EXPECT_FALSE(workspace_report(m, WorkspaceOptions{}).home_reachable);
+}
+
+// Options that would make the sweep run for ever (a zero or tiny step, a NaN bound, a huge sample count)
+// are refused, naming the field; a tolerance below double resolution ends at adjacent doubles.
+TEST(RobossisWorkspace, OptionsOutsideTheirRangesAreRefused) {
+  const RobossisModel m = load_robossis();
+  const auto refused = [&](auto edit, const char* field) {
+    WorkspaceOptions opt;
+    edit(opt);
+    try {
+      (void)workspace_report(m, opt);
+      ADD_FAILURE() << field << " accepted";
+    } catch (const robossis::InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+    EXPECT_THROW((void)workspace_axis_extent(m, WorkspaceAxis::kX, +1, opt), robossis::InvalidArgument) << field;
+  };
+  refused([](WorkspaceOptions& o) { o.translation_step = 0; }, "translation_step");
+  refused([](WorkspaceOptions& o) { o.translation_step = 1e-300; }, "translation_step");
+  refused([](WorkspaceOptions& o) { o.rotation_step = -0.01; }, "rotation_step");
+  refused([](WorkspaceOptions& o) { o.rotation_step = 4.0; }, "rotation_step");
+  refused([](WorkspaceOptions& o) { o.max_translation = std::nan(""); }, "max_translation");
+  refused([](WorkspaceOptions& o) { o.max_translation = 1e300; }, "max_translation");
+  refused([](WorkspaceOptions& o) { o.max_rotation = 0; }, "max_rotation");
+  refused([](WorkspaceOptions& o) { o.tolerance = 0; }, "tolerance");
+  refused([](WorkspaceOptions& o) { o.tolerance = INFINITY; }, "tolerance");
+  refused([](WorkspaceOptions& o) { o.samples = std::size_t(1) << 40; }, "samples");
+  EXPECT_THROW((void)workspace_axis_extent(m, static_cast<WorkspaceAxis>(6), +1), robossis::InvalidArgument);
+  EXPECT_THROW((void)workspace_axis_extent(m, WorkspaceAxis::kZ, 0), robossis::InvalidArgument);
+
+  WorkspaceOptions fine;
+  fine.tolerance = 1e-300;
+  EXPECT_NEAR(workspace_axis_extent(m, WorkspaceAxis::kZ, +1, fine), 0.08, 1e-12);
 }
 
 }  // namespace

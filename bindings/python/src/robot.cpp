@@ -314,12 +314,20 @@ void bind_robot(py::module_& m) {
       .def(
           "wrench_from_efforts",
           [](const RobossisModel& model, const py::object& position, const py::object& rotation, const py::object& efforts) {
-            const Matrix6d J = jacobian(model, vec3(position, "position"), rotation3(rotation, "rotation"));
-            return to_numpy<6>(Vector6d(wrench_from_efforts(J, vecn<6>(efforts, "efforts"))));
+            const Vector3d p = vec3(position, "position");
+            const Matrix3d R = rotation3(rotation, "rotation");
+            const Vector6d tau = vecn<6>(efforts, "efforts");
+            const Matrix6d J = jacobian(model, p, R);
+            ROBOSSIS_THROW_UNLESS(J.allFinite(), "wrench_from_efforts: the Jacobian at position " << fmt(p)
+                                                     << " m is not finite; expected a pose where the legs exist");
+            const WrenchResult w = wrench_from_efforts_checked(J, tau);
+            ROBOSSIS_THROW_UNLESS(w.ok, "wrench_from_efforts: efforts = " << fmt(tau)
+                                            << " overflow the wrench J^T tau; expected efforts for which J^T tau is finite");
+            return to_numpy<6>(w.wrench);
           },
           "position"_a, "rotation"_a, "efforts"_a,
           "Statics w = J^T tau: efforts (f1 [N], tau1 [N m], f2, tau2, f3, tau3) (6,) -> wrench [f; m] (6,) on the "
-          "moving ring in {F}, moment about the ring centre.")
+          "moving ring in {F}, moment about the ring centre. ValueError when the product overflows.")
       .def(
           "efforts_from_wrench",
           [](const RobossisModel& model, const py::object& position, const py::object& rotation, const py::object& wrench) {
@@ -356,18 +364,11 @@ void bind_robot(py::module_& m) {
             // At most 1e9: the sampling runs without the GIL and cannot be interrupted (about 1 us a sample).
             opt.samples = int_value<std::size_t>(samples, "samples", 1, 1000000000);
             opt.seed = int_value<std::uint64_t>(seed, "seed");
-            ROBOSSIS_THROW_UNLESS(std::isfinite(max_translation) && max_translation > 0,
-                                  "max_translation = " << max_translation << " m; expected > 0");
-            ROBOSSIS_THROW_UNLESS(std::isfinite(max_rotation) && max_rotation > 0,
-                                  "max_rotation = " << max_rotation << " rad; expected > 0");
-            ROBOSSIS_THROW_UNLESS(std::isfinite(translation_step) && translation_step > 0,
-                                  "translation_step = " << translation_step << " m; expected > 0");
-            ROBOSSIS_THROW_UNLESS(std::isfinite(rotation_step) && rotation_step > 0,
-                                  "rotation_step = " << rotation_step << " rad; expected > 0");
             opt.max_translation = max_translation;
             opt.max_rotation = max_rotation;
             opt.translation_step = translation_step;
             opt.rotation_step = rotation_step;
+            opt.validate();  // before the GIL is released: a ValueError naming the field
             py::gil_scoped_release release;
             return workspace_report(model, opt);
           },

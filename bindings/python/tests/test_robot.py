@@ -98,6 +98,12 @@ def test_statics_virtual_work(robot, rng):
         np.testing.assert_allclose(tau2, tau, atol=1e-9)
 
 
+def test_wrench_from_efforts_refuses_an_overflowing_product(robot):
+    p, R = robot.home_position, robot.home_rotation
+    with pytest.raises(ValueError, match=r"efforts = .*overflow"):
+        robot.wrench_from_efforts(p, R, [1e308] * 6)
+
+
 def test_conditioning_home_regular_tangent_singular(robot):
     c = robot.conditioning(robot.home_position, robot.home_rotation)
     assert not c.singular and c.condition == pytest.approx(c.sigma_max / c.sigma_min)

@@ -7,14 +7,16 @@
 /// ring collisions are not included (check them with the contact code). For each axis the range is found
 /// by marching out from home in steps and bisecting the first failure. The reachable fraction is estimated
 /// by uniform sampling (seeded) of the 6-D box spanned by the six per-axis ranges, the table's shape of
-/// docs/robossis_kinematics.md §8. Noexcept, no heap (the RNG lives on the stack).
+/// docs/robossis_kinematics.md §8. No heap (the RNG lives on the stack); options are validated first.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <random>
 
+#include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/ik.hpp"
@@ -30,15 +32,48 @@ enum class WorkspaceAxis : int { kX = 0, kY, kZ, kRx, kRy, kRz };
   return (k >= 0 && k < 6) ? names[k] : "unknown";
 }
 
+/// Largest translation search bound [m]: ten metres is beyond any bone-holding robot.
+inline constexpr double kWorkspaceMaxTranslation = 10.0;
+/// Most marching steps per axis (bound / step); with about 0.2 us per IK a sweep stays below a second.
+inline constexpr double kWorkspaceMaxStepsPerAxis = 1e6;
+/// Most random samples for the reachable fraction (about 1 us each).
+inline constexpr std::size_t kWorkspaceMaxSamples = 1000000000;
+
 template <class S>
 struct WorkspaceOptionsT {
-  S max_translation = S(0.5);       ///< search bound per translation axis [m]
-  S max_rotation = S(EIGEN_PI);     ///< search bound per rotation axis [rad]
-  S translation_step = S(0.002);    ///< marching step [m]
-  S rotation_step = S(0.01);        ///< marching step [rad]
-  S tolerance = S(1e-7);            ///< bisection tolerance [m or rad]
-  std::size_t samples = 20000;      ///< random samples for the reachable fraction (0: skip)
+  S max_translation = S(0.5);       ///< search bound per translation axis [m], (0, kWorkspaceMaxTranslation]
+  S max_rotation = S(EIGEN_PI);     ///< search bound per rotation axis [rad], (0, pi]
+  S translation_step = S(0.002);    ///< marching step [m], [max_translation / 1e6, max_translation]
+  S rotation_step = S(0.01);        ///< marching step [rad], [max_rotation / 1e6, max_rotation]
+  S tolerance = S(1e-7);            ///< bisection tolerance [m or rad], > 0 (stops at double resolution too)
+  std::size_t samples = 20000;      ///< random samples for the reachable fraction (0: skip), <= 1e9
   std::uint64_t seed = 42;
+
+  /// Throws InvalidArgument naming the first field outside its range: a zero or tiny step, a NaN bound or
+  /// a huge sample count would make the sweep run for ever.
+  void validate() const {
+    check_bound(max_translation, S(kWorkspaceMaxTranslation), "max_translation", "m");
+    check_bound(max_rotation, S(EIGEN_PI), "max_rotation", "rad");
+    check_step(translation_step, max_translation, "translation_step", "max_translation", "m");
+    check_step(rotation_step, max_rotation, "rotation_step", "max_rotation", "rad");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(tolerance) && tolerance > S(0),
+                          "workspace tolerance = " << tolerance << "; expected finite > 0 (m or rad)");
+    ROBOSSIS_THROW_UNLESS(samples <= kWorkspaceMaxSamples,
+                          "workspace samples = " << samples << "; expected 0 to " << kWorkspaceMaxSamples);
+  }
+
+ private:
+  static void check_bound(S value, S max, const char* name, const char* unit) {
+    ROBOSSIS_THROW_UNLESS(value > S(0) && value <= max,  // false for NaN
+                          "workspace " << name << " = " << value << " " << unit << "; expected (0, " << max << "]");
+  }
+  static void check_step(S step, S bound, const char* name, const char* bound_name, const char* unit) {
+    const S min_step = bound / S(kWorkspaceMaxStepsPerAxis);
+    ROBOSSIS_THROW_UNLESS(step >= min_step && step <= bound,
+                          "workspace " << name << " = " << step << " " << unit << "; expected [" << min_step << ", "
+                                       << bound << "] (" << bound_name << " / " << kWorkspaceMaxStepsPerAxis
+                                       << " to " << bound_name << ")");
+  }
 };
 
 template <class S>
@@ -67,11 +102,16 @@ template <class S>
   return r.ok();
 }
 
-/// Extent of the reachable interval along one axis in direction sign (+1 / -1), from home.
+/// Extent of the reachable interval along one axis in direction sign (+1 / -1), from home. Throws
+/// InvalidArgument for options outside their ranges (WorkspaceOptions::validate), an unknown axis or a
+/// sign other than +-1; the sweep itself allocates nothing.
 template <class S>
 [[nodiscard]] inline S workspace_axis_extent(const RobossisModelT<S>& model, WorkspaceAxis axis, int sign,
-                                             const WorkspaceOptionsT<S>& opt = {}) noexcept {
+                                             const WorkspaceOptionsT<S>& opt = {}) {
+  opt.validate();
   const int k = static_cast<int>(axis);
+  ROBOSSIS_THROW_UNLESS(k >= 0 && k < 6, "workspace axis = " << k << "; expected 0..5 (x, y, z, rx, ry, rz)");
+  ROBOSSIS_THROW_UNLESS(sign == 1 || sign == -1, "workspace sign = " << sign << "; expected +1 or -1");
   const bool rot = k >= 3;
   const S step = rot ? opt.rotation_step : opt.translation_step;
   const S bound = rot ? opt.max_rotation : opt.max_translation;
@@ -83,7 +123,9 @@ template <class S>
   if (!ok_at(S(0))) return S(0);
   S good = S(0), bad = bound;
   bool failed = false;
-  for (S v = step; v <= bound; v += step) {
+  // Multiples of the step, not a running sum: the sum's rounding would drift and could stall.
+  for (long i = 1; S(i) * step <= bound; ++i) {
+    const S v = S(i) * step;
     if (!ok_at(v)) {
       bad = v;
       failed = true;
@@ -97,16 +139,19 @@ template <class S>
   }
   while (bad - good > opt.tolerance) {
     const S mid = S(0.5) * (good + bad);
+    if (mid == good || mid == bad) break;  // adjacent doubles: the tolerance is below the resolution
     if (ok_at(mid)) good = mid;
     else bad = mid;
   }
   return S(sign) * good;
 }
 
-/// Per-axis reachable ranges and the reachable fraction (see the file comment).
+/// Per-axis reachable ranges and the reachable fraction (see the file comment). Throws InvalidArgument
+/// for options outside their ranges (WorkspaceOptions::validate).
 template <class S>
 [[nodiscard]] inline WorkspaceReportT<S> workspace_report(const RobossisModelT<S>& model,
-                                                          const WorkspaceOptionsT<S>& opt = {}) noexcept {
+                                                          const WorkspaceOptionsT<S>& opt = {}) {
+  opt.validate();
   WorkspaceReportT<S> rep;
   rep.home_reachable = reachable(model, model.home());
   if (!rep.home_reachable) return rep;
