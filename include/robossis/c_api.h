@@ -110,7 +110,8 @@ ROBOSSIS_C_EXPORT void robossis_sigma7_free(robossis_sigma7* model);
 ROBOSSIS_C_EXPORT robossis_status robossis_sigma7_forward(const robossis_sigma7* model, const double joints[7],
                                                           double position[3], double rotation[9],
                                                           double* gripper_gap);
-/** Joint angles for a handle pose and gripper angle. ROBOSSIS_ERROR_UNREACHABLE if out of reach. */
+/** Joint angles for a handle pose and gripper angle. ROBOSSIS_ERROR_UNREACHABLE if out of reach, or if the gripper
+ * angle is outside the hand's range (joints are still filled, joints[6] at the nearer stop). */
 ROBOSSIS_C_EXPORT robossis_status robossis_sigma7_inverse(const robossis_sigma7* model, const double position[3],
                                                           const double rotation[9], double gripper_angle,
                                                           double joints[7]);

@@ -303,6 +303,12 @@ robossis_status robossis_sigma7_inverse(const robossis_sigma7* model, const doub
     const robossis::Sigma7JointsResult r =
         robossis::joints_from_state(model->model, robossis::Pose{vec3(position), R}, gripper_angle);
     for (int i = 0; i < 7; ++i) joints[i] = r.joints[i];
+    if (r.ok() && r.gripper_status == robossis::GripperInputStatus::kClamped) {
+      std::ostringstream msg;
+      msg << "robossis_sigma7_inverse: gripper_angle = " << gripper_angle << " rad is outside the hand's range ["
+          << model->model.grasp_lower() << ", " << model->model.grasp_upper() << "] rad; joints[6] is the nearer stop";
+      return fail(ROBOSSIS_ERROR_UNREACHABLE, msg.str());
+    }
     if (r.ok()) return ROBOSSIS_OK;
     std::string msg = "robossis_sigma7_inverse: delta ";
     msg += robossis::to_string(r.delta_status);

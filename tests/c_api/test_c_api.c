@@ -135,6 +135,11 @@ static void test_sigma7(void) {
   CHECK(gap >= 0);
   CHECK(robossis_sigma7_inverse(s7, p, R, q[6], q2) == ROBOSSIS_OK);
   for (i = 0; i < 7; ++i) CHECK_NEAR(q2[i], q[i], 1e-8);
+  /* A gripper angle past the hand's stops is not a state the device can be in: refused, joints at the stop. */
+  CHECK(robossis_sigma7_inverse(s7, p, R, 10.0, q2) == ROBOSSIS_ERROR_UNREACHABLE);
+  CHECK(strstr(robossis_last_error_message(), "gripper_angle = 10") != NULL);
+  CHECK(q2[6] < 10.0 && q2[6] > 0.0);
+  for (i = 0; i < 6; ++i) CHECK_NEAR(q2[i], q[i], 1e-8);
   p[0] = 10.0; /* 10 m away */
   CHECK(robossis_sigma7_inverse(s7, p, R, 0.0, q2) == ROBOSSIS_ERROR_UNREACHABLE);
   for (i = 0; i < 7; ++i) CHECK(isfinite(q2[i]));

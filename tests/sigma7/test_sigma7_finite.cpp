@@ -68,9 +68,17 @@ TEST(Sigma7Finite, InverseGripperStopsAtTheHandsRange) {
       ASSERT_TRUE(r.ok());
       const double expected = g > 0 ? m.grasp_upper() : m.grasp_lower();
       EXPECT_EQ(r.joints[6], expected) << "gripper " << g;
+      EXPECT_EQ(r.gripper_status, robossis::GripperInputStatus::kClamped) << "gripper " << g;
       EXPECT_TRUE(state_from_joints(m, r.joints).ok());
     }
     EXPECT_EQ(joints_from_state(m, X, kNan).joints[6], 0.0);
+    EXPECT_EQ(joints_from_state(m, X, kNan).gripper_status, robossis::GripperInputStatus::kInvalidInput);
+    // At the stops and inside: used as given.
+    for (const double g : {m.grasp_lower(), m.grasp_upper(), 0.5 * (m.grasp_lower() + m.grasp_upper())}) {
+      const Sigma7JointsResult r = joints_from_state(m, X, g);
+      EXPECT_EQ(r.joints[6], g);
+      EXPECT_EQ(r.gripper_status, robossis::GripperInputStatus::kOk) << "gripper " << g;
+    }
   }
 }
 

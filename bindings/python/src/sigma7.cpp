@@ -96,8 +96,12 @@ void bind_sigma7(py::module_& m) {
       .def_readonly("arm", &Sigma7JointsResult::arm)
       .def_property_readonly("wrist_status", [](const Sigma7JointsResult& r) { return to_string(r.wrist_status); })
       .def_readonly("wrist_joint", &Sigma7JointsResult::wrist_joint)
+      .def_property_readonly("gripper_status", [](const Sigma7JointsResult& r) { return to_string(r.gripper_status); },
+                             "'ok', or 'clamped to the hand's range' when the gripper angle was outside it (joints[6] "
+                             "is then the nearer stop). ok covers the arm and the wrist only.")
       .def("__repr__", [](const Sigma7JointsResult& r) {
-        return std::string("Sigma7JointsResult(ok=") + (r.ok() ? "True" : "False") + ", joints=" + fmt(r.joints) + ")";
+        return std::string("Sigma7JointsResult(ok=") + (r.ok() ? "True" : "False") + ", joints=" + fmt(r.joints) +
+               ", gripper_status='" + to_string(r.gripper_status) + "')";
       });
 
   py::class_<Sigma7Model>(m, "Sigma7Model",

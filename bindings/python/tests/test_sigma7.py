@@ -40,6 +40,18 @@ def test_wrist_round_trip(sigma7, rng):
         np.testing.assert_allclose(sigma7.wrist_ik(R), q, atol=1e-10)
 
 
+def test_gripper_past_the_stops_is_clamped_and_says_so(sigma7):
+    lo, hi = sigma7.grasp_range
+    inside = sigma7.joints_from_state([0, 0, 0], np.eye(3), gripper_angle=0.5 * (lo + hi))
+    assert inside.gripper_status == "ok" and inside.joints[6] == 0.5 * (lo + hi)
+    for g, stop in ((10.0, hi), (-10.0, lo)):
+        j = sigma7.joints_from_state([0, 0, 0], np.eye(3), gripper_angle=g)
+        assert j.ok  # the arm and the wrist reach the pose
+        assert j.gripper_status == "clamped to the hand's range"
+        assert j.joints[6] == stop
+        assert "clamped" in repr(j)
+
+
 def test_state_joints_round_trip(sigma7, rng):
     for p in random_points(rng, 100, r=0.04):
         R = rodrigues(rng.uniform(-0.5, 0.5, size=3))

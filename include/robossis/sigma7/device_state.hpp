@@ -39,6 +39,22 @@ struct Sigma7StateResultT {
   [[nodiscard]] bool ok() const noexcept { return status == DeltaFkStatus::kOk; }
 };
 
+/// What joints_from_state did with the gripper angle it was given.
+enum class GripperInputStatus : std::uint8_t {
+  kOk,            ///< within the hand's range [grasp_lower, grasp_upper], used as given
+  kClamped,       ///< outside the range: set to the nearer mechanical stop
+  kInvalidInput,  ///< NaN: set to 0
+};
+
+[[nodiscard]] inline const char* to_string(GripperInputStatus s) noexcept {
+  switch (s) {
+    case GripperInputStatus::kOk: return "ok";
+    case GripperInputStatus::kClamped: return "clamped to the hand's range";
+    case GripperInputStatus::kInvalidInput: return "invalid input";
+  }
+  return "unknown";
+}
+
 template <class S>
 struct Sigma7JointsResultT {
   Sigma7JointsT<S> joints = Sigma7JointsT<S>::Zero();  ///< always finite
@@ -46,6 +62,9 @@ struct Sigma7JointsResultT {
   int arm = -1;  ///< failing delta arm, or −1
   WristIkStatus wrist_status = WristIkStatus::kInvalidInput;
   int wrist_joint = -1;  ///< wrist joint out of range, or −1
+  GripperInputStatus gripper_status = GripperInputStatus::kInvalidInput;
+  /// The arm and the wrist reach the pose. The gripper does not enter: a hand squeezing past the stop is
+  /// normal use (the finger stops there); gripper_status says whether it did.
   [[nodiscard]] bool ok() const noexcept {
     return delta_status == DeltaIkStatus::kOk && wrist_status == WristIkStatus::kOk;
   }
@@ -87,7 +106,8 @@ template <class S>
 
 /// The 7 joint angles for a handle pose X_DH in {D} and a signed gripper angle [rad]: delta IK (elbow-out),
 /// wrist IK (cos q_2 >= 0 branch), the gripper clamped to the hand's range [grasp_lower, grasp_upper] (the
-/// finger's mechanical stops; NaN gives 0). Statuses name the failing arm / wrist joint.
+/// finger's mechanical stops; NaN gives 0), and gripper_status says so. Statuses name the failing arm /
+/// wrist joint.
 template <class S>
 [[nodiscard]] Sigma7JointsResultT<S> joints_from_state(const Sigma7ModelT<S>& model, const PoseT<S>& X_DH,
                                                        ScalarIn<S> gripper_angle) noexcept {
@@ -96,7 +116,14 @@ template <class S>
   const WristIkResultT<S> wk = model.wrist_ik_detailed(X_DH.rotation);
   out.joints.template head<3>() = ik.angles;
   out.joints.template segment<3>(3) = wk.angles;
-  out.joints[6] = std::isnan(gripper_angle) ? S(0) : std::clamp(S(gripper_angle), model.grasp_lower(), model.grasp_upper());
+  const S g = S(gripper_angle);
+  if (std::isnan(g)) {
+    out.joints[6] = S(0);
+    out.gripper_status = GripperInputStatus::kInvalidInput;
+  } else {
+    out.joints[6] = std::clamp(g, model.grasp_lower(), model.grasp_upper());
+    out.gripper_status = out.joints[6] == g ? GripperInputStatus::kOk : GripperInputStatus::kClamped;
+  }
   out.delta_status = ik.status;
   out.arm = ik.arm;
   out.wrist_status = wk.status;
