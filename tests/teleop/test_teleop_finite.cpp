@@ -110,6 +110,15 @@ TEST(WaypointScriptFinite, NanTimeHoldsTheFirstWaypointAndGarbageGripperIsReject
   expect_invalid([&] { (void)WaypointScript(w); }, "waypoint 1 gripper_angle = 1e+308");
   w[1].gripper_angle = kNan;
   expect_invalid([&] { (void)WaypointScript(w); }, "waypoint 1 gripper_angle");
+  // Finite positions whose difference overflows: every sample between them would be Inf.
+  w[1].gripper_angle = 0;
+  w[0].pose.position = Vector3d(1e308, 0, 0);
+  w[1].pose.position = Vector3d(-1e308, 0, 0);
+  expect_invalid([&] { (void)WaypointScript(w); }, "waypoint 1 - waypoint 0");
+  w[1].pose.position = Vector3d(1e308, 0, 0);  // far but equal: every sample is that point
+  const WaypointScript far(w);
+  far.sample(1.0, out);
+  EXPECT_EQ(out.X_DH.position, w[0].pose.position);
 }
 
 TEST(CsvReplayScriptFinite, NanTimeHoldsTheFirstRowAndGarbageGripperIsRejected) {
@@ -132,6 +141,13 @@ TEST(CsvReplayScriptFinite, NanTimeHoldsTheFirstRowAndGarbageGripperIsRejected) 
   EXPECT_EQ(out.X_DH.position, Vector3d(0.01, 0, 0));
   EXPECT_EQ(out.gripper_angle, 0.2);
   expect_invalid([&] { (void)CsvReplayScript(bad); }, "line 3");
+  {
+    std::ofstream g(bad);
+    g << "time,dev_x,dev_y,dev_z,dev_qw,dev_qx,dev_qy,dev_qz\n"
+      << "1.0,1e308,0,0,1,0,0,0\n"
+      << "2.0,-1e308,0,0,1,0,0,0\n";
+  }
+  expect_invalid([&] { (void)CsvReplayScript(bad); }, "line 3: position");
   std::filesystem::remove(good);
   std::filesystem::remove(bad);
 }

@@ -155,6 +155,11 @@ class WaypointScript : public DeviceScript {
                             "waypoint " << i << " time = " << wp_[i].time
                                         << " s; expected finite, >= 0 and after the previous waypoint");
       (void)Pose::checked(wp_[i].pose.position, wp_[i].pose.rotation, "waypoint " + std::to_string(i));
+      // sample() interpolates between neighbours through their difference: it must be finite.
+      ROBOSSIS_THROW_UNLESS(i == 0 || (wp_[i].pose.position - wp_[i - 1].pose.position).allFinite(),
+                            "waypoint " << i << " - waypoint " << i - 1 << " = ["
+                                        << (wp_[i].pose.position - wp_[i - 1].pose.position).transpose()
+                                        << "] m overflows; expected finite positions closer than 1.8e308 m");
       ROBOSSIS_THROW_UNLESS(std::abs(wp_[i].gripper_angle) <= kScriptMaxGripperAngle,
                             "waypoint " << i << " gripper_angle = " << wp_[i].gripper_angle << " rad; expected |angle| <= "
                                         << kScriptMaxGripperAngle);
@@ -294,6 +299,10 @@ class CsvReplayScript final : public DeviceScript {
       ROBOSSIS_THROW_UNLESS(rows_.empty() || w.time > rows_.back().time,
                             "replay CSV '" << path << "' line " << lineno << ": time " << w.time
                                            << " s does not increase");
+      ROBOSSIS_THROW_UNLESS(rows_.empty() || (p - rows_.back().pose.position).allFinite(),
+                            "replay CSV '" << path << "' line " << lineno << ": position [" << p.transpose()
+                                           << "] m is too far from the previous row's to interpolate (the "
+                                              "difference overflows)");
       w.pose = {p, q.normalized().toRotationMatrix()};
       if (ig >= 0) {
         const double g = at_col("gripper");
