@@ -785,7 +785,12 @@ void bind_teleop(py::module_& m) {
            "Run `ticks` cycles of dt [s] in C++ with the GIL released, recording each into `recorder` if given; "
            "returns the last HapticSnapshot. A signal (Ctrl-C: KeyboardInterrupt) ends the run within about 50 ms; "
            "the ticks run so far stay recorded.")
-      .def_property_readonly("snapshot", [](const PyHapticLoop& l) { return l.loop->snapshot(); }, "Last HapticSnapshot (copy).")
+      .def_property_readonly("snapshot", [](const PyHapticLoop& l) {
+             check_no_runner(l, "HapticLoop.snapshot (read LoopRunner.latest() while it runs)");
+             return l.loop->snapshot();
+           },
+           "Last HapticSnapshot (copy). ValueError while a LoopRunner runs the loop (the thread is writing it): read "
+           "LoopRunner.latest() then.")
       .def("reenable", [](PyHapticLoop& l) {
              ROBOSSIS_THROW_UNLESS(l.loop->started(), "HapticLoop.reenable: call start() first");
              check_no_runner(l, "HapticLoop.reenable");
@@ -795,7 +800,11 @@ void bind_teleop(py::module_& m) {
            "mapper there (the robot does not move), restart the force enable wait and rise. ValueError naming the "
            "latched reason and what is still wrong if the device gives no valid fresh sample (the latch stays). Not "
            "while a LoopRunner runs the loop.")
-      .def_property_readonly("fault_latched", [](const PyHapticLoop& l) { return l.loop->fault_latched(); })
+      .def_property_readonly("fault_latched", [](const PyHapticLoop& l) {
+             check_no_runner(l, "HapticLoop.fault_latched (read LoopRunner.latest().status while it runs)");
+             return l.loop->fault_latched();
+           },
+           "True while a loop fault is latched (reenable() clears it). ValueError while a LoopRunner runs the loop.")
       .def("set_motion_scale", [](PyHapticLoop& l, double scale) {
              check_no_runner(l, "HapticLoop.set_motion_scale");
              (void)l.loop->set_motion_scale(scale);
@@ -803,11 +812,16 @@ void bind_teleop(py::module_& m) {
            }, "scale"_a,
            "Change the mapper's motion scale and re-run the stability guard; returns its result (dict). ValueError for a "
            "bad scale or (stability='refuse') a refused one; then the scale is unchanged.")
-      .def_property_readonly("mapper", [](const PyHapticLoop& l) { return l.loop->mapper(); }, "The loop's TeleopMapper (copy).")
+      .def_property_readonly("mapper", [](const PyHapticLoop& l) {
+             check_no_runner(l, "HapticLoop.mapper");
+             return l.loop->mapper();
+           },
+           "The loop's TeleopMapper (copy). ValueError while a LoopRunner runs the loop (the thread is updating it).")
       .def_property_readonly("started", [](const PyHapticLoop& l) { return l.loop->started(); })
       .def_property_readonly("device", [](const PyHapticLoop& l) { return l.device; })
       .def_property_readonly("model", [](const PyHapticLoop& l) { return *l.model; })
       .def("__repr__", [](const PyHapticLoop& l) {
+        if (l.running_runners != 0) return std::string("HapticLoop(started=True, run by a LoopRunner)");
         const HapticSnapshot& s = l.loop->snapshot();
         std::ostringstream o;
         o << "HapticLoop(started=" << (l.loop->started() ? "True" : "False") << ", ticks=" << s.counters.ticks

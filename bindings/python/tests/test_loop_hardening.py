@@ -91,6 +91,11 @@ def test_runner_rate_and_exclusive_use_of_the_loop(robot, sigma7):
                      lambda: loop.set_motion_scale(0.5)):
             with pytest.raises(ValueError, match="a LoopRunner is running this loop"):
                 call()
+        # Reading the state the thread is writing would be a torn copy: refused, latest() is the way.
+        for read in (lambda: loop.snapshot, lambda: loop.fault_latched, lambda: loop.mapper):
+            with pytest.raises(ValueError, match="a LoopRunner is running this loop"):
+                read()
+        assert "run by a LoopRunner" in repr(loop)
     finally:
         a.stop()
     assert loop.tick(0.001).status == "ok"
