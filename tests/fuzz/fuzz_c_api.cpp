@@ -15,22 +15,12 @@
 #include <limits>
 
 #include "robossis/c_api.h"
+#include "fuzz_bytes.hpp"
 
 namespace {
 
 // Operand reader: past the end of the input everything reads as zero.
-struct Bytes {
-  const std::uint8_t* data;
-  std::size_t size, at = 0;
-  bool done() const { return at >= size; }
-  std::uint8_t byte() { return at < size ? data[at++] : 0; }
-  double raw() {
-    double d = 0.0;
-    std::uint8_t b[sizeof d] = {};
-    for (auto& x : b) x = byte();
-    std::memcpy(&d, b, sizeof d);
-    return d;
-  }
+struct Bytes : robossis::fuzz::ByteReader {
   // A value from a byte: mostly plausible numbers, sometimes the IEEE specials and raw bits.
   double value() {
     const std::uint8_t k = byte();
@@ -139,7 +129,7 @@ struct Table {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  Bytes in{data, size};
+  Bytes in{{data, size}};
   Table t;
   int ops = 0;
   while (!in.done() && ops++ < 256) {

@@ -29,22 +29,13 @@
 #include "robossis/robot/model.hpp"
 #include "robossis/sim/haptic_loop.hpp"
 #include "robossis/sim/session_recorder.hpp"
+#include "fuzz_bytes.hpp"
 
 namespace {
 
 using namespace robossis;
 
-struct Bytes {
-  const std::uint8_t* data;
-  std::size_t size, at = 0;
-  std::uint8_t byte() { return at < size ? data[at++] : 0; }
-  double raw() {
-    double d = 0.0;
-    std::uint8_t b[sizeof d] = {};
-    for (auto& x : b) x = byte();
-    std::memcpy(&d, b, sizeof d);
-    return d;
-  }
+struct Bytes : robossis::fuzz::ByteReader {
   // Mostly small numbers around the device workspace (a few cm), sometimes the IEEE specials and raw bits.
   double value(double unit) {
     const std::uint8_t k = byte();
@@ -79,7 +70,7 @@ std::string scratch_path() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const RobossisModel robot = make_robossis_model<double>();
   static const Sigma7Model sigma7;
-  Bytes in{data, size};
+  Bytes in{{data, size}};
 
   std::vector<Waypoint> wps(1 + in.byte() % 6);
   double time = 0.0;
