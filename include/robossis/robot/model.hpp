@@ -29,22 +29,12 @@
 
 #include "robossis/contact/bone_model.hpp"
 #include "robossis/core/check.hpp"
+#include "robossis/core/non_deduced.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/types.hpp"
 
 namespace robossis {
-
-namespace detail {
-template <class T>
-struct TypeIdentity {
-  using type = T;
-};
-}  // namespace detail
-/// Makes a parameter a non-deduced context, so `ik(model, Eigen::Vector3d(...), Eigen::Matrix3d::Identity())`
-/// deduces S from the model alone and accepts Eigen expressions for the other arguments.
-template <class T>
-using NonDeduced = typename detail::TypeIdentity<T>::type;
 
 /// Closed interval [lower, upper] of a joint coordinate (m or rad).
 template <class S>

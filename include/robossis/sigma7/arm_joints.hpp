@@ -37,8 +37,8 @@ using DeltaArmJoints = DeltaArmJointsT<double>;
 /// Passive joint values for model angles θ and effector centre p_Δ in {Δ} (from delta_fk or the input of
 /// delta_ik). The forearm direction is normalised, so the values are finite even off the constraint.
 template <class S>
-[[nodiscard]] DeltaArmJointsT<S> delta_arm_joints(const DeltaGeometryT<S>& g, const Vector3In<S>& theta,
-                                                  const Vector3In<S>& p) noexcept {
+[[nodiscard]] DeltaArmJointsT<S> delta_arm_joints(const DeltaGeometryT<S>& g, const Vector3<NonDeduced<S>>& theta,
+                                                  const Vector3<NonDeduced<S>>& p) noexcept {
   DeltaArmJointsT<S> out;
   out.motor = theta;
   for (int i = 0; i < 3; ++i) {

@@ -100,7 +100,7 @@ template <class S>
 /// smaller z_Δ (below the base) is returned.
 /// Angles that are NaN, infinite or beyond one turn give kInvalidInput (position zero). No limit check.
 template <class S>
-[[nodiscard]] DeltaFkResultT<S> delta_fk(const DeltaGeometryT<S>& g, const Vector3In<S>& theta) noexcept {
+[[nodiscard]] DeltaFkResultT<S> delta_fk(const DeltaGeometryT<S>& g, const Vector3<NonDeduced<S>>& theta) noexcept {
   if (!(theta.cwiseAbs().array() <= S(kDeltaMaxAngle)).all()) {  // also NaN
     DeltaFkResultT<S> out;
     out.status = DeltaFkStatus::kInvalidInput;

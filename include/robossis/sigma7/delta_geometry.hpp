@@ -18,7 +18,7 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/types.hpp"
-#include "robossis/sigma7/non_deduced.hpp"
+#include "robossis/core/non_deduced.hpp"
 
 namespace robossis {
 

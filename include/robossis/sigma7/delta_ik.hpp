@@ -44,8 +44,8 @@ using DeltaIkResult = DeltaIkResultT<double>;
 /// θ = atan2(E w − F G, −E G − F w), w = sqrt(E² + F² − G²).
 /// @returns false (and the closest-approach angle in theta) when the arm cannot reach p.
 template <class S>
-[[nodiscard]] bool delta_ik_arm(const DeltaGeometryT<S>& g, int i, const Vector3In<S>& p,
-                                ScalarIn<S>& theta) noexcept {
+[[nodiscard]] bool delta_ik_arm(const DeltaGeometryT<S>& g, int i, const Vector3<NonDeduced<S>>& p,
+                                NonDeduced<S>& theta) noexcept {
   const S xr = g.cos_phi(i) * p.x() + g.sin_phi(i) * p.y();
   const S yt = -g.sin_phi(i) * p.x() + g.cos_phi(i) * p.y();
   const S z = p.z();
@@ -71,7 +71,7 @@ template <class S>
 /// Model angles θ for effector centre p_Δ in {Δ} [m], elbow-out branch of every arm (docs/sigma7_kinematics.md §5).
 /// No joint-limit check here; Sigma7ModelT::delta_ik adds it.
 template <class S>
-[[nodiscard]] DeltaIkResultT<S> delta_ik(const DeltaGeometryT<S>& g, const Vector3In<S>& p) noexcept {
+[[nodiscard]] DeltaIkResultT<S> delta_ik(const DeltaGeometryT<S>& g, const Vector3<NonDeduced<S>>& p) noexcept {
   DeltaIkResultT<S> out;
   if (!p.allFinite()) {
     out.status = DeltaIkStatus::kInvalidInput;

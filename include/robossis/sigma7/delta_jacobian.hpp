@@ -66,9 +66,9 @@ void delta_jacobian_from_trig(const DeltaGeometryT<S>& g, const S* st, const S* 
 
 /// J at a known configuration (θ, p) in {Δ} (p must satisfy the forearm constraints for θ).
 template <class S>
-[[nodiscard]] DeltaJacobianResultT<S> delta_jacobian(const DeltaGeometryT<S>& g, const Vector3In<S>& theta,
-                                                     const Vector3In<S>& p,
-                                                     ScalarIn<S> tolerance = S(kDeltaSingularityTolerance)) noexcept {
+[[nodiscard]] DeltaJacobianResultT<S> delta_jacobian(const DeltaGeometryT<S>& g, const Vector3<NonDeduced<S>>& theta,
+                                                     const Vector3<NonDeduced<S>>& p,
+                                                     NonDeduced<S> tolerance = S(kDeltaSingularityTolerance)) noexcept {
   DeltaJacobianResultT<S> out;
   out.position = p;
   out.fk_status = DeltaFkStatus::kOk;
@@ -85,8 +85,8 @@ template <class S>
 
 /// J for model angles θ: runs the FK first (sharing sin/cos); when it fails, fk_status says why and J is zero.
 template <class S>
-[[nodiscard]] DeltaJacobianResultT<S> delta_jacobian(const DeltaGeometryT<S>& g, const Vector3In<S>& theta,
-                                                     ScalarIn<S> tolerance = S(kDeltaSingularityTolerance)) noexcept {
+[[nodiscard]] DeltaJacobianResultT<S> delta_jacobian(const DeltaGeometryT<S>& g, const Vector3<NonDeduced<S>>& theta,
+                                                     NonDeduced<S> tolerance = S(kDeltaSingularityTolerance)) noexcept {
   S st[3], ct[3];
   for (int i = 0; i < 3; ++i) {
     st[i] = std::sin(theta[i]);

@@ -110,7 +110,7 @@ template <class S>
 /// wrist joint.
 template <class S>
 [[nodiscard]] Sigma7JointsResultT<S> joints_from_state(const Sigma7ModelT<S>& model, const PoseT<S>& X_DH,
-                                                       ScalarIn<S> gripper_angle) noexcept {
+                                                       NonDeduced<S> gripper_angle) noexcept {
   Sigma7JointsResultT<S> out;
   const DeltaIkResultT<S> ik = model.delta_ik(X_DH.position);
   const WristIkResultT<S> wk = model.wrist_ik_detailed(X_DH.rotation);

@@ -14,7 +14,7 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/types.hpp"
-#include "robossis/sigma7/non_deduced.hpp"
+#include "robossis/core/non_deduced.hpp"
 
 namespace robossis {
 
@@ -49,20 +49,20 @@ using GraspGeometry = GraspGeometryT<double>;
 
 /// Gap [m] for a signed gripper angle [rad]. Negative when the angle has the wrong sign for the hand.
 template <class S>
-[[nodiscard]] S grasp_gap(const GraspGeometryT<S>& g, Handedness h, ScalarIn<S> angle) noexcept {
+[[nodiscard]] S grasp_gap(const GraspGeometryT<S>& g, Handedness h, NonDeduced<S> angle) noexcept {
   return S(2) * g.finger_radius * std::sin(gripper_sign<S>(h) * angle / S(2));
 }
 
 /// Signed gripper angle [rad] for a gap [m]; the gap is clamped to [−2 L_g, 2 L_g] so the result is finite.
 template <class S>
-[[nodiscard]] S grasp_angle(const GraspGeometryT<S>& g, Handedness h, ScalarIn<S> gap) noexcept {
+[[nodiscard]] S grasp_angle(const GraspGeometryT<S>& g, Handedness h, NonDeduced<S> gap) noexcept {
   const S u = std::clamp(gap / (S(2) * g.finger_radius), S(-1), S(1));
   return gripper_sign<S>(h) * S(2) * std::asin(u);
 }
 
 /// d(gap)/d(angle) [m/rad]: maps a gripper force [N] to a gripper joint torque, τ_g = (d gap / d q) f_g.
 template <class S>
-[[nodiscard]] S grasp_gap_derivative(const GraspGeometryT<S>& g, Handedness h, ScalarIn<S> angle) noexcept {
+[[nodiscard]] S grasp_gap_derivative(const GraspGeometryT<S>& g, Handedness h, NonDeduced<S> angle) noexcept {
   return gripper_sign<S>(h) * g.finger_radius * std::cos(gripper_sign<S>(h) * angle / S(2));
 }
 

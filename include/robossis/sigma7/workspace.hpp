@@ -27,7 +27,7 @@ using WorkspaceRadiusResult = WorkspaceRadiusResultT<double>;
 /// 2-norm condition number of the delta Jacobian at device position p, or +inf if p is not a valid,
 /// in-limit configuration.
 template <class S>
-[[nodiscard]] S delta_condition_at(const Sigma7ModelT<S>& model, const Vector3In<S>& p) noexcept {
+[[nodiscard]] S delta_condition_at(const Sigma7ModelT<S>& model, const Vector3<NonDeduced<S>>& p) noexcept {
   const DeltaIkResultT<S> ik = model.delta_ik(p);
   if (!ik.ok()) return std::numeric_limits<S>::infinity();
   const DeltaJacobianResultT<S> jr = model.delta_jacobian_detailed(ik.angles);
@@ -42,9 +42,9 @@ template <class S>
 /// `tolerance`; the result is the minimum over the rays.
 template <class S>
 [[nodiscard]] WorkspaceRadiusResultT<S> reachable_workspace_radius(const Sigma7ModelT<S>& model,
-                                                                   ScalarIn<S> max_condition = S(4), int directions = 2000,
-                                                                   ScalarIn<S> max_radius = S(0.2), ScalarIn<S> step = S(0.001),
-                                                                   ScalarIn<S> tolerance = S(1e-6)) noexcept {
+                                                                   NonDeduced<S> max_condition = S(4), int directions = 2000,
+                                                                   NonDeduced<S> max_radius = S(0.2), NonDeduced<S> step = S(0.001),
+                                                                   NonDeduced<S> tolerance = S(1e-6)) noexcept {
   WorkspaceRadiusResultT<S> out;
   out.radius = max_radius;
   const S pi = S(3.14159265358979323846264338327950288);

@@ -14,7 +14,7 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/types.hpp"
-#include "robossis/sigma7/non_deduced.hpp"
+#include "robossis/core/non_deduced.hpp"
 
 namespace robossis {
 
@@ -101,7 +101,7 @@ template <class S>
 
 /// Handle rotation R (device frame) for wrist joint angles q [rad] (docs/sigma7_kinematics.md §8).
 template <class S>
-[[nodiscard]] Matrix3<S> wrist_fk(const WristAxesT<S>& axes, const Vector3In<S>& q) noexcept {
+[[nodiscard]] Matrix3<S> wrist_fk(const WristAxesT<S>& axes, const Vector3<NonDeduced<S>>& q) noexcept {
   const auto ix = axis_indices(axes.order);
   return sigma7_detail::axis_rotation(ix[0], axes.sign[0] * q[0]) *
          sigma7_detail::axis_rotation(ix[1], axes.sign[1] * q[1]) *
@@ -142,8 +142,8 @@ using WristIkResult = WristIkResultT<double>;
 /// For order (i, j, k) with parity e (+1 for cyclic orders) and unsigned angles (a, b, c):
 /// b = asin(e R_ik), a = atan2(−e R_jk, R_kk), c = atan2(−e R_ij, R_ii); then q_k = angle_k / sign_k.
 template <class S>
-[[nodiscard]] WristIkResultT<S> wrist_ik_detailed(const WristAxesT<S>& axes, const Matrix3In<S>& R,
-                                                  ScalarIn<S> gimbal_tolerance = S(kWristGimbalTolerance)) noexcept {
+[[nodiscard]] WristIkResultT<S> wrist_ik_detailed(const WristAxesT<S>& axes, const Matrix3<NonDeduced<S>>& R,
+                                                  NonDeduced<S> gimbal_tolerance = S(kWristGimbalTolerance)) noexcept {
   WristIkResultT<S> out;
   if (!R.allFinite()) return out;
   const auto ix = axis_indices(axes.order);
@@ -171,13 +171,13 @@ template <class S>
 
 /// Wrist joint angles only (the Python-facing name); see wrist_ik_detailed for status.
 template <class S>
-[[nodiscard]] Vector3<S> wrist_ik(const WristAxesT<S>& axes, const Matrix3In<S>& R) noexcept {
+[[nodiscard]] Vector3<S> wrist_ik(const WristAxesT<S>& axes, const Matrix3<NonDeduced<S>>& R) noexcept {
   return wrist_ik_detailed(axes, R).angles;
 }
 
 /// Wrist Jacobian in the device frame: ω = J_w q̇, J_w = [a_1, R_1 a_2, R_1 R_2 a_3] (docs/sigma7_kinematics.md §8).
 template <class S>
-[[nodiscard]] Matrix3<S> wrist_jacobian(const WristAxesT<S>& axes, const Vector3In<S>& q) noexcept {
+[[nodiscard]] Matrix3<S> wrist_jacobian(const WristAxesT<S>& axes, const Vector3<NonDeduced<S>>& q) noexcept {
   const auto ix = axis_indices(axes.order);
   const Matrix3<S> R1 = sigma7_detail::axis_rotation(ix[0], axes.sign[0] * q[0]);
   const Matrix3<S> R2 = sigma7_detail::axis_rotation(ix[1], axes.sign[1] * q[1]);
