@@ -330,6 +330,18 @@ class Layering(TreeCase):
         self.assertIn("folder 'widgets' (include/robossis/widgets) is not in the layering table", messages[3])
         self.assertIn("src/imaging (rank 3) includes robossis/teleop/mapper.hpp", messages[4])
 
+    def test_private_headers_of_compiled_parts(self):
+        self.write("include/robossis/core/types.hpp", "#pragma once\n")
+        self.write("src/core/local.hpp", "#pragma once\n")
+        self.write("src/core/a.cpp", '#include "local.hpp"\n')
+        self.write("src/device/b.cpp", '#include "../core/local.hpp"\n')
+        self.write("include/robossis/device/c.hpp", '#include "../../../src/core/local.hpp"\n')
+        found = self.violations("--rule", "a")
+        self.assertEqual([(p, l) for _, p, l, _ in found], [
+            ("include/robossis/device/c.hpp", 1), ("src/device/b.cpp", 1)])
+        self.assertIn("public header may not include", found[0][3])
+        self.assertIn("src/device (rank 3) includes src/core/local.hpp from src/core (rank 0)", found[1][3])
+
     def test_cycle_through_three_folders(self):
         self.write("include/robossis/x/a.hpp", '#include "robossis/y/b.hpp"\n')
         self.write("include/robossis/y/b.hpp", '#include "robossis/z/c.hpp"\n')
@@ -373,10 +385,13 @@ class Functions(TreeCase):
             template <class S>
             Eigen::Matrix<S, 3, 1> Foo<S>::bar(const S& x) const noexcept { return x; }
             Foo::~Foo() {}
+            class EXPORT_API Widget final : public Base<int> { void draw() {} };
             Foo::operator bool() const { return true; }
             auto g(int x) -> decltype(x) { return x; }
             ROBOSSIS_INLINE std::function<void(int)> h() { return {}; }
-            """), [("Foo<S>::bar", 1), ("Foo::~Foo", 1), ("Foo::operator bool", 1), ("g", 1), ("h", 1)])
+            """), [
+            ("Foo<S>::bar", 1), ("Foo::~Foo", 1), ("Widget::draw", 1), ("Foo::operator bool", 1), ("g", 1),
+            ("h", 1)])
 
     def test_marker_needs_a_reason_and_must_be_directly_above(self):
         self.write("src/core/k.cpp", "// structure: simd-kernel ()\nvoid k() {\n%s\n}\n"
