@@ -93,9 +93,12 @@ void bind_contact(py::module_& m) {
            "center"_a, "rotation"_a, "half_extents"_a,
            "Obb(center [m] (3,), rotation (3, 3) orthonormal det +1, half_extents [m] (3,) each > 0). ValueError "
            "names the bad argument.")
-      .def_property_readonly("center", [](const Obb& b) { return to_numpy<3>(b.center); }, "[m], numpy (3,).")
-      .def_property_readonly("rotation", [](const Obb& b) { return to_numpy(b.rotation); }, "R_AO, numpy (3, 3).")
-      .def_property_readonly("half_extents", [](const Obb& b) { return to_numpy<3>(b.half_extents); }, "[m], numpy (3,).")
+      .def_property_readonly("center", [](const Obb& b) { return to_numpy<3>(b.center); },
+                             "Box centre in frame A [m], numpy (3,).")
+      .def_property_readonly("rotation", [](const Obb& b) { return to_numpy(b.rotation); },
+                             "R_AO, numpy (3, 3): the box axes (columns) in frame A.")
+      .def_property_readonly("half_extents", [](const Obb& b) { return to_numpy<3>(b.half_extents); },
+                             "Half-lengths along the box axes [m], numpy (3,), each > 0.")
       .def("transformed", &Obb::transformed, "X_AB"_a, "This box (given in B) expressed in A through the Pose X_AB.")
       .def("corners",
            [](const Obb& b) {
@@ -113,8 +116,8 @@ void bind_contact(py::module_& m) {
       .def("__repr__", &obb_repr);
 
   py::class_<Contact>(m, "Contact",
-                      "Result of sat_contact(a, b); vectors in the boxes' frame. normal points from a toward b, so "
-                      "the force on b is +k * depth * normal.")
+                      "Result of sat_contact(a, b) (not constructible from Python); vectors in the boxes' frame. normal "
+                      "points from a toward b, so the force on b is +k * depth * normal.")
       .def_readonly("colliding", &Contact::colliding, "True when the boxes overlap or touch.")
       .def_readonly("depth", &Contact::depth, "Minimum overlap [m] over the unit candidate axes (0 if not colliding).")
       .def_property_readonly("normal", [](const Contact& c) { return to_numpy<3>(c.normal); },
@@ -251,9 +254,11 @@ void bind_contact(py::module_& m) {
       .def(py::init([](double k, double c, double ca) { return PenaltyParameters::checked(k, c, ca); }),
            "stiffness"_a = 1000.0, "damping"_a = 10.0, "angular_damping"_a = 0.0,
            "stiffness k [N/m] > 0, damping c [N s/m] >= 0, angular_damping [N m s/rad] >= 0 (paper: 1000, 10, 0).")
-      .def_readonly("stiffness", &PenaltyParameters::stiffness, "k [N/m].")
-      .def_readonly("damping", &PenaltyParameters::damping, "c [N s/m].")
-      .def_readonly("angular_damping", &PenaltyParameters::angular_damping, "[N m s/rad].")
+      .def_readonly("stiffness", &PenaltyParameters::stiffness, "Contact stiffness k [N/m] of eq. 6 (> 0).")
+      .def_readonly("damping", &PenaltyParameters::damping,
+                    "Linear damping c [N s/m] of eq. 7 on the ring velocity, applied only in contact (>= 0).")
+      .def_readonly("angular_damping", &PenaltyParameters::angular_damping,
+                    "Angular damping [N m s/rad] on the ring's angular velocity, in contact only (>= 0; not in the paper).")
       .def("__repr__", [](const PenaltyParameters& p) {
         std::ostringstream s;
         s << "PenaltyParameters(stiffness=" << p.stiffness << ", damping=" << p.damping
@@ -261,7 +266,9 @@ void bind_contact(py::module_& m) {
         return s.str();
       });
 
-  py::class_<PairContact>(m, "PairContact", "One proximal x distal box pair and its SAT result (frame {F}).")
+  py::class_<PairContact>(m, "PairContact",
+                          "One proximal x distal box pair and its SAT result (frame {F}); an element of "
+                          "BoneContactData.pairs.")
       .def_readonly("proximal", &PairContact::proximal, "Index into BoneModel.proximal.")
       .def_readonly("distal", &PairContact::distal, "Index into BoneModel.distal.")
       .def_readonly("contact", &PairContact::contact, "Contact (normal from the proximal toward the distal box).")
@@ -271,8 +278,8 @@ void bind_contact(py::module_& m) {
       });
 
   py::class_<BoneContactData>(m, "BoneContactData",
-                              "Result of compute_bone_contact: the wrench on the distal fragment in {F} (torque about "
-                              "the moving-ring centre) and every pair's contact.")
+                              "Result of compute_bone_contact (not constructible from Python): the wrench on the distal "
+                              "fragment in {F} (torque about the moving-ring centre) and every pair's contact.")
       .def_property_readonly("force", [](const BoneContactData& d) { return to_numpy<3>(d.wrench_F.force); },
                              "Eq. 7 force F_g = sum k d n - c v [N], numpy (3,).")
       .def_property_readonly("torque", [](const BoneContactData& d) { return to_numpy<3>(d.wrench_F.torque); },
@@ -282,11 +289,12 @@ void bind_contact(py::module_& m) {
       .def_property_readonly("spring_torque", [](const BoneContactData& d) { return to_numpy<3>(d.spring_F.torque); },
                              "Torque of eq. 6 alone [N m], numpy (3,).")
       .def_property_readonly("wrench", [](const BoneContactData& d) { return d.wrench_F; }, "Wrench (eq. 7) in {F}.")
-      .def_readonly("contact_count", &BoneContactData::contact_count, "Pairs in contact.")
-      .def_readonly("max_depth", &BoneContactData::max_depth, "Deepest pair [m].")
+      .def_readonly("contact_count", &BoneContactData::contact_count, "Number of box pairs in contact.")
+      .def_readonly("max_depth", &BoneContactData::max_depth, "Penetration depth of the deepest pair [m] (0 without contact).")
       .def_readonly("pairs", &BoneContactData::pairs, "list[PairContact], index = proximal * n_distal + distal.")
       .def_readonly("distal_boxes", &BoneContactData::distal_F, "Distal boxes in {F} at this pose, list[Obb].")
-      .def_property_readonly("status", [](const BoneContactData& d) { return to_string(d.status); }, "'ok' or why not.")
+      .def_property_readonly("status", [](const BoneContactData& d) { return to_string(d.status); },
+                             "'ok', 'non-finite input' or 'size mismatch'.")
       .def("__repr__", [](const BoneContactData& d) {
         std::ostringstream s;
         s << "BoneContactData(contact_count=" << d.contact_count << ", max_depth=" << d.max_depth

@@ -275,59 +275,66 @@ void raise_device_interrupt(HapticDevice& device) {
 
 void bind_device(py::module_& m) {
   py::enum_<DeviceState>(m, "DeviceState", "State of a haptic device.")
-      .value("CLOSED", DeviceState::kClosed)
-      .value("DISABLED", DeviceState::kDisabled)
-      .value("ENABLED", DeviceState::kEnabled)
-      .value("FAULT", DeviceState::kFault);
+      .value("CLOSED", DeviceState::kClosed, "Not opened (or closed).")
+      .value("DISABLED", DeviceState::kDisabled, "Open, forces off: commands give zero force.")
+      .value("ENABLED", DeviceState::kEnabled, "Open, forces on.")
+      .value("FAULT", DeviceState::kFault,
+             "A fault happened; forces stay off until close/open or enable_forces(True).");
   py::enum_<FaultReason>(m, "FaultReason", "Why a device is in fault.")
-      .value("NONE", FaultReason::kNone)
-      .value("DISCONNECTED", FaultReason::kDisconnected)
-      .value("STALE_DATA", FaultReason::kStaleData)
-      .value("NON_FINITE_DATA", FaultReason::kNonFiniteData)
-      .value("COMMAND_EXPIRED", FaultReason::kCommandExpired)
-      .value("SDK_ERROR", FaultReason::kSdkError)
-      .value("WATCHDOG", FaultReason::kWatchdog)
-      .value("TIMING", FaultReason::kTiming)
-      .value("OTHER", FaultReason::kOther);
+      .value("NONE", FaultReason::kNone, "No fault.")
+      .value("DISCONNECTED", FaultReason::kDisconnected, "The device (or its link) went away.")
+      .value("STALE_DATA", FaultReason::kStaleData, "The sequence number stopped advancing.")
+      .value("NON_FINITE_DATA", FaultReason::kNonFiniteData, "NaN/Inf in the device's data or in a command.")
+      .value("COMMAND_EXPIRED", FaultReason::kCommandExpired, "A command outlived its expiry; the output went to zero.")
+      .value("SDK_ERROR", FaultReason::kSdkError, "The vendor SDK reported an error (see fault_message()).")
+      .value("WATCHDOG", FaultReason::kWatchdog, "The device's own watchdog fired.")
+      .value("TIMING", FaultReason::kTiming, "The loop missed its deadline beyond tolerance.")
+      .value("OTHER", FaultReason::kOther, "Anything else, e.g. an exception in a Python device (see fault_message()).");
   py::enum_<DeviceResult>(m, "DeviceResult", "Result of a device call.")
-      .value("OK", DeviceResult::kOk)
-      .value("NOT_OPEN", DeviceResult::kNotOpen)
-      .value("REJECTED", DeviceResult::kRejected)
-      .value("FAULT", DeviceResult::kFault);
+      .value("OK", DeviceResult::kOk, "The call succeeded.")
+      .value("NOT_OPEN", DeviceResult::kNotOpen, "The call needs an open device.")
+      .value("REJECTED", DeviceResult::kRejected, "The input was invalid (e.g. a non-finite command); nothing was applied.")
+      .value("FAULT", DeviceResult::kFault, "The device is in fault; see fault_reason().");
 
   py::class_<DeviceCapabilities>(m, "DeviceCapabilities",
                                  "What a device can render (defaults: Sigma.7 as configured by CHAI3D).")
-      .def(py::init<>())
-      .def_readwrite("name", &DeviceCapabilities::name)
+      .def(py::init<>(), "The Sigma.7 defaults; set the fields afterwards.")
+      .def_readwrite("name", &DeviceCapabilities::name, "Device name, e.g. 'sigma.7'.")
       .def_property("max_force", [](const DeviceCapabilities& c) { return c.max_force; },
                     [](DeviceCapabilities& c, double v) { c.max_force = non_negative_limit(v, "max_force", "N"); },
-                    "[N], finite and >= 0.")
+                    "Largest force [N] the device renders (the loop saturates to it); finite and >= 0.")
       .def_property("max_torque", [](const DeviceCapabilities& c) { return c.max_torque; },
                     [](DeviceCapabilities& c, double v) { c.max_torque = non_negative_limit(v, "max_torque", "N m"); },
-                    "[N m], finite and >= 0.")
+                    "Largest torque [N m] the device renders (the loop saturates to it); finite and >= 0.")
       .def_property("max_gripper_force", [](const DeviceCapabilities& c) { return c.max_gripper_force; },
                     [](DeviceCapabilities& c, double v) {
                       c.max_gripper_force = non_negative_limit(v, "max_gripper_force", "N");
                     },
-                    "[N], finite and >= 0.")
+                    "Largest gripper force [N]; finite and >= 0.")
       .def("validate", [](const DeviceCapabilities& c) { c.validate(); },
            "ValueError naming the field unless every limit is valid (the HapticLoop checks this too).")
-      .def_readwrite("max_linear_stiffness", &DeviceCapabilities::max_linear_stiffness, "[N/m] at rated_rate_hz")
-      .def_readwrite("max_angular_stiffness", &DeviceCapabilities::max_angular_stiffness, "[N m/rad]")
-      .def_readwrite("max_linear_damping", &DeviceCapabilities::max_linear_damping, "[N s/m]")
-      .def_readwrite("max_angular_damping", &DeviceCapabilities::max_angular_damping, "[N m s/rad]")
-      .def_readwrite("rated_rate_hz", &DeviceCapabilities::rated_rate_hz, "[Hz]")
-      .def_readwrite("workspace_radius", &DeviceCapabilities::workspace_radius, "[m] around the origin of {D}")
+      .def_readwrite("max_linear_stiffness", &DeviceCapabilities::max_linear_stiffness,
+                     "Largest linear stiffness [N/m] the device renders stably at rated_rate_hz (>= 0; inf: unlimited).")
+      .def_readwrite("max_angular_stiffness", &DeviceCapabilities::max_angular_stiffness,
+                     "Largest angular stiffness [N m/rad] at rated_rate_hz (>= 0; inf: unlimited).")
+      .def_readwrite("max_linear_damping", &DeviceCapabilities::max_linear_damping,
+                     "Largest linear damping [N s/m] at rated_rate_hz (>= 0; inf: unlimited).")
+      .def_readwrite("max_angular_damping", &DeviceCapabilities::max_angular_damping,
+                     "Largest angular damping [N m s/rad] at rated_rate_hz (>= 0; inf: unlimited).")
+      .def_readwrite("rated_rate_hz", &DeviceCapabilities::rated_rate_hz,
+                     "Loop rate [Hz] at which the stiffness and damping limits hold (> 0).")
+      .def_readwrite("workspace_radius", &DeviceCapabilities::workspace_radius,
+                     "Radius [m] of the usable workspace around the origin of {D} (>= 0).")
       .def_property("handedness", [](const DeviceCapabilities& c) { return std::string(to_string(c.handedness)); },
                     [](DeviceCapabilities& c, const std::string& h) {
                       ROBOSSIS_THROW_UNLESS(h == "right" || h == "left", "handedness = '" << h << "'; expected 'right' or 'left'");
                       c.handedness = h == "right" ? Handedness::kRight : Handedness::kLeft;
                     }, "'right' or 'left'.")
-      .def_readwrite("has_wrist", &DeviceCapabilities::has_wrist)
-      .def_readwrite("has_active_wrist", &DeviceCapabilities::has_active_wrist)
-      .def_readwrite("has_gripper", &DeviceCapabilities::has_gripper)
-      .def_readwrite("has_active_gripper", &DeviceCapabilities::has_active_gripper)
-      .def_readwrite("button_count", &DeviceCapabilities::button_count)
+      .def_readwrite("has_wrist", &DeviceCapabilities::has_wrist, "The device measures the handle orientation (wrist).")
+      .def_readwrite("has_active_wrist", &DeviceCapabilities::has_active_wrist, "The wrist renders torques.")
+      .def_readwrite("has_gripper", &DeviceCapabilities::has_gripper, "The device has a gripper (DeviceReading.gripper_angle).")
+      .def_readwrite("has_active_gripper", &DeviceCapabilities::has_active_gripper, "The gripper renders a force.")
+      .def_readwrite("button_count", &DeviceCapabilities::button_count, "Number of buttons, 0..32.")
       .def("__repr__", [](const DeviceCapabilities& c) {
         std::ostringstream s;
         s << "DeviceCapabilities(name='" << c.name << "', max_force=" << c.max_force << ", max_torque=" << c.max_torque
@@ -359,32 +366,36 @@ void bind_device(py::module_& m) {
            "angular_velocity [rad/s] (3,), buttons (bit mask), state).")
       .def_property("sequence", [](const DeviceReading& r) { return r.sequence; },
                     [](DeviceReading& r, const IntArg& v) { r.sequence = int_value<std::uint64_t>(v, "sequence"); },
-                    "Advances by >= 1 for every new sample.")
+                    "Sample counter: advances by >= 1 for every new sample (the loop calls a sample stale if it does not).")
       .def_property("time", [](const DeviceReading& r) { return r.time; },
                     [](DeviceReading& r, double t) { r.time = finite_scalar(t, "time", "s"); },
-                    "[s] device clock of the sample (finite).")
+                    "Device-clock time [s] of the sample (finite).")
       .def_property("position", [](const DeviceReading& r) { return to_numpy<3>(r.X_DH.position); },
                     [](DeviceReading& r, const py::object& p) { r.X_DH.position = vec3(p, "position"); },
-                    "Handle position [m] in {D}, numpy (3,).")
+                    "Handle position [m] in {D}, numpy (3,) (X_DH.position).")
       .def_property("rotation", [](const DeviceReading& r) { return to_numpy(r.X_DH.rotation); },
                     [](DeviceReading& r, const py::object& R) { r.X_DH.rotation = rotation3(R, "rotation"); },
-                    "Handle rotation in {D}, numpy (3, 3).")
+                    "Handle rotation R_DH, numpy (3, 3).")
       .def_property("pose", [](const DeviceReading& r) { return r.X_DH; }, [](DeviceReading& r, const Pose& X) { r.X_DH = X; },
-                    "X_DH as a Pose.")
+                    "Handle pose X_DH (handle {H} in {D}) as a Pose.")
       .def_property("linear_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.linear); },
-                    [](DeviceReading& r, const py::object& v) { r.V_D.linear = vec3(v, "linear_velocity"); }, "[m/s] in {D}.")
+                    [](DeviceReading& r, const py::object& v) { r.V_D.linear = vec3(v, "linear_velocity"); },
+                    "Handle linear velocity [m/s] (of the handle origin) in {D}, numpy (3,).")
       .def_property("angular_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.angular); },
-                    [](DeviceReading& r, const py::object& v) { r.V_D.angular = vec3(v, "angular_velocity"); }, "[rad/s] in {D}.")
+                    [](DeviceReading& r, const py::object& v) { r.V_D.angular = vec3(v, "angular_velocity"); },
+                    "Handle angular velocity [rad/s] in {D}, numpy (3,).")
       .def_property("delta_joints", [](const DeviceReading& r) { return to_numpy<3>(r.delta_joints); },
-                    [](DeviceReading& r, const py::object& v) { r.delta_joints = vec3(v, "delta_joints"); }, "[rad] (3,).")
+                    [](DeviceReading& r, const py::object& v) { r.delta_joints = vec3(v, "delta_joints"); },
+                    "Delta motor angles [rad] (SDK joints 0-2), numpy (3,).")
       .def_property("wrist_joints", [](const DeviceReading& r) { return to_numpy<3>(r.wrist_joints); },
-                    [](DeviceReading& r, const py::object& v) { r.wrist_joints = vec3(v, "wrist_joints"); }, "[rad] (3,).")
-      .def_readwrite("gripper_angle", &DeviceReading::gripper_angle, "[rad], signed by handedness.")
+                    [](DeviceReading& r, const py::object& v) { r.wrist_joints = vec3(v, "wrist_joints"); },
+                    "Wrist joint angles [rad] (SDK joints 3-5), numpy (3,).")
+      .def_readwrite("gripper_angle", &DeviceReading::gripper_angle, "Gripper angle [rad] (SDK joint 6), signed by handedness.")
       .def_property("buttons", [](const DeviceReading& r) { return r.buttons; },
                     [](DeviceReading& r, const IntArg& v) { r.buttons = int_value<std::uint32_t>(v, "buttons"); },
-                    "Bit i = button i pressed.")
-      .def_readwrite("state", &DeviceReading::state)
-      .def_readwrite("fault", &DeviceReading::fault)
+                    "Button bit mask: bit i set = button i pressed.")
+      .def_readwrite("state", &DeviceReading::state, "DeviceState of the device at this sample.")
+      .def_readwrite("fault", &DeviceReading::fault, "FaultReason of the device at this sample (NONE unless in fault).")
       .def("button", [](const DeviceReading& r, const IntArg& i) { return r.button(int_value<int>(i, "i", 0, 31)); }, "i"_a,
            "True when button i (0..31) is pressed.")
       .def("__repr__", &reading_repr);
@@ -401,13 +412,15 @@ void bind_device(py::module_& m) {
            "force"_a = py::none(), "torque"_a = py::none(), "gripper_force"_a = 0.0, "expiry"_a = 0.0,
            "DeviceCommand(force [N] (3,), torque [N m] (3,), gripper_force [N], expiry [s] device clock).")
       .def_property("force", [](const DeviceCommand& c) { return to_numpy<3>(c.force_D); },
-                    [](DeviceCommand& c, const py::object& f) { c.force_D = vec3(f, "force"); }, "[N] in {D}, numpy (3,).")
+                    [](DeviceCommand& c, const py::object& f) { c.force_D = vec3(f, "force"); },
+                    "Force [N] on the handle in {D}, numpy (3,).")
       .def_property("torque", [](const DeviceCommand& c) { return to_numpy<3>(c.torque_D); },
-                    [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque"); }, "[N m] in {D}, numpy (3,).")
-      .def_readwrite("gripper_force", &DeviceCommand::gripper_force, "[N], positive closes.")
+                    [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque"); },
+                    "Torque [N m] about the handle origin in {D}, numpy (3,).")
+      .def_readwrite("gripper_force", &DeviceCommand::gripper_force, "Gripper force [N], positive closes.")
       .def_property("expiry", [](const DeviceCommand& c) { return c.expiry; },
                     [](DeviceCommand& c, double t) { c.expiry = finite_scalar(t, "expiry", "s"); },
-                    "[s] device clock (finite).")
+                    "Device-clock time [s] after which the command is void and the device applies zero (finite).")
       .def("__repr__", [](const DeviceCommand& c) {
         std::ostringstream s;
         s << "DeviceCommand(force=" << fmt(c.force_D) << ", torque=" << fmt(c.torque_D) << ", gripper_force=" << c.gripper_force
@@ -423,7 +436,7 @@ void bind_device(py::module_& m) {
       "read/write becomes DeviceResult.FAULT with FaultReason.OTHER and the message in fault_message(); C++ "
       "callers (the haptic loop) never see an exception. A failed write stays a fault (reads return FAULT) until "
       "enable_forces(True). KeyboardInterrupt/SystemExit are re-raised by the call that drove the device, not faults.")
-      .def(py::init<>())
+      .def(py::init<>(), "Base initialiser: a Python subclass must call super().__init__() (state CLOSED).")
       .def("capabilities", &HapticDevice::capabilities, "DeviceCapabilities of this device.")
       .def("open", &HapticDevice::open, "Open the device (state DISABLED on success).")
       .def("close", &HapticDevice::close, "Close the device.")
@@ -441,7 +454,7 @@ void bind_device(py::module_& m) {
              return r;
            },
            "command"_a, "Send a DeviceCommand; returns a DeviceResult.")
-      .def("state", &HapticDevice::state, "DeviceState.")
+      .def("state", &HapticDevice::state, "Current DeviceState.")
       .def("fault_reason", &HapticDevice::fault_reason, "FaultReason (NONE unless in fault).")
       .def("fault_message", [](const HapticDevice& d) { return std::string(d.fault_message()); },
            "Detail of the last fault (e.g. the Python exception); empty if none.")
@@ -451,7 +464,7 @@ void bind_device(py::module_& m) {
 
   py::class_<NullDevice, HapticDevice, std::shared_ptr<NullDevice>>(m, "NullDevice",
                                                                     "A device that reports the origin and ignores commands.")
-      .def(py::init<>());
+      .def(py::init<>(), "A closed NullDevice: after open(), reads give the identity pose with a rising sequence.");
 
   m.def(
       "poll_device",

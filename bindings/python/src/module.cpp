@@ -33,7 +33,8 @@ PYBIND11_MODULE(_robossis, m) {
       "robossis: simulation of robot-assisted femur fracture surgery (Robossis 3-RRPS robot, Sigma.7 haptic "
       "leader, OBB/SAT bone contact). SI units everywhere (m, rad, s, N, N m). Poses X_AB: pose of B in A. "
       "Twists/wrenches are [linear; angular]. Bad input raises ValueError naming the argument; missing files "
-      "raise FileNotFoundError.";
+      "raise FileNotFoundError. Constants: ROTATION_TOLERANCE (1e-9, of is_rotation), LOCK_* (bit masks for "
+      "TeleopMapper.set_locks), VERSION_MAJOR/MINOR/PATCH and __version__ (the C++ library version).";
   m.attr("__version__") = ROBOSSIS_VERSION;
   m.attr("VERSION_MAJOR") = ROBOSSIS_VERSION_MAJOR;
   m.attr("VERSION_MINOR") = ROBOSSIS_VERSION_MINOR;

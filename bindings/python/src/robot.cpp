@@ -44,7 +44,8 @@ std::string path_arg(const py::object& path) {
 }  // namespace
 
 void bind_robot(py::module_& m) {
-  py::class_<IkResult>(m, "IkResult", "Closed-form IK of Robossis for one moving-ring pose.")
+  py::class_<IkResult>(m, "IkResult",
+                       "Closed-form IK of Robossis for one moving-ring pose X_FM (returned by RobossisModel.ik).")
       .def_property_readonly("ok", &IkResult::ok, "True when every joint is within its limits.")
       .def_property_readonly("status", [](const IkResult& r) { return to_string(r.status); },
                              "'ok', 'joint limit', 'degenerate leg (zero length)' or 'invalid input (non-finite pose)'.")
@@ -66,7 +67,9 @@ void bind_robot(py::module_& m) {
                "', lengths=" + fmt(r.lengths) + ", angles=" + fmt(r.angles) + ", passive_angles=" + fmt(r.passive_angles) + ")";
       });
 
-  py::class_<FkResult>(m, "FkResult", "Numerical FK of Robossis (Newton / Levenberg-Marquardt on the passive angles).")
+  py::class_<FkResult>(m, "FkResult",
+                       "Numerical FK of Robossis (Newton / Levenberg-Marquardt on the passive angles); returned "
+                       "by RobossisModel.fk.")
       .def_property_readonly("ok", &FkResult::ok, "True when converged and every joint is within its limits.")
       .def_property_readonly("status", [](const FkResult& r) { return to_string(r.status); },
                              "'converged', 'joint limit', 'max iterations', 'singular' or 'invalid input'.")
@@ -90,9 +93,11 @@ void bind_robot(py::module_& m) {
         return s.str();
       });
 
-  py::class_<Conditioning>(m, "Conditioning", "Singular values of the dimensionally homogeneous Jacobian J_h.")
+  py::class_<Conditioning>(m, "Conditioning",
+                           "Singular values of the dimensionally homogeneous Jacobian J_h at a pose (returned by "
+                           "RobossisModel.conditioning).")
       .def_readonly("sigma_min", &Conditioning::sigma_min, "Smallest singular value (unitless); -> 0 at a Type-II singularity.")
-      .def_readonly("sigma_max", &Conditioning::sigma_max, "Largest singular value.")
+      .def_readonly("sigma_max", &Conditioning::sigma_max, "Largest singular value of J_h (unitless).")
       .def_readonly("condition", &Conditioning::condition, "sigma_max / sigma_min (inf when singular).")
       .def_readonly("singular", &Conditioning::singular, "Singularity flag (sigma_min < 1e-3 or condition > 1e3 by default).")
       .def("__repr__", [](const Conditioning& c) {
@@ -104,12 +109,13 @@ void bind_robot(py::module_& m) {
 
   py::class_<WorkspaceReport>(m, "WorkspaceReport",
                               "Joint-limit workspace around home: per-axis ranges (x, y, z [m]; rx, ry, rz [rad]) and the "
-                              "reachable fraction of the 6-D box they span.")
+                              "reachable fraction of the 6-D box they span (returned by RobossisModel.workspace_report).")
       .def_property_readonly("lower", [](const WorkspaceReport& r) { return to_numpy<6>(Eigen::Map<const Vector6d>(r.lower.data())); },
                              "Per-axis minimum offset from home, numpy (6,), <= 0.")
       .def_property_readonly("upper", [](const WorkspaceReport& r) { return to_numpy<6>(Eigen::Map<const Vector6d>(r.upper.data())); },
                              "Per-axis maximum offset from home, numpy (6,), >= 0.")
-      .def_readonly("home_reachable", &WorkspaceReport::home_reachable)
+      .def_readonly("home_reachable", &WorkspaceReport::home_reachable,
+                    "True when the home pose is within every joint limit; otherwise nothing else was measured.")
       .def_readonly("samples", &WorkspaceReport::samples, "Random samples drawn for the fraction.")
       .def_readonly("reachable", &WorkspaceReport::reachable, "Samples within every joint limit.")
       .def_readonly("reachable_fraction", &WorkspaceReport::reachable_fraction, "reachable / samples.")
@@ -120,13 +126,18 @@ void bind_robot(py::module_& m) {
         return s.str();
       });
 
-  py::class_<AssemblyMode>(m, "AssemblyMode", "One real assembly mode (FK solution) for given actuated joints.")
-      .def_property_readonly("position", [](const AssemblyMode& a) { return to_numpy<3>(a.position); }, "[m], numpy (3,).")
-      .def_property_readonly("rotation", [](const AssemblyMode& a) { return to_numpy(a.rotation); }, "numpy (3, 3).")
+  py::class_<AssemblyMode>(m, "AssemblyMode",
+                           "One real assembly mode (FK solution) for given actuated joints; an element of the list "
+                           "RobossisModel.assembly_modes returns.")
+      .def_property_readonly("position", [](const AssemblyMode& a) { return to_numpy<3>(a.position); },
+                             "Position P of {M} in {F} [m] in this mode, numpy (3,).")
+      .def_property_readonly("rotation", [](const AssemblyMode& a) { return to_numpy(a.rotation); },
+                             "Rotation R_FM in this mode, numpy (3, 3).")
       .def_property_readonly("passive_angles", [](const AssemblyMode& a) { return to_numpy<3>(a.passive_angles); },
                              "psi_i [rad] wrapped to (-pi, pi], numpy (3,).")
-      .def_readonly("residual", &AssemblyMode::residual, "[m].")
-      .def_readonly("within_limits", &AssemblyMode::within_limits, "psi and cone within their limits.")
+      .def_readonly("residual", &AssemblyMode::residual, "Closure residual [m], as FkResult.residual.")
+      .def_readonly("within_limits", &AssemblyMode::within_limits,
+                    "True when the passive angles psi and the spherical cone angles are within their limits.")
       .def("__repr__", [](const AssemblyMode& a) {
         return "AssemblyMode(position=" + fmt(a.position) + ", passive_angles=" + fmt(a.passive_angles) +
                ", within_limits=" + (a.within_limits ? "True" : "False") + ")";
@@ -136,10 +147,12 @@ void bind_robot(py::module_& m) {
                             "The Robossis 3-RRPS model (legs, limits, home pose, bone boxes). Load with "
                             "load_robossis(). Frames: {F} fixed ring, {M} moving ring; all kinematics take the "
                             "moving-ring pose X_FM as position [m] (3,) and rotation (3, 3).")
-      .def_property_readonly("name", [](const RobossisModel& r) { return r.name; })
+      .def_property_readonly("name", [](const RobossisModel& r) { return r.name; },
+                             "Model name: the URDF <robot name>, or 'robossis' / 'robossis_tangent_axes' from make_robossis_model.")
       .def_property_readonly("home_position", [](const RobossisModel& r) { return to_numpy<3>(r.home_position); },
                              "P0 of {M} in {F} [m], numpy (3,).")
-      .def_property_readonly("home_rotation", [](const RobossisModel& r) { return to_numpy(r.home_rotation); }, "R0, numpy (3, 3).")
+      .def_property_readonly("home_rotation", [](const RobossisModel& r) { return to_numpy(r.home_rotation); },
+                             "Home rotation R0 = R_FM0, numpy (3, 3).")
       .def_property_readonly("home", &RobossisModel::home, "Home pose X_FM0 as a Pose.")
       .def_property_readonly("base_anchors", [](const RobossisModel& r) { return to_numpy(r.base_anchors()); },
                              "numpy (3, 3), row i = A_i (universal-joint centre) in {F} [m].")

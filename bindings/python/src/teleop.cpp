@@ -289,23 +289,32 @@ py::dict tracking_summary_dict(const TrackingErrorSummary& e) {
 }  // namespace
 
 void bind_teleop(py::module_& m) {
-  py::class_<MapperOutput>(m, "MapperOutput", "One mapper step: the robot target and how it was obtained.")
+  py::class_<MapperOutput>(m, "MapperOutput",
+                           "One mapper step: the robot target and how it was obtained (returned by "
+                           "TeleopMapper.step_detailed; HapticSnapshot.mapper).")
       .def_property_readonly("robot_position", [](const MapperOutput& o) { return to_numpy<3>(o.robot_position); },
                              "Target P of {M} in {F} [m], numpy (3,).")
-      .def_property_readonly("robot_rotation", [](const MapperOutput& o) { return to_numpy(o.robot_rotation); }, "Target R_FM (3, 3).")
+      .def_property_readonly("robot_rotation", [](const MapperOutput& o) { return to_numpy(o.robot_rotation); },
+                             "Target rotation R_FM, numpy (3, 3).")
       .def_property_readonly("linear_increment", [](const MapperOutput& o) { return to_numpy<3>(o.linear_increment); },
-                             "Applied increment [m] in {F}.")
+                             "Applied translation increment [m] in {F}, numpy (3,).")
       .def_property_readonly("angular_increment", [](const MapperOutput& o) { return to_numpy<3>(o.angular_increment); },
-                             "so3: applied axis-angle [rad] in {F}; paper: roll/pitch/yaw increment [rad].")
+                             "so3: applied axis-angle [rad] in {F}; paper: roll/pitch/yaw increment [rad]; numpy (3,).")
       .def_readonly("linear_scale", &MapperOutput::linear_scale, "S_v of eq. 2 (1 below the cap).")
       .def_readonly("angular_scale", &MapperOutput::angular_scale, "S_w of eq. 2.")
-      .def_readonly("linear_capped", &MapperOutput::linear_capped)
-      .def_readonly("angular_capped", &MapperOutput::angular_capped)
+      .def_readonly("linear_capped", &MapperOutput::linear_capped, "S_v < 1: the translation was slowed to the linear cap.")
+      .def_readonly("angular_capped", &MapperOutput::angular_capped, "S_w < 1: the rotation was slowed to the angular cap.")
       .def_readonly("guard_fraction", &MapperOutput::guard_fraction, "Fraction of the increment the guard let through.")
-      .def_property_readonly("status", [](const MapperOutput& o) { return to_string(o.status); })
-      .def_property_readonly("ok", &MapperOutput::ok)
-      .def_property_readonly("refused", &MapperOutput::refused)
-      .def_property_readonly("guarded", &MapperOutput::guarded)
+      .def_property_readonly("status", [](const MapperOutput& o) { return to_string(o.status); },
+                             "'ok', 'clutched', 'not reset', 'invalid dt', 'invalid device input', 'unreachable: held', "
+                             "'unreachable: boundary' or 'device jump rejected'.")
+      .def_property_readonly("ok", &MapperOutput::ok, "True when status is 'ok'.")
+      .def_property_readonly("refused", &MapperOutput::refused,
+                             "The step was refused ('not reset', 'invalid dt' or 'invalid device input'): the target did "
+                             "not move.")
+      .def_property_readonly("guarded", &MapperOutput::guarded,
+                             "The workspace guard held or shortened the target ('unreachable: held' or 'unreachable: "
+                             "boundary').")
       .def("__repr__", [](const MapperOutput& o) {
         return std::string("MapperOutput(status='") + to_string(o.status) + "', robot_position=" + fmt(o.robot_position) +
                ", linear_scale=" + std::to_string(o.linear_scale) + ", angular_scale=" + std::to_string(o.angular_scale) + ")";
@@ -376,18 +385,28 @@ void bind_teleop(py::module_& m) {
            "Caps [m/s], [rad/s] (> 0; inf: no cap).")
       .def("set_mode", [](TeleopMapper& t, const std::string& mode) { t.set_mode(mapper_mode_from_string(mode)); }, "mode"_a,
            "'so3' or 'paper' (never moves the robot).")
-      .def_property_readonly("robot_position", [](const TeleopMapper& t) { return to_numpy<3>(t.robot_position()); }, "[m].")
-      .def_property_readonly("robot_rotation", [](const TeleopMapper& t) { return to_numpy(t.robot_rotation()); })
-      .def_property_readonly("registration", [](const TeleopMapper& t) { return to_numpy(t.registration()); })
-      .def_property_readonly("scale", &TeleopMapper::scale)
-      .def_property_readonly("rotation_scale", &TeleopMapper::rotation_scale)
-      .def_property_readonly("max_linear_velocity", &TeleopMapper::max_linear_velocity, "[m/s]")
-      .def_property_readonly("max_angular_velocity", &TeleopMapper::max_angular_velocity, "[rad/s]")
-      .def_property_readonly("mode", [](const TeleopMapper& t) { return std::string(to_string(t.mode())); })
-      .def_property_readonly("locks", [](const TeleopMapper& t) { return static_cast<int>(t.locks()); })
-      .def_property_readonly("workspace_guard", [](const TeleopMapper& t) { return std::string(to_string(t.workspace_guard())); })
-      .def_property_readonly("clutched", &TeleopMapper::clutched)
-      .def_property_readonly("is_reset", &TeleopMapper::is_reset)
+      .def_property_readonly("robot_position", [](const TeleopMapper& t) { return to_numpy<3>(t.robot_position()); },
+                             "Current robot target: position P of {M} in {F} [m], numpy (3,).")
+      .def_property_readonly("robot_rotation", [](const TeleopMapper& t) { return to_numpy(t.robot_rotation()); },
+                             "Current robot target rotation R_FM, numpy (3, 3).")
+      .def_property_readonly("registration", [](const TeleopMapper& t) { return to_numpy(t.registration()); },
+                             "Registration R_FD, numpy (3, 3): v_F = R_FD v_D (forces go back with R_FD^T).")
+      .def_property_readonly("scale", &TeleopMapper::scale,
+                             "Motion scale of the translation: robot increment = scale * registered device increment.")
+      .def_property_readonly("rotation_scale", &TeleopMapper::rotation_scale,
+                             "Scale of the rotation increment (1: rotations reproduced 1:1).")
+      .def_property_readonly("max_linear_velocity", &TeleopMapper::max_linear_velocity,
+                             "Cap on the robot target's linear speed [m/s] (inf: no cap).")
+      .def_property_readonly("max_angular_velocity", &TeleopMapper::max_angular_velocity,
+                             "Cap on the robot target's angular speed [rad/s] (inf: no cap).")
+      .def_property_readonly("mode", [](const TeleopMapper& t) { return std::string(to_string(t.mode())); },
+                             "'so3' or 'paper'.")
+      .def_property_readonly("locks", [](const TeleopMapper& t) { return static_cast<int>(t.locks()); },
+                             "Bit mask of the locked components in {F} (LOCK_* constants).")
+      .def_property_readonly("workspace_guard", [](const TeleopMapper& t) { return std::string(to_string(t.workspace_guard())); },
+                             "'off', 'hold' or 'boundary' (see set_workspace_guard).")
+      .def_property_readonly("clutched", &TeleopMapper::clutched, "True while the clutch is engaged (the robot holds).")
+      .def_property_readonly("is_reset", &TeleopMapper::is_reset, "True once reset() anchored the mapping (step() needs it).")
       .def("__repr__", [](const TeleopMapper& t) {
         std::ostringstream s;
         s << "TeleopMapper(max_linear_velocity=" << t.max_linear_velocity() << ", max_angular_velocity="
@@ -405,10 +424,12 @@ void bind_teleop(py::module_& m) {
 
   // ---- scripts ------------------------------------------------------------------------------------------------
   py::class_<DeviceScript, std::shared_ptr<DeviceScript>>(m, "DeviceScript",
-                                                          "A scripted hand motion in the device frame {D}.")
+                                                          "A scripted hand motion in the device frame {D}: the base "
+                                                          "of LineScript, SineScript, WaypointScript and "
+                                                          "CsvReplayScript.")
       .def("sample", &sample_tuple, "t"_a,
            "Desired hand state at time t [s]: (position [m] (3,), rotation (3, 3), gripper_angle [rad], buttons).")
-      .def_property_readonly("duration", &DeviceScript::duration, "[s]; later times hold the last sample.");
+      .def_property_readonly("duration", &DeviceScript::duration, "Script length [s]; later times hold the last sample.");
   py::class_<LineScript, DeviceScript, std::shared_ptr<LineScript>>(m, "LineScript",
                                                                     "Minimum-jerk motion from start to end (Pose).")
       .def(py::init([](const Pose& start, const Pose& end, double duration) { return std::make_shared<LineScript>(start, end, duration); }),
@@ -473,7 +494,7 @@ void bind_teleop(py::module_& m) {
              return s;
            }),
            "path"_a, "CsvReplayScript(path). FileNotFoundError if missing, ValueError naming the line if malformed.")
-      .def("__len__", &CsvReplayScript::size);
+      .def("__len__", &CsvReplayScript::size, "Number of recorded samples (CSV rows).");
   m.def(
       "fracture_reduction_script",
       [](const py::object& femur_axis, const py::object& lateral_direction, double traction, double derotation,
@@ -523,56 +544,74 @@ void bind_teleop(py::module_& m) {
       .def("inject_fault", [](SimulatedSigma7& d, const std::string& f) { d.inject_fault(fault_from(f)); }, "fault"_a,
            "'freeze', 'disconnect', 'nan' or 'none'.")
       .def("clear_fault", &SimulatedSigma7::clear_fault, "The link is back (after a disconnect: enable_forces(True) too).")
-      .def_property_readonly("injected_fault", [](const SimulatedSigma7& d) { return std::string(to_string(d.injected_fault())); })
+      .def_property_readonly("injected_fault", [](const SimulatedSigma7& d) { return std::string(to_string(d.injected_fault())); },
+                             "The injected fault: 'none', 'freeze', 'disconnect' or 'nan'.")
       .def("set_timing_jitter", [](SimulatedSigma7& d, double f) {
              ROBOSSIS_THROW_UNLESS(std::isfinite(f) && f >= 0 && f <= 0.9, "timing jitter = " << f << "; expected in [0, 0.9]");
              d.set_timing_jitter(f);
            }, "fraction"_a, "Sample intervals vary by +-fraction of the period (uniform), fraction in [0, 0.9].")
       .def_property_readonly("time", &SimulatedSigma7::time, "Device clock [s].")
-      .def_property_readonly("hand_position", [](const SimulatedSigma7& d) { return to_numpy<3>(d.hand().X_DH.position); }, "[m] in {D}.")
-      .def_property_readonly("hand_rotation", [](const SimulatedSigma7& d) { return to_numpy(d.hand().X_DH.rotation); })
+      .def_property_readonly("hand_position", [](const SimulatedSigma7& d) { return to_numpy<3>(d.hand().X_DH.position); },
+                             "Simulated hand (handle) position [m] in {D}, numpy (3,).")
+      .def_property_readonly("hand_rotation", [](const SimulatedSigma7& d) { return to_numpy(d.hand().X_DH.rotation); },
+                             "Simulated hand rotation R_DH, numpy (3, 3).")
       .def_property_readonly("applied_force", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_force()); },
-                             "Force [N] on the handle in {D} (saturated).")
-      .def_property_readonly("applied_torque", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_torque()); }, "[N m].")
-      .def_property_readonly("force_saturated", &SimulatedSigma7::force_saturated)
-      .def_property_readonly("expired_ticks", &SimulatedSigma7::expired_ticks)
-      .def_property_readonly("rejected_commands", &SimulatedSigma7::rejected_commands)
+                             "Force [N] on the handle in {D} (saturated), numpy (3,).")
+      .def_property_readonly("applied_torque", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_torque()); },
+                             "Torque [N m] on the handle in {D} (saturated), numpy (3,).")
+      .def_property_readonly("force_saturated", &SimulatedSigma7::force_saturated,
+                             "The last applied force was saturated to the capabilities' max_force.")
+      .def_property_readonly("expired_ticks", &SimulatedSigma7::expired_ticks,
+                             "Device periods (advance steps) in which the last command had expired (zero force).")
+      .def_property_readonly("rejected_commands", &SimulatedSigma7::rejected_commands,
+                             "Commands write() rejected (non-finite values; nothing applied).")
       .def_property_readonly("joints", [](const SimulatedSigma7& d) { return to_numpy<7>(d.joints()); },
                              "The 7 joint angles [rad] (SDK order).")
       .def_property_readonly("model", [](const SimulatedSigma7& d) { return d.model(); }, "The Sigma7Model (a copy).");
 
   // ---- loop ---------------------------------------------------------------------------------------------------
-  py::class_<HapticSnapshot>(m, "HapticSnapshot", "Everything one haptic tick computed (a copy).")
-      .def_readonly("tick", &HapticSnapshot::tick)
-      .def_readonly("time", &HapticSnapshot::time, "Loop time [s].")
-      .def_readonly("dt", &HapticSnapshot::dt, "[s]")
-      .def_property_readonly("status", [](const HapticSnapshot& s) { return std::string(to_string(s.status)); })
-      .def_readonly("read_result", &HapticSnapshot::read_result)
-      .def_readonly("write_result", &HapticSnapshot::write_result)
+  py::class_<HapticSnapshot>(m, "HapticSnapshot",
+                             "Everything one haptic tick computed (a copy; returned by HapticLoop.tick, run and "
+                             "snapshot and by LoopRunner.latest).")
+      .def_readonly("tick", &HapticSnapshot::tick, "Number of valid ticks so far (a tick with an invalid dt does not count).")
+      .def_readonly("time", &HapticSnapshot::time, "Loop time [s]: the sum of the valid dt.")
+      .def_readonly("dt", &HapticSnapshot::dt, "Time step [s] of this tick.")
+      .def_property_readonly("status", [](const HapticSnapshot& s) { return std::string(to_string(s.status)); },
+                             "'ok', 'not started', 'invalid dt', 'device error', 'stale data', 'non-finite data', 'IK "
+                             "refused', 'FK failed', 'stability refused', 'fault latched' or 'runner active'.")
+      .def_readonly("read_result", &HapticSnapshot::read_result, "DeviceResult of this tick's device read.")
+      .def_readonly("write_result", &HapticSnapshot::write_result, "DeviceResult of this tick's device write.")
       .def_readonly("reading", &HapticSnapshot::reading, "DeviceReading of this tick.")
-      .def_readonly("mapper", &HapticSnapshot::mapper, "MapperOutput.")
-      .def_readonly("clutched", &HapticSnapshot::clutched)
+      .def_readonly("mapper", &HapticSnapshot::mapper, "MapperOutput of this tick.")
+      .def_readonly("clutched", &HapticSnapshot::clutched, "The clutch was engaged this tick (the robot held).")
       .def_readonly("command_pose", &HapticSnapshot::X_FM_command, "Mapper target X_FM (Pose).")
       .def_readonly("pose", &HapticSnapshot::X_FM, "Achieved X_FM (FK of the driven joints).")
-      .def_property_readonly("ik_status", [](const HapticSnapshot& s) { return std::string(to_string(s.ik_status)); })
-      .def_property_readonly("fk_status", [](const HapticSnapshot& s) { return std::string(to_string(s.fk_status)); })
-      .def_property_readonly("q_target", [](const HapticSnapshot& s) { return to_numpy<6>(s.q_target); }, "(d1, th1, d2, th2, d3, th3).")
-      .def_property_readonly("q", [](const HapticSnapshot& s) { return to_numpy<6>(s.q); }, "Driven joints.")
-      .def_property_readonly("qd", [](const HapticSnapshot& s) { return to_numpy<6>(s.qd); })
-      .def_property_readonly("effort", [](const HapticSnapshot& s) { return to_numpy<6>(s.effort); }, "[N, N m].")
+      .def_property_readonly("ik_status", [](const HapticSnapshot& s) { return std::string(to_string(s.ik_status)); },
+                             "IK status of the mapper target (as IkResult.status).")
+      .def_property_readonly("fk_status", [](const HapticSnapshot& s) { return std::string(to_string(s.fk_status)); },
+                             "FK status of the driven joints (as FkResult.status).")
+      .def_property_readonly("q_target", [](const HapticSnapshot& s) { return to_numpy<6>(s.q_target); },
+                             "IK joint target (d1 [m], theta1 [rad], d2, theta2, d3, theta3), numpy (6,).")
+      .def_property_readonly("q", [](const HapticSnapshot& s) { return to_numpy<6>(s.q); },
+                             "Driven joint positions (d_i [m], theta_i [rad], in q_target order), numpy (6,).")
+      .def_property_readonly("qd", [](const HapticSnapshot& s) { return to_numpy<6>(s.qd); },
+                             "Driven joint velocities ([m/s], [rad/s], in q order), numpy (6,).")
+      .def_property_readonly("effort", [](const HapticSnapshot& s) { return to_numpy<6>(s.effort); },
+                             "Drive efforts (f_i [N], tau_i [N m], in q order), numpy (6,).")
       .def_readonly("tracking_translation", &HapticSnapshot::tracking_translation, "|P_cmd - P| [m].")
-      .def_readonly("tracking_rotation", &HapticSnapshot::tracking_rotation, "[rad].")
-      .def_readonly("contact_count", &HapticSnapshot::contact_count)
-      .def_readonly("max_depth", &HapticSnapshot::max_depth, "[m].")
-      .def_readonly("wrench", &HapticSnapshot::wrench_F, "Eq. 7 on the distal fragment in {F} (Wrench).")
-      .def_readonly("spring_wrench", &HapticSnapshot::spring_F, "Eq. 6 (Wrench).")
+      .def_readonly("tracking_rotation", &HapticSnapshot::tracking_rotation, "Angle of R_cmd^T R [rad].")
+      .def_readonly("contact_count", &HapticSnapshot::contact_count, "Number of bone box pairs in contact.")
+      .def_readonly("max_depth", &HapticSnapshot::max_depth, "Deepest penetration [m] (0 without contact).")
+      .def_readonly("wrench", &HapticSnapshot::wrench_F,
+                    "Eq. 7 wrench on the distal fragment in {F}, torque about the ring centre (Wrench).")
+      .def_readonly("spring_wrench", &HapticSnapshot::spring_F, "Eq. 6 spring part alone, in {F} (Wrench).")
       .def_readonly("command", &HapticSnapshot::command, "DeviceCommand written (saturated).")
       .def_property_readonly("force_request", [](const HapticSnapshot& s) { return to_numpy<3>(s.force_D_request); },
-                             "Device force [N] before saturation.")
-      .def_readonly("force_saturated", &HapticSnapshot::force_saturated)
-      .def_readonly("torque_saturated", &HapticSnapshot::torque_saturated)
+                             "Device force [N] in {D} before saturation, numpy (3,).")
+      .def_readonly("force_saturated", &HapticSnapshot::force_saturated, "The device force was saturated to max_force.")
+      .def_readonly("torque_saturated", &HapticSnapshot::torque_saturated, "The device torque was saturated to max_torque.")
       .def_readonly("force_slew_limited", &HapticSnapshot::force_slew_limited, "The force-rate limit changed the output.")
-      .def_readonly("torque_slew_limited", &HapticSnapshot::torque_slew_limited)
+      .def_readonly("torque_slew_limited", &HapticSnapshot::torque_slew_limited, "The torque-rate limit changed the output.")
       .def_readonly("force_ramp", &HapticSnapshot::force_ramp, "Factor of the force rise (1 once risen).")
       .def_readonly("force_waiting", &HapticSnapshot::force_waiting,
                     "The force enable wait held the force at zero (request above force_enable_threshold).")
@@ -597,7 +636,8 @@ void bind_teleop(py::module_& m) {
 
   py::class_<SessionRecorder, std::shared_ptr<SessionRecorder>>(
       m, "SessionRecorder",
-      "One row per tick (preallocated); arrays(), write_csv(), summary(), tracking_error(), device_deviation().")
+      "One row per tick (preallocated); arrays(), write_csv(), summary(), tracking_error(), device_deviation(). The "
+      "class attribute `columns` (list of str) names the columns, as in the CSV.")
       .def(py::init([](const IntArg& capacity, const py::object& mapper) {
              const std::size_t max_rows = std::vector<SessionRow>().max_size();
              const std::size_t rows = int_value<std::size_t>(capacity, "capacity", 0, max_rows);
@@ -611,9 +651,9 @@ void bind_teleop(py::module_& m) {
            "(the loop's TeleopMapper, e.g. loop.mapper) gives the registration and rotation scale of the device "
            "deviation's reference; None: identity registration, rotation scale 1.")
       .def("record", &SessionRecorder::record, "snapshot"_a, "Append one HapticSnapshot.")
-      .def("__len__", [](const SessionRecorder& r) { return r.rows().size(); })
-      .def_property_readonly("dropped", &SessionRecorder::dropped)
-      .def("clear", &SessionRecorder::clear)
+      .def("__len__", [](const SessionRecorder& r) { return r.rows().size(); }, "Number of recorded rows.")
+      .def_property_readonly("dropped", &SessionRecorder::dropped, "Rows dropped because the capacity was full.")
+      .def("clear", &SessionRecorder::clear, "Forget the rows and the device deviation's reference; dropped goes back to 0.")
       .def_property_readonly_static("columns", [](const py::object&) {
         py::list l;
         for (const char* c : kColumns) l.append(c);
@@ -817,9 +857,10 @@ void bind_teleop(py::module_& m) {
              return l.loop->mapper();
            },
            "The loop's TeleopMapper (copy). ValueError while a LoopRunner runs the loop (the thread is updating it).")
-      .def_property_readonly("started", [](const PyHapticLoop& l) { return l.loop->started(); })
-      .def_property_readonly("device", [](const PyHapticLoop& l) { return l.device; })
-      .def_property_readonly("model", [](const PyHapticLoop& l) { return *l.model; })
+      .def_property_readonly("started", [](const PyHapticLoop& l) { return l.loop->started(); }, "True once start() succeeded.")
+      .def_property_readonly("device", [](const PyHapticLoop& l) { return l.device; },
+                             "The HapticDevice the loop drives (the object passed in).")
+      .def_property_readonly("model", [](const PyHapticLoop& l) { return *l.model; }, "The loop's RobossisModel (a copy).")
       .def("__repr__", [](const PyHapticLoop& l) {
         if (l.running_runners != 0) return std::string("HapticLoop(started=True, run by a LoopRunner)");
         const HapticSnapshot& s = l.loop->snapshot();
@@ -841,7 +882,8 @@ void bind_teleop(py::module_& m) {
       .def("start", &PyLoopRunner::start,
            "Start the thread (ValueError if the loop was not started or the runner is already running).")
       .def("stop", &PyLoopRunner::stop, "Stop and join the thread (GIL released while joining).")
-      .def_property_readonly("running", [](const PyLoopRunner& r) { return r.runner->running(); })
+      .def_property_readonly("running", [](const PyLoopRunner& r) { return r.runner->running(); },
+                             "True while the runner thread ticks the loop.")
       .def("latest", [](const PyLoopRunner& r) -> py::object {
              HapticSnapshot s;
              if (!r.runner->latest(s)) return py::none();
