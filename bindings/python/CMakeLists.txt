@@ -54,7 +54,9 @@ endforeach()
 add_custom_target(robossis_python_files ALL DEPENDS ${_robossis_py_copied})
 add_dependencies(robossis_python robossis_python_files)
 
-# Type stubs of the extension, generated from its pybind11 signatures after every build.
+# Type stubs of the extension, generated from its pybind11 signatures after every build (a change of the
+# generator relinks the module, so the stubs follow it too).
+set_property(TARGET robossis_python APPEND PROPERTY LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tools/gen_stubs.py")
 add_custom_command(TARGET robossis_python POST_BUILD
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/tools/gen_stubs.py" "${PROJECT_BINARY_DIR}/python"
           "${ROBOSSIS_PYTHON_PACKAGE_DIR}/_robossis.pyi"
