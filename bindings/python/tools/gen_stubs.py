@@ -3,8 +3,8 @@
 
 Usage: gen_stubs.py <package-parent-dir> <output.pyi>   (run after the extension is built; CMake does it)
 
-Each signature pybind11 prints is parsed with `ast` and its annotations rewritten, and the stub is written
-with ast.unparse, so it always parses. The bindings take arrays, paths and optional objects as py::object
+Each signature pybind11 prints is parsed with `ast` and its annotations rewritten; the stub is written from
+those trees and parsed once more before it is saved. The bindings take arrays, paths and optional objects as py::object
 (they validate them themselves), which pybind11 prints as `object`; PARAMETER_TYPES and ARRAY_PARAMETERS
 give those their real type, RETURN_TYPES the structure of tuple / dict / object results. A parameter that
 defaults to None becomes Optional[...]. Every name from `typing`, `os` and `numpy` the stub uses is
