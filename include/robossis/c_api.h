@@ -269,7 +269,7 @@ ROBOSSIS_C_EXPORT robossis_status robossis_device_write(robossis_device* device,
 ROBOSSIS_C_EXPORT int robossis_device_state(const robossis_device* device);
 ROBOSSIS_C_EXPORT int robossis_device_fault_reason(const robossis_device* device);
 
-/* ---------------------------------------------------------------- the haptic loop (sim/haptic_loop.hpp) */
+/* ---------------------------------------------------------------- the haptic loop (loop/haptic_loop.hpp) */
 
 /** Configuration of robossis::HapticLoop plus its TeleopMapper (paper eq. 1-2, 6-7). */
 typedef struct robossis_haptic_loop_config {

@@ -20,7 +20,7 @@
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/sigma7/device_state.hpp"
-#include "robossis/sim/haptic_loop.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/teleop/mapper.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "robossis/version.hpp"

@@ -14,9 +14,9 @@
 #include "common.hpp"
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/simulated_sigma7.hpp"
-#include "robossis/sim/haptic_loop.hpp"
-#include "robossis/sim/loop_runner.hpp"
-#include "robossis/sim/session_recorder.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/session/loop_runner.hpp"
+#include "robossis/session/session_recorder.hpp"
 #include "robossis/teleop/mapper.hpp"
 
 namespace robossis::python {

@@ -10,9 +10,9 @@
 /// Quality layer (each configured in HapticLoopConfig and reported in the snapshot):
 /// - contact: SAT axis coherence and the pop-through guard (on by default), optional Hunt-Crossley damping
 ///   (contact/contact_coherence.hpp); the per-pair memory is kept across ticks and reset by start();
-/// - passivity controller on the device port (opt-in; sim/passivity_controller.hpp, step_delayed: the
+/// - passivity controller on the device port (opt-in; loop/passivity_controller.hpp, step_delayed: the
 ///   observer integrates the force actually written over the handle displacement it produced);
-/// - stability guard (sim/stability_guard.hpp) at construction, at start() and whenever the mapper's
+/// - stability guard (loop/stability_guard.hpp) at construction, at start() and whenever the mapper's
 ///   motion scale or velocity cap changes (set_motion_scale(), or a change through mapper() detected in
 ///   tick): reported always, applied only with StabilityAction::kClamp, refused with kRefuse;
 /// - force/torque-rate limit on what is written, after saturation and the force rise.
@@ -54,12 +54,12 @@
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/spatial.hpp"
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/loop/joint_drive.hpp"
+#include "robossis/loop/passivity_controller.hpp"
+#include "robossis/loop/stability_guard.hpp"
 #include "robossis/robot/fk.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
-#include "robossis/sim/joint_drive.hpp"
-#include "robossis/sim/passivity_controller.hpp"
-#include "robossis/sim/stability_guard.hpp"
 #include "robossis/teleop/mapper.hpp"
 
 namespace robossis {

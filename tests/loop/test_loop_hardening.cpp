@@ -14,9 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "loop_fixture.hpp"
-#include "robossis/sim/joint_drive.hpp"
-#include "robossis/sim/latency_histogram.hpp"
-#include "robossis/sim/loop_runner.hpp"
+#include "robossis/loop/joint_drive.hpp"
+#include "robossis/loop/latency_histogram.hpp"
+#include "robossis/session/loop_runner.hpp"
 
 namespace {
 

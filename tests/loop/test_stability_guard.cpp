@@ -1,7 +1,7 @@
 // Stability guard and tunnelling check against closed-form numbers.
 #include <gtest/gtest.h>
 
-#include "robossis/sim/stability_guard.hpp"
+#include "robossis/loop/stability_guard.hpp"
 
 namespace {
 

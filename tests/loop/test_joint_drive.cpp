@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robossis/sim/joint_drive.hpp"
+#include "robossis/loop/joint_drive.hpp"
 
 namespace {
 

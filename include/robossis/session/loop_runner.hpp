@@ -22,8 +22,8 @@
 #include <type_traits>
 
 #include "robossis/core/check.hpp"
-#include "robossis/sim/haptic_loop.hpp"
-#include "robossis/sim/latency_histogram.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/loop/latency_histogram.hpp"
 
 namespace robossis {
 

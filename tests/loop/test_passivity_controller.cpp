@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robossis/sim/passivity_controller.hpp"
+#include "robossis/loop/passivity_controller.hpp"
 
 namespace {
 

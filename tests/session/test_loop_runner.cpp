@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "loop_fixture.hpp"
-#include "robossis/sim/latency_histogram.hpp"
-#include "robossis/sim/loop_runner.hpp"
+#include "loop/loop_fixture.hpp"
+#include "robossis/loop/latency_histogram.hpp"
+#include "robossis/session/loop_runner.hpp"
 #include "support/random.hpp"
 
 namespace {

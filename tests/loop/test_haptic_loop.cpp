@@ -13,7 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "loop_fixture.hpp"
-#include "robossis/sim/session_recorder.hpp"
+#include "robossis/session/session_recorder.hpp"
 #include "support/random.hpp"
 
 namespace {

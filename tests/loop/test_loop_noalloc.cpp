@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 
 #include "loop_fixture.hpp"
-#include "robossis/sim/loop_runner.hpp"
-#include "robossis/sim/session_recorder.hpp"
+#include "robossis/session/loop_runner.hpp"
+#include "robossis/session/session_recorder.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace {

@@ -16,9 +16,9 @@
 
 #include <Eigen/Geometry>
 
+#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/robot/model.hpp"
-#include "robossis/sim/haptic_loop.hpp"
-#include "robossis/sim/session_recorder.hpp"
+#include "robossis/session/session_recorder.hpp"
 
 namespace {
 

@@ -33,7 +33,7 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
-#include "robossis/sim/haptic_loop.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 
 namespace robossis {
 
