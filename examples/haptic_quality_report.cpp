@@ -28,10 +28,10 @@
 
 #include "robossis/contact/contact_coherence.hpp"
 #include "robossis/device/simulated_sigma7.hpp"
+#include "robossis/robot/model.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/loop/passivity_controller.hpp"
 #include "robossis/loop/stability_guard.hpp"
-#include "robossis/robot/model.hpp"
 
 using namespace robossis;
 

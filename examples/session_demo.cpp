@@ -18,12 +18,12 @@
 
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/imaging/fluoroscopy_views.hpp"
-#include "robossis/loop/haptic_loop.hpp"
-#include "robossis/loop/latency_histogram.hpp"
 #include "robossis/robossis.hpp"
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis/session/session_recorder.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/loop/latency_histogram.hpp"
+#include "robossis/session/session_recorder.hpp"
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <benchmark/benchmark.h>
 
 #include "robossis/device/simulated_sigma7.hpp"
-#include "robossis/loop/haptic_loop.hpp"
-#include "robossis/loop/latency_histogram.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/loop/latency_histogram.hpp"
 
 namespace {
 

@@ -26,8 +26,8 @@
 #include "robossis/core/rotation.hpp"
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/simulated_sigma7.hpp"
-#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/robot/model.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/session/session_recorder.hpp"
 
 namespace {

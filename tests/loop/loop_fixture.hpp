@@ -9,8 +9,8 @@
 #include <Eigen/Geometry>
 
 #include "robossis/device/simulated_sigma7.hpp"
-#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/robot/model.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 
 namespace robossis::test {
 

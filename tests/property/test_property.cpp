@@ -29,7 +29,6 @@
 #include "robossis/imaging/carm.hpp"
 #include "robossis/imaging/fluoroscopy_render.hpp"
 #include "robossis/imaging/xray_scene.hpp"
-#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/robot/fk.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/jacobian.hpp"
@@ -41,6 +40,7 @@
 #include "robossis/sigma7/device_state.hpp"
 #include "robossis/sigma7/model.hpp"
 #include "robossis/sigma7/wrist.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/teleop/mapper.hpp"
 #include "support/random.hpp"
 

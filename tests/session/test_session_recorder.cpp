@@ -16,8 +16,8 @@
 
 #include <Eigen/Geometry>
 
-#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/robot/model.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/session/session_recorder.hpp"
 
 namespace {
