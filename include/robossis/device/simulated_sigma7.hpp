@@ -27,6 +27,7 @@
 #include <utility>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/norm_limits.hpp"
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/hand_model.hpp"
 #include "robossis/device/haptic_device.hpp"
@@ -50,16 +51,6 @@ struct SimulatedSigma7Options {
   DeviceCapabilities capabilities{};  ///< sigma.7 defaults
   std::uint64_t seed = 0x5eed;       ///< for the timing jitter
 };
-
-/// Direction-preserving saturation: v * min(1, max / |v|). Returns true when it clamped.
-inline bool saturate_norm(Vector3d& v, double max) noexcept {
-  const double n = v.norm();
-  if (n > max) {
-    v *= n > 0.0 ? max / n : 0.0;
-    return true;
-  }
-  return false;
-}
 
 class SimulatedSigma7 final : public HapticDevice {
  public:
