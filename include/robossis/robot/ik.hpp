@@ -219,6 +219,23 @@ template <class S>
   return ik(model, X_FM.position, X_FM.rotation);
 }
 
+/// True when ik() gives the same result on both models at every pose: the leg parameters leg_ik reads are
+/// equal (trivially for one object). Lets a caller reuse an IK solved on another copy of the model.
+template <class S>
+[[nodiscard]] inline bool same_ik_geometry(const RobossisModelT<S>& a, const RobossisModelT<S>& b) noexcept {
+  if (&a == &b) return true;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const LegT<S>& x = a.legs[i];
+    const LegT<S>& y = b.legs[i];
+    if (x.base_anchor != y.base_anchor || x.platform_anchor != y.platform_anchor || x.frame != y.frame ||
+        x.socket_rotation != y.socket_rotation || x.length.lower != y.length.lower || x.length.upper != y.length.upper ||
+        x.active.lower != y.active.lower || x.active.upper != y.active.upper || x.passive.lower != y.passive.lower ||
+        x.passive.upper != y.passive.upper || x.cone_limit != y.cone_limit)
+      return false;
+  }
+  return true;
+}
+
 using LegStatus = LegStatusT<double>;
 using IkResult = IkResultT<double>;
 
