@@ -21,9 +21,9 @@
 #include "robossis/robossis.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
-#include "robossis/sim/haptic_loop.hpp"
-#include "robossis/sim/latency_histogram.hpp"
-#include "robossis/sim/session_recorder.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/loop/latency_histogram.hpp"
+#include "robossis/session/session_recorder.hpp"
 
 namespace {
 

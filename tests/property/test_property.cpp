@@ -40,7 +40,7 @@
 #include "robossis/sigma7/device_state.hpp"
 #include "robossis/sigma7/model.hpp"
 #include "robossis/sigma7/wrist.hpp"
-#include "robossis/sim/haptic_loop.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 #include "robossis/teleop/mapper.hpp"
 #include "support/random.hpp"
 

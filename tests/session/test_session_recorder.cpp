@@ -17,8 +17,8 @@
 #include <Eigen/Geometry>
 
 #include "robossis/robot/model.hpp"
-#include "robossis/sim/haptic_loop.hpp"
-#include "robossis/sim/session_recorder.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/session/session_recorder.hpp"
 
 namespace {
 

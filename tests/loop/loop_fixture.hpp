@@ -10,7 +10,7 @@
 
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/robot/model.hpp"
-#include "robossis/sim/haptic_loop.hpp"
+#include "robossis/loop/haptic_loop.hpp"
 
 namespace robossis::test {
 
