@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 #include <fcl/narrowphase/collision.h>
 
+#include "robossis/contact/detail/sat_test_hooks.hpp"
 #include "robossis/contact/penalty_force.hpp"
 #include "robossis/contact/sat.hpp"
 #include "robossis/contact/sat_batch.hpp"

@@ -1,4 +1,10 @@
-robossis_add_test(test_contact SOURCES test_sat.cpp test_sat_paths.cpp test_bone_model.cpp test_contact_point.cpp)
+robossis_add_test(test_contact SOURCES
+  test_bone_model.cpp
+  test_contact_point.cpp
+  test_contact_types.cpp
+  test_sat.cpp
+  test_sat_batch.cpp
+  test_sat_paths.cpp)
 
 # The FCL cross-check is its own executable: FCL headers are heavy, and FCL-facing code must keep
 # Debian libfcl's ABI (default flags, never -march=native).

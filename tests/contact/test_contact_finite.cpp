@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "robossis/contact/contact_coherence.hpp"
+#include "robossis/contact/detail/sat_test_hooks.hpp"
 #include "robossis/contact/penalty_force.hpp"
 #include "robossis/contact/sat.hpp"
 #include "robossis/contact/sat_batch.hpp"

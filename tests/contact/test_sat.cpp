@@ -1,12 +1,30 @@
-// SAT contact: closed-form cases, symmetry, invariance, batch, bad input.
+// SAT contact: closed-form cases, symmetry, invariance, bad input, the header's hygiene and the portable
+// path of scalar types other than double.
+//
+// sat.hpp comes first: it must compile on its own, and what it leaves behind is checked right after it.
+#include "robossis/contact/sat.hpp"
+
+// None of the cores' macros may reach an includer.
+#if defined(ROBOSSIS_SAT_INLINE) || defined(ROBOSSIS_SAT_COLD) || defined(ROBOSSIS_SAT_SSE2) ||           \
+    defined(ROBOSSIS_SAT_AVX2) || defined(ROBOSSIS_SAT_AVX512) || defined(ROBOSSIS_SAT_SIMD_FN) ||         \
+    defined(ROBOSSIS_SAT_SIMD_NS) || defined(ROBOSSIS_SAT_SIMD_TARGET) || defined(ROBOSSIS_AVX2_FN)
+constexpr bool kSatMacroLeaked = true;
+#else
+constexpr bool kSatMacroLeaked = false;
+#endif
+// At default flags Eigen includes only the SSE headers; <immintrin.h> would come from the SIMD cores.
+#if !defined(__AVX__) && (defined(_IMMINTRIN_H_INCLUDED) || defined(__IMMINTRIN_H))
+constexpr bool kSatWideIntrinsicsReachable = true;
+#else
+constexpr bool kSatWideIntrinsicsReachable = false;
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
-#include "robossis/contact/sat.hpp"
-#include "robossis/contact/sat_batch.hpp"
 #include "support/box_families.hpp"
 #include "support/eigen_matchers.hpp"
 #include "support/random.hpp"
@@ -332,27 +350,6 @@ TEST(SatProperties, ExactlyParallelEdgesSkipTheirAxisAndStayFinite) {
   }
 }
 
-TEST(SatBatch, EqualsPerPairResults) {
-  const auto pairs = robossis::test::make_pairs(Family::kMixed, 2000, 19);
-  std::vector<Obb> a, b;
-  for (const auto& p : pairs) {
-    a.push_back(p.a);
-    b.push_back(p.b);
-  }
-  std::vector<Contact> out(pairs.size());
-  std::unique_ptr<bool[]> flags(new bool[pairs.size()]);
-  robossis::sat_contact_batch(a.data(), b.data(), a.size(), out.data());
-  robossis::sat_overlap_batch(a.data(), b.data(), a.size(), flags.get());
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const Contact c = robossis::sat_contact(a[k], b[k]);
-    EXPECT_EQ(out[k].colliding, c.colliding);
-    EXPECT_EQ(out[k].depth, c.depth);
-    EXPECT_EQ(out[k].normal, c.normal);
-    EXPECT_EQ(out[k].axis, c.axis);
-    EXPECT_EQ(flags[k], c.colliding);
-  }
-}
-
 TEST(SatInput, NonFiniteInputIsAStatusNotANaN) {
   const Obb good{Vector3d::Zero(), I, Vector3d(1, 1, 1)};
   const double bad_values[] = {std::nan(""), std::numeric_limits<double>::infinity()};
@@ -409,4 +406,61 @@ TEST(ObbChecked, RejectsEachBadValueWithItsName) {
   expect_message([&] { (void)Obb::checked(c, reflect, e); }, "obb.rotation");
   expect_message([&] { (void)Obb::checked(c, Matrix3d(1.01 * I), e); }, "not a rotation");
 }
+TEST(SatHeader, LeavesNoMacrosOrWideIntrinsicsBehind) {
+  EXPECT_FALSE(kSatMacroLeaked);
+  EXPECT_FALSE(kSatWideIntrinsicsReachable);
+}
+
+// Scalar types other than double run the portable core from the headers (double runs the compiled paths).
+TEST(SatFloat, PortablePathGivesTheClosedFormResults) {
+  using Obbf = robossis::ObbT<float>;
+  using Vector3f = robossis::Vector3<float>;
+  const robossis::Matrix3<float> If = robossis::Matrix3<float>::Identity();
+  const Obbf a{Vector3f::Zero(), If, Vector3f(1, 1, 1)};
+  const Obbf b{Vector3f(1.5f, 0, 0), If, Vector3f(1, 1, 1)};
+  const robossis::ContactT<float> c = robossis::sat_contact(a, b);
+  ASSERT_TRUE(c.colliding);
+  EXPECT_EQ(c.status, robossis::ContactStatus::kOk);
+  EXPECT_FLOAT_EQ(c.depth, 0.5f);
+  EXPECT_EQ(c.axis, 0);
+  EXPECT_TRUE(c.normal.isApprox(Vector3f(1, 0, 0)));
+  EXPECT_TRUE(c.point.isApprox(Vector3f(0.75f, 0, 0)));
+  EXPECT_TRUE(robossis::sat_overlap(a, b));
+  float o[robossis::kSatAxisCount];
+  robossis::sat_axis_overlaps(a, b, o);
+  EXPECT_FLOAT_EQ(o[0], 0.5f);
+
+  const Obbf apart{Vector3f(0, 2.25f, 0), If, Vector3f(1, 1, 1)};
+  const robossis::ContactT<float> d = robossis::sat_contact(a, apart);
+  EXPECT_FALSE(d.colliding);
+  EXPECT_EQ(d.axis, 1);
+  EXPECT_FLOAT_EQ(d.separation, 0.25f);
+  EXPECT_FALSE(robossis::sat_overlap(a, apart));
+
+  Obbf bad = b;
+  bad.center.x() = std::numeric_limits<float>::quiet_NaN();
+  const robossis::ContactT<float> e = robossis::sat_contact(a, bad);
+  EXPECT_FALSE(e.colliding);
+  EXPECT_EQ(e.status, robossis::ContactStatus::kNonFiniteInput);
+  EXPECT_FALSE(robossis::sat_overlap(a, bad));
+}
+
+TEST(SatFloat, AgreesWithDoubleWhereThePairIsClearlyDecided) {
+  int compared = 0;
+  for (const auto& p : robossis::test::make_pairs(Family::kGeneral, 500, 23)) {
+    const robossis::ObbT<float> a{p.a.center.cast<float>(), p.a.rotation.cast<float>(), p.a.half_extents.cast<float>()};
+    const robossis::ObbT<float> b{p.b.center.cast<float>(), p.b.rotation.cast<float>(), p.b.half_extents.cast<float>()};
+    const Contact ref = robossis::sat_contact(p.a, p.b);
+    const robossis::ContactT<float> c = robossis::sat_contact(a, b);
+    const double scale = (p.a.half_extents + p.b.half_extents).sum();
+    if (!ref.colliding || ref.depth < 1e-3 * scale) continue;
+    ++compared;
+    ASSERT_TRUE(c.colliding);
+    EXPECT_NEAR(c.depth, ref.depth, 1e-4 * scale);
+    EXPECT_TRUE(c.point.allFinite());
+    EXPECT_NEAR(c.normal.cast<double>().norm(), 1.0, 1e-5);
+  }
+  EXPECT_GT(compared, 100);
+}
+
 }  // namespace

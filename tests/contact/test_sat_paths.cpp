@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "robossis/contact/detail/sat_test_hooks.hpp"
 #include "robossis/contact/sat.hpp"
 #include "robossis/contact/sat_batch.hpp"
 #include "support/box_families.hpp"
