@@ -25,40 +25,39 @@ template <class S>
   return finite ? ContactStatus::kDegenerateInput : ContactStatus::kNonFiniteInput;
 }
 
-/// The result for a pair the core did not find colliding: its first separating axis and the gap along it,
-/// or (refused input) the status alone.
+/// Fills `out` (default-constructed) for a pair the core did not find colliding: its first separating axis
+/// and the gap along it, or (refused input) the status alone.
 template <class S, class Core>
-[[nodiscard]] ROBOSSIS_SAT_INLINE ContactT<S> sat_separated_result(const ObbT<S>& a, const ObbT<S>& b,
-                                                                   const Core& c) noexcept {
-  ContactT<S> out;
+ROBOSSIS_SAT_INLINE void sat_report_separation(const ObbT<S>& a, const ObbT<S>& b, const Core& c,
+                                               ContactT<S>& out) noexcept {
   if (c.state == Core::kNonFinite) {
     out.status = sat_input_status(a, b);
-    return out;
+    return;
   }
   for (int k = 0; k < 6; ++k) {
     if (c.face_overlap(k) < S(0)) {
       out.axis = k;
       out.separation = -c.face_overlap(k);
-      return out;
+      return;
     }
   }
-  if (c.state == Core::kFaceSeparated) return out;  // (not reached: a face overlap was negative)
+  if (c.state == Core::kFaceSeparated) return;  // (not reached: a face overlap was negative)
   for (int k = 0; k < 9; ++k) {
     if (c.edge_overlap(k) < S(0) && c.edge_length2(k) >= S(kParallelEdgeEpsilon2)) {
       out.axis = kSatFirstEdgeAxis + k;
       out.separation = -c.edge_overlap(k) / std::sqrt(c.edge_length2(k));
-      return out;
+      return;
     }
   }
-  return out;
 }
 
-/// The contact point of a colliding pair, from the core's winner (axis, sign, |L|^2) and depth: the face
-/// point of a face axis; for an edge axis the edges' crossing, blended toward the best face's point when
-/// that face comes within kEdgePointBlend of the depth.
+/// Sets `point` to the contact point of a colliding pair, from the core's winner (axis, sign, |L|^2) and
+/// depth: the face point of a face axis; for an edge axis the edges' crossing, blended toward the best
+/// face's point when that face comes within kEdgePointBlend of the depth. Written in place rather than
+/// returned: returning the vector measured about 3 % slower in the SIMD builds' with-point call.
 template <class Math, class S, class Core>
-[[nodiscard]] ROBOSSIS_SAT_INLINE Vector3<S> sat_contact_point(const ObbT<S>& a, const ObbT<S>& b, const Core& c,
-                                                               S depth) noexcept {
+ROBOSSIS_SAT_INLINE void sat_contact_point(const ObbT<S>& a, const ObbT<S>& b, const Core& c, S depth,
+                                           Vector3<S>& point) noexcept {
   const int axis = c.axis;
   // Face point of face axis f < 6 with orientation sign sf (from a toward b) and overlap o.
   // Reference box a (axes 0-2): incident centre t, axes R. Reference box b (3-5): a's centre in b's axes
@@ -73,7 +72,10 @@ template <class Math, class S, class Core>
                                               ref_a ? ea : eb, ref_a ? eb : ea, ref_a ? f : f - 3, ref_a ? sf : -sf, o);
     return Vector3<S>(ref.center + ref.rotation * local);
   };
-  if (axis < 6) return face_contact_point(axis, c.axis_sign, depth);
+  if (axis < 6) {
+    point = face_contact_point(axis, c.axis_sign, depth);
+    return;
+  }
   // The unit axis in a's axes (sat_edge_point works there): s L / |L| with L from R by table (R[9] = 0).
   S n_a[3];
   const S l = Math::sqrt(c.axis_length2);
@@ -81,9 +83,8 @@ template <class Math, class S, class Core>
     const int idx = kAxisIndex[axis][m];
     n_a[m] = c.axis_sign * (S(kAxisSign[axis][m]) * (idx == 9 ? S(0) : c.R[idx]) / l);
   }
-  Vector3<S> point = a.center + a.rotation * sat_edge_point<Math>(c.R, c.offset_in_a(), c.axis_length2,
-                                                                   a.half_extents.data(), b.half_extents.data(),
-                                                                   (axis - 6) / 3, (axis - 6) % 3, n_a);
+  point = a.center + a.rotation * sat_edge_point<Math>(c.R, c.offset_in_a(), c.axis_length2, a.half_extents.data(),
+                                                       b.half_extents.data(), (axis - 6) / 3, (axis - 6) % 3, n_a);
   // Where two faces press flat together, an edge axis a_i x b_j can equal a face normal (edges crossing in
   // the face plane) or undercut it by a hair once the faces tilt; the edges' crossing is then a corner of
   // the contact patch, not its middle, and the point would jump by the patch size whenever the argmin
@@ -99,7 +100,6 @@ template <class Math, class S, class Core>
         f, sign_of(f < 3 ? c.offset_in_a()[f] : c.offset_in_b()[f - 3]), c.face_overlap(f));
     point = pf + w * (point - pf);
   }
-  return point;
 }
 
 /// sat_contact's result from a core computed by any path (Core = SatCore<S> or SatCoreSimd). Math: the
@@ -107,8 +107,11 @@ template <class Math, class S, class Core>
 template <class Math, class S, class Core>
 [[nodiscard]] ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const ObbT<S>& b,
                                                                     const Core& c, SatOutput output) noexcept {
-  if (c.state != Core::kColliding) return sat_separated_result(a, b, c);
   ContactT<S> out;
+  if (c.state != Core::kColliding) {
+    sat_report_separation(a, b, c, out);
+    return out;
+  }
   out.colliding = true;
   out.axis = c.axis;
   out.depth = c.depth();
@@ -122,7 +125,7 @@ template <class Math, class S, class Core>
   };
   if (!c.result_finite()) return degenerate();
   if (output == SatOutput::kDepthNormal) return out;
-  out.point = sat_contact_point<Math>(a, b, c, out.depth);
+  sat_contact_point<Math>(a, b, c, out.depth, out.point);
   if (!out.point.allFinite()) return degenerate();
   return out;
 }
