@@ -17,7 +17,6 @@
 /// from the paper and how the paths are built are at the end of this file.
 #pragma once
 
-#include <cmath>
 #include <type_traits>
 
 #include "robossis/contact/contact_types.hpp"
