@@ -6,7 +6,7 @@
 #include <string>
 
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis/robot/robot.hpp"
+#include "robossis/robot.hpp"
 
 int main(int argc, char** argv) {
   try {

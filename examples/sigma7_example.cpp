@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "robossis/sigma7/load_sigma7.hpp"
-#include "robossis/sigma7/sigma7.hpp"
+#include "robossis/sigma7.hpp"
 
 constexpr double kPi = 3.14159265358979323846;
 

@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis/robot/robot.hpp"
+#include "robossis/robot.hpp"
 #include "support/random.hpp"
 
 namespace {

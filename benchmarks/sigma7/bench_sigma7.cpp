@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "robossis/sigma7/sigma7.hpp"
+#include "robossis/sigma7.hpp"
 #include "support/random.hpp"
 
 namespace {

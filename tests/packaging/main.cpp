@@ -9,7 +9,7 @@
 
 #include "robossis/robossis.hpp"
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis/robot/robot.hpp"
+#include "robossis/robot.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "robossis/version.hpp"
 

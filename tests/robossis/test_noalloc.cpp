@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis/robot/robot.hpp"
+#include "robossis/robot.hpp"
 #include "robossis_test_util.hpp"
 #include "support/allocation_counter.hpp"
 

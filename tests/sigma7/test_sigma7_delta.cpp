@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robossis/sigma7/sigma7.hpp"
+#include "robossis/sigma7.hpp"
 #include "support/eigen_matchers.hpp"
 #include "support/random.hpp"
 

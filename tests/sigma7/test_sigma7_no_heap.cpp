@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "robossis/sigma7/sigma7.hpp"
+#include "robossis/sigma7.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include "robossis/sigma7/sigma7.hpp"
+#include "robossis/sigma7.hpp"
 #include "support/eigen_matchers.hpp"
 #include "support/random.hpp"
 

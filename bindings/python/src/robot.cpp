@@ -6,7 +6,7 @@
 #include "bindings.hpp"
 #include "common.hpp"
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis/robot/robot.hpp"
+#include "robossis/robot.hpp"
 
 namespace robossis::python {
 namespace {

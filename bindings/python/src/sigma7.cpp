@@ -5,7 +5,7 @@
 #include "bindings.hpp"
 #include "common.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
-#include "robossis/sigma7/sigma7.hpp"
+#include "robossis/sigma7.hpp"
 
 namespace robossis::python {
 namespace {
