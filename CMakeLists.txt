@@ -47,7 +47,8 @@ foreach(_part MAJOR MINOR PATCH)
   endif()
 endforeach()
 
-# robossis::core: every header-only part (math, contact, kinematics). Eigen only.
+# robossis::core: the math (contact, kinematics, loop) in headers, plus the compiled SAT cores that
+# src/contact adds (robossis::contact). Eigen only.
 add_library(robossis_core INTERFACE)
 add_library(robossis::core ALIAS robossis_core)
 set_target_properties(robossis_core PROPERTIES EXPORT_NAME core)

@@ -119,6 +119,7 @@ ROBOSSIS_SAT_SIMD_FN __m256d simd_edge_row(__m256d w1, __m256d w2, __m256d aw, _
 /// half_extents are contiguous: static_assert in sat_core_simd.hpp).
 /// kFull = false (depth + normal output): R and the winner's |L|^2, needed only for the contact point, are
 /// not stored.
+// structure: simd-kernel (the 15 axis tests unrolled in registers; splitting it would spill them)
 template <SatCoreMode kMode, bool kFull = true>
 ROBOSSIS_SAT_SIMD_FN void sat_core_simd(const ObbT<double>& a, const ObbT<double>& b, SatCoreSimd& c) noexcept {
   static_assert(kMode != SatCoreMode::kAll, "kAll uses the SSE2 or portable core");

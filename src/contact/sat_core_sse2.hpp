@@ -27,7 +27,8 @@ namespace robossis::detail {
 }
 
 /// The SSE2 core for double: two lanes per register, the same operations in the same order per lane as
-/// sat_core_portable. A SIMD kernel, so longer than the other functions.
+/// sat_core_portable.
+// structure: simd-kernel (the 15 axis tests unrolled in registers; splitting it would spill them)
 template <SatCoreMode kMode>
 ROBOSSIS_SAT_INLINE void sat_core_sse2(const ObbT<double>& a, const ObbT<double>& b, SatCore<double>& c) noexcept {
   const double* A = a.rotation.data();  // column-major: A[3 i + m] = Ra(m, i)

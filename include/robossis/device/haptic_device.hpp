@@ -15,10 +15,10 @@
 #include <string>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/handedness.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/core/spatial.hpp"
 #include "robossis/core/types.hpp"
-#include "robossis/sigma7/grasp.hpp"  // Handedness
 
 namespace robossis {
 

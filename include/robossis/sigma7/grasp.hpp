@@ -13,17 +13,11 @@
 #include <cmath>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/handedness.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/core/non_deduced.hpp"
 
 namespace robossis {
-
-/// Which hand the device is built for (DHD_DEVICE_SIGMA7_RIGHT = 104, _LEFT = 105).
-enum class Handedness { kRight, kLeft };
-
-[[nodiscard]] inline const char* to_string(Handedness h) noexcept {
-  return h == Handedness::kRight ? "right" : "left";
-}
 
 /// +1 for right-hand devices, −1 for left-hand ones: the sign of an opening gripper angle.
 template <class S>
