@@ -11,6 +11,7 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 
 namespace robossis {
@@ -25,7 +26,7 @@ struct PoseT {
   [[nodiscard]] static PoseT identity() noexcept { return {}; }
 
   /// Validated construction: throws InvalidArgument naming `what` if position is not finite or rotation
-  /// is not a rotation matrix (orthonormal, det +1 within 1e-9).
+  /// is not a rotation matrix (orthonormal, det +1 within kRotationTolerance = 1e-9).
   [[nodiscard]] static PoseT checked(const Vector3<S>& position, const Matrix3<S>& rotation,
                                      const std::string& what = "pose") {
     ROBOSSIS_THROW_UNLESS(position.allFinite(), what << ".position = [" << position.transpose()
@@ -38,7 +39,7 @@ struct PoseT {
   [[nodiscard]] static PoseT from_quaternion(const Vector3<S>& position, const Eigen::Quaternion<S>& q,
                                              const std::string& what = "pose") {
     const S n = q.norm();
-    ROBOSSIS_THROW_UNLESS(std::isfinite(n) && n > S(1e-12),
+    ROBOSSIS_THROW_UNLESS(std::isfinite(n) && n > S(kQuaternionNormFloor),
                           what << ".quaternion = [" << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z()
                                << "] (w, x, y, z) has norm " << n << "; expected a finite non-zero quaternion");
     return checked(position, q.normalized().toRotationMatrix(), what);

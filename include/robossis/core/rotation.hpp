@@ -8,14 +8,20 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/LU>  // determinant()
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 
 namespace robossis {
 
-/// Default tolerance of rotation validation: max |R^T R - I| and |det R - 1|.
-inline constexpr double kRotationTolerance = 1e-9;
+/// so3_exp takes the scaled-axis branch from this theta^2 [rad^2] on: a wide margin below the overflow of
+/// theta^2 and of K^2 in the plain Rodrigues branch (both near 1.8e308).
+inline constexpr double kSo3ExpScaledAngleSquared = 1e200;
+/// so3_log takes the axis from the symmetric part of R when cos(theta) is at or below this (theta beyond
+/// about 172 deg), where the skew part 2 sin(theta) axis is too small to give it accurately.
+inline constexpr double kSo3LogNearPiCosine = -0.99;
 
 /// True when R is finite, orthonormal (max |R^T R - I| <= tol) and has det R = +1 within tol. Noexcept.
 template <class Derived>
@@ -63,10 +69,10 @@ template <class S>
 [[nodiscard]] Matrix3<S> so3_exp(const Vector3<S>& w) noexcept {
   const S theta2 = w.squaredNorm();
   S a, b;  // R = I + a K + b K^2
-  if (theta2 < S(1e-12)) {
+  if (theta2 < S(kSo3ExpTaylorAngleSquared)) {
     a = S(1) - theta2 / S(6);
     b = S(0.5) - theta2 / S(24);
-  } else if (theta2 < S(1e200)) {  // also false for NaN: the scaled branch propagates it
+  } else if (theta2 < S(kSo3ExpScaledAngleSquared)) {  // also false for NaN: the scaled branch propagates it
     const S theta = std::sqrt(theta2);
     a = std::sin(theta) / theta;
     b = (S(1) - std::cos(theta)) / theta2;
@@ -103,8 +109,8 @@ template <class S>
   const Vector3<S> v(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sin(theta) axis
   const S s = v.norm() / S(2);
   const S theta = std::atan2(s, c);
-  if (c > S(-0.99)) {
-    if (s < S(1e-300)) return Vector3<S>::Zero();
+  if (c > S(kSo3LogNearPiCosine)) {
+    if (s < S(kSo3LogZeroSine)) return Vector3<S>::Zero();
     return v * (theta / (S(2) * s));  // theta / sin(theta) -> 1 as theta -> 0: no cancellation
   }
   // Near pi: (R + R^T)/2 - cos I = (1 - cos) a a^T; the largest diagonal entry gives a stable column.

@@ -7,7 +7,8 @@
 ///   `p_B` given in B maps to A as `p_A = X_AB.rotation * p_B + X_AB.position`.
 /// - Twists and wrenches are 6-vectors ordered [linear; angular]: twist = [v; w], wrench = [f; tau]
 ///   (see core/spatial.hpp). The frame they are expressed in is part of the name (`V_F` = in frame F).
-/// - Rotations are 3x3 matrices (orthonormal, det +1 within 1e-9 at the API boundary; core/rotation.hpp).
+/// - Rotations are 3x3 matrices (orthonormal, det +1 within kRotationTolerance = 1e-9 at the API boundary;
+///   core/rotation.hpp, core/tolerances.hpp).
 /// - Errors: invalid input at an API boundary (constructors, loaders, Python) throws
 ///   robossis::InvalidArgument naming the value and what was expected (core/check.hpp). Functions on the
 ///   haptic-rate path are noexcept, do not allocate, and report failures as status values.

@@ -9,12 +9,10 @@
 
 #include <cmath>
 
+#include "robossis/core/tolerances.hpp"
 #include "robossis/sigma7/delta_fk.hpp"
 
 namespace robossis {
-
-/// Default tolerance on the normalised singularity measures below.
-inline constexpr double kDeltaSingularityTolerance = 1e-6;
 
 template <class S>
 struct DeltaJacobianResultT {

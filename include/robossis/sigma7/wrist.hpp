@@ -13,6 +13,7 @@
 #include <string>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/core/non_deduced.hpp"
 
@@ -107,9 +108,6 @@ template <class S>
          sigma7_detail::axis_rotation(ix[1], axes.sign[1] * q[1]) *
          sigma7_detail::axis_rotation(ix[2], axes.sign[2] * q[2]);
 }
-
-/// Default threshold on cos(q_2) below which wrist_ik reports the gimbal singularity.
-inline constexpr double kWristGimbalTolerance = 1e-9;
 
 enum class WristIkStatus {
   kOk,

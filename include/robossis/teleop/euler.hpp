@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 
 namespace robossis {
@@ -17,7 +18,8 @@ template <class S>
 [[nodiscard]] Vector3<S> rpy_from_rotation(const Matrix3<S>& R) noexcept {
   const S sb = -R(2, 0);
   const S cb = std::sqrt(R(0, 0) * R(0, 0) + R(1, 0) * R(1, 0));
-  if (cb > S(1e-12)) return {std::atan2(R(2, 1), R(2, 2)), std::atan2(sb, cb), std::atan2(R(1, 0), R(0, 0))};
+  if (cb > S(kRpyGimbalTolerance))
+    return {std::atan2(R(2, 1), R(2, 2)), std::atan2(sb, cb), std::atan2(R(1, 0), R(0, 0))};
   return {S(0), std::atan2(sb, cb), std::atan2(-R(0, 1), R(1, 1))};
 }
 
