@@ -12,6 +12,7 @@
 
 #include <Eigen/SVD>
 
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/jacobian.hpp"
@@ -22,8 +23,8 @@ namespace robossis {
 /// Thresholds of the singularity flag (unitless, on J_h).
 template <class S>
 struct SingularityThresholdsT {
-  S min_sigma = S(1e-3);      ///< flag when sigma_min(J_h) < min_sigma
-  S max_condition = S(1e3);   ///< flag when cond(J_h) > max_condition
+  S min_sigma = S(kSingularMinSigma);          ///< flag when sigma_min(J_h) < min_sigma
+  S max_condition = S(kSingularMaxCondition);  ///< flag when cond(J_h) > max_condition
 };
 
 template <class S>

@@ -20,6 +20,7 @@
 #include <cstdint>
 
 #include "robossis/core/pose.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
@@ -107,10 +108,27 @@ enum class FkStatus : std::uint8_t {
   return "unknown";
 }
 
+/// Default FK iteration budget: a warm-started solve converges in a few steps (docs/robossis_kinematics.md
+/// §6); the rest leaves room for cold starts.
+inline constexpr int kFkMaxIterations = 40;
+/// Damping attempts per FK iteration before the solver stops looking for a decrease of |g|: each refused
+/// attempt multiplies the damping by kFkDampingIncrease, so the attempts span twelve orders of magnitude.
+inline constexpr int kFkDampingTries = 12;
+/// Largest FK step in any passive angle [rad]: g is periodic in psi, and a longer step could jump to
+/// another assembly branch.
+inline constexpr double kFkMaxStep = 0.5;
+/// Factor on the FK damping after an accepted step (toward Newton) ...
+inline constexpr double kFkDampingDecrease = 0.1;
+/// ... and after a refused one (toward gradient descent).
+inline constexpr double kFkDampingIncrease = 10.0;
+/// A solve that can no longer decrease |g| but is within this factor of the tolerance has reached the
+/// rounding floor and counts as converged.
+inline constexpr double kFkStallFactor = 100.0;
+
 template <class S>
 struct FkOptionsT {
-  int max_iterations = 40;
-  S tolerance = S(1e-14);  ///< on max |g_ij| [m^2] (about 1e-13 m on the distances at this ring size)
+  int max_iterations = kFkMaxIterations;
+  S tolerance = S(kFkResidualTolerance);  ///< on max |g_ij| [m^2] (core/tolerances.hpp)
   bool check_limits = true;
 };
 
@@ -158,20 +176,20 @@ inline int fk_solve_passive(const std::array<LegCircleT<S>, 3>& c, const Vector3
   for (; it < opt.max_iterations; ++it) {
     if (g.cwiseAbs().maxCoeff() <= opt.tolerance) return it;
     bool accepted = false;
-    for (int tries = 0; tries < 12 && !accepted; ++tries) {
+    for (int tries = 0; tries < kFkDampingTries && !accepted; ++tries) {
       Vector3<S> step;
       const S det = J.determinant();
       const S scale = J.cwiseAbs().maxCoeff();
-      if (lambda == S(0) && std::abs(det) > S(1e-12) * scale * scale * scale) {
+      if (lambda == S(0) && std::abs(det) > S(kFkSingularDeterminant) * scale * scale * scale) {
         step = -(J.inverse() * g);
       } else {
         const Matrix3<S> JtJ = J.transpose() * J;
-        if (lambda == S(0)) lambda = S(1e-6) * (JtJ.trace() / S(3) + S(1e-30));
+        if (lambda == S(0)) lambda = S(kFkInitialDamping) * (JtJ.trace() / S(3) + S(kFkDampingFloor));
         step = -((JtJ + lambda * Matrix3<S>::Identity()).inverse() * (J.transpose() * g));
       }
       // Keep steps bounded (the residual is periodic in psi).
       const S n = step.cwiseAbs().maxCoeff();
-      if (n > S(0.5)) step *= S(0.5) / n;
+      if (n > S(kFkMaxStep)) step *= S(kFkMaxStep) / n;
       Vector3<S> psi_new = psi + step;
       Vector3<S> g_new;
       Matrix3<S> J_new;
@@ -184,17 +202,18 @@ inline int fk_solve_passive(const std::array<LegCircleT<S>, 3>& c, const Vector3
         J = J_new;
         B = B_new;
         r2 = r2_new;
-        lambda = lambda * S(0.1);
-        if (lambda < S(1e-14)) lambda = S(0);
+        lambda = lambda * S(kFkDampingDecrease);
+        if (lambda < S(kFkDampingReset)) lambda = S(0);
         accepted = true;
       } else {
         const Matrix3<S> JtJ = J.transpose() * J;
-        lambda = std::max(lambda * S(10), S(1e-6) * (JtJ.trace() / S(3) + S(1e-30)));
+        lambda = std::max(lambda * S(kFkDampingIncrease),
+                          S(kFkInitialDamping) * (JtJ.trace() / S(3) + S(kFkDampingFloor)));
       }
     }
     if (!accepted) {
       // No decrease possible: converged to machine precision, or stuck at a singular point.
-      if (g.cwiseAbs().maxCoeff() <= S(100) * opt.tolerance) return it;
+      if (g.cwiseAbs().maxCoeff() <= S(kFkStallFactor) * opt.tolerance) return it;
       return -1;
     }
   }

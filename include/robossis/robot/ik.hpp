@@ -18,6 +18,7 @@
 #include <cstdint>
 
 #include "robossis/core/pose.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/model.hpp"
 
@@ -137,6 +138,10 @@ template <class S>
   return M;
 }
 
+/// leg_ik takes an angle from asin below this |sine| (unitless) and from atan2 above: asin is several times
+/// cheaper and well conditioned up to about 45 deg (sin 45 deg = 0.707), atan2 covers the rest of the range.
+inline constexpr double kIkAsinLimit = 0.7;
+
 /// Closed-form IK of one leg (docs/robossis_kinematics.md §4); writes entry i of `out` and returns false if the leg
 /// is degenerate.
 template <class S>
@@ -149,7 +154,7 @@ inline bool leg_ik(const LegT<S>& leg, const Vector3<NonDeduced<S>>& P, const Ma
   out.lengths[static_cast<Eigen::Index>(i)] = d;
   LegStatusT<S>& st = out.legs[i];
   st = LegStatusT<S>{};
-  if (!(d > S(1e-12))) {
+  if (!(d > S(kLegLengthFloor))) {
     st.add(LegJoint::kLength, leg.length.excess(d) > S(0) ? leg.length.excess(d) : S(1));
     return false;
   }
@@ -161,10 +166,9 @@ inline bool leg_ik(const LegT<S>& leg, const Vector3<NonDeduced<S>>& P, const Ma
   const S inv_cp = cp > S(0) ? S(1) / cp : S(0);
   const S ct = cp > S(0) ? ub.z() * inv_cp : S(1);
   const S stt = -ub.y() * inv_cp;
-  // psi = asin(u_bar_x), theta = atan2(-u_bar_y, u_bar_z). asin is several times cheaper than atan2 and
-  // well conditioned for |argument| < 0.7 (45 deg); atan2 covers the rest of the range.
-  const S psi = std::abs(ub.x()) < S(0.7) ? std::asin(ub.x()) : std::atan2(ub.x(), cp);
-  const S theta = (ct > S(0) && std::abs(stt) < S(0.7)) ? std::asin(stt) : std::atan2(-ub.y(), ub.z());
+  // psi = asin(u_bar_x), theta = atan2(-u_bar_y, u_bar_z), each by asin where that is well conditioned.
+  const S psi = std::abs(ub.x()) < S(kIkAsinLimit) ? std::asin(ub.x()) : std::atan2(ub.x(), cp);
+  const S theta = (ct > S(0) && std::abs(stt) < S(kIkAsinLimit)) ? std::asin(stt) : std::atan2(-ub.y(), ub.z());
   out.angles[static_cast<Eigen::Index>(i)] = theta;
   out.passive_angles[static_cast<Eigen::Index>(i)] = psi;
   // R_leg = Q Rx(theta) Ry(psi) = [y' x u, y', u] with y' = Q Rx(theta) e_y = cos(theta) a2 + sin(theta) e0.

@@ -32,7 +32,9 @@
 #include "robossis/core/non_deduced.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
+#include "robossis/core/units.hpp"
 
 namespace robossis {
 
@@ -46,6 +48,13 @@ struct JointRangeT {
   [[nodiscard]] S excess(S x) const noexcept { return x < lower ? lower - x : (x > upper ? x - upper : S(0)); }
 };
 
+/// Default range of the actuated and passive revolute joints, +-35 deg (docs/robossis_kinematics.md §10,
+/// an assumption) [rad].
+inline constexpr double kDefaultLegJointLimit = 35.0 * kDegree;
+/// Default largest cone angle of the spherical joint, 40 deg (docs/robossis_kinematics.md §10, an
+/// assumption) [rad].
+inline constexpr double kDefaultConeLimit = 40.0 * kDegree;
+
 /// One RRPS leg (see the file comment for the meaning of each member).
 template <class S>
 struct LegT {
@@ -54,9 +63,9 @@ struct LegT {
   Matrix3<S> frame = Matrix3<S>::Identity();        ///< Q_i = [a1 a2 e0] in {F}
   Matrix3<S> socket_rotation = Matrix3<S>::Identity();  ///< C_i in {M}
   JointRangeT<S> length{S(0.18), S(0.33)};          ///< d_i [m], pivot to pivot
-  JointRangeT<S> active{S(-0.6108652381980153), S(0.6108652381980153)};   ///< theta_i [rad]
-  JointRangeT<S> passive{S(-0.6108652381980153), S(0.6108652381980153)};  ///< psi_i [rad]
-  S cone_limit = S(0.6981317007977318);             ///< max spherical cone angle kappa_i [rad]
+  JointRangeT<S> active{S(-kDefaultLegJointLimit), S(kDefaultLegJointLimit)};   ///< theta_i [rad]
+  JointRangeT<S> passive{S(-kDefaultLegJointLimit), S(kDefaultLegJointLimit)};  ///< psi_i [rad]
+  S cone_limit = S(kDefaultConeLimit);              ///< max spherical cone angle kappa_i [rad]
   S max_force = S(500);                             ///< linear actuator force rating [N] (URDF effort)
   S max_torque = S(50);                             ///< rotary actuator torque rating [N*m] (URDF effort)
   S length_offset = S(0);  ///< calibration: actuator reading s_i = d_i - length_offset [m]
@@ -114,8 +123,9 @@ struct RobossisModelT {
       ROBOSSIS_THROW_UNLESS(l.platform_anchor.allFinite(), leg << " platform_anchor = ["
                                                                << l.platform_anchor.transpose()
                                                                << "]; expected finite values in m");
-      validate_rotation(l.frame, leg + " frame Q = [actuated axis, passive axis, leg direction]", S(1e-6));
-      validate_rotation(l.socket_rotation, leg + " socket_rotation", S(1e-6));
+      validate_rotation(l.frame, leg + " frame Q = [actuated axis, passive axis, leg direction]",
+                        S(kLegFrameTolerance));
+      validate_rotation(l.socket_rotation, leg + " socket_rotation", S(kLegFrameTolerance));
       ROBOSSIS_THROW_UNLESS(l.length.lower > S(0) && l.length.lower <= l.length.upper,
                             leg << " length range [" << l.length.lower << ", " << l.length.upper
                                 << "] m; expected 0 < lower <= upper");
@@ -132,8 +142,9 @@ struct RobossisModelT {
     }
     const Vector3<S> n = (legs[1].platform_anchor - legs[0].platform_anchor)
                              .cross(legs[2].platform_anchor - legs[0].platform_anchor);
-    ROBOSSIS_THROW_UNLESS(n.norm() > S(1e-9), "platform anchors b_1, b_2, b_3 are collinear (|(b2-b1)x(b3-b1)| = "
-                                                  << n.norm() << " m^2); expected a triangle");
+    ROBOSSIS_THROW_UNLESS(n.norm() > S(kCollinearAnchorsFloor),
+                          "platform anchors b_1, b_2, b_3 are collinear (|(b2-b1)x(b3-b1)| = "
+                              << n.norm() << " m^2); expected a triangle");
     ROBOSSIS_THROW_UNLESS(characteristic_length > S(0) && std::isfinite(characteristic_length),
                           "characteristic_length = " << characteristic_length << " m; expected > 0");
     ROBOSSIS_THROW_UNLESS(home_position.allFinite(),

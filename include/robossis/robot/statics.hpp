@@ -13,6 +13,7 @@
 #include <Eigen/LU>
 
 #include "robossis/core/spatial.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/model.hpp"
 
@@ -57,7 +58,7 @@ template <class S>
   EffortsResultT<S> r;
   if (!J.allFinite() || !wrench.allFinite()) return r;
   Eigen::FullPivLU<Matrix6<S>> lu(J.transpose());
-  lu.setThreshold(S(1e-10));
+  lu.setThreshold(S(kEffortsPivotThreshold));
   if (!lu.isInvertible()) return r;
   const Vector6<S> efforts = lu.solve(wrench);
   if (!efforts.allFinite()) return r;  // a finite wrench near the double range can overflow the solve

@@ -18,6 +18,7 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
@@ -45,7 +46,8 @@ struct WorkspaceOptionsT {
   S max_rotation = S(EIGEN_PI);     ///< search bound per rotation axis [rad], (0, pi]
   S translation_step = S(0.002);    ///< marching step [m], [max_translation / 1e6, max_translation]
   S rotation_step = S(0.01);        ///< marching step [rad], [max_rotation / 1e6, max_rotation]
-  S tolerance = S(1e-7);            ///< bisection tolerance [m or rad], > 0 (stops at double resolution too)
+  /// bisection tolerance [m or rad], > 0 (stops at double resolution too)
+  S tolerance = S(kWorkspaceBisectionTolerance);
   std::size_t samples = 20000;      ///< random samples for the reachable fraction (0: skip), <= 1e9
   std::uint64_t seed = 42;
 
