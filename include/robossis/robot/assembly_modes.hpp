@@ -19,7 +19,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/fk.hpp"
 #include "robossis/robot/model.hpp"
@@ -44,10 +46,21 @@ struct AssemblyModesT {
   bool truncated = false;  ///< more than kMaxModes distinct candidates were found (should not happen)
 };
 
+/// Default grid samples over psi_1 (a step of 3e-3 rad): roots farther apart than that are all found.
+inline constexpr int kAssemblyModeSamples = 2048;
+/// Fewest grid samples assembly_modes accepts; fewer returns no modes.
+inline constexpr int kAssemblyModeMinSamples = 8;
+/// Bisection steps on a sign change of f(psi_1): 40 halvings shrink a grid step by 1e12, leaving the Newton
+/// polish a start well inside its basin.
+inline constexpr int kAssemblyModeBisectionSteps = 40;
+/// Iteration budget of the Newton polish of each candidate, above the run-time FK's kFkMaxIterations: a
+/// candidate seeded at a branch end can start farther from its root than a warm start.
+inline constexpr int kAssemblyModePolishIterations = 60;
+
 template <class S>
 struct AssemblyModeOptionsT {
-  int samples = 2048;  ///< grid over psi_1
-  S dedupe = S(1e-7);  ///< two solutions closer than this in every wrapped psi are one mode [rad]
+  int samples = kAssemblyModeSamples;  ///< grid over psi_1
+  S dedupe = S(kAssemblyModeDedupe);   ///< two solutions closer than this in every wrapped psi are one mode [rad]
 };
 
 namespace detail {
@@ -86,34 +99,50 @@ inline bool branch_residual(const std::array<LegCircleT<S>, 3>& c, const Vector3
   return true;
 }
 
-}  // namespace detail
-
-/// All real assembly modes for (lengths, angles). `reference` (optional) selects `current`.
+/// One assembly_modes run: the leg circles for the given joints, the ring triangle, the options of the
+/// Newton polish, and the table the modes go into.
 template <class S>
-inline void assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths, const Vector3<NonDeduced<S>>& angles,
-                           AssemblyModesT<S>& out, const Vector3<NonDeduced<S>>* reference = nullptr,
-                           const AssemblyModeOptionsT<S>& opt = {}) noexcept {
-  out = AssemblyModesT<S>{};
-  if (!lengths.allFinite() || !angles.allFinite() || !(lengths.minCoeff() > S(0)) || opt.samples < 8) return;
-  const RingTriangleT<S> tri = RingTriangleT<S>::from(model);
+struct AssemblyModeSearchT {
+  const RobossisModelT<S>& model;
+  Vector3<S> lengths;
   std::array<LegCircleT<S>, 3> c;
-  for (std::size_t i = 0; i < 3; ++i)
-    c[i] = LegCircleT<S>::from(model.legs[i], lengths[static_cast<Eigen::Index>(i)], angles[static_cast<Eigen::Index>(i)]);
+  RingTriangleT<S> tri;
   FkOptionsT<S> polish;
-  polish.max_iterations = 60;
-  polish.check_limits = false;
+  S dedupe;
+  AssemblyModesT<S>& out;
 
-  auto add_candidate = [&](Vector3<S> psi) noexcept {
+  /// True when psi and cone of a solution with spherical centres B are within the leg limits.
+  [[nodiscard]] bool within_limits(const std::array<Vector3<S>, 3>& B, const Vector3<S>& psi,
+                                   const Matrix3<S>& rotation) const noexcept {
+    bool within = true;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const LegT<S>& leg = model.legs[i];
+      const S ps = psi[static_cast<Eigen::Index>(i)];
+      const Vector3<S> u = (B[i] - leg.base_anchor) / lengths[static_cast<Eigen::Index>(i)];
+      const S kappa = std::acos(std::clamp(u.dot(rotation * leg.socket_rotation.col(2)), S(-1), S(1)));
+      within = within && leg.passive.contains(ps) && kappa <= leg.cone_limit;
+    }
+    return within;
+  }
+
+  /// True when a mode already in the table is within `dedupe` of psi in every wrapped angle.
+  [[nodiscard]] bool known(const Vector3<S>& psi) const noexcept {
+    for (int m = 0; m < out.count; ++m) {
+      const Vector3<S>& q = out.modes[static_cast<std::size_t>(m)].passive_angles;
+      bool same = true;
+      for (int k = 0; k < 3; ++k) same = same && std::abs(wrap_angle(psi[k] - q[k])) <= dedupe;
+      if (same) return true;
+    }
+    return false;
+  }
+
+  /// Polish psi with the FK Newton solver and add the solution unless the polish fails or it is known.
+  void add_candidate(Vector3<S> psi) const noexcept {
     std::array<Vector3<S>, 3> B;
     const int it = fk_solve_passive(c, tri.l2, psi, polish, B);
     if (it < 0) return;
     for (int k = 0; k < 3; ++k) psi[k] = wrap_angle(psi[k]);
-    for (int m = 0; m < out.count; ++m) {
-      const Vector3<NonDeduced<S>>& q = out.modes[static_cast<std::size_t>(m)].passive_angles;
-      bool same = true;
-      for (int k = 0; k < 3; ++k) same = same && std::abs(wrap_angle(psi[k] - q[k])) <= opt.dedupe;
-      if (same) return;
-    }
+    if (known(psi)) return;
     if (out.count >= AssemblyModesT<S>::kMaxModes) {
       out.truncated = true;
       return;
@@ -124,80 +153,98 @@ inline void assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDedu
     mode.residual = std::max({std::abs((B[0] - B[1]).norm() - std::sqrt(tri.l2[0])),
                               std::abs((B[1] - B[2]).norm() - std::sqrt(tri.l2[1])),
                               std::abs((B[0] - B[2]).norm() - std::sqrt(tri.l2[2]))});
-    bool within = true;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const LegT<S>& leg = model.legs[i];
-      const S ps = psi[static_cast<Eigen::Index>(i)];
-      const Vector3<S> u = (B[i] - leg.base_anchor) / lengths[static_cast<Eigen::Index>(i)];
-      const S kappa = std::acos(std::clamp(u.dot(mode.rotation * leg.socket_rotation.col(2)), S(-1), S(1)));
-      within = within && leg.passive.contains(ps) && kappa <= leg.cone_limit;
-    }
-    mode.within_limits = within;
-  };
+    mode.within_limits = within_limits(B, psi, mode.rotation);
+  }
 
-  const int n = opt.samples;
-  const S h = S(2 * EIGEN_PI) / S(n);
-  const S l_scale = tri.l2.maxCoeff();
+  /// Bisection of f on [lo, hi] (f changes sign, f(lo) = f_lo); returns the psi of the last valid midpoint
+  /// (psi_hi if none is).
+  [[nodiscard]] Vector3<S> bisect(S lo, S hi, S f_lo, int b2, int b3, const Vector3<S>& psi_hi) const noexcept {
+    Vector3<S> psi_mid = psi_hi;
+    for (int it = 0; it < kAssemblyModeBisectionSteps; ++it) {
+      const S mid = S(0.5) * (lo + hi);
+      S f_mid;
+      if (!branch_residual(c, tri.l2, mid, b2, b3, psi_mid, f_mid)) break;
+      if ((f_mid <= S(0)) == (f_lo <= S(0))) {
+        lo = mid;
+        f_lo = f_mid;
+      } else {
+        hi = mid;
+      }
+    }
+    return psi_mid;
+  }
+
+  /// Scan f(psi_1) on branch pair (b2, b3) over n grid steps and add a candidate for every sign change,
+  /// near-zero local minimum (tangential root) and branch end.
+  void sweep(int n, int b2, int b3) const noexcept {
+    const S h = S(2 * EIGEN_PI) / S(n);
+    const S l_scale = tri.l2.maxCoeff();
+    Vector3<S> psi_prev, psi_cur, psi_prev2;
+    S f_prev = S(0), f_cur = S(0), f_prev2 = S(0);
+    bool v_prev = false, v_prev2 = false;
+    for (int k = 0; k <= n; ++k) {
+      const S x = -S(EIGEN_PI) + h * S(k);
+      const bool v_cur = branch_residual(c, tri.l2, x, b2, b3, psi_cur, f_cur);
+      if (v_cur && v_prev) {
+        if ((f_prev <= S(0)) != (f_cur <= S(0))) add_candidate(bisect(x - h, x, f_prev, b2, b3, psi_cur));
+        if (v_prev2 && std::abs(f_prev) < std::abs(f_prev2) && std::abs(f_prev) < std::abs(f_cur) &&
+            std::abs(f_prev) < S(kAssemblyModeTangentialRoot) * l_scale)
+          add_candidate(psi_prev);  // possible tangential (double) root
+      }
+      if (!v_cur && v_prev) {
+        // Branch end: seed from both sides of the last valid sample.
+        add_candidate(psi_prev);
+        Vector3<S> other;
+        S f_other;
+        if (branch_residual(c, tri.l2, x - h, 1 - b2, 1 - b3, other, f_other)) add_candidate(other);
+      }
+      if (v_cur && !v_prev && k > 0) add_candidate(psi_cur);
+      psi_prev2 = psi_prev;
+      f_prev2 = f_prev;
+      v_prev2 = v_prev;
+      psi_prev = psi_cur;
+      f_prev = f_cur;
+      v_prev = v_cur;
+    }
+    (void)psi_prev2;
+  }
+};
+
+/// Set out.current to the mode nearest `reference` (max wrapped passive-angle difference).
+template <class S>
+inline void select_current_mode(AssemblyModesT<S>& out, const Vector3<NonDeduced<S>>& reference) noexcept {
+  S best = std::numeric_limits<S>::infinity();
+  for (int m = 0; m < out.count; ++m) {
+    const Vector3<NonDeduced<S>>& q = out.modes[static_cast<std::size_t>(m)].passive_angles;
+    S dist = S(0);
+    for (int k = 0; k < 3; ++k) dist = std::max(dist, std::abs(wrap_angle(q[k] - reference[k])));
+    if (dist < best) {
+      best = dist;
+      out.current = m;
+    }
+  }
+}
+
+}  // namespace detail
+
+/// All real assembly modes for (lengths, angles). `reference` (optional) selects `current`.
+template <class S>
+inline void assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths, const Vector3<NonDeduced<S>>& angles,
+                           AssemblyModesT<S>& out, const Vector3<NonDeduced<S>>* reference = nullptr,
+                           const AssemblyModeOptionsT<S>& opt = {}) noexcept {
+  out = AssemblyModesT<S>{};
+  if (!lengths.allFinite() || !angles.allFinite() || !(lengths.minCoeff() > S(0)) ||
+      opt.samples < kAssemblyModeMinSamples)
+    return;
+  detail::AssemblyModeSearchT<S> search{model, lengths, {}, RingTriangleT<S>::from(model), {}, opt.dedupe, out};
+  for (std::size_t i = 0; i < 3; ++i)
+    search.c[i] = LegCircleT<S>::from(model.legs[i], lengths[static_cast<Eigen::Index>(i)], angles[static_cast<Eigen::Index>(i)]);
+  search.polish.max_iterations = kAssemblyModePolishIterations;
+  search.polish.check_limits = false;
   for (int b2 = 0; b2 < 2; ++b2) {
-    for (int b3 = 0; b3 < 2; ++b3) {
-      Vector3<S> psi_prev, psi_cur, psi_prev2;
-      S f_prev = S(0), f_cur = S(0), f_prev2 = S(0);
-      bool v_prev = false, v_prev2 = false;
-      for (int k = 0; k <= n; ++k) {
-        const S x = -S(EIGEN_PI) + h * S(k);
-        const bool v_cur = detail::branch_residual(c, tri.l2, x, b2, b3, psi_cur, f_cur);
-        if (v_cur && v_prev) {
-          if ((f_prev <= S(0)) != (f_cur <= S(0))) {
-            // Bisection on [x - h, x], then Newton polish.
-            S lo = x - h, hi = x, f_lo = f_prev;
-            Vector3<S> psi_mid = psi_cur;
-            for (int it = 0; it < 40; ++it) {
-              const S mid = S(0.5) * (lo + hi);
-              S f_mid;
-              if (!detail::branch_residual(c, tri.l2, mid, b2, b3, psi_mid, f_mid)) break;
-              if ((f_mid <= S(0)) == (f_lo <= S(0))) {
-                lo = mid;
-                f_lo = f_mid;
-              } else {
-                hi = mid;
-              }
-            }
-            add_candidate(psi_mid);
-          }
-          if (v_prev2 && std::abs(f_prev) < std::abs(f_prev2) && std::abs(f_prev) < std::abs(f_cur) &&
-              std::abs(f_prev) < S(1e-2) * l_scale)
-            add_candidate(psi_prev);  // possible tangential (double) root
-        }
-        if (!v_cur && v_prev) {
-          // Branch end: seed from both sides of the last valid sample.
-          add_candidate(psi_prev);
-          Vector3<S> other;
-          S f_other;
-          if (detail::branch_residual(c, tri.l2, x - h, 1 - b2, 1 - b3, other, f_other)) add_candidate(other);
-        }
-        if (v_cur && !v_prev && k > 0) add_candidate(psi_cur);
-        psi_prev2 = psi_prev;
-        f_prev2 = f_prev;
-        v_prev2 = v_prev;
-        psi_prev = psi_cur;
-        f_prev = f_cur;
-        v_prev = v_cur;
-      }
-      (void)psi_prev2;
-    }
+    for (int b3 = 0; b3 < 2; ++b3) search.sweep(opt.samples, b2, b3);
   }
-  if (reference != nullptr && out.count > 0) {
-    S best = std::numeric_limits<S>::infinity();
-    for (int m = 0; m < out.count; ++m) {
-      const Vector3<NonDeduced<S>>& q = out.modes[static_cast<std::size_t>(m)].passive_angles;
-      S dist = S(0);
-      for (int k = 0; k < 3; ++k) dist = std::max(dist, std::abs(wrap_angle(q[k] - (*reference)[k])));
-      if (dist < best) {
-        best = dist;
-        out.current = m;
-      }
-    }
-  }
+  if (reference != nullptr) detail::select_current_mode(out, *reference);
 }
 
 /// Returning overload.
