@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "robossis/core/tolerances.hpp"
+#include "robossis/core/units.hpp"
 #include "robossis/sigma7/delta_geometry.hpp"
 
 namespace robossis {
@@ -20,7 +22,7 @@ enum class DeltaFkStatus {
 
 /// Largest |model angle| delta_fk accepts [rad]: one turn. The motors' ranges are far inside it; a larger
 /// value (1e308, a unit mix-up) is garbage, not an angle to reduce.
-inline constexpr double kDeltaMaxAngle = 6.283185307179586;
+inline constexpr double kDeltaMaxAngle = 2.0 * kPi;
 
 [[nodiscard]] inline const char* to_string(DeltaFkStatus s) noexcept {
   switch (s) {
@@ -57,7 +59,7 @@ template <class S>
     c[i] = Vector3<S>(rho * g.cos_phi(i), rho * g.sin_phi(i), -g.upper_arm() * st[i]);
   }
   const S Lb = g.forearm();
-  const S tiny = S(1e-9) * Lb;
+  const S tiny = S(kDeltaDegenerateDistance) * Lb;
   const Vector3<S> d21 = c[1] - c[0];
   const Vector3<S> d31 = c[2] - c[0];
   const S D = d21.norm();

@@ -17,8 +17,10 @@
 #include <Eigen/Core>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/core/non_deduced.hpp"
+#include "robossis/core/units.hpp"
 
 namespace robossis {
 
@@ -35,7 +37,7 @@ class DeltaGeometryT {
   /// @param effector_radius  r_E [m], forearm attachment to effector centre, >= 0 and < R_B + L_a
   /// @param upper_arm        L_a [m], motor axis to elbow, > 0
   /// @param forearm          L_b [m], elbow to effector attachment (parallelogram length), > 0
-  /// @param arm_angles       φ_i [rad], pairwise distinct modulo 2π (|sin((φ_i-φ_j)/2)| > 1e-3)
+  /// @param arm_angles       φ_i [rad], pairwise distinct modulo 2π (|sin((φ_i-φ_j)/2)| > kDeltaArmSeparation)
   /// @throws InvalidArgument naming the offending value.
   DeltaGeometryT(S base_radius, S effector_radius, S upper_arm, S forearm, const Vector3<S>& arm_angles)
       : base_radius_(base_radius),
@@ -55,7 +57,7 @@ class DeltaGeometryT {
                                                                               << "] rad; expected finite values");
     for (int i = 0; i < 3; ++i) {
       for (int j = i + 1; j < 3; ++j) {
-        ROBOSSIS_THROW_UNLESS(std::abs(std::sin((arm_angles[i] - arm_angles[j]) / S(2))) > S(1e-3),
+        ROBOSSIS_THROW_UNLESS(std::abs(std::sin((arm_angles[i] - arm_angles[j]) / S(2))) > S(kDeltaArmSeparation),
                               "delta arm angles phi_" << i << " = " << arm_angles[i] << " rad and phi_" << j << " = "
                                                       << arm_angles[j] << " rad coincide; expected distinct arms");
       }
@@ -68,7 +70,7 @@ class DeltaGeometryT {
 
   /// φ = 0, 2π/3, 4π/3 [rad] (docs/sigma7_kinematics.md §4).
   [[nodiscard]] static Vector3<S> default_arm_angles() noexcept {
-    const S pi = S(3.14159265358979323846264338327950288);
+    const S pi = S(kPi);
     return Vector3<S>(S(0), S(2) * pi / S(3), S(4) * pi / S(3));
   }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robossis/core/units.hpp"
 #include "robossis/sigma7/delta_geometry.hpp"
 
 namespace robossis {
@@ -62,7 +63,7 @@ template <class S>
   }
   // Closest approach: acos clamped to 0 (G < 0, target too close) or π (G > 0, too far).
   const S psi = std::atan2(F, E);
-  const S pi = S(3.14159265358979323846264338327950288);
+  const S pi = S(kPi);
   theta = (G > S(0)) ? psi + pi : psi;
   theta = std::atan2(std::sin(theta), std::cos(theta));
   return false;

@@ -15,6 +15,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/core/non_deduced.hpp"
+#include "robossis/core/units.hpp"
 
 namespace robossis {
 
@@ -31,16 +32,19 @@ template <class S>
   return h == Handedness::kRight ? S(1) : S(-1);
 }
 
+/// Default largest |gripper angle|, 30 deg ([CHAI3D] in docs/references.md) [rad].
+inline constexpr double kDefaultGraspMaxOpening = 30.0 * kDegree;
+
 template <class S>
 struct GraspGeometryT {
   S finger_radius = S(0.048);          ///< L_g [m], grasp axis to finger tip (assumption)
-  S max_opening = S(0.5235987755982988);  ///< largest |angle| [rad] (30°, [CHAI3D] in docs/references.md)
+  S max_opening = S(kDefaultGraspMaxOpening);  ///< largest |angle| [rad]
 
   /// Throws InvalidArgument unless L_g > 0 and 0 < max_opening < π.
   void validate() const {
     ROBOSSIS_THROW_UNLESS(std::isfinite(finger_radius) && finger_radius > S(0),
                           "grasp finger radius L_g = " << finger_radius << " m; expected finite and > 0");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(max_opening) && max_opening > S(0) && max_opening < S(3.141592653589793),
+    ROBOSSIS_THROW_UNLESS(std::isfinite(max_opening) && max_opening > S(0) && max_opening < S(kPi),
                           "grasp max opening = " << max_opening << " rad; expected in (0, pi)");
   }
 };

@@ -22,7 +22,9 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
+#include "robossis/core/units.hpp"
 #include "robossis/sigma7/arm_joints.hpp"
 #include "robossis/sigma7/delta_fk.hpp"
 #include "robossis/sigma7/delta_geometry.hpp"
@@ -43,6 +45,11 @@ struct DeltaTorquesResultT {
 
 using DeltaTorquesResult = DeltaTorquesResultT<double>;
 
+/// Default model-angle range of each delta motor, [-30 deg, 80 deg] (docs/sigma7_kinematics.md §4, an
+/// assumption) [rad].
+inline constexpr double kDefaultDeltaLower = -30.0 * kDegree;
+inline constexpr double kDefaultDeltaUpper = 80.0 * kDegree;
+
 template <class S>
 struct Sigma7ModelT {
   // ---- delta (docs/sigma7_kinematics.md §4) ---------------------------------------------------------
@@ -52,8 +59,8 @@ struct Sigma7ModelT {
   /// c_0: workspace centre in {Δ} [m], the device-frame origin. Default (0, 0, −0.150) (assumption).
   Vector3<S> workspace_centre = Vector3<S>(S(0), S(0), S(-0.150));
   /// Model-angle (θ) range of each motor [rad]; default [−30°, 80°] (assumption).
-  Vector3<S> delta_lower = Vector3<S>::Constant(S(-0.5235987755982988));
-  Vector3<S> delta_upper = Vector3<S>::Constant(S(1.3962634015954636));
+  Vector3<S> delta_lower = Vector3<S>::Constant(S(kDefaultDeltaLower));
+  Vector3<S> delta_upper = Vector3<S>::Constant(S(kDefaultDeltaUpper));
   /// Motor torque limits [N·m] (URDF `effort`), informative only.
   Vector3<S> delta_effort = Vector3<S>::Constant(S(1.0));
   Vector3<S> delta_sign = Vector3<S>::Ones();     ///< θ = sign ∘ q + offset; each ±1 (assumed +1)
@@ -238,13 +245,13 @@ struct Sigma7ModelT {
   /// Joint limits, offsets and signs are kept. Throws InvalidArgument when the mirror is not expressible.
   [[nodiscard]] Sigma7ModelT mirrored() const {
     const Vector3<S> n = delta_to_device.transpose() * Vector3<S>::UnitY();
-    ROBOSSIS_THROW_UNLESS(std::abs(n.z()) < S(1e-9),
+    ROBOSSIS_THROW_UNLESS(std::abs(n.z()) < S(kSigma7MirrorNormalTolerance),
                           "sigma7 mirrored(): the device mirror normal in the delta frame is ["
                               << n.transpose() << "]; expected it in the base plane (z = 0) so that the mirror "
                               << "is another delta with rotated arms");
     Sigma7ModelT m = *this;
     const S nu = std::atan2(n.y(), n.x());
-    const S pi = S(3.14159265358979323846264338327950288);
+    const S pi = S(kPi);
     Vector3<S> phi;
     for (int i = 0; i < 3; ++i) {
       const S a = S(2) * nu + pi - delta.arm_angles()[i];

@@ -12,6 +12,8 @@
 
 #include <Eigen/SVD>
 
+#include "robossis/core/tolerances.hpp"
+#include "robossis/core/units.hpp"
 #include "robossis/sigma7/model.hpp"
 
 namespace robossis {
@@ -44,10 +46,11 @@ template <class S>
 [[nodiscard]] WorkspaceRadiusResultT<S> reachable_workspace_radius(const Sigma7ModelT<S>& model,
                                                                    NonDeduced<S> max_condition = S(4), int directions = 2000,
                                                                    NonDeduced<S> max_radius = S(0.2), NonDeduced<S> step = S(0.001),
-                                                                   NonDeduced<S> tolerance = S(1e-6)) noexcept {
+                                                                   NonDeduced<S> tolerance =
+                                                                       S(kSigma7WorkspaceRadiusTolerance)) noexcept {
   WorkspaceRadiusResultT<S> out;
   out.radius = max_radius;
-  const S pi = S(3.14159265358979323846264338327950288);
+  const S pi = S(kPi);
   const S golden = pi * (S(3) - std::sqrt(S(5)));
   const auto good = [&](const Vector3<S>& p) { return delta_condition_at(model, p) <= max_condition; };
   if (!good(Vector3<S>::Zero())) {
