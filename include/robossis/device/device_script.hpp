@@ -22,6 +22,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 
 namespace robossis {
@@ -211,10 +212,11 @@ struct FractureReductionParameters {
 
 /// Builds the fracture-reduction waypoint path.
 [[nodiscard]] inline std::shared_ptr<WaypointScript> fracture_reduction_script(const FractureReductionParameters& p = {}) {
-  ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < 1e-9, "femur_axis_D must be a unit vector");
-  ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < 1e-9, "lateral_D must be a unit vector");
+  ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < kUnitVectorTolerance,
+                        "femur_axis_D must be a unit vector");
+  ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < kUnitVectorTolerance, "lateral_D must be a unit vector");
   // The lateral correction must leave the femur axis: a direction along it would double the traction.
-  ROBOSSIS_THROW_UNLESS(p.femur_axis_D.cross(p.lateral_D).norm() >= 1e-6,
+  ROBOSSIS_THROW_UNLESS(p.femur_axis_D.cross(p.lateral_D).norm() >= kParallelSineTolerance,
                         "lateral_D = [" << p.lateral_D.transpose() << "] is parallel to femur_axis_D = ["
                                         << p.femur_axis_D.transpose() << "]; expected a direction across the femur axis");
   std::vector<Waypoint> w;
@@ -252,82 +254,17 @@ class CsvReplayScript final : public DeviceScript {
   explicit CsvReplayScript(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw FileError("cannot open the replay CSV '" + path + "'");
+    const Columns col = read_header(in, path);
+    CsvRow row{path, 1, col, {}};
     std::string line;
-    ROBOSSIS_THROW_UNLESS(static_cast<bool>(std::getline(in, line)), "replay CSV '" << path << "' is empty");
-    std::map<std::string, int> col;
-    {
-      std::stringstream ss(line);
-      std::string name;
-      int i = 0;
-      while (std::getline(ss, name, ',')) col[trim(name)] = i++;
-    }
-    const char* required[] = {"time", "dev_x", "dev_y", "dev_z", "dev_qw", "dev_qx", "dev_qy", "dev_qz"};
-    for (const char* r : required)
-      ROBOSSIS_THROW_UNLESS(col.count(r) != 0, "replay CSV '" << path << "' has no column '" << r << "'");
-    const int ig = col.count("gripper") ? col["gripper"] : -1, ib = col.count("buttons") ? col["buttons"] : -1;
-    int lineno = 1;
-    std::vector<std::string> cells;
     while (std::getline(in, line)) {
-      ++lineno;
+      ++row.line;
       if (trim(line).empty()) continue;
-      cells.clear();
+      row.cells.clear();
       std::stringstream ss(line);
       std::string cell;
-      while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
-      auto where = [&](const char* name) {
-        std::ostringstream o;
-        o << "replay CSV '" << path << "' line " << lineno << " column '" << name << "'";
-        return o.str();
-      };
-      // A number the column needs: the whole cell must parse (no "1.5abc"); a missing or empty cell is NaN and
-      // is judged by the caller (required columns refuse it, optional ones keep their default).
-      auto at_col = [&](const char* name) {
-        const int k = col.count(name) ? col[name] : -1;
-        if (k < 0 || k >= static_cast<int>(cells.size()) || cells[static_cast<std::size_t>(k)].empty()) return std::nan("");
-        const std::string& c = cells[static_cast<std::size_t>(k)];
-        char* end = nullptr;
-        const double d = std::strtod(c.c_str(), &end);
-        ROBOSSIS_THROW_UNLESS(end == c.c_str() + c.size(), where(name) << ": '" << c << "' is not a number");
-        return d;
-      };
-      Waypoint w;
-      w.time = at_col("time");
-      const Vector3d p(at_col("dev_x"), at_col("dev_y"), at_col("dev_z"));
-      const Eigen::Quaterniond q(at_col("dev_qw"), at_col("dev_qx"), at_col("dev_qy"), at_col("dev_qz"));
-      ROBOSSIS_THROW_UNLESS(std::isfinite(w.time) && p.allFinite() && q.coeffs().allFinite() && q.norm() > 1e-9,
-                            "replay CSV '" << path << "' line " << lineno << ": non-finite time, position or quaternion");
-      ROBOSSIS_THROW_UNLESS(rows_.empty() || w.time > rows_.back().time,
-                            "replay CSV '" << path << "' line " << lineno << ": time " << w.time
-                                           << " s does not increase");
-      ROBOSSIS_THROW_UNLESS(rows_.empty() || (p - rows_.back().pose.position).allFinite(),
-                            "replay CSV '" << path << "' line " << lineno << ": position [" << p.transpose()
-                                           << "] m is too far from the previous row's to interpolate (the "
-                                              "difference overflows)");
-      w.pose = {p, q.normalized().toRotationMatrix()};
-      if (ig >= 0) {
-        const double g = at_col("gripper");
-        if (!std::isnan(g)) w.gripper_angle = g;
-      }
-      ROBOSSIS_THROW_UNLESS(std::abs(w.gripper_angle) <= kScriptMaxGripperAngle,
-                            "replay CSV '" << path << "' line " << lineno << ": gripper " << w.gripper_angle
-                                           << " rad; expected |angle| <= " << kScriptMaxGripperAngle);
-      if (ib >= 0 && ib < static_cast<int>(cells.size()) && !cells[static_cast<std::size_t>(ib)].empty()) {
-        // A bit mask: decimal digits only, at most 2^32 - 1 (no sign, no fraction, no exponent).
-        const std::string& c = cells[static_cast<std::size_t>(ib)];
-        std::uint64_t mask = 0;
-        bool digits = true;
-        for (const char ch : c) {
-          if (ch < '0' || ch > '9' || mask > 0xFFFFFFFFull) {
-            digits = false;
-            break;
-          }
-          mask = mask * 10 + static_cast<std::uint64_t>(ch - '0');
-        }
-        ROBOSSIS_THROW_UNLESS(digits && mask <= 0xFFFFFFFFull,
-                              where("buttons") << ": '" << c << "'; expected a bit mask, an integer in [0, 4294967295]");
-        w.buttons = static_cast<std::uint32_t>(mask);
-      }
-      rows_.push_back(w);
+      while (std::getline(ss, cell, ',')) row.cells.push_back(trim(cell));
+      rows_.push_back(parse_row(row));
     }
     ROBOSSIS_THROW_UNLESS(!rows_.empty(), "replay CSV '" << path << "' has no data rows");
     t0_ = rows_.front().time;
@@ -348,6 +285,103 @@ class CsvReplayScript final : public DeviceScript {
   [[nodiscard]] std::size_t size() const noexcept { return rows_.size(); }
 
  private:
+  using Columns = std::map<std::string, int>;
+
+  /// One data row of the file being read: its cells, and what an error message names.
+  struct CsvRow {
+    const std::string& path;
+    int line;
+    const Columns& columns;
+    std::vector<std::string> cells;
+
+    /// Index of column `name`, -1 when the header has none.
+    [[nodiscard]] int column(const char* name) const {
+      const auto it = columns.find(name);
+      return it == columns.end() ? -1 : it->second;
+    }
+    [[nodiscard]] std::string where(const char* name) const {
+      std::ostringstream o;
+      o << "replay CSV '" << path << "' line " << line << " column '" << name << "'";
+      return o.str();
+    }
+    /// A number the column needs: the whole cell must parse (no "1.5abc"); a missing or empty cell is NaN and
+    /// is judged by the caller (required columns refuse it, optional ones keep their default).
+    [[nodiscard]] double number(const char* name) const {
+      const int k = column(name);
+      if (k < 0 || k >= static_cast<int>(cells.size()) || cells[static_cast<std::size_t>(k)].empty())
+        return std::nan("");
+      const std::string& c = cells[static_cast<std::size_t>(k)];
+      char* end = nullptr;
+      const double d = std::strtod(c.c_str(), &end);
+      ROBOSSIS_THROW_UNLESS(end == c.c_str() + c.size(), where(name) << ": '" << c << "' is not a number");
+      return d;
+    }
+  };
+
+  /// The header row's column indices; throws unless every required column is named.
+  static Columns read_header(std::istream& in, const std::string& path) {
+    std::string line;
+    ROBOSSIS_THROW_UNLESS(static_cast<bool>(std::getline(in, line)), "replay CSV '" << path << "' is empty");
+    Columns col;
+    std::stringstream ss(line);
+    std::string name;
+    int i = 0;
+    while (std::getline(ss, name, ',')) col[trim(name)] = i++;
+    const char* required[] = {"time", "dev_x", "dev_y", "dev_z", "dev_qw", "dev_qx", "dev_qy", "dev_qz"};
+    for (const char* r : required)
+      ROBOSSIS_THROW_UNLESS(col.count(r) != 0, "replay CSV '" << path << "' has no column '" << r << "'");
+    return col;
+  }
+
+  /// A buttons cell: a bit mask, decimal digits only, at most 2^32 - 1 (no sign, no fraction, no exponent).
+  static std::uint32_t parse_buttons(const CsvRow& row, const std::string& c) {
+    std::uint64_t mask = 0;
+    bool digits = true;
+    for (const char ch : c) {
+      if (ch < '0' || ch > '9' || mask > 0xFFFFFFFFull) {
+        digits = false;
+        break;
+      }
+      mask = mask * 10 + static_cast<std::uint64_t>(ch - '0');
+    }
+    ROBOSSIS_THROW_UNLESS(digits && mask <= 0xFFFFFFFFull, row.where("buttons")
+                                                                << ": '" << c
+                                                                << "'; expected a bit mask, an integer in [0, 4294967295]");
+    return static_cast<std::uint32_t>(mask);
+  }
+
+  /// The waypoint of one data row, checked on its own and against the previous row.
+  [[nodiscard]] Waypoint parse_row(const CsvRow& row) const {
+    const std::string& path = row.path;
+    const int lineno = row.line;
+    Waypoint w;
+    w.time = row.number("time");
+    const Vector3d p(row.number("dev_x"), row.number("dev_y"), row.number("dev_z"));
+    const Eigen::Quaterniond q(row.number("dev_qw"), row.number("dev_qx"), row.number("dev_qy"), row.number("dev_qz"));
+    ROBOSSIS_THROW_UNLESS(std::isfinite(w.time) && p.allFinite() && q.coeffs().allFinite() &&
+                              q.norm() > kReplayQuaternionNormFloor,
+                          "replay CSV '" << path << "' line " << lineno << ": non-finite time, position or quaternion");
+    ROBOSSIS_THROW_UNLESS(rows_.empty() || w.time > rows_.back().time,
+                          "replay CSV '" << path << "' line " << lineno << ": time " << w.time
+                                         << " s does not increase");
+    ROBOSSIS_THROW_UNLESS(rows_.empty() || (p - rows_.back().pose.position).allFinite(),
+                          "replay CSV '" << path << "' line " << lineno << ": position [" << p.transpose()
+                                         << "] m is too far from the previous row's to interpolate (the "
+                                            "difference overflows)");
+    w.pose = {p, q.normalized().toRotationMatrix()};
+    if (row.column("gripper") >= 0) {
+      const double g = row.number("gripper");
+      if (!std::isnan(g)) w.gripper_angle = g;
+    }
+    ROBOSSIS_THROW_UNLESS(std::abs(w.gripper_angle) <= kScriptMaxGripperAngle,
+                          "replay CSV '" << path << "' line " << lineno << ": gripper " << w.gripper_angle
+                                         << " rad; expected |angle| <= " << kScriptMaxGripperAngle);
+    const int ib = row.column("buttons");
+    if (ib >= 0 && ib < static_cast<int>(row.cells.size()) && !row.cells[static_cast<std::size_t>(ib)].empty())
+      w.buttons = parse_buttons(row, row.cells[static_cast<std::size_t>(ib)]);
+    return w;
+  }
+
   static std::string trim(const std::string& s) {
     const auto b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
     return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);

@@ -16,14 +16,23 @@
 
 namespace robossis {
 
+/// Default rotational inertia of hand and handle about the handle centre [kg*m^2] (an assumption for a
+/// relaxed grip, docs/teleoperation.md).
+inline constexpr double kDefaultHandInertia = 1e-3;  // structure: not-a-tolerance (physical default, kg m^2)
+/// Default longest integration substep of step_hand [s]: omega_n h is about 0.03 (translation) and 0.045
+/// (rotation) at the default parameters, well inside the stable range of semi-implicit Euler.
+inline constexpr double kDefaultHandMaxSubstep = 1e-3;  // structure: not-a-tolerance (time step default, s)
+/// Most substeps of one step_hand call: bounds its cost when dt is long against max_substep.
+inline constexpr int kHandMaxSubsteps = 1000;
+
 struct HandModelParameters {
   double mass = 0.3;                 ///< hand + handle effective mass [kg]
   double stiffness = 300.0;          ///< grip stiffness toward the intended position [N/m]
   double damping = 15.0;             ///< [N*s/m]
-  double inertia = 1e-3;             ///< [kg*m^2]
+  double inertia = kDefaultHandInertia;  ///< [kg*m^2]
   double angular_stiffness = 2.0;    ///< [N*m/rad]
   double angular_damping = 0.07;     ///< [N*m*s/rad]
-  double max_substep = 1e-3;         ///< [s] (omega_n h ~ 0.03 at the defaults)
+  double max_substep = kDefaultHandMaxSubstep;  ///< [s]
 
   /// Throws InvalidArgument naming the value unless all are finite, mass/inertia/stiffness/substep > 0, damping >= 0.
   void validate() const {
@@ -51,7 +60,7 @@ struct HandState {
 inline void step_hand(const HandModelParameters& p, const Pose& target, const Twist& target_twist,
                       const Vector3d& force_D, const Vector3d& torque_D, double dt, HandState& s) noexcept {
   if (!(dt > 0.0) || !std::isfinite(dt)) return;
-  const int n = std::clamp(static_cast<int>(std::ceil(dt / p.max_substep)), 1, 1000);
+  const int n = std::clamp(static_cast<int>(std::ceil(dt / p.max_substep)), 1, kHandMaxSubsteps);
   const double h = dt / n;
   for (int k = 0; k < n; ++k) {
     const Vector3d f = p.stiffness * (target.position - s.X_DH.position) +

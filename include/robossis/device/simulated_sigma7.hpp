@@ -61,6 +61,10 @@ inline bool saturate_norm(Vector3d& v, double max) noexcept {
   return false;
 }
 
+/// Largest timing jitter of SimulatedSigma7 (fraction of the sample period): every interval stays at least a
+/// tenth of the period, so simulated time always advances.
+inline constexpr double kMaxTimingJitter = 0.9;
+
 class SimulatedSigma7 final : public HapticDevice {
  public:
   /// Throws InvalidArgument for a null script, a bad period, hand parameters, capabilities or model.
@@ -193,9 +197,10 @@ class SimulatedSigma7 final : public HapticDevice {
   /// The link is back; after a disconnect the state stays kFault until enable_forces(true).
   void clear_fault() noexcept { fault_ = SimulatedFault::kNone; }
   [[nodiscard]] SimulatedFault injected_fault() const noexcept { return fault_; }
-  /// Timing jitter: sample intervals vary by +-fraction of sample_period (uniform), fraction in [0, 0.9].
+  /// Timing jitter: sample intervals vary by +-fraction of sample_period (uniform), fraction in
+  /// [0, kMaxTimingJitter].
   void set_timing_jitter(double fraction) noexcept {
-    jitter_ = std::isfinite(fraction) ? std::clamp(fraction, 0.0, 0.9) : 0.0;
+    jitter_ = std::isfinite(fraction) ? std::clamp(fraction, 0.0, kMaxTimingJitter) : 0.0;
   }
   [[nodiscard]] double time() const noexcept { return time_; }
   [[nodiscard]] const HandState& hand() const noexcept { return hand_; }
@@ -252,7 +257,7 @@ class SimulatedSigma7 final : public HapticDevice {
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
     z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
     z ^= z >> 31;
-    const double u = static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;  // [-1, 1)
+    const double u = static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;  // 53 bits / 2^53: [-1, 1)
     return opt_.sample_period * (1.0 + jitter_ * u);
   }
   DeviceResult enter_fault(FaultReason r) noexcept {
