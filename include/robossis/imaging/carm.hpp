@@ -55,14 +55,24 @@ struct ProjectionT {
   }
 };
 
+/// Geometry of a typical mobile C-arm, the CArm defaults: source-to-detector distance (SID) [m], ...
+inline constexpr double kDefaultSourceToDetector = 1.0;
+/// ... source-to-isocenter distance (SOD) [m] (magnification SID / SOD = 1.67), ...
+inline constexpr double kDefaultSourceToIsocenter = 0.6;
+/// ... square detector side [m] ...
+inline constexpr double kDefaultDetectorSize = 0.3;
+/// ... and its pixels per side.
+inline constexpr int kDefaultDetectorPixels = 512;
+
 template <class S>
 class CArmT {
  public:
   /// Defaults of a typical mobile C-arm: SID 1.0 m, SOD 0.6 m (magnification 1.67), 0.3 m square
   /// detector, 512 x 512 pixels. Throws InvalidArgument naming the value unless 0 < SOD < SID,
   /// detector_size > 0, 1 <= pixels <= 16384 and the isocenter is finite.
-  explicit CArmT(S source_to_detector = S(1.0), S source_to_isocenter = S(0.6), S detector_size = S(0.3),
-                 int pixels = 512, const Vector3<S>& isocenter = Vector3<S>::Zero())
+  explicit CArmT(S source_to_detector = S(kDefaultSourceToDetector),
+                 S source_to_isocenter = S(kDefaultSourceToIsocenter), S detector_size = S(kDefaultDetectorSize),
+                 int pixels = kDefaultDetectorPixels, const Vector3<S>& isocenter = Vector3<S>::Zero())
       : sid_(source_to_detector), sod_(source_to_isocenter), size_(detector_size), pixels_(pixels) {
     ROBOSSIS_THROW_UNLESS(imaging_size_in_range(double(sid_)),
                           "C-arm source_to_detector = " << sid_ << " m; expected " << kMinImagingSize << " to "

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "robossis/core/units.hpp"
 #include "robossis/imaging/carm.hpp"
 
 namespace robossis {
@@ -24,10 +25,10 @@ struct CArmJogInputT {
 /// Rates and ranges of a typical mobile C-arm (assumptions, documented in docs/fluoroscopy.md).
 template <class S>
 struct CArmJogLimitsT {
-  S max_rotation_rate = S(0.5235987755982988);  ///< 30 deg/s at full stick [rad/s]
+  S max_rotation_rate = S(30.0 * kDegree);      ///< 30 deg/s at full stick [rad/s]
   S max_translation_speed = S(0.05);            ///< [m/s] at full stick
-  S orbital_min = S(-1.9198621771937625);       ///< -110 deg
-  S orbital_max = S(1.9198621771937625);        ///< +110 deg
+  S orbital_min = S(-110.0 * kDegree);          ///< -110 deg
+  S orbital_max = S(110.0 * kDegree);           ///< +110 deg
   S angular_min = S(-EIGEN_PI);                 ///< -180 deg
   S angular_max = S(EIGEN_PI);                  ///< +180 deg
   S max_translation = S(0.3);                   ///< |translation_k| <= this [m] per axis

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/imaging/carm.hpp"
 #include "robossis/imaging/xray_primitives.hpp"
 #include "robossis/imaging/xray_scene.hpp"
@@ -106,7 +107,7 @@ inline bool row_span(const double (&x)[8], const double (&y)[8], const double (&
     }
   }
   if (!(umax >= umin)) return false;
-  const double eps = 1e-6;  // pixel units: keeps rays through the bounding box's very rim
+  const double eps = kPixelSpanMargin;  // pixel units: keeps rays through the bounding box's very rim
   const double lo = std::ceil(umin - 0.5 - eps), hi = std::floor(umax - 0.5 + eps);
   j0 = lo < 0 ? 0 : static_cast<int>(std::min(lo, static_cast<double>(n)));
   j1 = hi > n - 1 ? n - 1 : static_cast<int>(std::max(hi, -1.0));
@@ -164,13 +165,13 @@ inline void draw_primitive(const XrayPrimitive& p, const CArm& carm, float* acc,
     }
   }
   bool drawn = false;
-  if (!(dmin > 1e-9)) {
+  if (!(dmin > kSourcePlaneMinDepth)) {
     // The box reaches behind the source plane: no projective bound, visit every pixel.
     for (int i = 0; i < n; ++i) draw_span<K>(r, i, 0, n - 1, acc + static_cast<std::ptrdiff_t>(i) * n);
     st.pixel_visits += static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
     drawn = true;
   } else {
-    const double lo = std::ceil(vmin - 0.5 - 1e-6), hi = std::floor(vmax - 0.5 + 1e-6);
+    const double lo = std::ceil(vmin - 0.5 - kPixelSpanMargin), hi = std::floor(vmax - 0.5 + kPixelSpanMargin);
     const int i0 = lo < 0 ? 0 : static_cast<int>(std::min(lo, static_cast<double>(n)));
     const int i1 = hi > n - 1 ? n - 1 : static_cast<int>(std::max(hi, -1.0));
     for (int i = i0; i <= i1; ++i) {

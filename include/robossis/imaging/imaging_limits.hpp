@@ -13,7 +13,7 @@ namespace robossis {
 inline constexpr double kMaxImagingLength = 1e3;
 /// Smallest size [m] accepted for a C-arm distance, a detector or a primitive (a micrometre, below any
 /// detector pixel).
-inline constexpr double kMinImagingSize = 1e-6;
+inline constexpr double kMinImagingSize = 1e-6;  // structure: not-a-tolerance (input range limit)
 /// Largest linear attenuation coefficient [1/m] (cortical bone is about 50 /m at 60 keV, lead about
 /// 6e3 /m; 1e6 leaves room for any material).
 inline constexpr double kMaxAttenuation = 1e6;

@@ -35,6 +35,8 @@
 #include <vector>
 
 #include "robossis/core/pose.hpp"
+#include "robossis/core/tolerances.hpp"
+#include "robossis/core/units.hpp"
 #include "robossis/imaging/attenuation.hpp"
 #include "robossis/imaging/carm.hpp"
 #include "robossis/imaging/xray_scene.hpp"
@@ -52,16 +54,27 @@ struct RobossisXrayOptions {
   double canal_ratio = 0.55;
   bool robot = true;                      ///< draw rings, pins and legs
   double ring_tube_radius = 0.008;        ///< [m]
-  double ring_arc_begin = -0.5235987755982988;  ///< -30 deg
-  double ring_arc_end = 3.6651914291880923;     ///< 210 deg
+  double ring_arc_begin = -30.0 * kDegree;  ///< [rad]
+  double ring_arc_end = 210.0 * kDegree;    ///< [rad]
   int ring_segments = 12;
   double pin_radius = 0.0025;             ///< 5 mm Schanz pin [m]
   double post_radius = 0.006;             ///< pin post [m]
-  std::array<double, 2> pin_angles{0.7853981633974483, 2.356194490192345};  ///< 45, 135 deg
+  std::array<double, 2> pin_angles{45.0 * kDegree, 135.0 * kDegree};  ///< [rad]
   double fixed_pin_offset = 0.08;         ///< [m] from the fixed ring toward the fracture
   double moving_pin_offset = 0.05;        ///< [m] from the moving ring toward the fracture
   double pin_overshoot = 0.015;           ///< [m] past the ring axis
 };
+
+/// The legs' <visual> shapes of the URDF: lower actuator cylinder, radius [m] and half length [m] (it
+/// spans 0.15 m from A_i along the leg) ...
+inline constexpr double kXrayActuatorRadius = 0.02;
+inline constexpr double kXrayActuatorHalfLength = 0.075;
+/// ... and upper rod, radius [m] and half length [m] (it spans 0.12 m back from B_i).
+inline constexpr double kXrayRodRadius = 0.012;
+inline constexpr double kXrayRodHalfLength = 0.06;
+/// Angle of the femoral neck from the shaft direction toward the head [rad]: the 130 deg neck-shaft angle
+/// measured from the distal shaft direction.
+inline constexpr double kXrayNeckAngle = 50.0 * kDegree;
 
 /// A shaft derived from a fragment's contact boxes (in the fragment's frame).
 struct XrayShaft {
@@ -109,7 +122,7 @@ inline XrayShaft shaft_from_boxes(const std::vector<Obb>& boxes, const Vector3d&
 inline Matrix3d frame_with_axis(const Vector3d& z, const Vector3d& x_hint) {
   const Vector3d zz = z.normalized();
   Vector3d x = x_hint - x_hint.dot(zz) * zz;
-  if (x.norm() < 1e-9) return rotation_with_z_axis(zz);
+  if (x.norm() < kFrameHintParallelTolerance) return rotation_with_z_axis(zz);
   x.normalize();
   Matrix3d R;
   R.col(0) = x;
@@ -158,8 +171,9 @@ class RobossisXrayScene {
       const double mu_leg = m.actuator;
       for (std::size_t i = 0; i < 3; ++i) {
         const Vector3d A = model_.legs[i].base_anchor;
-        legs_[2 * i] = scene_.add_cylinder(A, Matrix3d::Identity(), 0.02, 0.075, mu_leg);
-        legs_[2 * i + 1] = scene_.add_cylinder(A, Matrix3d::Identity(), 0.012, 0.06, mu_leg);
+        legs_[2 * i] =
+            scene_.add_cylinder(A, Matrix3d::Identity(), kXrayActuatorRadius, kXrayActuatorHalfLength, mu_leg);
+        legs_[2 * i + 1] = scene_.add_cylinder(A, Matrix3d::Identity(), kXrayRodRadius, kXrayRodHalfLength, mu_leg);
       }
     }
     set_pose(home);
@@ -179,11 +193,11 @@ class RobossisXrayScene {
       const Vector3d A = model_.legs[i].base_anchor;
       const Vector3d B = ik_.spherical_centers[i];
       const double d = (B - A).norm();
-      if (!(d > 1e-9)) continue;
+      if (!(d > kXrayMinSegmentLength)) continue;
       const Vector3d u = (B - A) / d;
       const Matrix3d R = rotation_with_z_axis(u);
-      scene_.set_pose(legs_[2 * i], A + 0.075 * u, R);
-      scene_.set_pose(legs_[2 * i + 1], B - 0.06 * u, R);
+      scene_.set_pose(legs_[2 * i], A + kXrayActuatorHalfLength * u, R);
+      scene_.set_pose(legs_[2 * i + 1], B - kXrayRodHalfLength * u, R);
     }
   }
 
@@ -198,8 +212,8 @@ class RobossisXrayScene {
   [[nodiscard]] const RobossisModel& model() const noexcept { return model_; }
 
   /// Default C-arm (1.0 m / 0.6 m / 0.3 m / `pixels`) centred on the fracture site, in `view`.
-  [[nodiscard]] CArm make_carm(CArmView view = CArmView::kAp, int pixels = 512) const {
-    CArm c(1.0, 0.6, 0.3, pixels, fracture_F_);
+  [[nodiscard]] CArm make_carm(CArmView view = CArmView::kAp, int pixels = kDefaultDetectorPixels) const {
+    CArm c(kDefaultSourceToDetector, kDefaultSourceToIsocenter, kDefaultDetectorSize, pixels, fracture_F_);
     c.set_view(view);
     return c;
   }
@@ -241,8 +255,7 @@ class RobossisXrayScene {
     scene_.add_ellipsoid(E + 1.2 * r * a, R, Vector3d(1.9 * r, 1.5 * r, 2.2 * r), mu);
     scene_.add_ellipsoid(E + 3.0 * r * a + 1.2 * r * lat, R, Vector3d(1.1 * r, 1.1 * r, 1.5 * r), mu);
     // Neck: 130 deg from the distal shaft direction (-a), toward medial.
-    const double ang = 50.0 * EIGEN_PI / 180.0;
-    const Vector3d n = std::cos(ang) * a + std::sin(ang) * med;
+    const Vector3d n = std::cos(kXrayNeckAngle) * a + std::sin(kXrayNeckAngle) * med;
     const Vector3d n0 = E + 2.4 * r * a;
     const double core = 3.0 * r;
     scene_.add_capsule(n0 + 0.5 * core * n, rotation_with_z_axis(n), 0.9 * r, 0.5 * core, mu);

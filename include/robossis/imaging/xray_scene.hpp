@@ -18,6 +18,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/imaging/imaging_limits.hpp"
 #include "robossis/imaging/xray_primitives.hpp"
 
@@ -123,7 +124,8 @@ class XrayScene {
     ROBOSSIS_THROW_UNLESS(imaging_position_in_range(center), "primitive " << index << " center = ["
                                                                           << center.transpose() << "] m; expected each within +-"
                                                                           << kMaxImagingLength << " m");
-    if (!is_rotation(rotation, 1e-6)) validate_rotation(rotation, "primitive " + std::to_string(index) + " rotation", 1e-6);
+    if (!is_rotation(rotation, kXrayRotationTolerance))
+      validate_rotation(rotation, "primitive " + std::to_string(index) + " rotation", kXrayRotationTolerance);
     prims_[index].center = center;
     prims_[index].rotation = rotation;
   }
@@ -162,7 +164,7 @@ class XrayScene {
     ROBOSSIS_THROW_UNLESS(imaging_position_in_range(p.center), what << " center = [" << p.center.transpose()
                                                                     << "] m; expected each within +-"
                                                                     << kMaxImagingLength << " m");
-    validate_rotation(p.rotation, what + " rotation", 1e-6);
+    validate_rotation(p.rotation, what + " rotation", kXrayRotationTolerance);
     const bool capsule = p.shape == XrayShape::kCapsule;  // half_length 0 is a sphere
     ROBOSSIS_THROW_UNLESS(imaging_size_in_range(p.size.x()) && imaging_size_in_range(p.size.y()) &&
                               (imaging_size_in_range(p.size.z()) || (capsule && p.size.z() == 0)),
@@ -178,7 +180,9 @@ class XrayScene {
                                                                                << "]; expected finite values in m");
     const Vector3d a = p1 - p0;
     const double len = a.norm();
-    ROBOSSIS_THROW_UNLESS(len > 1e-9, "rod end points coincide (|p1 - p0| = " << len << " m); expected > 1e-9 m");
+    ROBOSSIS_THROW_UNLESS(len > kXrayMinSegmentLength, "rod end points coincide (|p1 - p0| = " << len << " m); expected > "
+                                                                                             << kXrayMinSegmentLength
+                                                                                             << " m");
     return add({shape, 0.5 * (p0 + p1), rotation_with_z_axis(a / len), Vector3d(radius, radius, 0.5 * len), mu});
   }
 
