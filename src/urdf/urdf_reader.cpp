@@ -23,6 +23,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/tolerances.hpp"
 
 #if !defined(ROBOSSIS_DEFAULT_DATA_DIR) || !defined(ROBOSSIS_INSTALLED_DATA_DIR) || \
     !defined(ROBOSSIS_DATA_DIR_FROM_LIBDIR) || !defined(ROBOSSIS_DATA_DIR_FROM_BINDIR)
@@ -513,8 +514,9 @@ Pose joint_origin(const urdf::Joint& joint) { return to_pose(joint.parent_to_joi
 
 Vector3d joint_axis(const UrdfDocument& doc, const urdf::Joint& joint) {
   const Vector3d a = to_vector(joint.axis);
-  ROBOSSIS_THROW_UNLESS(a.norm() > 1e-12, doc.source << ": joint '" << joint.name << "' <axis xyz=\"" << a.transpose()
-                                                     << "\"> is zero; expected a non-zero direction");
+  ROBOSSIS_THROW_UNLESS(a.norm() > kUrdfAxisNormFloor, doc.source << ": joint '" << joint.name << "' <axis xyz=\""
+                                                                  << a.transpose()
+                                                                  << "\"> is zero; expected a non-zero direction");
   return a.normalized();
 }
 
