@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "urdf_reader.hpp"
 
 namespace robossis {
@@ -19,8 +20,8 @@ namespace {
 
 using namespace urdf_detail;
 
-constexpr double kLengthTol = 1e-9;  // [m] lengths that must agree between arms / vanish
-constexpr double kAngleTol = 1e-9;   // [rad] / unitless: rotations and axes that must match
+constexpr double kLengthTol = kUrdfLengthTolerance;      // [m] lengths that must agree between arms / vanish
+constexpr double kAngleTol = kSigma7UrdfAngleTolerance;  // unitless: rotations and axes that must match
 
 std::string fmt(const Vector3d& v) {
   std::ostringstream s;
@@ -91,15 +92,14 @@ void signed_axis(const UrdfDocument& doc, const urdf::Joint& j, const Vector3d& 
                                    << " in the device frame; expected +-x, +-y or +-z (a wrist axis order)");
 }
 
-Sigma7Model build(const UrdfDocument& doc) {
-  Sigma7Model m;
+/// The root {D} and the delta -> device mapping X_DΔ = (M, −M c_0), with the effector at home.
+void read_mount(const UrdfDocument& doc, Sigma7Model& m) {
   const std::string root = "sigma7_device";
   (void)require_link(doc, root, "the device frame {D}");
   ROBOSSIS_THROW_UNLESS(doc.model->getRoot() != nullptr && doc.model->getRoot()->name == root,
                         doc.source << ": root link is '" << (doc.model->getRoot() ? doc.model->getRoot()->name : "")
                                    << "'; expected '" << root << "' (the device frame)");
 
-  // Delta -> device mapping: X_DΔ = (M, −M c_0).
   const urdf::Joint& mount =
       joint_between(doc, "delta_mount", {urdf::Joint::FIXED}, root, "delta_base", "the delta -> device mapping");
   const Pose X_DDelta = joint_origin(mount);
@@ -111,77 +111,96 @@ Sigma7Model build(const UrdfDocument& doc) {
                                               "effector", "the effector in the tree");
   require_translation(doc, floating, c0, "the home pose: the workspace centre c_0 = -M^T delta_mount.xyz");
   require_rotation(doc, floating, Matrix3d::Identity(), "no rotation: the parallelograms keep the effector parallel to the base");
+  m.delta_to_device = M;
+  m.workspace_centre = c0;
+}
 
-  // Arms.
-  double RB[3], rE[3], La[3], Lb[3];
+/// The geometry one delta arm gives: R_B, r_E, L_a, L_b [m] and its angle phi [rad].
+struct ArmGeometry {
+  double RB = 0.0, rE = 0.0, La = 0.0, Lb = 0.0, phi = 0.0;
+};
+
+/// Delta arm i: the chain motor -> elbow -> forearm -> effector, its axes and loop closure; the motor limits
+/// go into m. For i > 0 (arm0 given) the lengths must equal arm 0's.
+ArmGeometry read_arm(const UrdfDocument& doc, int i, const ArmGeometry* arm0, Sigma7Model& m) {
+  ArmGeometry g;
+  const std::string a = "arm" + std::to_string(i);
+  const urdf::Joint& motor =
+      joint_between(doc, a + "_motor", {urdf::Joint::REVOLUTE}, "delta_base", a + "_upper", "active joint of arm " +
+                                                                                              std::to_string(i));
+  const Vector3d pm = joint_origin(motor).position;
+  ROBOSSIS_THROW_UNLESS(std::abs(pm.z()) <= kLengthTol && std::hypot(pm.x(), pm.y()) > kLengthTol,
+                        doc.source << ": joint '" << motor.name << "' <origin xyz=\"" << pm.transpose()
+                                   << "\">: expected (R_B cos phi, R_B sin phi, 0) with R_B > 0 (motor in the base plane)");
+  g.RB = std::hypot(pm.x(), pm.y());
+  g.phi = std::atan2(pm.y(), pm.x());
+  require_rotation(doc, motor, yaw(g.phi), "a pure yaw by phi = atan2(y, x) = " + std::to_string(g.phi) +
+                                               " rad (motor axis tangent to the base circle)");
+  require_axis(doc, motor, Vector3d::UnitY(), "the motor axis is the arm frame's y");
+  const JointLimits lim = require_limits(doc, motor);
+  ROBOSSIS_THROW_UNLESS(lim.lower < lim.upper, doc.source << ": joint '" << motor.name << "' <limit lower=\""
+                                                          << lim.lower << "\" upper=\"" << lim.upper
+                                                          << "\">: expected lower < upper");
+  m.delta_lower[i] = lim.lower;
+  m.delta_upper[i] = lim.upper;
+  m.delta_effort[i] = lim.effort;
+
+  const urdf::Joint& flex = joint_between(doc, a + "_elbow_flex", kPassiveTypes, a + "_upper", a + "_elbow",
+                                          "elbow of arm " + std::to_string(i));
+  g.La = length_along_x(doc, flex, "L_a");
+  require_axis(doc, flex, Vector3d::UnitY(), "elbow flexion, parallel to the motor axis");
+  const urdf::Joint& swing = joint_between(doc, a + "_elbow_swing", kPassiveTypes, a + "_elbow", a + "_forearm",
+                                           "elbow of arm " + std::to_string(i));
+  require_translation(doc, swing, Vector3d::Zero(), "the elbow joints intersect");
+  require_rotation(doc, swing, Matrix3d::Identity(), "no rotation (rpy=\"0 0 0\")");
+  require_axis(doc, swing, Vector3d::UnitZ(), "parallelogram swing");
+  const urdf::Joint& eswing = joint_between(doc, a + "_effector_swing", kPassiveTypes, a + "_forearm",
+                                            a + "_distal", "effector end of arm " + std::to_string(i));
+  g.Lb = length_along_x(doc, eswing, "L_b");
+  require_axis(doc, eswing, Vector3d::UnitZ(), "parallelogram swing, undoing elbow_swing");
+  const urdf::Joint& eflex = joint_between(doc, a + "_effector_flex", kPassiveTypes, a + "_distal", a + "_tip",
+                                           "effector end of arm " + std::to_string(i));
+  require_translation(doc, eflex, Vector3d::Zero(), "the effector-end joints intersect");
+  require_rotation(doc, eflex, Matrix3d::Identity(), "no rotation (rpy=\"0 0 0\")");
+  require_axis(doc, eflex, Vector3d::UnitY(), "flexion, undoing motor + elbow_flex");
+
+  // Loop closure: effector_arm<i> (fixed to the effector) is where arm<i>_tip must be.
+  (void)require_link(doc, a + "_tip", "loop closure of arm " + std::to_string(i));
+  const urdf::Joint& attach = joint_between(doc, "effector_arm" + std::to_string(i) + "_mount", {urdf::Joint::FIXED},
+                                            "effector", "effector_arm" + std::to_string(i),
+                                            "loop-closure frame of arm " + std::to_string(i));
+  const Vector3d pe = joint_origin(attach).position;
+  g.rE = std::hypot(pe.x(), pe.y());
+  require_translation(doc, attach, g.rE * Vector3d(std::cos(g.phi), std::sin(g.phi), 0.0),
+                      "r_E (cos phi, sin phi, 0) with the phi of joint '" + motor.name + "'");
+  require_rotation(doc, attach, yaw(g.phi), "the yaw phi of joint '" + motor.name + "' (closes onto " + a + "_tip)");
+  if (arm0 != nullptr) {
+    require_same(doc, motor, "R_B", g.RB, arm0->RB);
+    require_same(doc, flex, "L_a", g.La, arm0->La);
+    require_same(doc, eswing, "L_b", g.Lb, arm0->Lb);
+    require_same(doc, attach, "r_E", g.rE, arm0->rE);
+  }
+  return g;
+}
+
+/// The delta geometry from the three arms (and their motor limits into m).
+void read_delta(const UrdfDocument& doc, Sigma7Model& m) {
+  ArmGeometry arm[3];
   Vector3d phi;
   for (int i = 0; i < 3; ++i) {
-    const std::string a = "arm" + std::to_string(i);
-    const urdf::Joint& motor =
-        joint_between(doc, a + "_motor", {urdf::Joint::REVOLUTE}, "delta_base", a + "_upper", "active joint of arm " +
-                                                                                                std::to_string(i));
-    const Vector3d pm = joint_origin(motor).position;
-    ROBOSSIS_THROW_UNLESS(std::abs(pm.z()) <= kLengthTol && std::hypot(pm.x(), pm.y()) > kLengthTol,
-                          doc.source << ": joint '" << motor.name << "' <origin xyz=\"" << pm.transpose()
-                                     << "\">: expected (R_B cos phi, R_B sin phi, 0) with R_B > 0 (motor in the base plane)");
-    RB[i] = std::hypot(pm.x(), pm.y());
-    phi[i] = std::atan2(pm.y(), pm.x());
-    require_rotation(doc, motor, yaw(phi[i]), "a pure yaw by phi = atan2(y, x) = " + std::to_string(phi[i]) +
-                                                  " rad (motor axis tangent to the base circle)");
-    require_axis(doc, motor, Vector3d::UnitY(), "the motor axis is the arm frame's y");
-    const JointLimits lim = require_limits(doc, motor);
-    ROBOSSIS_THROW_UNLESS(lim.lower < lim.upper, doc.source << ": joint '" << motor.name << "' <limit lower=\""
-                                                            << lim.lower << "\" upper=\"" << lim.upper
-                                                            << "\">: expected lower < upper");
-    m.delta_lower[i] = lim.lower;
-    m.delta_upper[i] = lim.upper;
-    m.delta_effort[i] = lim.effort;
-
-    const urdf::Joint& flex = joint_between(doc, a + "_elbow_flex", kPassiveTypes, a + "_upper", a + "_elbow",
-                                            "elbow of arm " + std::to_string(i));
-    La[i] = length_along_x(doc, flex, "L_a");
-    require_axis(doc, flex, Vector3d::UnitY(), "elbow flexion, parallel to the motor axis");
-    const urdf::Joint& swing = joint_between(doc, a + "_elbow_swing", kPassiveTypes, a + "_elbow", a + "_forearm",
-                                             "elbow of arm " + std::to_string(i));
-    require_translation(doc, swing, Vector3d::Zero(), "the elbow joints intersect");
-    require_rotation(doc, swing, Matrix3d::Identity(), "no rotation (rpy=\"0 0 0\")");
-    require_axis(doc, swing, Vector3d::UnitZ(), "parallelogram swing");
-    const urdf::Joint& eswing = joint_between(doc, a + "_effector_swing", kPassiveTypes, a + "_forearm",
-                                              a + "_distal", "effector end of arm " + std::to_string(i));
-    Lb[i] = length_along_x(doc, eswing, "L_b");
-    require_axis(doc, eswing, Vector3d::UnitZ(), "parallelogram swing, undoing elbow_swing");
-    const urdf::Joint& eflex = joint_between(doc, a + "_effector_flex", kPassiveTypes, a + "_distal", a + "_tip",
-                                             "effector end of arm " + std::to_string(i));
-    require_translation(doc, eflex, Vector3d::Zero(), "the effector-end joints intersect");
-    require_rotation(doc, eflex, Matrix3d::Identity(), "no rotation (rpy=\"0 0 0\")");
-    require_axis(doc, eflex, Vector3d::UnitY(), "flexion, undoing motor + elbow_flex");
-
-    // Loop closure: effector_arm<i> (fixed to the effector) is where arm<i>_tip must be.
-    (void)require_link(doc, a + "_tip", "loop closure of arm " + std::to_string(i));
-    const urdf::Joint& attach = joint_between(doc, "effector_arm" + std::to_string(i) + "_mount", {urdf::Joint::FIXED},
-                                              "effector", "effector_arm" + std::to_string(i),
-                                              "loop-closure frame of arm " + std::to_string(i));
-    const Vector3d pe = joint_origin(attach).position;
-    rE[i] = std::hypot(pe.x(), pe.y());
-    require_translation(doc, attach, rE[i] * Vector3d(std::cos(phi[i]), std::sin(phi[i]), 0.0),
-                        "r_E (cos phi, sin phi, 0) with the phi of joint '" + motor.name + "'");
-    require_rotation(doc, attach, yaw(phi[i]), "the yaw phi of joint '" + motor.name + "' (closes onto " + a + "_tip)");
-    if (i > 0) {
-      require_same(doc, motor, "R_B", RB[i], RB[0]);
-      require_same(doc, flex, "L_a", La[i], La[0]);
-      require_same(doc, eswing, "L_b", Lb[i], Lb[0]);
-      require_same(doc, attach, "r_E", rE[i], rE[0]);
-    }
+    arm[i] = read_arm(doc, i, i > 0 ? &arm[0] : nullptr, m);
+    phi[i] = arm[i].phi;
   }
   try {
-    m.delta = DeltaGeometry(RB[0], rE[0], La[0], Lb[0], phi);
+    m.delta = DeltaGeometry(arm[0].RB, arm[0].rE, arm[0].La, arm[0].Lb, phi);
   } catch (const InvalidArgument& e) {
     throw InvalidArgument(doc.source + ": joints 'arm<i>_motor' / 'effector_arm<i>_mount': " + e.what());
   }
-  m.delta_to_device = M;
-  m.workspace_centre = c0;
+}
 
-  // Wrist.
+/// The wrist: three revolutes about distinct device axes through the effector centre; order, signs, limits.
+void read_wrist(const UrdfDocument& doc, Sigma7Model& m) {
+  const Matrix3d& M = m.delta_to_device;
   const std::string wl[4] = {"effector", "wrist_link_1", "wrist_link_2", "handle"};
   Matrix3d R_chain = M;  // orientation of the current joint frame in {D} at zero angles
   int index[3];
@@ -212,8 +231,10 @@ Sigma7Model build(const UrdfDocument& doc) {
                                    << ", " << index[1] << ", " << index[2]
                                    << " (0 = x, 1 = y, 2 = z); expected three distinct axes");
   m.wrist.order = wrist_axis_order_from_indices(index[0], index[1], index[2]);
+}
 
-  // Grasp.
+/// The gripper: handedness and largest opening from the grasp limit, finger radius L_g from its tip.
+void read_grasp(const UrdfDocument& doc, Sigma7Model& m) {
   const urdf::Joint& grasp =
       joint_between(doc, "grasp", {urdf::Joint::REVOLUTE}, "handle", "grasp_finger", "the gripper");
   const JointLimits gl = require_limits(doc, grasp);
@@ -235,7 +256,14 @@ Sigma7Model build(const UrdfDocument& doc) {
   ROBOSSIS_THROW_UNLESS(m.grasp.finger_radius > kLengthTol,
                         doc.source << ": joint 'grasp_finger_tip_mount' <origin xyz=\"" << pt.transpose()
                                    << "\"> lies on the grasp axis; expected the finger tip at L_g > 0 from it");
+}
 
+Sigma7Model build(const UrdfDocument& doc) {
+  Sigma7Model m;
+  read_mount(doc, m);
+  read_delta(doc, m);
+  read_wrist(doc, m);
+  read_grasp(doc, m);
   try {
     m.validate();
   } catch (const InvalidArgument& e) {
