@@ -16,6 +16,10 @@ namespace {
 // DHD device ids are `char` in the SDK's signatures.
 char did(int id) noexcept { return static_cast<char>(id); }
 
+// dhdSetWatchdog takes the watchdog as an unsigned char count of this unit [s]: 0 .. 255 ticks, 31.875 ms.
+constexpr double kWatchdogTick = 125e-6;  // structure: not-a-tolerance (the SDK's watchdog unit, s)
+constexpr int kWatchdogMaxTicks = 255;
+
 }  // namespace
 
 ForceDimensionDevice::ForceDimensionDevice(const ForceDimensionOptions& options) : options_(options) {
@@ -25,8 +29,7 @@ ForceDimensionDevice::ForceDimensionDevice(const ForceDimensionOptions& options)
                         "max_torque = " << options.max_torque << " N*m; expected >= 0");
   ROBOSSIS_THROW_UNLESS(non_negative(options.max_gripper_force),
                         "max_gripper_force = " << options.max_gripper_force << " N; expected >= 0");
-  // The SDK takes the watchdog as an unsigned char count of 125 us: 0 .. 31.875 ms.
-  ROBOSSIS_THROW_UNLESS(non_negative(options.watchdog) && options.watchdog <= 255 * 125e-6,
+  ROBOSSIS_THROW_UNLESS(non_negative(options.watchdog) && options.watchdog <= kWatchdogMaxTicks * kWatchdogTick,
                         "watchdog = " << options.watchdog << " s; expected 0 (off) .. 0.031875 s");
   ROBOSSIS_THROW_UNLESS(options.status_poll_period >= 0,
                         "status_poll_period = " << options.status_poll_period << "; expected >= 0");
@@ -99,7 +102,7 @@ DeviceResult ForceDimensionDevice::open() {
   if (dhdSetMaxForce(options_.max_force, did(id_)) < 0) return sdk_fault("dhdSetMaxForce");
   if (dhdSetMaxTorque(options_.max_torque, did(id_)) < 0) return sdk_fault("dhdSetMaxTorque");
   if (dhdSetMaxGripperForce(options_.max_gripper_force, did(id_)) < 0) return sdk_fault("dhdSetMaxGripperForce");
-  const auto ticks = static_cast<unsigned char>(std::lround(options_.watchdog / 125e-6));
+  const auto ticks = static_cast<unsigned char>(std::lround(options_.watchdog / kWatchdogTick));
   if (dhdSetWatchdog(ticks, did(id_)) < 0) return sdk_fault("dhdSetWatchdog");
   reads_ = 0;
   return DeviceResult::kOk;
