@@ -183,8 +183,8 @@ void bind_robot(py::module_& m) {
             opt.check_limits = check_limits;
             return fk(model, d, vec3(angles, "angles"), seed.is_none() ? Vector3d::Zero() : vec3(seed, "seed"), opt);
           },
-          "lengths"_a, "angles"_a, "seed"_a = py::none(), "max_iterations"_a = 40, "tolerance"_a = 1e-14,
-          "check_limits"_a = true,
+          "lengths"_a, "angles"_a, "seed"_a = py::none(), "max_iterations"_a = kFkMaxIterations,
+          "tolerance"_a = kFkResidualTolerance, "check_limits"_a = true,
           "Numerical FK (docs/robossis_kinematics.md section 6): lengths d_i [m] (3,), active angles theta_i [rad] (3,) "
           "-> FkResult "
           "(.ok, .position, .rotation). seed = passive angles psi (3,) to warm start from (default zeros = home "
@@ -303,7 +303,7 @@ void bind_robot(py::module_& m) {
             th.max_condition = finite_scalar(max_condition, "max_condition", "");
             return conditioning(model, vec3(position, "position"), rotation3(rotation, "rotation"), th);
           },
-          "position"_a, "rotation"_a, "min_sigma"_a = 1e-3, "max_condition"_a = 1e3,
+          "position"_a, "rotation"_a, "min_sigma"_a = kSingularMinSigma, "max_condition"_a = kSingularMaxCondition,
           "Conditioning of J_h at the pose (sigma_min, sigma_max, condition, singular flag).")
       .def(
           "is_singular",

@@ -481,8 +481,8 @@ void bind_teleop(py::module_& m) {
         FractureReductionParameters p;
         p.femur_axis_D = vec3(femur_axis, "femur_axis");
         p.lateral_D = vec3(lateral_direction, "lateral_direction");
-        ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < 1e-9, "femur_axis = " << fmt(p.femur_axis_D) << "; expected a unit vector");
-        ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < 1e-9, "lateral_direction = " << fmt(p.lateral_D) << "; expected a unit vector");
+        ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < kUnitVectorTolerance, "femur_axis = " << fmt(p.femur_axis_D) << "; expected a unit vector");
+        ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < kUnitVectorTolerance, "lateral_direction = " << fmt(p.lateral_D) << "; expected a unit vector");
         p.traction = finite_scalar(traction, "traction", "m");
         p.derotation = finite_scalar(derotation, "derotation", "rad");
         p.lateral = finite_scalar(lateral, "lateral", "m");
