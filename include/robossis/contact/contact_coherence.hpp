@@ -35,7 +35,7 @@ template <class S>
 struct ContactQualityOptionsT {
   bool coherence = false;            ///< keep the previous axis unless another is smaller by the margin
   S relative_margin = S(0.05);       ///< rel: fraction of the previous axis's overlap
-  S absolute_margin = S(1e-4);       ///< abs [m]
+  S absolute_margin = S(1e-4);       ///< abs [m]  // structure: not-a-tolerance (a default parameter)
   bool pop_through_guard = false;    ///< keep the previous normal's orientation once deeper than half a box
   bool hunt_crossley = false;        ///< lambda = k d^p + lambda_c d^p d_dot instead of eq. 7's damping
   S hunt_crossley_damping = S(0);    ///< lambda_c [N*s/m^(p+1)]

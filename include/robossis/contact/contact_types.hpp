@@ -6,13 +6,11 @@
 
 #include <cstdint>
 
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 
 namespace robossis {
 
-/// Edge pairs whose |a_i x b_j| (sine of the angle between the edges) is below this are not tested; the
-/// error that can cause is at most 3 * kParallelEdgeEpsilon * (sum of the six half extents), see sat.hpp.
-inline constexpr double kParallelEdgeEpsilon = 1e-6;
 
 /// Relative margin by which an edge axis's overlap must undercut every face overlap before sat_contact's
 /// contact point is the edges' crossing alone; closer to the best face it blends toward that face's point

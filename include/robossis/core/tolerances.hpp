@@ -172,4 +172,25 @@ inline constexpr double kPixelSpanMargin = 1e-6;
 /// behind the source plane; it has no projective bound and every pixel is visited.
 inline constexpr double kSourcePlaneMinDepth = 1e-9;
 
+/// SAT: edge pairs whose |a_i x b_j| (the sine of the angle between the edges, unitless) is below this are
+/// not tested; the error that can cause is at most 3 * kParallelEdgeEpsilon * (sum of the six half extents),
+/// see contact/sat.hpp.
+inline constexpr double kParallelEdgeEpsilon = 1e-6;
+
+/// Rotations that arrive at run time (device readings, the mapper's anchor poses): orthonormality
+/// (unitless). Looser than kRotationTolerance, because a device driver assembles its rotation from sensor
+/// data and a frontend may send it through float.
+inline constexpr double kPoseInputRotationTolerance = 1e-6;
+
+/// Haptic loop stale timer: slack [s] so that a timeout of a whole number of periods latches on the first
+/// tick past it, not one early from the rounding of the summed periods.
+inline constexpr double kStaleTimeSlack = 1e-9;
+
+/// Passivity controller: below this speed [m/s] no damping is added (alpha = -E / v^2 would blow up).
+inline constexpr double kPassivityVelocityFloor = 1e-3;
+
+/// Session recorder: the smallest depth [m] used as a weight when averaging contact pairs, so that pairs
+/// that just touch still count.
+inline constexpr double kContactDepthWeightFloor = 1e-12;
+
 }  // namespace robossis

@@ -16,9 +16,14 @@
 
 namespace robossis {
 
+/// Default bin width [s]: 25 ns resolves a 1 us tick to 4 %.
+inline constexpr double kLatencyBinWidth = 25e-9;  // structure: not-a-tolerance (a resolution)
+/// Default range [s]: five periods at 1 kHz; longer latencies are counted as overflows.
+inline constexpr double kLatencyRange = 5e-3;  // structure: not-a-tolerance (a range)
+
 class LatencyHistogram {
  public:
-  explicit LatencyHistogram(double bin_width = 25e-9, double range = 5e-3) : width_(bin_width) {
+  explicit LatencyHistogram(double bin_width = kLatencyBinWidth, double range = kLatencyRange) : width_(bin_width) {
     ROBOSSIS_THROW_UNLESS(std::isfinite(bin_width) && bin_width > 0, "bin_width = " << bin_width << " s; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(range) && range > bin_width, "range = " << range << " s; expected > bin_width");
     n_ = static_cast<std::size_t>(std::ceil(range / bin_width)) + 1;  // last = overflow

@@ -26,13 +26,14 @@
 #include <cstdint>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 
 namespace robossis {
 
 struct PassivityControllerParameters {
   double max_damping = 30.0;      ///< alpha cap [N*s/m] (SAI2 POPC; sigma.7 damping limit 30 N*s/m)
-  double velocity_floor = 1e-3;   ///< [m/s] below this speed no damping is added (alpha would blow up)
+  double velocity_floor = kPassivityVelocityFloor;  ///< [m/s] below this speed no damping is added (alpha would blow up)
   void validate() const {
     ROBOSSIS_THROW_UNLESS(std::isfinite(max_damping) && max_damping > 0, "max_damping = " << max_damping << "; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(velocity_floor) && velocity_floor > 0,

@@ -25,7 +25,7 @@ namespace robossis {
 
 /// A sample the loop can use: finite time, pose and twist, and a rotation.
 [[nodiscard]] inline bool is_valid_sample(const DeviceReading& r) noexcept {
-  return std::isfinite(r.time) && r.X_DH.position.allFinite() && is_rotation(r.X_DH.rotation, 1e-6) && r.V_D.is_finite();
+  return std::isfinite(r.time) && r.X_DH.position.allFinite() && is_rotation(r.X_DH.rotation, kPoseInputRotationTolerance) && r.V_D.is_finite();
 }
 
 class SampleGate {
@@ -119,7 +119,7 @@ class SampleGate {
       // Not advanced, or gone backwards (an old sample replayed, or a device that restarted its counter:
       // start() again): no fresh data either way. 1 ns of slack: a timeout of a whole number of periods
       // latches on the first tick past it, not one early from the rounding of the sum.
-      if (stale_time_ > stale_timeout_ + 1e-9) latch(LoopFault::kStale, FaultReason::kStaleData);
+      if (stale_time_ > stale_timeout_ + kStaleTimeSlack) latch(LoopFault::kStale, FaultReason::kStaleData);
       return LoopStatus::kStaleData;
     }
     if (!is_valid_sample(r)) {

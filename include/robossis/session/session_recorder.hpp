@@ -125,7 +125,7 @@ class SessionRecorder {
     for (int i = 0; i < s.pair_count; ++i) {
       const SnapshotPair& p = s.pairs[static_cast<std::size_t>(i)];
       if (!p.colliding) continue;
-      const double w = std::max(p.depth, 1e-12);
+      const double w = std::max(p.depth, kContactDepthWeightFloor);
       r.contact_point_F += w * p.point;
       wsum += w;
     }

@@ -209,8 +209,8 @@ class TeleopMapper {
                                                                              << "]; expected finite values in m");
     ROBOSSIS_THROW_UNLESS(robot_position.allFinite(), "robot_position = [" << robot_position.transpose()
                                                                            << "]; expected finite values in m");
-    validate_rotation(device_rotation, "device_rotation", 1e-6);
-    validate_rotation(robot_rotation, "robot_rotation", 1e-6);
+    validate_rotation(device_rotation, "device_rotation", kPoseInputRotationTolerance);
+    validate_rotation(robot_rotation, "robot_rotation", kPoseInputRotationTolerance);
     if (guard_ != WorkspaceGuardMode::kOff) {
       const IkResult r = ik(guard_model_, robot_position, robot_rotation);
       ROBOSSIS_THROW_UNLESS(r.ok(), "robot pose at reset (position [" << robot_position.transpose()
@@ -305,7 +305,7 @@ class TeleopMapper {
       out.status = MapperStatus::kInvalidDt;
       return out;
     }
-    if (!p.allFinite() || !is_rotation(R, 1e-6) || (twist != nullptr && !twist->is_finite())) {
+    if (!p.allFinite() || !is_rotation(R, kPoseInputRotationTolerance) || (twist != nullptr && !twist->is_finite())) {
       out.status = MapperStatus::kInvalidInput;
       return out;
     }
