@@ -63,7 +63,7 @@ robossis_status fail(robossis_status s, const std::string& message) noexcept {
 template <class F>
 robossis_status guard(const char* fn, F&& body) noexcept {
   try {
-    return body();
+    return body(fn);
   } catch (const robossis::InvalidArgument& e) {
     return fail(ROBOSSIS_ERROR_INVALID_ARGUMENT, std::string(fn) + ": " + e.what());
   } catch (const robossis::FileError& e) {
@@ -77,8 +77,9 @@ robossis_status guard(const char* fn, F&& body) noexcept {
   }
 }
 
+// Inside a guard() body: api_function is the C function's name (in the lambda __func__ is "operator()").
 #define ROBOSSIS_C_REQUIRE(ptr) \
-  if ((ptr) == nullptr) return fail(ROBOSSIS_ERROR_NULL_ARGUMENT, std::string(__func__) + ": " #ptr " is NULL")
+  if ((ptr) == nullptr) return fail(ROBOSSIS_ERROR_NULL_ARGUMENT, std::string(api_function) + ": " #ptr " is NULL")
 
 Vector3d vec3(const double* v) { return {v[0], v[1], v[2]}; }
 void put3(const Vector3d& v, double* out) {
@@ -141,7 +142,7 @@ const char* robossis_status_string(int status) {
 const char* robossis_version(void) { return ROBOSSIS_VERSION; }
 
 robossis_status robossis_data_dir(char* buf, size_t size, size_t* length) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(buf);
     std::string dir = robossis::default_robossis_urdf_path();
     dir.erase(dir.rfind('/'));
@@ -159,7 +160,7 @@ robossis_status robossis_data_dir(char* buf, size_t size, size_t* length) {
 /* ----------------------------------------------------------------- robot */
 
 robossis_status robossis_robot_load(const char* path, robossis_robot** out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(out);
     *out = nullptr;
     *out = new robossis_robot{path != nullptr ? robossis::load_robossis(path) : robossis::load_robossis()};
@@ -170,7 +171,7 @@ robossis_status robossis_robot_load(const char* path, robossis_robot** out) {
 void robossis_robot_free(robossis_robot* robot) { delete robot; }
 
 robossis_status robossis_robot_home(const robossis_robot* robot, double position[3], double rotation[9]) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(robot);
     ROBOSSIS_C_REQUIRE(position);
     ROBOSSIS_C_REQUIRE(rotation);
@@ -182,7 +183,7 @@ robossis_status robossis_robot_home(const robossis_robot* robot, double position
 
 robossis_status robossis_robot_ik(const robossis_robot* robot, const double position[3], const double rotation[9],
                                   robossis_ik_result* out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(robot);
     ROBOSSIS_C_REQUIRE(position);
     ROBOSSIS_C_REQUIRE(rotation);
@@ -220,7 +221,7 @@ robossis_status robossis_robot_ik(const robossis_robot* robot, const double posi
 
 robossis_status robossis_robot_fk(const robossis_robot* robot, const double lengths[3], const double angles[3],
                                   const double seed_passive_angles[3], robossis_fk_result* out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(robot);
     ROBOSSIS_C_REQUIRE(lengths);
     ROBOSSIS_C_REQUIRE(angles);
@@ -259,7 +260,7 @@ robossis_status robossis_robot_fk(const robossis_robot* robot, const double leng
 /* ----------------------------------------------------------------- Sigma.7 */
 
 robossis_status robossis_sigma7_load(const char* path, robossis_sigma7** out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(out);
     *out = nullptr;
     *out = new robossis_sigma7{path != nullptr ? robossis::load_sigma7(path) : robossis::load_sigma7()};
@@ -271,7 +272,7 @@ void robossis_sigma7_free(robossis_sigma7* model) { delete model; }
 
 robossis_status robossis_sigma7_forward(const robossis_sigma7* model, const double joints[7], double position[3],
                                         double rotation[9], double* gripper_gap) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(model);
     ROBOSSIS_C_REQUIRE(joints);
     ROBOSSIS_C_REQUIRE(position);
@@ -291,7 +292,7 @@ robossis_status robossis_sigma7_forward(const robossis_sigma7* model, const doub
 
 robossis_status robossis_sigma7_inverse(const robossis_sigma7* model, const double position[3],
                                         const double rotation[9], double gripper_angle, double joints[7]) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(model);
     ROBOSSIS_C_REQUIRE(position);
     ROBOSSIS_C_REQUIRE(rotation);
@@ -323,7 +324,7 @@ robossis_status robossis_sigma7_inverse(const robossis_sigma7* model, const doub
 /* ----------------------------------------------------------------- contact */
 
 robossis_status robossis_obb_contact(const robossis_obb* a, const robossis_obb* b, robossis_contact* out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(a);
     ROBOSSIS_C_REQUIRE(b);
     ROBOSSIS_C_REQUIRE(out);
@@ -347,7 +348,7 @@ robossis_penalty_parameters robossis_penalty_parameters_default(void) {
 
 robossis_status robossis_bone_contact_create(const robossis_robot* robot, const robossis_penalty_parameters* params,
                                              robossis_bone_contact** out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(out);
     *out = nullptr;
     const robossis::PenaltyParameters p =
@@ -364,7 +365,7 @@ robossis_status robossis_bone_contact_create(const robossis_robot* robot, const 
 void robossis_bone_contact_free(robossis_bone_contact* bones) { delete bones; }
 
 robossis_status robossis_bone_contact_box_counts(const robossis_bone_contact* bones, int* proximal, int* distal) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(bones);
     if (proximal != nullptr) *proximal = static_cast<int>(bones->bones.proximal_F.size());
     if (distal != nullptr) *distal = static_cast<int>(bones->bones.distal_M.size());
@@ -374,7 +375,7 @@ robossis_status robossis_bone_contact_box_counts(const robossis_bone_contact* bo
 
 robossis_status robossis_bone_contact_box(const robossis_bone_contact* bones, int distal, int index,
                                           robossis_obb* out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(bones);
     ROBOSSIS_C_REQUIRE(out);
     ROBOSSIS_THROW_UNLESS(distal == 0 || distal == 1,
@@ -394,7 +395,7 @@ robossis_status robossis_bone_contact_box(const robossis_bone_contact* bones, in
 robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones, const double position_FM[3],
                                               const double rotation_FM[9], const double twist_F[6],
                                               double wrench_F[6], int* contacts, double* max_depth) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(bones);
     ROBOSSIS_C_REQUIRE(position_FM);
     ROBOSSIS_C_REQUIRE(rotation_FM);
@@ -442,7 +443,7 @@ robossis_device_capabilities robossis_device_capabilities_default(void) {
 
 robossis_status robossis_device_from_callbacks(const robossis_device_callbacks* callbacks,
                                                const robossis_device_capabilities* caps, robossis_device** out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(callbacks);
     ROBOSSIS_C_REQUIRE(out);
     *out = nullptr;
@@ -492,29 +493,29 @@ robossis_status device_status(const robossis_device* d, robossis::DeviceResult r
 }  // namespace
 
 robossis_status robossis_device_open(robossis_device* device) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(device);
-    return device_status(device, device->device.open(), __func__);
+    return device_status(device, device->device.open(), api_function);
   });
 }
 
 void robossis_device_close(robossis_device* device) {
   if (device == nullptr) return;
-  (void)guard(__func__, [&]() -> robossis_status {
+  (void)guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     device->device.close();
     return ROBOSSIS_OK;
   });
 }
 
 robossis_status robossis_device_enable_forces(robossis_device* device, int on) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(device);
-    return device_status(device, device->device.enable_forces(on != 0), __func__);
+    return device_status(device, device->device.enable_forces(on != 0), api_function);
   });
 }
 
 robossis_status robossis_device_read(robossis_device* device, robossis_device_reading* out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(device);
     ROBOSSIS_C_REQUIRE(out);
     robossis::DeviceReading r;
@@ -534,12 +535,12 @@ robossis_status robossis_device_read(robossis_device* device, robossis_device_re
     } else {
       put9(Matrix3d::Identity(), out->rotation);
     }
-    return device_status(device, res, __func__);
+    return device_status(device, res, api_function);
   });
 }
 
 robossis_status robossis_device_write(robossis_device* device, const robossis_device_command* command) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(device);
     ROBOSSIS_C_REQUIRE(command);
     robossis::DeviceCommand c;
@@ -547,7 +548,7 @@ robossis_status robossis_device_write(robossis_device* device, const robossis_de
     c.torque_D = vec3(command->torque);
     c.gripper_force = command->gripper_force;
     c.expiry = command->expiry;
-    return device_status(device, device->device.write(c), __func__);
+    return device_status(device, device->device.write(c), api_function);
   });
 }
 
@@ -580,7 +581,7 @@ robossis_haptic_loop_config robossis_haptic_loop_config_default(void) {
 
 robossis_status robossis_haptic_loop_create(const robossis_robot* robot, robossis_device* device,
                                             const robossis_haptic_loop_config* config, robossis_haptic_loop** out) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(robot);
     ROBOSSIS_C_REQUIRE(device);
     ROBOSSIS_C_REQUIRE(out);
@@ -604,7 +605,7 @@ robossis_status robossis_haptic_loop_create(const robossis_robot* robot, robossi
 void robossis_haptic_loop_free(robossis_haptic_loop* loop) { delete loop; }
 
 robossis_status robossis_haptic_loop_start(robossis_haptic_loop* loop) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(loop);
     loop->loop.start();
     return ROBOSSIS_OK;
@@ -612,7 +613,7 @@ robossis_status robossis_haptic_loop_start(robossis_haptic_loop* loop) {
 }
 
 robossis_status robossis_haptic_loop_reenable(robossis_haptic_loop* loop) {
-  return guard(__func__, [&]() -> robossis_status {
+  return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(loop);
     loop->loop.reenable();
     return ROBOSSIS_OK;

@@ -85,6 +85,9 @@ static void test_contact(void) {
   CHECK(robossis_obb_contact(&a, &b, &c) == ROBOSSIS_ERROR_INVALID_ARGUMENT);
   CHECK(robossis_obb_contact(NULL, &b, &c) == ROBOSSIS_ERROR_NULL_ARGUMENT);
   CHECK(strstr(robossis_last_error_message(), "a is NULL") != NULL);
+  /* The message names the C function, as every other error message does. */
+  CHECK(strncmp(robossis_last_error_message(), "robossis_obb_contact: ", 22) == 0);
+  CHECK(strstr(robossis_last_error_message(), "operator()") == NULL);
 }
 
 static void test_robot(void) {

@@ -27,8 +27,11 @@ inline Eigen::Vector3d unit_vector(Rng& rng) {
 /// Uniformly distributed rotation (normalised Gaussian quaternion).
 inline Eigen::Matrix3d uniform_rotation(Rng& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  return q.normalized().toRotationMatrix();
+  // One draw per statement: the order in which function arguments are evaluated is unspecified (GCC goes
+  // right to left, clang left to right), and a test seeded with the same number must see the same rotation
+  // under both. z first keeps the rotations the GCC builds have always drawn.
+  const double z = n(rng), y = n(rng), x = n(rng), w = n(rng);
+  return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
 }
 
 }  // namespace robossis::test
