@@ -29,8 +29,8 @@
 #include <Eigen/Geometry>
 
 #include "robossis/core/check.hpp"
-#include "robossis/imaging/imaging_limits.hpp"
 #include "robossis/core/types.hpp"
+#include "robossis/imaging/imaging_limits.hpp"
 #include "robossis/imaging/xray_primitives.hpp"
 
 namespace robossis {
@@ -68,8 +68,9 @@ template <class S>
 class CArmT {
  public:
   /// Defaults of a typical mobile C-arm: SID 1.0 m, SOD 0.6 m (magnification 1.67), 0.3 m square
-  /// detector, 512 x 512 pixels. Throws InvalidArgument naming the value unless 0 < SOD < SID,
-  /// detector_size > 0, 1 <= pixels <= 16384 and the isocenter is finite.
+  /// detector, 512 x 512 pixels. Throws InvalidArgument naming the value unless SOD < SID, the three lengths
+  /// lie in [kMinImagingSize, kMaxImagingLength], 1 <= pixels <= 16384 and each isocenter coordinate lies
+  /// within +-kMaxImagingLength (imaging_limits.hpp).
   explicit CArmT(S source_to_detector = S(kDefaultSourceToDetector),
                  S source_to_isocenter = S(kDefaultSourceToIsocenter), S detector_size = S(kDefaultDetectorSize),
                  int pixels = kDefaultDetectorPixels, const Vector3<S>& isocenter = Vector3<S>::Zero())
