@@ -79,7 +79,7 @@ function(robossis_finalize_install)
   install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/robossis" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
     COMPONENT robossis)
   install(DIRECTORY "${ROBOSSIS_URDF_DIR}/" DESTINATION "${ROBOSSIS_INSTALL_DATADIR}/urdf"
-    COMPONENT robossis FILES_MATCHING PATTERN "*.urdf")
+    COMPONENT robossis FILES_MATCHING PATTERN "*.urdf" PATTERN "*.json")
 
   install(EXPORT robossisTargets NAMESPACE robossis:: DESTINATION "${ROBOSSIS_INSTALL_CMAKEDIR}"
     COMPONENT robossis)

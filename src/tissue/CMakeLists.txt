@@ -1,0 +1,16 @@
+# robossis::tissue: the muscle-set loader. nlohmann-json (header-only) stays PRIVATE to it, so the public
+# tissue headers need only Eigen.
+find_package(nlohmann_json 3.9 QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(STATUS "robossis: nlohmann-json not found (Debian: nlohmann-json3-dev); robossis::tissue not built")
+  return()
+endif()
+
+add_library(robossis_tissue load_muscles.cpp)
+add_library(robossis::tissue ALIAS robossis_tissue)
+set_target_properties(robossis_tissue PROPERTIES EXPORT_NAME tissue POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(robossis_tissue PUBLIC robossis::core PRIVATE robossis_urdf nlohmann_json::nlohmann_json)
+robossis_target_warnings(robossis_tissue)
+
+target_link_libraries(robossis_robossis INTERFACE robossis_tissue)
+robossis_install_component(robossis_tissue FIND_DEPENDENCY "nlohmann_json 3.9")

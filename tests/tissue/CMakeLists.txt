@@ -1,0 +1,7 @@
+robossis_add_test(test_tissue SOURCES test_muscle_curves.cpp test_muscle_tendon.cpp test_muscle_path.cpp)
+if(NOT TARGET robossis_tissue)
+  message(STATUS "robossis: muscle-set tests skipped (robossis::tissue not built: nlohmann-json missing)")
+  return()
+endif()
+robossis_add_test(test_tissue_muscle_set SOURCES test_load_muscles.cpp test_muscle_set.cpp test_muscle_validation.cpp
+  LIBS robossis_tissue)
