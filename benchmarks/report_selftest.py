@@ -32,8 +32,9 @@ PASSING = {
     "BM_DeltaIK": 75.0,
     "BM_DeltaJacobian": 75.0,
     "BM_WristFK": 75.0,
+    "BM_MuscleWrench": 500.0,
 }
-N_TARGETS = 9
+N_TARGETS = 10
 
 failures = []
 
