@@ -1,4 +1,5 @@
-robossis_add_test(test_tissue SOURCES test_muscle_curves.cpp test_muscle_tendon.cpp test_muscle_path.cpp)
+robossis_add_test(test_tissue SOURCES test_muscle_curves.cpp test_muscle_tendon.cpp test_muscle_path.cpp
+  test_soft_tissue.cpp)
 if(NOT TARGET robossis_tissue)
   message(STATUS "robossis: muscle-set tests skipped (robossis::tissue not built: nlohmann-json missing)")
   return()

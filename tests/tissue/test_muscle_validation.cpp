@@ -1,7 +1,7 @@
 // The bundled thigh muscles against the forces measured or modelled in femoral shaft reduction:
-// - Gosling et al., J Orthop Res 24:1, 2006 (doi 10.1002/jor.20045): intraoperative reduction of femoral
+// - Gosling et al., J Orthop Res 24(3), 2006 (doi 10.1002/jor.20045): intraoperative reduction of femoral
 //   shaft fractures, peak resultant 411 N and 74 N m, distraction along the shaft up to 396 N;
-// - Graham et al., J Orthop Res 26:8, 2008 (doi 10.1002/jor.20611): a musculoskeletal model of the fractured
+// - Graham et al., "Bone-muscle interaction of the fractured femur", J Orthop Res 26(8), 2008 (doi 10.1002/jor.20611): a musculoskeletal model of the fractured
 //   femur, 428 N for a mid-shaft fracture and 893 N of hip traction at 60 mm displacement, most sensitive to
 //   the muscles' rest lengths.
 // The muscles here are passive (resting activation 0, the anaesthetised default) and their rest lengths have
