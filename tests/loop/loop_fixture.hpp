@@ -21,9 +21,9 @@ struct LoopSetup {
   std::unique_ptr<HapticLoop> loop;
 
   LoopSetup(std::shared_ptr<const DeviceScript> script, const TeleopMapper& mapper, HapticLoopConfig config = {},
-            SimulatedSigma7Options options = {}) {
+            SimulatedSigma7Options options = {}, const MuscleSet* muscles = nullptr) {
     device = std::make_unique<SimulatedSigma7>(sigma7, std::move(script), options);
-    loop = std::make_unique<HapticLoop>(robot, *device, mapper, config);
+    loop = std::make_unique<HapticLoop>(robot, *device, mapper, config, muscles);
     loop->start();
   }
   const HapticSnapshot& run(int ticks, double dt = 1e-3) {

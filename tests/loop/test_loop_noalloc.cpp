@@ -132,6 +132,30 @@ TEST(TeleopNoAlloc, HapticTickWithEveryQualityFeatureDoesNotAllocate) {
   EXPECT_GT(L.loop->snapshot().contact_count, 0);
 }
 
+TEST(TeleopNoAlloc, HapticTickWithMusclesAndSoftTissueDoesNotAllocate) {
+  // A muscle unit and soft tissue on the fragment, carried by dynamic drives and felt by the surgeon.
+  TeleopMapper m(0.02, 0.3, 0.5);
+  m.set_registration(robossis::test::test_registration());
+  HapticLoopConfig c;
+  c.tissue.feedback_gain = 0.01;
+  c.tissue.soft_tissue.linear_stiffness = Vector3d(1000, 1000, 3000);
+  c.tissue.soft_tissue.angular_damping = Vector3d(0.1, 0.1, 0.1);
+  MuscleSet muscles;
+  muscles.resting_activation = 0.05;
+  Muscle unit;
+  unit.parameters = {"unit", 800.0, 0.1, 0.35, 0.1};
+  unit.path = {{MuscleBody::kProximal, Vector3d(0.02, 0, -0.2)}, {MuscleBody::kDistal, Vector3d(0.01, 0.01, 0.05)}};
+  muscles.muscles.push_back(unit);
+  robossis::test::LoopSetup L(robossis::test::push_script(0.03), m, c, {}, &muscles);
+  L.run(500);
+  const long n = count_allocations([&] {
+    for (int k = 0; k < 1000; ++k) L.loop->tick(1e-3);
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_GT(L.loop->snapshot().muscle_peak_tension, 0.0);
+  EXPECT_GT(L.loop->snapshot().tissue_wrench_F.force.norm(), 0.0);
+}
+
 TEST(TeleopNoAlloc, GuardAtTheBoundaryDoesNotAllocate) {
   const RobossisModel robot = make_robossis_model<double>();
   TeleopMapper m(10.0, 10.0, 1.0);

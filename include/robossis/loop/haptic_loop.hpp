@@ -6,6 +6,8 @@
 ///   3. follower (loop/follower.hpp; loop/simulated_follower.hpp by default): joint drives, FK of the
 ///      driven joints;
 ///   4. contact (loop/contact_stage.hpp): SAT contact and penalty force at the achieved pose (eq. 6-7);
+///      then the tissue load (loop/tissue_stage.hpp): muscles and soft tissue on the fragment, the actuator
+///      efforts that hold it, the joint load the drives carry next tick, and a share felt by the surgeon;
 ///   5. force output (loop/force_output.hpp): to the device frame, [passivity], saturation, enable wait
 ///      and rise, slew limit;
 ///   6. the write to the device, with an expiry.
@@ -57,6 +59,7 @@
 #include "robossis/loop/sample_gate.hpp"
 #include "robossis/loop/simulated_follower.hpp"
 #include "robossis/loop/stability_monitor.hpp"
+#include "robossis/loop/tissue_stage.hpp"
 #include "robossis/robot/model.hpp"
 #include "robossis/teleop/mapper.hpp"
 
@@ -66,9 +69,11 @@ class LoopRunner;
 
 class HapticLoop {
  public:
-  /// The model and device must outlive the loop. Throws InvalidArgument for a bad config, or (stability
-  /// action kRefuse) when the stability guard refuses the configuration at the mapper's scale.
-  HapticLoop(const RobossisModel& model, HapticDevice& device, const TeleopMapper& mapper, const HapticLoopConfig& config = {})
+  /// The model, device and muscles (null: none) must outlive the loop. Throws InvalidArgument for a bad
+  /// config or muscle set, or (stability action kRefuse) when the stability guard refuses the configuration
+  /// at the mapper's scale.
+  HapticLoop(const RobossisModel& model, HapticDevice& device, const TeleopMapper& mapper, const HapticLoopConfig& config = {},
+             const MuscleSet* muscles = nullptr)
       : model_(model),
         device_(device),
         config_(config),
@@ -76,6 +81,7 @@ class HapticLoop {
         motion_(model, mapper, config.clutch_button),
         simulated_follower_(model, config.drive),
         contact_(model.bones, config.contact_quality),
+        tissue_(model, muscles, config.tissue),
         force_(config),
         stability_(config, model.bones) {
     config_.validate();
@@ -115,6 +121,7 @@ class HapticLoop {
     motion_.reset(r, X0, at_start.q(), fresh);
     follower_.reset(at_start.q(), at_start.passive_angles, X0, fresh);
     contact_.reset();
+    tissue_.reset(fresh);
     force_.reset(r.X_DH.position, 0.0);
     gate_.reset(r, rr, fresh);
     time_ = 0.0;
@@ -204,6 +211,8 @@ class HapticLoop {
   [[nodiscard]] const RobossisModel& model() const noexcept { return model_; }
   [[nodiscard]] HapticDevice& device() noexcept { return device_; }
   [[nodiscard]] const BoneContactData& contact() const noexcept { return contact_.data(); }
+  /// The tissue stage: whether it is active, each muscle unit's state of the last tick.
+  [[nodiscard]] const TissueStage& tissue() const noexcept { return tissue_; }
   [[nodiscard]] bool started() const noexcept { return started_; }
   /// Last stability-guard result and tunnelling check (also in every snapshot).
   [[nodiscard]] const StabilityGuardResult& stability() const noexcept { return stability_.result(); }
@@ -232,8 +241,11 @@ class HapticLoop {
     const MotionResult& motion = motion_.tick(sample, s);
     const FollowerResult& robot = follower_.tick(motion.q_target, motion.X_FM_command, dt, s);
     const ContactResult& contact = contact_.tick(robot.X_FM, robot.V_F, stability_.penalty(), s);
+    const TissueResult& load = tissue_.tick(robot.X_FM, robot.V_F, s);
+    if (tissue_.drives_carry_load()) (void)simulated_follower_.set_joint_load(tissue_.joint_load());
+    const Wrench& felt = tissue_.feeds_back() ? (felt_ = tissue_.rendered(contact.wrench_F, load)) : contact.wrench_F;
     const ForceOutputResult& force =
-        sample.sample_accepted ? force_.render(sample, contact.wrench_F, motion_.mapper(), stability_.refused(), time_, dt, s)
+        sample.sample_accepted ? force_.render(sample, felt, motion_.mapper(), stability_.refused(), time_, dt, s)
                                : force_.withhold(gate_.latest_finite_time(s), s);
     s.write_result = device_.write(force.command);
     s.status = tick_status(s);
@@ -339,6 +351,7 @@ class HapticLoop {
   SimulatedFollower simulated_follower_;
   Follower& follower_ = simulated_follower_;
   ContactStage contact_;
+  TissueStage tissue_;
   ForceOutput force_;
   StabilityMonitor stability_;
   HapticSnapshot snapshot_{};
@@ -346,6 +359,7 @@ class HapticLoop {
   std::atomic<bool> runner_active_{false};  // set and cleared by LoopRunner (start/stop)
   LoopCounters counters_{};
   double time_ = 0.0;  // loop time [s], the sum of the accepted dt since start()
+  Wrench felt_{};      // contact + the felt share of the tissue load (only while the tissue stage feeds back)
   bool started_ = false;
 };
 

@@ -13,8 +13,29 @@
 #include "robossis/loop/joint_drive.hpp"
 #include "robossis/loop/loop_status.hpp"
 #include "robossis/loop/passivity_controller.hpp"
+#include "robossis/tissue/soft_tissue.hpp"
 
 namespace robossis {
+
+/// The load of the thigh's muscles and soft tissue on the distal fragment (loop/tissue_stage.hpp). The
+/// muscles themselves come with the loop's construction (a MuscleSet); without them and with the soft
+/// tissue's gains at zero (the defaults) the stage does nothing.
+struct TissueLoadConfig {
+  /// Share of the tissue wrench the surgeon feels, in [0, 1], added to the contact wrench before the force
+  /// output (the same saturation, rise, slew, passivity and safety path). 0 by default: the paper renders
+  /// contact only, and a surgeon holding the full muscle load through a 12 N device would saturate it.
+  double feedback_gain = 0.0;
+  /// The simulated joint drives carry the load (DriveMode::kDynamic): the fragment sags by load / stiffness
+  /// as a real compliant drive would, and a drive saturates at its rating. false: the drives ignore it.
+  bool drives_carry_load = true;
+  SoftTissueParameters soft_tissue{};  ///< zero gains by default (no soft tissue)
+
+  void validate() const {
+    ROBOSSIS_THROW_UNLESS(std::isfinite(feedback_gain) && feedback_gain >= 0.0 && feedback_gain <= 1.0,
+                          "tissue.feedback_gain = " << feedback_gain << "; expected a value in [0, 1]");
+    soft_tissue.validate();
+  }
+};
 
 /// Inputs of the stability guard that the loop cannot know by itself (see StabilityGuardInput).
 struct LoopStabilitySettings {
@@ -95,6 +116,7 @@ struct HapticLoopConfig {
   int clutch_button = 0;                  ///< button that engages the clutch; -1: none
   bool start_pose_is_home = true;         ///< robot starts at the model's home pose, else at `start_pose`
   Pose start_pose{};
+  TissueLoadConfig tissue{};              ///< muscle and soft-tissue load (inactive without muscles or gains)
 
   void validate() const {
     (void)PenaltyParameters::checked(penalty.stiffness, penalty.damping, penalty.angular_damping);
@@ -116,6 +138,7 @@ struct HapticLoopConfig {
     contact_quality.validate();
     passivity.validate();
     stability.validate();
+    tissue.validate();
     ROBOSSIS_THROW_UNLESS(clutch_button >= -1 && clutch_button < 32, "clutch_button = " << clutch_button << "; expected -1..31");
   }
 };

@@ -21,10 +21,12 @@
 #include "robossis/robot/fk.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/teleop/mapper.hpp"
+#include "robossis/tissue/muscle_tendon.hpp"
 
 namespace robossis {
 
 inline constexpr int kSnapshotMaxPairs = 8;
+inline constexpr int kSnapshotMaxMuscles = 16;
 
 /// One box pair of the contact, as stored in the snapshot.
 struct SnapshotPair {
@@ -113,6 +115,21 @@ struct ContactResult {
   bool any_pair_guarded = false;       ///< the pop-through guard kept the previous normal of some pair
 };
 
+/// Stage 4b, tissue load at the achieved pose (loop/tissue_stage.hpp); zeros while the stage is inactive.
+struct TissueResult {
+  Wrench tissue_wrench_F{};            ///< muscles + soft tissue on the distal fragment, {F}, torque about the ring centre
+  Wrench muscle_wrench_F{};            ///< the muscles' part
+  double muscle_peak_tension = 0.0;    ///< the largest unit tension [N]
+  MuscleStatus muscle_status = MuscleStatus::kOk;  ///< kInvalidInput if some unit's input was invalid (its force 0)
+  int muscle_count = 0;                ///< units stored below (<= kSnapshotMaxMuscles)
+  std::array<double, kSnapshotMaxMuscles> muscle_tension{};  ///< per unit [N], the set's order
+  /// Efforts the actuators exert to hold the tissue load (q order: d1, theta1, d2, theta2, d3, theta3; N and
+  /// N m), J^T tau = -tissue wrench; zero when J is singular (load_solved false).
+  Vector6d actuator_load = Vector6d::Zero();
+  bool load_solved = true;
+  std::uint8_t actuator_overloaded = 0;  ///< bit i: |actuator_load_i| above actuator i's rating
+};
+
 /// Stage 5, force output: the request in the device frame and the command it became.
 struct ForceOutputResult {
   Vector3d force_D_request = Vector3d::Zero(), torque_D_request = Vector3d::Zero();  ///< before saturation
@@ -140,7 +157,8 @@ struct StabilityReport {
 };
 
 /// Everything one tick computed.
-struct HapticSnapshot : SampleGateResult, MotionResult, FollowerResult, ContactResult, ForceOutputResult, StabilityReport {
+struct HapticSnapshot : SampleGateResult, MotionResult, FollowerResult, ContactResult, TissueResult, ForceOutputResult,
+                        StabilityReport {
   std::uint64_t tick = 0;
   double time = 0.0;  ///< loop time [s] (sum of dt)
   double dt = 0.0;

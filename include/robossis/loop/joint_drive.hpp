@@ -103,11 +103,13 @@ class JointDrive {
   /// The largest dt step() accepts (kMaxSubsteps substeps of omega_n h = 0.25) [s].
   [[nodiscard]] double max_step() const noexcept { return kMaxSubsteps * 0.25 / omega_max_; }
 
-  /// Put the joints at q at rest and make q the previous target.
+  /// Put the joints at q at rest, make q the previous target and clear the external effort.
   void reset(const Vector6d& q) noexcept {
     s_ = JointDriveState{};
     s_.q = q;
     prev_target_ = q;
+    external_.setZero();
+    has_external_ = false;
   }
   /// Advance by dt toward the target q_t. Returns false (and does nothing) for a non-finite target, dt <= 0
   /// or dt > max_step() (which would need more than kMaxSubsteps substeps to stay stable).
@@ -138,7 +140,9 @@ class JointDrive {
           s_.saturated = static_cast<std::uint8_t>(s_.saturated | (1u << i));
         }
         s_.effort[i] = u;
-        s_.qd[i] += h * u / d.inertia;
+        double force = u;
+        if (has_external_) force += external_[i];  // a load on the joint: the drive yields until u balances it
+        s_.qd[i] += h * force / d.inertia;
         s_.q[i] += h * s_.qd[i];
         if (s_.q[i] < lower_[i] || s_.q[i] > upper_[i]) {  // hard stop: no bounce, no push through
           s_.q[i] = std::clamp(s_.q[i], lower_[i], upper_[i]);
@@ -149,6 +153,20 @@ class JointDrive {
     }
     return true;
   }
+  /// A generalized force on each joint (q order; N, N m) from outside the drive, e.g. the tissue's load,
+  /// held until changed: m qdd = u + external. Zero by default; a non-finite value clears it (returns
+  /// false). kIdeal ignores it (a kinematic robot does not yield).
+  bool set_external_effort(const Vector6d& external) noexcept {
+    if (!external.allFinite()) {
+      external_.setZero();
+      has_external_ = false;
+      return false;
+    }
+    external_ = external;
+    has_external_ = !external.isZero(0.0);
+    return true;
+  }
+  [[nodiscard]] const Vector6d& external_effort() const noexcept { return external_; }
   [[nodiscard]] const JointDriveState& state() const noexcept { return s_; }
   [[nodiscard]] const JointDriveParameters& parameters() const noexcept { return p_; }
 
@@ -156,6 +174,8 @@ class JointDrive {
   JointDriveParameters p_;
   JointDriveState s_{};
   Vector6d prev_target_ = Vector6d::Zero();
+  Vector6d external_ = Vector6d::Zero();
+  bool has_external_ = false;
   Vector6d lower_ = Vector6d::Constant(-std::numeric_limits<double>::infinity());
   Vector6d upper_ = Vector6d::Constant(std::numeric_limits<double>::infinity());
   double omega_max_ = 0.0;

@@ -75,6 +75,10 @@ class SimulatedFollower final : public Follower {
     return out;
   }
 
+  /// The load on the joints (q order; N, N m) the drives carry from the next tick on (m qdd = u + load):
+  /// the tissue's, so the fragment sags as a compliant drive would. A non-finite load is refused (false)
+  /// and clears it.
+  bool set_joint_load(const Vector6d& load) noexcept { return drive_.set_external_effort(load); }
   [[nodiscard]] const JointDrive& drive() const noexcept { return drive_; }
 
  private:
