@@ -25,6 +25,7 @@ TARGETS = [
     ("BM_DeltaJacobian", None, 150.0, "<=ns"),
     ("BM_WristFK", None, 150.0, "<=ns"),
     ("BM_MuscleWrench", None, 1000.0, "<=ns"),
+    ("BM_HapticTickMuscles", None, 3000.0, "<=ns"),
 ]
 
 # Not targets: ratios worth seeing next to them. Batch benchmarks run many pairs per iteration, so they

@@ -33,8 +33,9 @@ PASSING = {
     "BM_DeltaJacobian": 75.0,
     "BM_WristFK": 75.0,
     "BM_MuscleWrench": 500.0,
+    "BM_HapticTickMuscles": 1500.0,
 }
-N_TARGETS = 10
+N_TARGETS = 11
 
 failures = []
 

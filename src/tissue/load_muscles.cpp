@@ -113,8 +113,7 @@ std::map<std::string, Frame> parse_frames(const Json& j, const FragmentMounts& m
     check_keys(it.value(), at, {"link", "xyz"}, {"rpy"});
     const std::string link = text(it.value(), "link", at);
     const Vector3d xyz = vector3(it.value(), "xyz", at, kMaxCoordinate);
-    const Vector3d rpy =
-        it.value().contains("rpy") ? vector3(it.value(), "rpy", at, 4.0 * kPi) : Vector3d::Zero();
+    const Vector3d rpy = it.value().contains("rpy") ? vector3(it.value(), "rpy", at, 4.0 * kPi) : Vector3d::Zero();
     const Pose X_link_frame{xyz, rotation_from_rpy(rpy)};
     if (link == "proximal_bone") {
       frames[it.key()] = {MuscleBody::kProximal, mounts.X_F_proximal * X_link_frame};

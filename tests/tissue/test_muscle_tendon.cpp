@@ -175,3 +175,27 @@ TEST(MuscleParameters, RefusesEachBadFieldByName) {
 
 }  // namespace
 }  // namespace robossis
+
+namespace robossis {
+namespace {
+
+TEST(RigidTendon, AbsurdPathsAreInvalidAndOverstretchIsFlaggedNeverInfinite) {
+  const MuscleParameters p = pennate();
+  // 2.5 optimal lengths of fibre: computed, flagged.
+  const MuscleTendonState over = rigid_tendon_state(p, kCurves, p.tendon_slack_length + 0.25, 0.0, 0.0);
+  EXPECT_EQ(over.status, MuscleStatus::kOverstretched);
+  EXPECT_TRUE(std::isfinite(over.tendon_force));
+  EXPECT_GT(over.tendon_force, p.max_isometric_force);
+  // A finite but absurd path: the passive exponential would overflow.
+  for (double L : {1e3, 1e150, 1e300}) {
+    const MuscleTendonState s = rigid_tendon_state(p, kCurves, L, 0.0, 0.5);
+    EXPECT_EQ(s.status, MuscleStatus::kInvalidInput) << L;
+    EXPECT_EQ(s.tendon_force, 0.0) << L;
+    const MuscleTendonState e = elastic_tendon_static_state(p, kCurves, L, 0.5);
+    EXPECT_TRUE(std::isfinite(e.tendon_force)) << L;
+    EXPECT_NE(e.status, MuscleStatus::kOk) << L;
+  }
+}
+
+}  // namespace
+}  // namespace robossis

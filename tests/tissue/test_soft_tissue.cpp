@@ -61,6 +61,11 @@ TEST(SoftTissue, RefusesNegativeOrNonFiniteGainsAndFlagsBadPoses) {
   const SoftTissueWrench w = soft_tissue_wrench(sample(), bad, Twist{});
   EXPECT_FALSE(w.valid);
   EXPECT_TRUE(w.wrench_F.is_finite());
+  Pose far = sample().X_FM_anatomical;
+  far.position.x() = 1e306;  // finite, but 2000 N/m times it overflows
+  const SoftTissueWrench overflow = soft_tissue_wrench(sample(), far, Twist{});
+  EXPECT_FALSE(overflow.valid);
+  EXPECT_TRUE(overflow.wrench_F.is_finite());
 }
 
 }  // namespace

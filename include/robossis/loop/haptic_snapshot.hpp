@@ -120,7 +120,9 @@ struct TissueResult {
   Wrench tissue_wrench_F{};            ///< muscles + soft tissue on the distal fragment, {F}, torque about the ring centre
   Wrench muscle_wrench_F{};            ///< the muscles' part
   double muscle_peak_tension = 0.0;    ///< the largest unit tension [N]
-  MuscleStatus muscle_status = MuscleStatus::kOk;  ///< kInvalidInput if some unit's input was invalid (its force 0)
+  /// kInvalidInput if a muscle unit's input or the soft tissue's pose was invalid (that part's force is 0),
+  /// else kOverstretched if a unit was beyond kMaxNormalizedFiberLength.
+  MuscleStatus tissue_status = MuscleStatus::kOk;
   int muscle_count = 0;                ///< units stored below (<= kSnapshotMaxMuscles)
   std::array<double, kSnapshotMaxMuscles> muscle_tension{};  ///< per unit [N], the set's order
   /// Efforts the actuators exert to hold the tissue load (q order: d1, theta1, d2, theta2, d3, theta3; N and

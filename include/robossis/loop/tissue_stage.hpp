@@ -35,8 +35,8 @@ class TissueStage {
       states_.resize(muscles_->muscles.size());
     }
     const SoftTissueParameters& st = config_.soft_tissue;
-    const bool soft = st.linear_stiffness.any() || st.angular_stiffness.any() || st.linear_damping.any() ||
-                      st.angular_damping.any();
+    const bool soft =
+        st.linear_stiffness.any() || st.angular_stiffness.any() || st.linear_damping.any() || st.angular_damping.any();
     active_ = (muscles_ != nullptr && !muscles_->muscles.empty()) || soft;
     for (std::size_t i = 0; i < 3; ++i) {
       rating_[2 * i] = model_.legs[i].max_force;
@@ -59,14 +59,14 @@ class TissueStage {
   const TissueResult& tick(const Pose& X_FM, const Twist& V_F, TissueResult& out) noexcept {
     if (!active_) return out;
     Wrench W;
-    out.muscle_status = MuscleStatus::kOk;
+    out.tissue_status = MuscleStatus::kOk;
     out.muscle_peak_tension = 0.0;
     out.muscle_wrench_F = Wrench{};
     if (muscles_ != nullptr) {
       const MuscleWrenchResult m = muscle_wrench(*muscles_, X_FM, V_F, nullptr, states_.data());
       out.muscle_wrench_F = m.wrench_F;
       out.muscle_peak_tension = m.peak_tension;
-      out.muscle_status = m.status;
+      out.tissue_status = m.status;
       W = m.wrench_F;
       out.muscle_count = static_cast<int>(std::min<std::size_t>(states_.size(), kSnapshotMaxMuscles));
       for (int i = 0; i < out.muscle_count; ++i) {
@@ -74,6 +74,7 @@ class TissueStage {
       }
     }
     const SoftTissueWrench soft = soft_tissue_wrench(config_.soft_tissue, X_FM, V_F);
+    if (!soft.valid) out.tissue_status = MuscleStatus::kInvalidInput;
     W.force += soft.wrench_F.force;
     W.torque += soft.wrench_F.torque;
     out.tissue_wrench_F = W;

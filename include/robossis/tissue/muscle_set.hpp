@@ -70,10 +70,12 @@ struct MuscleSet {
 
 /// The muscles' wrench on the distal fragment for one pose and twist.
 struct MuscleWrenchResult {
-  Wrench wrench_F;                          ///< on the distal fragment, in {F}, torque about the origin of {M}
-  MuscleStatus status = MuscleStatus::kOk;  ///< kInvalidInput if any unit's input was invalid (its force is 0)
-  std::size_t slack_count = 0;              ///< units shorter than their tendon slack length
-  double peak_tension = 0.0;                ///< the largest unit tension [N]
+  Wrench wrench_F;  ///< on the distal fragment, in {F}, torque about the origin of {M}
+  /// kInvalidInput if any unit's input was invalid (its force is 0), else kOverstretched if any unit was.
+  MuscleStatus status = MuscleStatus::kOk;
+  std::size_t slack_count = 0;          ///< units shorter than their tendon slack length
+  std::size_t overstretched_count = 0;  ///< units beyond kMaxNormalizedFiberLength
+  double peak_tension = 0.0;            ///< the largest unit tension [N]
 };
 
 /// Sums every unit's rigid-tendon tension along its path into the wrench on the distal fragment at X_FM
@@ -99,6 +101,10 @@ struct MuscleWrenchResult {
       continue;
     }
     if (s.status == MuscleStatus::kSlack) ++out.slack_count;
+    if (s.status == MuscleStatus::kOverstretched) {
+      ++out.overstretched_count;
+      if (out.status == MuscleStatus::kOk) out.status = MuscleStatus::kOverstretched;
+    }
     if (s.tendon_force > out.peak_tension) out.peak_tension = s.tendon_force;
     if (s.tendon_force > 0.0) add_path_wrench(m.path.data(), m.path.size(), X_FM, s.tendon_force, out.wrench_F);
   }

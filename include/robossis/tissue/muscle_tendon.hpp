@@ -34,7 +34,7 @@ struct MuscleParameters {
   /// (0, 2] m (a thigh muscle-tendon unit is well under a metre) and alpha0 is in [0, 60 deg).
   void validate() const {
     const std::string who = "muscle '" + name + "'";
-    constexpr double kMaxLength = 2.0;                    // [m]
+    constexpr double kMaxLength = 2.0;                // [m]
     constexpr double kMaxPennation = 60.0 * kDegree;  // above it the fibres barely pull along the tendon
     ROBOSSIS_THROW_UNLESS(!name.empty(), "muscle: name is empty; expected a non-empty name");
     ROBOSSIS_THROW_UNLESS(std::isfinite(max_isometric_force) && max_isometric_force >= 0.0,
@@ -57,9 +57,15 @@ struct MuscleParameters {
 /// What happened to one unit this tick.
 enum class MuscleStatus {
   kOk,
-  kSlack,         ///< path shorter than the tendon slack length: the unit is slack, force 0
-  kInvalidInput,  ///< non-finite length or velocity, or an activation outside [0, 1]: force 0
+  kSlack,          ///< path shorter than the tendon slack length: the unit is slack, force 0
+  kInvalidInput,   ///< non-finite length or velocity, an activation outside [0, 1], or a force that would
+                   ///< not be finite (a path absurdly long for the unit): force 0
+  kOverstretched,  ///< fibres beyond kMaxNormalizedFiberLength: the force is computed, but the curves were
+                   ///< fitted well below it (muscle tears near 1.6-1.8 optimal lengths)
 };
+
+/// Normalised fibre length above which a state is kOverstretched.
+inline constexpr double kMaxNormalizedFiberLength = 2.0;
 
 /// True for an activation the model accepts: finite and in [0, 1].
 [[nodiscard]] inline bool valid_activation(double a) noexcept { return a >= 0.0 && a <= 1.0; }
@@ -75,6 +81,18 @@ struct MuscleTendonState {
   double passive_force = 0.0;            ///< F0 f_PE [N], along the fibres
   double tendon_force = 0.0;             ///< (active + passive) cos(alpha) [N]: the tension of the path
 };
+
+/// A state whose force is not finite becomes kInvalidInput with zero forces; beyond
+/// kMaxNormalizedFiberLength it is kOverstretched.
+[[nodiscard]] inline MuscleTendonState checked_state(MuscleTendonState s) noexcept {
+  if (!std::isfinite(s.tendon_force) || !std::isfinite(s.fiber_length)) {
+    MuscleTendonState invalid;
+    invalid.status = MuscleStatus::kInvalidInput;
+    return invalid;
+  }
+  if (s.normalized_fiber_length > kMaxNormalizedFiberLength) s.status = MuscleStatus::kOverstretched;
+  return s;
+}
 
 /// Rigid tendon: the unit's state at path length `path_length` [m], its rate `path_velocity` [m/s]
 /// (lengthening positive) and activation `activation` in [0, 1] (outside, or any NaN: kInvalidInput).
@@ -97,17 +115,18 @@ struct MuscleTendonState {
     s.cos_pennation = 0.0;
     return s;
   }
-  s.fiber_length = std::hypot(along, thickness);
+  // Plain sqrt, not hypot: both terms are bounded by validated lengths (<= 2 m), so nothing can overflow.
+  s.fiber_length = std::sqrt(along * along + thickness * thickness);
   s.normalized_fiber_length = s.fiber_length / p.optimal_fiber_length;
   s.cos_pennation = along / s.fiber_length;
   s.fiber_velocity = s.cos_pennation * path_velocity;
-  const double isometric = a * active_force_length(c, s.normalized_fiber_length);
+  const double isometric = a > 0.0 ? a * active_force_length(c, s.normalized_fiber_length) : 0.0;  // relaxed: no exp
   const double velocity_scale = (0.25 + 0.75 * a) * c.max_contraction_velocity * p.optimal_fiber_length;
   const double normalized_velocity = s.fiber_velocity / velocity_scale;
   s.active_force = p.max_isometric_force * active_force_velocity(c, isometric, normalized_velocity);
   s.passive_force = p.max_isometric_force * passive_force_length(c, s.normalized_fiber_length);
   s.tendon_force = (s.active_force + s.passive_force) * s.cos_pennation;
-  return s;
+  return checked_state(s);
 }
 
 /// Elastic tendon, static (zero velocity): the state at path length `path_length` [m] where the tendon
@@ -155,7 +174,7 @@ struct MuscleTendonState {
   }
   residual(hi, s);
   s.status = MuscleStatus::kOk;
-  return s;
+  return checked_state(s);
 }
 
 /// One step of Thelen's eq. 1 activation dynamics, da/dt = (u - a) / tau(a, u), with

@@ -49,8 +49,8 @@ struct SoftTissueParameters {
   }
 };
 
-/// The soft tissue's wrench on the distal fragment (see the file comment). A non-finite pose or twist gives
-/// a zero wrench and `valid` false.
+/// The soft tissue's wrench on the distal fragment (see the file comment). A non-finite pose or twist, or
+/// one so far off that the wrench overflows, gives a zero wrench and `valid` false.
 struct SoftTissueWrench {
   Wrench wrench_F;
   bool valid = true;
@@ -67,6 +67,7 @@ struct SoftTissueWrench {
   out.wrench_F.force = -(p.linear_stiffness.cwiseProduct(offset) + p.linear_damping.cwiseProduct(V_FM.linear));
   out.wrench_F.torque =
       -(p.angular_stiffness.cwiseProduct(rotation_error) + p.angular_damping.cwiseProduct(V_FM.angular));
+  if (!out.wrench_F.is_finite()) return {Wrench{}, false};  // a finite but absurd pose overflowed
   return out;
 }
 
