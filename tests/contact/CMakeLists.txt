@@ -1,5 +1,6 @@
 robossis_add_test(test_contact SOURCES
   test_bone_model.cpp
+  test_contact_coherence.cpp
   test_contact_point.cpp
   test_contact_types.cpp
   test_sat.cpp
