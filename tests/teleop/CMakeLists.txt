@@ -1,6 +1,4 @@
-# Teleoperation: mapper and simulated sigma.7.
-robossis_add_test(test_teleop SOURCES test_mapper.cpp test_simulated_sigma7.cpp)
-# Finite input never gives non-finite output with a success status (scripts, mapper).
+# Teleoperation: the mapper (device motion to robot target).
+robossis_add_test(test_teleop SOURCES test_mapper.cpp)
+# Finite input never gives non-finite output with a success status (scale bounds, overflowing targets).
 robossis_add_test(test_teleop_finite SOURCES test_teleop_finite.cpp)
-# The replay reader on malformed CSV cells (buttons masks, trailing garbage, empty optional cells).
-robossis_add_test(test_csv_replay SOURCES test_csv_replay.cpp LIBS GTest::gmock)

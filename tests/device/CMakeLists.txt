@@ -1,3 +1,9 @@
+# Haptic devices: the simulated Sigma.7, device scripts (CSV replay on malformed cells), the Force Dimension
+# adapter.
+robossis_add_test(test_device SOURCES test_simulated_sigma7.cpp test_device_script.cpp LIBS GTest::gmock)
+# Finite input never gives non-finite output with a success status (script bounds, NaN sample times).
+robossis_add_test(test_device_finite SOURCES test_device_finite.cpp)
+
 # ForceDimensionDevice tested against a stand-in of the DHD API written here (fake_sdk/dhdc.h,
 # fake_dhd.cpp): the adapter's own source is compiled against it, so this runs without the SDK.
 robossis_add_test(test_force_dimension

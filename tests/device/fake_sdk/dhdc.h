@@ -1,6 +1,6 @@
 // Stand-in for the Force Dimension SDK's dhdc.h (v3.x), written for the tests: the same names, constants
 // and signatures as the real calls ForceDimensionDevice uses, implemented by fake_dhd.cpp, which records
-// every call and plays back a scripted device (tests/force_dimension/fake_dhd.hpp). Not the SDK.
+// every call and plays back a scripted device (tests/device/fake_dhd.hpp). Not the SDK.
 #pragma once
 
 #define DHD_ON 1
