@@ -12,7 +12,7 @@
 
 #include <Eigen/Geometry>
 
-#include "loop_fixture.hpp"
+#include "support/loop_fixture.hpp"
 #include "robossis/session/session_recorder.hpp"
 #include "support/random.hpp"
 

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "loop_fixture.hpp"
+#include "support/loop_fixture.hpp"
 
 namespace {
 

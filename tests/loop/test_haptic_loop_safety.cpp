@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "loop_fixture.hpp"
+#include "support/loop_fixture.hpp"
 
 namespace {
 

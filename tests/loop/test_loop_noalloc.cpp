@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "loop_fixture.hpp"
+#include "support/loop_fixture.hpp"
 #include "robossis/session/loop_runner.hpp"
 #include "robossis/session/session_recorder.hpp"
 #include "support/allocation_counter.hpp"

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "loop/loop_fixture.hpp"
+#include "support/loop_fixture.hpp"
 #include "robossis/loop/latency_histogram.hpp"
 #include "robossis/session/loop_runner.hpp"
 #include "support/random.hpp"
