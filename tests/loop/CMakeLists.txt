@@ -4,7 +4,6 @@ robossis_add_test(test_loop SOURCES test_joint_drive.cpp test_sample_gate.cpp te
                   test_haptic_loop_safety.cpp test_passivity_controller.cpp test_stability_guard.cpp)
 # Its own executable: it replaces operator new and the malloc family to count heap calls.
 robossis_add_test(test_loop_noalloc SOURCES test_loop_noalloc.cpp)
-find_package(Threads REQUIRED)
-# Bad input to the loop, its drives and its runner (capabilities, device clock and sequence, dt, joint
-# limits, runner exclusivity and stop, latency overflow).
-robossis_add_test(test_loop_hardening SOURCES test_loop_hardening.cpp LIBS Threads::Threads)
+# Bad input to the loop and its drives (capabilities, device clock and sequence, dt, joint limits, latency
+# overflow).
+robossis_add_test(test_loop_hardening SOURCES test_loop_hardening.cpp)

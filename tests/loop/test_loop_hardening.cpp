@@ -1,85 +1,29 @@
-/// The haptic loop, its drives and its runner on bad input: device capabilities that would make NaN forces,
-/// readings with a NaN clock or a sequence number that goes backwards, a dt beyond kMaxTickDt, joints driven
-/// toward (or past) their limits, a second runner or a tick while a runner runs, a runner rate below
-/// 1 / kMaxTickDt, and tick latencies beyond the histogram's range.
+/// The haptic loop and its drives on bad input: device capabilities that would make NaN forces, readings
+/// with a NaN clock or a sequence number that goes backwards, a dt beyond kMaxTickDt, joints driven toward
+/// (or past) their limits, and tick latencies beyond the histogram's range.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "loop_fixture.hpp"
+#include "support/loop_fixture.hpp"
 #include "robossis/loop/joint_drive.hpp"
 #include "robossis/loop/latency_histogram.hpp"
-#include "robossis/session/loop_runner.hpp"
+#include "support/tampered_device.hpp"
 
 namespace {
 
 using namespace robossis;
 using robossis::test::push_script;
+using robossis::test::Rig;
+using robossis::test::still_hand;
+using robossis::test::TamperedDevice;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// A device in front of a SimulatedSigma7 that can spoil what it reports: its capabilities, the sample
-/// time (NaN), the sequence number (going backwards) and the time a read takes. Records every command.
-class TamperedDevice final : public HapticDevice {
- public:
-  explicit TamperedDevice(HapticDevice& inner) : caps(inner.capabilities()), inner_(inner) { written.reserve(1 << 14); }
-
-  DeviceCapabilities caps;
-  bool nan_time = false;
-  bool rewind = false;                ///< each read reports a sequence number 1 below the previous one
-  std::chrono::milliseconds read_delay{0};
-  double last_good_time = kNaN;       ///< time of the last reading passed through unspoiled
-  std::uint64_t last_sequence = 0;    ///< sequence number of the last reading reported
-  std::vector<DeviceCommand> written;
-
-  [[nodiscard]] DeviceCapabilities capabilities() const override { return caps; }
-  DeviceResult open() override { return inner_.open(); }
-  void close() override { inner_.close(); }
-  DeviceResult enable_forces(bool on) override { return inner_.enable_forces(on); }
-  DeviceResult read(DeviceReading& out) noexcept override {
-    if (read_delay.count() > 0) std::this_thread::sleep_for(read_delay);
-    const DeviceResult r = inner_.read(out);
-    if (rewind) {
-      out.sequence = last_sequence - 1;
-    } else if (!nan_time) {
-      last_good_time = out.time;
-    }
-    if (nan_time) out.time = kNaN;
-    last_sequence = out.sequence;
-    return r;
-  }
-  DeviceResult write(const DeviceCommand& c) noexcept override {
-    if (written.size() < written.capacity()) written.push_back(c);
-    return inner_.write(c);
-  }
-  [[nodiscard]] DeviceState state() const noexcept override { return inner_.state(); }
-  [[nodiscard]] FaultReason fault_reason() const noexcept override { return inner_.fault_reason(); }
-
- private:
-  HapticDevice& inner_;
-};
-
-std::shared_ptr<const DeviceScript> still_hand() { return std::make_shared<LineScript>(Pose{}, Pose{}, 1.0); }
-
-struct Rig {
-  RobossisModel robot = make_robossis_model<double>();
-  Sigma7Model sigma7{};
-  SimulatedSigma7 sim;
-  TamperedDevice dev;
-  HapticLoop loop;
-  explicit Rig(std::shared_ptr<const DeviceScript> script, HapticLoopConfig config = {}, SimulatedSigma7Options o = {})
-      : sim(sigma7, std::move(script), o), dev(sim), loop(robot, dev, TeleopMapper(0.05, 0.5, 0.5), config) {
-    loop.start();
-  }
-};
 
 /// True when every joint of q (d1, theta1, ...) is within the model's ranges.
 bool within_limits(const RobossisModel& m, const Vector6d& q) {
@@ -343,68 +287,7 @@ TEST(JointDriveHardening, JointLimitsAreHardStops) {
   EXPECT_THROW(d.set_limits(lower, bad), InvalidArgument);
 }
 
-// ---------------------------------------------------------------- 5. runner exclusivity and stop
-
-TEST(LoopRunnerHardening, RatesBelowTheLoopsLargestDtAreRefused) {
-  Rig r(still_hand());
-  for (const double rate : {1e-9, 9.99, 0.0, kNaN, 4001.0}) {
-    try {
-      LoopRunner runner(r.loop, rate);
-      ADD_FAILURE() << "rate " << rate << " accepted";
-    } catch (const InvalidArgument& e) {
-      EXPECT_NE(std::string(e.what()).find("expected in [10, 4000]"), std::string::npos) << e.what();
-    }
-  }
-  EXPECT_NO_THROW(LoopRunner(r.loop, 1.0 / kMaxTickDt));
-}
-
-TEST(LoopRunnerHardening, OneRunnerAtATimeAndNoTickBesideIt) {
-  Rig r(still_hand());
-  LoopRunner a(r.loop, 1000.0), b(r.loop, 1000.0);
-  a.start();
-  EXPECT_TRUE(r.loop.runner_active());
-  EXPECT_THROW(b.start(), InvalidArgument);
-  EXPECT_FALSE(b.running());
-  const HapticSnapshot& refused = r.loop.tick(1e-3);
-  EXPECT_EQ(refused.status, LoopStatus::kRunnerActive);
-  EXPECT_EQ(refused.tick, 0u);  // not the loop's snapshot
-  EXPECT_THROW(r.loop.start(), InvalidArgument);
-  EXPECT_THROW(r.loop.reenable(), InvalidArgument);
-  EXPECT_THROW((void)r.loop.set_motion_scale(0.4), InvalidArgument);
-  HapticSnapshot s;
-  while (!a.latest(s)) std::this_thread::yield();
-  a.stop();
-  EXPECT_FALSE(r.loop.runner_active());
-  const std::uint64_t ticks = a.statistics().ticks;
-  EXPECT_GT(ticks, 0u);
-  // After the stop the loop is the caller's again, and another runner may take it.
-  const HapticSnapshot& own = r.loop.tick(1e-3);
-  EXPECT_EQ(own.status, LoopStatus::kOk);
-  EXPECT_EQ(own.counters.ticks, ticks + 1);
-  EXPECT_NO_THROW(r.loop.reenable());
-  b.start();
-  EXPECT_TRUE(b.running());
-  b.stop();
-  EXPECT_FALSE(r.loop.runner_active());
-}
-
-TEST(LoopRunnerHardening, StopDoesNotWaitForTheNextPeriod) {
-  // At the slowest rate the period is 100 ms. A stop right after the first tick that slept out its period
-  // would take ~100 ms; waking the runner takes microseconds. The bound (half a period) only tells the two
-  // apart; it is no speed measurement.
-  Rig r(still_hand());
-  LoopRunner runner(r.loop, 1.0 / kMaxTickDt);
-  runner.start();
-  HapticSnapshot s;
-  while (!runner.latest(s)) std::this_thread::yield();
-  const auto t0 = std::chrono::steady_clock::now();
-  runner.stop();
-  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(took, 0.5 * runner.period());
-  EXPECT_EQ(runner.statistics().ticks, 1u);
-}
-
-// ---------------------------------------------------------------- 6. latencies beyond the histogram
+// ---------------------------------------------------------------- 5. latencies beyond the histogram
 
 TEST(LatencyHistogramHardening, QuantilesBeyondTheRangeReportTheTrueMaximum) {
   LatencyHistogram h(25e-9, 5e-3);
@@ -431,23 +314,6 @@ TEST(LatencyHistogramHardening, QuantilesBeyondTheRangeReportTheTrueMaximum) {
   EXPECT_EQ(g.quantile(0.98), 0.07);  // beyond the range: the bin's upper edge is the true maximum
   EXPECT_EQ(g.quantile(1.0), 0.07);
   EXPECT_EQ(g.max(), 0.07);
-}
-
-TEST(LoopRunnerHardening, StatisticsOfSlowTicksAreNotCappedAtTheRange) {
-  Rig r(still_hand());
-  r.dev.read_delay = std::chrono::milliseconds(20);  // every tick takes >= 20 ms, beyond the 5 ms range
-  LoopRunner runner(r.loop, 1.0 / kMaxTickDt);
-  runner.start();
-  std::this_thread::sleep_for(std::chrono::milliseconds(350));
-  runner.stop();
-  const RunnerStatistics st = runner.statistics();
-  ASSERT_GE(st.ticks, 2u);
-  EXPECT_EQ(st.latency_range, 5e-3);
-  EXPECT_EQ(st.latency_overflows, st.ticks);
-  EXPECT_GE(st.latency_p50, 0.02);
-  EXPECT_GE(st.latency_p99, 0.02);
-  EXPECT_EQ(st.latency_p99, st.latency_max);
-  EXPECT_GE(st.latency_mean, 0.02);
 }
 
 }  // namespace
