@@ -1,18 +1,18 @@
 robossis_add_test(test_contact SOURCES
   test_bone_model.cpp
   test_contact_coherence.cpp
-  test_contact_point.cpp
   test_contact_types.cpp
   test_sat.cpp
   test_sat_batch.cpp
+  test_sat_contact_point.cpp
   test_sat_paths.cpp)
 
 # The FCL cross-check is its own executable: FCL headers are heavy, and FCL-facing code must keep
 # Debian libfcl's ABI (default flags, never -march=native).
 find_package(fcl 0.7 REQUIRED)
-robossis_add_test(test_contact_fcl SOURCES test_fcl_crosscheck.cpp LIBS fcl)
+robossis_add_test(test_sat_fcl_crosscheck SOURCES test_sat_fcl_crosscheck.cpp LIBS fcl)
 
 # Which face normal the bone contact reports (Fig. 6, Algorithm 2's axis order and tie rule), eq. 4-5.
-robossis_add_test(test_contact_normal SOURCES test_contact_normal.cpp)
+robossis_add_test(test_penalty_force_normal SOURCES test_penalty_force_normal.cpp)
 # Finite input never gives non-finite output with a success status; the SAT entry points agree on every input.
 robossis_add_test(test_contact_finite SOURCES test_contact_finite.cpp)

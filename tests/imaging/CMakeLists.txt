@@ -1,6 +1,6 @@
 # Virtual C-arm and fluoroscopy: header-only geometry and renderer, compiled PNG I/O.
 robossis_add_test(test_imaging
-  SOURCES test_carm.cpp test_primitives.cpp test_render.cpp test_png.cpp test_robossis_xray_scene.cpp
+  SOURCES test_carm.cpp test_xray_primitives.cpp test_fluoroscopy_render.cpp test_png_io.cpp test_robossis_xray_scene.cpp
   LIBS robossis::imaging)
 # Rendering into an existing buffer and moving the Robossis scene never touch the heap (it replaces
 # operator new and the malloc family to count heap calls, so it is its own executable).

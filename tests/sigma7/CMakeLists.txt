@@ -1,6 +1,6 @@
 # sigma.7 leader device: header-only kinematics tests, URDF loader tests, check_urdf on the file.
-robossis_add_test(test_sigma7 SOURCES test_sigma7_delta.cpp test_sigma7_wrist.cpp)
-robossis_add_test(test_sigma7_no_heap SOURCES test_sigma7_no_heap.cpp)
+robossis_add_test(test_sigma7 SOURCES test_delta.cpp test_wrist.cpp)
+robossis_add_test(test_sigma7_noalloc SOURCES test_sigma7_noalloc.cpp)
 
 find_program(ROBOSSIS_CHECK_URDF check_urdf)
 if(ROBOSSIS_CHECK_URDF)

@@ -97,7 +97,7 @@ template <class S>
 //   times (sum of half extents + centre distance), so a skipped axis can make the depth too large, or
 //   let a pair that it alone separates count as colliding with a gap, by at most 3 * epsilon * L, where
 //   L is the sum of the six half extents: 0.7 um for the default femur's largest pair (L = 0.23 m). The FCL
-//   cross-check (tests/contact/test_fcl_crosscheck.cpp) asserts this bound and measures about
+//   cross-check (tests/contact/test_sat_fcl_crosscheck.cpp) asserts this bound and measures about
 //   0.1 * epsilon * L at most, on corner-against-corner pairs built so that the skipped axis matters.
 // - The paper's `return` at the first separating axis leaves the whole double loop over box pairs, so
 //   later pairs are never tested; here each call tests one pair and early exits only for that pair.
