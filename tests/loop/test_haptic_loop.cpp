@@ -4,8 +4,6 @@
 // ideal-drive tracking, clutch from a button, and the recorder's tracking-error analysis.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -19,19 +17,9 @@
 namespace {
 
 using namespace robossis;
+using robossis::test::fast_mapper;
+using robossis::test::ideal_config;
 using robossis::test::LoopSetup;
-
-TeleopMapper fast_mapper(double scale = 0.5) {
-  TeleopMapper m(1.0, 10.0, scale);  // caps far above the scripted speeds
-  m.set_registration(robossis::test::test_registration());
-  return m;
-}
-
-HapticLoopConfig ideal_config() {
-  HapticLoopConfig c;
-  c.drive.mode = DriveMode::kIdeal;
-  return c;
-}
 
 // Static equilibrium of hand spring and contact: the hand target is e (device) past the contact point, the
 // robot moves s times the device, the device feels g k d. k_h (e - x) = g k d, d = s x  =>
@@ -347,28 +335,6 @@ TEST(HapticLoop, TimingJitterUsesTheDeviceClock) {
   EXPECT_GT(std::abs(s.device_dt - 1e-3), 0.0);
 }
 
-TEST(SessionRecorder, WritesOneRowPerTickAndDropsWhenFull) {
-  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), ideal_config());
-  SessionRecorder rec(100);
-  for (int k = 0; k < 150; ++k) rec.record(L.loop->tick(1e-3));
-  EXPECT_EQ(rec.rows().size(), 100u);
-  EXPECT_EQ(rec.dropped(), 50u);
-  const auto path = std::filesystem::temp_directory_path() / "robossis_session_test.csv";
-  rec.write_csv(path.string());
-  std::ifstream in(path);
-  std::string header, line;
-  std::getline(in, header);
-  int rows = 0;
-  while (std::getline(in, line)) ++rows;
-  EXPECT_EQ(rows, 100);
-  EXPECT_NE(header.find("err_trans"), std::string::npos);
-  // The CSV replays as a device script (device columns read back).
-  CsvReplayScript replay(path.string());
-  EXPECT_EQ(replay.size(), 100u);
-  std::filesystem::remove(path);
-  EXPECT_THROW(rec.write_csv((std::filesystem::temp_directory_path() / "no_such_dir_robossis" / "x.csv").string()), FileError);
-}
-
 }  // namespace
 
 namespace {
@@ -394,19 +360,6 @@ TEST(HapticLoop, ForceRisesAfterStartAndAfterRecovery) {
   L.device->clear_fault();
   L.run(51);  // re-anchor tick + 50 ms
   EXPECT_NEAR(L.loop->snapshot().force_ramp, 0.1, 1e-9);
-}
-
-TEST(TeleopMapper, JumpThresholdRejectsDiscontinuities) {
-  TeleopMapper m(1.0, 1.0);
-  m.set_jump_threshold(2.0);  // 2 mm per ms
-  m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 0.25), Matrix3d::Identity());
-  MapperOutput o = m.step(Vector3d(0.01, 0, 0), Matrix3d::Identity(), 1e-3);  // 10 m/s: a jump
-  EXPECT_EQ(o.status, MapperStatus::kJumpRejected);
-  EXPECT_EQ(o.robot_position, Vector3d(0, 0, 0.25));
-  o = m.step(Vector3d(0.0105, 0, 0), Matrix3d::Identity(), 1e-3);  // resumes from the new anchor
-  EXPECT_EQ(o.status, MapperStatus::kOk);
-  EXPECT_LT((o.robot_position - Vector3d(0.0005, 0, 0.25)).norm(), 1e-15);
-  EXPECT_THROW(m.set_jump_threshold(0.0), InvalidArgument);
 }
 
 TEST(HapticLoop, RenderedImpedanceAgainstTheDeviceLimits) {

@@ -15,18 +15,13 @@
 namespace {
 
 using namespace robossis;
+using robossis::test::ideal_config;
 using robossis::test::LoopSetup;
 
 TeleopMapper mapper_with(double v_max, double scale) {
   TeleopMapper m(v_max, 10.0, scale);
   m.set_registration(robossis::test::test_registration());
   return m;
-}
-
-HapticLoopConfig ideal_config() {
-  HapticLoopConfig c;
-  c.drive.mode = DriveMode::kIdeal;
-  return c;
 }
 
 // Hand target: down device -y (robot -z, toward the proximal fragment) to `touch` in `approach` seconds,

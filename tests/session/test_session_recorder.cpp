@@ -4,7 +4,8 @@
 // critically damped PD drive without velocity feed-forward settles at tau v (tau = b / k) and equals the
 // tracking error (robot vs the capped target). Clutched ticks, stale samples and invalid dt do not count
 // as hand motion; a motion-scale change mid-session is followed; the CSV keeps its columns and appends
-// the new ones.
+// the new ones. Behind a loop: one row per tick, rows beyond the capacity dropped, the CSV read back as a
+// device script.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include "robossis/robot/model.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/session/session_recorder.hpp"
+#include "support/loop_fixture.hpp"
 
 namespace {
 
@@ -291,6 +293,37 @@ TEST(SessionRecorderDeviation, CsvKeepsItsColumnsAndAppendsTheDeviation) {
   ASSERT_EQ(values.size(), 62u);
   EXPECT_NEAR(values[60], 0.010 * 49 * 1e-3, 1e-8);  // (s v - v_max) t [m]
   EXPECT_NEAR(values[56] - values[22], 0.010 * 49 * 1e-3, 1e-8);  // ref_z - rob_z
+}
+
+}  // namespace
+
+namespace {
+
+using namespace robossis;
+using robossis::test::fast_mapper;
+using robossis::test::ideal_config;
+using robossis::test::LoopSetup;
+
+TEST(SessionRecorder, WritesOneRowPerTickAndDropsWhenFull) {
+  LoopSetup L(robossis::test::push_script(0.02), fast_mapper(), ideal_config());
+  SessionRecorder rec(100);
+  for (int k = 0; k < 150; ++k) rec.record(L.loop->tick(1e-3));
+  EXPECT_EQ(rec.rows().size(), 100u);
+  EXPECT_EQ(rec.dropped(), 50u);
+  const auto path = std::filesystem::temp_directory_path() / "robossis_session_test.csv";
+  rec.write_csv(path.string());
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 100);
+  EXPECT_NE(header.find("err_trans"), std::string::npos);
+  // The CSV replays as a device script (device columns read back).
+  CsvReplayScript replay(path.string());
+  EXPECT_EQ(replay.size(), 100u);
+  std::filesystem::remove(path);
+  EXPECT_THROW(rec.write_csv((std::filesystem::temp_directory_path() / "no_such_dir_robossis" / "x.csv").string()), FileError);
 }
 
 }  // namespace

@@ -35,6 +35,20 @@ struct LoopSetup {
 /// Registration used by the loop tests: device y -> robot z, device z -> robot -y (Rx(90 deg)).
 inline Matrix3d test_registration() { return Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitX()).toRotationMatrix(); }
 
+/// A mapper with the test registration and caps far above the scripted speeds.
+inline TeleopMapper fast_mapper(double scale = 0.5) {
+  TeleopMapper m(1.0, 10.0, scale);  // caps far above the scripted speeds
+  m.set_registration(test_registration());
+  return m;
+}
+
+/// The default loop configuration with ideal drives (the joints reach their targets within the tick).
+inline HapticLoopConfig ideal_config() {
+  HapticLoopConfig c;
+  c.drive.mode = DriveMode::kIdeal;
+  return c;
+}
+
 /// Hand script that pushes along device -y (robot -z: the distal fragment toward the proximal one) by
 /// `depth` in `time` seconds, then holds.
 inline std::shared_ptr<LineScript> push_script(double depth, double time = 1.0) {

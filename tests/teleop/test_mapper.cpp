@@ -429,3 +429,22 @@ TEST(TeleopMapper, JumpThresholdIsReadBack) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace robossis;
+
+TEST(TeleopMapper, JumpThresholdRejectsDiscontinuities) {
+  TeleopMapper m(1.0, 1.0);
+  m.set_jump_threshold(2.0);  // 2 mm per ms
+  m.reset(Vector3d::Zero(), Matrix3d::Identity(), Vector3d(0, 0, 0.25), Matrix3d::Identity());
+  MapperOutput o = m.step(Vector3d(0.01, 0, 0), Matrix3d::Identity(), 1e-3);  // 10 m/s: a jump
+  EXPECT_EQ(o.status, MapperStatus::kJumpRejected);
+  EXPECT_EQ(o.robot_position, Vector3d(0, 0, 0.25));
+  o = m.step(Vector3d(0.0105, 0, 0), Matrix3d::Identity(), 1e-3);  // resumes from the new anchor
+  EXPECT_EQ(o.status, MapperStatus::kOk);
+  EXPECT_LT((o.robot_position - Vector3d(0.0005, 0, 0.25)).norm(), 1e-15);
+  EXPECT_THROW(m.set_jump_threshold(0.0), InvalidArgument);
+}
+
+}  // namespace
