@@ -46,7 +46,7 @@ def line_of(text, needle):
     return lines[0]
 
 
-VIOLATION = re.compile(r"^(?P<path>[^:\s]+):(?P<line>\d+): \[(?P<rule>[a-e])\] (?P<message>.*)$")
+VIOLATION = re.compile(r"^(?P<path>[^:\s]+):(?P<line>\d+): \[(?P<rule>[a-f])\] (?P<message>.*)$")
 
 
 class TreeCase(unittest.TestCase):
@@ -250,6 +250,8 @@ class OneOfEach(TreeCase):
             }
             """)
         w("tests/core/test_types.cpp", "double t = 1e-6;\nvoid long_test() {\n" + body(200) + "\n}\n")
+        w("tests/support/random.hpp", "#pragma once\n")
+        w("tests/quality/test_coherence.cpp", "int x;\n")
 
     def test_exactly_one_violation_of_each_rule(self):
         self.assertEqual(self.located(), sorted([
@@ -258,6 +260,7 @@ class OneOfEach(TreeCase):
             ("c", "src/robot/kernels.cpp", self.at("src/robot/kernels.cpp", "too_long(")),
             ("d", "include/robossis/robot/too_big.hpp", 1),
             ("e", "src/robot/kernels.cpp", self.at("src/robot/kernels.cpp", "1e-6")),
+            ("f", "tests/quality", 1),
         ]))
 
     def test_messages_name_what_is_wrong(self):
@@ -269,6 +272,7 @@ class OneOfEach(TreeCase):
         self.assertIn("function too_long is 81 lines", messages["c"])
         self.assertIn("401 lines", messages["d"])
         self.assertIn("1e-6", messages["e"])
+        self.assertIn("tests/quality mirrors no folder or top-level header of include/robossis/", messages["f"])
 
     def test_scanner_sees_the_functions_and_only_them(self):
         found = cs.find_functions(cs.Lexed(self.files["src/robot/kernels.cpp"]))
@@ -422,6 +426,24 @@ class Tolerances(TreeCase):
         self.write("examples/e.cpp", "double t = 1e-5;\n")
         self.assertEqual([(p, l) for _, p, l, _ in self.violations("--rule", "e")], [
             ("bindings/python/src/a.cpp", 1), ("include/robossis/core/x.hpp", 1), ("include/robossis/core/x.hpp", 3)])
+
+
+class TestLayout(TreeCase):
+    def test_test_folders_mirror_the_include_folders(self):
+        self.write("include/robossis/core/types.hpp", "#pragma once\n")
+        self.write("include/robossis/c_api.h", "#pragma once\n")
+        self.write("include/robossis/robossis.hpp", "#pragma once\n")
+        for folder in ("core", "c_api", "support", "fuzz", "property", "packaging", "robossis", "quality",
+                       "contact", ".cache"):
+            self.write("tests/%s/CMakeLists.txt" % folder, "\n")
+        self.write("tests/README.md", "# tests\n")
+        # tests/contact has no include/robossis/contact; tests/robossis is named after the umbrella only.
+        self.assertEqual(self.located("--rule", "test-layout"), [
+            ("f", "tests/contact", 1), ("f", "tests/quality", 1), ("f", "tests/robossis", 1)])
+
+    def test_a_tree_without_tests_has_no_test_layout_violation(self):
+        self.write("include/robossis/core/types.hpp", "#pragma once\n")
+        self.assertEqual(self.located("--rule", "f"), [])
 
 
 class CommandLine(TreeCase):

@@ -1,6 +1,6 @@
 # Structure of the C++ tree (scripts/check_structure: include layering, folder cycles, function and header
-# length, literal tolerances). The self-test always runs; the check of this tree itself only with
-# ROBOSSIS_CHECK_STRUCTURE, until the tree passes it.
+# length, literal tolerances, test folders). The self-test always runs; the check of this tree itself only
+# with ROBOSSIS_CHECK_STRUCTURE, until the tree passes it.
 option(ROBOSSIS_CHECK_STRUCTURE "Register the ctest structure.check (scripts/check_structure on this tree)" OFF)
 
 # Standard library only: any Python 3 will do, the one chosen for the bindings first.
