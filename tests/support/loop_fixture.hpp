@@ -1,6 +1,6 @@
 /// @file
-/// A complete teleoperated setup for the loop tests: default Robossis model (built in code), default
-/// sigma.7 model, a simulated device running a script, a mapper and a HapticLoop.
+/// A complete teleoperated setup for the loop and session tests: default Robossis model (built in code),
+/// default sigma.7 model, a simulated device running a script, a mapper and a HapticLoop.
 #pragma once
 
 #include <memory>
