@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "loop_fixture.hpp"
+#include "support/loop_fixture.hpp"
 #include "robossis/robot/jacobian.hpp"
 #include "robossis/robot/statics.hpp"
 

@@ -4,5 +4,7 @@ if(NOT TARGET robossis_tissue)
   message(STATUS "robossis: muscle-set tests skipped (robossis::tissue not built: nlohmann-json missing)")
   return()
 endif()
-robossis_add_test(test_tissue_muscle_set SOURCES test_load_muscles.cpp test_muscle_set.cpp test_muscle_validation.cpp
+robossis_add_test(test_tissue_muscle_set SOURCES test_load_muscles.cpp test_muscle_set.cpp test_muscle_set_validation.cpp
   LIBS robossis_tissue)
+# Its own executable: it replaces operator new and the malloc family to count heap calls.
+robossis_add_test(test_tissue_noalloc SOURCES test_tissue_noalloc.cpp LIBS robossis_tissue)

@@ -1,11 +1,9 @@
-// The muscle set's wrench: the sum of its units, invalid input as a status, no heap on the tick path, and
-// the rest-length adaptation.
+// The muscle set's wrench: the sum of its units, invalid input as a status, and the rest-length adaptation.
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "robossis/tissue/load_muscles.hpp"
-#include "support/allocation_counter.hpp"
 
 namespace robossis {
 namespace {
@@ -52,17 +50,6 @@ TEST(MuscleWrench, InvalidInputIsAStatusWithAFiniteWrench) {
   EXPECT_TRUE(one_bad.wrench_F.is_finite());
   const MuscleWrenchResult twist_bad = muscle_wrench(set, kHome, Twist{Vector3d(INFINITY, 0, 0), Vector3d::Zero()});
   EXPECT_EQ(twist_bad.status, MuscleStatus::kInvalidInput);
-}
-
-TEST(MuscleWrench, DoesNotTouchTheHeap) {
-  const MuscleSet set = bundled();
-  std::vector<MuscleTendonState> states(set.muscles.size());
-  MuscleWrenchResult r;
-  const long calls = test::count_allocations([&] {
-    r = muscle_wrench(set, kHome, Twist{Vector3d(0, 0, 0.02), Vector3d::Zero()}, nullptr, states.data());
-  });
-  test::escape(&r);
-  EXPECT_EQ(calls, 0);
 }
 
 TEST(AdaptedToPose, PutsEveryUnitAtItsAnatomicalStateAtTheAdaptedPose) {
