@@ -9,12 +9,19 @@
 // faults). It prints both error measures of the robot: the tracking error against the mapper's capped
 // target (the drives' lag) and the device deviation against the scaled hand motion before the caps (the
 // paper's Fig. 5C). scripts/plot_session.py turns the CSV into the Fig. 5 / Fig. 6 style plots.
+// A second phase pulls traction against the thigh muscles (tissue/, the bundled gait2392 set): the fragment
+// starts 20 mm short and 30 mm beside the proximal one (overriding, the muscles adapted to it), the hand pulls
+// it out to length through the same loop, the drives carry the load and 2 % of it reaches the hand. It
+// writes demo-output/traction.csv (muscle force against distraction) and prints the traction needed, the
+// peak muscle tension and the peak actuator load; session.csv is the first phase alone.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/imaging/fluoroscopy_views.hpp"
@@ -24,8 +31,64 @@
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/loop/latency_histogram.hpp"
 #include "robossis/session/session_recorder.hpp"
+#include "robossis/tissue/load_muscles.hpp"
 
 namespace {
+
+struct TractionResult {
+  double traction_needed = 0.0;      // [N] muscle force along the shaft when the length is restored (0: never)
+  double peak_muscle_tension = 0.0;  // [N] the largest unit
+  double peak_actuator_load = 0.0;   // [N] the largest linear-actuator effort
+  double distraction = 0.0;          // [mm] reached
+  std::size_t rows = 0;
+  bool overloaded = false;
+};
+
+// Phase 2: traction against the muscles, from an overriding fracture (20 mm short, 30 mm lateral) out to
+// length. Rows of demo-output/traction.csv: time, distraction [mm], muscle force along the shaft [N], peak
+// unit tension [N], largest linear-actuator load [N], force at the hand [N].
+TractionResult run_traction_phase(const robossis::RobossisModel& robot, const robossis::Sigma7Model& sigma7,
+                                  const robossis::Matrix3d& R_FD) {
+  using namespace robossis;
+  constexpr double kShortening = 0.020, kLateral = 0.030, kScale = 0.5;
+  const Pose anatomical{robot.home_position, robot.home_rotation};
+  const Pose injured{robot.home_position + Vector3d(kLateral, 0.0, -kShortening), robot.home_rotation};
+  const MuscleSet muscles = adapted_to_pose(load_default_muscle_set(), anatomical, injured);
+  // The hand travels 25 % further than the scaled shortening: it yields to the force it feels (2 % of the
+  // load through the hand model), so the fragment lags the scaled hand.
+  const Vector3d pull_D = R_FD.transpose() * Vector3d::UnitZ() * (1.25 * kShortening / kScale);
+  auto pull = std::make_shared<LineScript>(Pose{}, Pose{pull_D, Matrix3d::Identity()}, 4.0);
+  SimulatedSigma7 device(sigma7, pull);
+  TeleopMapper mapper(0.025, 0.3, kScale, MapperMode::kSo3);
+  mapper.set_registration(R_FD);
+  HapticLoopConfig config;
+  config.drive = JointDriveParameters::for_model(robot);
+  config.start_pose_is_home = false;
+  config.start_pose = injured;
+  config.tissue.feedback_gain = 0.02;
+  HapticLoop loop(robot, device, mapper, config, &muscles);
+  loop.start();
+  std::FILE* csv = std::fopen("demo-output/traction.csv", "w");
+  if (csv == nullptr) throw std::runtime_error("cannot write demo-output/traction.csv");
+  std::fprintf(csv, "time,distraction_mm,muscle_force_N,peak_tension_N,actuator_load_N,hand_force_N\n");
+  TractionResult r;
+  for (int k = 0; k < 4500; ++k) {
+    const HapticSnapshot& s = loop.tick(1e-3);
+    const double distraction = 1e3 * (s.X_FM.position.z() - injured.position.z());
+    const double along = -s.muscle_wrench_F.force.z();
+    const double actuator = std::max({std::abs(s.actuator_load[0]), std::abs(s.actuator_load[2]), std::abs(s.actuator_load[4])});
+    std::fprintf(csv, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.time, distraction, along, s.muscle_peak_tension, actuator,
+                 s.command.force_D.norm());
+    r.peak_muscle_tension = std::max(r.peak_muscle_tension, s.muscle_peak_tension);
+    r.peak_actuator_load = std::max(r.peak_actuator_load, actuator);
+    if (r.traction_needed == 0.0 && distraction >= 1e3 * kShortening) r.traction_needed = along;
+    r.distraction = std::max(r.distraction, distraction);
+    r.overloaded = r.overloaded || s.actuator_overloaded != 0;
+    ++r.rows;
+  }
+  std::fclose(csv);
+  return r;
+}
 
 int run() {
   using namespace robossis;
@@ -90,6 +153,7 @@ int run() {
   const double residual_lateral = 1e3 * std::hypot(last.X_FM.position.x() - robot.home_position.x(),
                                                    last.X_FM.position.y() - robot.home_position.y());
   const LoopCounters& c = last.counters;
+  const TractionResult traction = run_traction_phase(robot, sigma7, R_FD);
 
   std::printf("robossis fracture-reduction session (simulated sigma.7, %s mapper, scale %.2f, k = %.0f N/m, c = %.0f N s/m)\n",
               to_string(mapper.mode()), scale, config.penalty.stiffness, config.penalty.damping);
@@ -113,6 +177,11 @@ int run() {
   std::printf("  reduction             residual malrotation %.3f deg (from %.1f), lateral offset %.3f mm (from %.1f)\n",
               residual_rotation, std::abs(malrotation) * rad2deg, residual_lateral, 1e3 * malposition.norm());
   std::printf("  output                demo-output/session.csv (%zu rows)\n", recorder.rows().size());
+  std::printf("  traction (muscles)    %.1f N along the shaft at full length (20 mm shortening restored, %.1f mm pulled); "
+              "peak muscle tension %.1f N, peak actuator load %.1f N%s\n",
+              traction.traction_needed, traction.distraction, traction.peak_muscle_tension, traction.peak_actuator_load,
+              traction.overloaded ? " (OVER RATING)" : "");
+  std::printf("  traction output       demo-output/traction.csv (%zu rows)\n", traction.rows);
   std::printf("  fluoroscopy           %s, %s, %s, %s (%.1f ms per view)\n", before.ap.c_str(), before.lateral.c_str(),
               after.ap.c_str(), after.lateral.c_str(), 1e3 * (before.render_seconds + after.render_seconds) / 4);
 
@@ -129,6 +198,10 @@ int run() {
   if (!(residual_lateral < 0.5)) fail("lateral offset not reduced below 0.5 mm");
   if (sum.faulty_ticks != 0 || c.fk_failures != 0) fail("device or FK faults during the session");
   if (!(err.max_translation_mm < 5.0)) fail("tracking error above 5 mm");
+  if (!(traction.traction_needed > 0.0) || !std::isfinite(traction.traction_needed)) {
+    fail("traction did not restore the length against the muscles");
+  }
+  if (traction.overloaded) fail("an actuator was loaded beyond its rating in traction");
   return ok ? 0 : 1;
 }
 

@@ -8,6 +8,9 @@ Writes into the output directory (default: the CSV's directory):
                             tracking error against the mapper's capped target (the drives' lag) for comparison
   session_force.png         contact force on the distal fragment and force at the hand over time
   session_force_vectors.png Fig. 6: force vectors at the contact points on the fragment trajectory
+  session_traction.png      the traction phase (traction.csv next to the session CSV, when present): muscle
+                            force along the shaft, peak unit tension and the largest actuator load against
+                            distraction
 
 Usage: scripts/plot_session.py [demo-output/session.csv] [output-dir]
 """
@@ -135,7 +138,24 @@ def main(argv):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "session_force_vectors.png"), dpi=110)
     plt.close(fig)
-    for name in ("session_trajectories", "session_tracking", "session_force", "session_force_vectors"):
+    names = ["session_trajectories", "session_tracking", "session_force", "session_force_vectors"]
+    traction_csv = os.path.join(os.path.dirname(os.path.abspath(csv)), "traction.csv")
+    if os.path.exists(traction_csv):
+        tr = load(traction_csv)
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        ax.plot(tr["distraction_mm"], tr["muscle_force_N"], label="muscle force along the shaft")
+        ax.plot(tr["distraction_mm"], tr["peak_tension_N"], label="largest unit tension")
+        ax.plot(tr["distraction_mm"], tr["actuator_load_N"], label="largest linear-actuator load")
+        ax.set_xlabel("distraction from the shortened position [mm]")
+        ax.set_ylabel("force [N]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        ax.set_title("Traction against the thigh muscles (20 mm short, muscles adapted)")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "session_traction.png"), dpi=110)
+        plt.close(fig)
+        names.append("session_traction")
+    for name in names:
         print(os.path.join(out, name + ".png"))
     return 0
 

@@ -263,6 +263,21 @@ def check_session_demo(out, cwd):
         expect((w, h) == (512, 512) and lo < hi, f"{v}: {w} x {h}, values [{lo}, {hi}]")
     expect(stats["after_ap"][5] < 0.5 and stats["before_ap"][5] > 5.0,
            f"AP mirror asymmetry after {stats['after_ap'][5]:.3f}, before {stats['before_ap'][5]:.3f} grey levels")
+    # Traction against the muscles: the printed figures recomputed from traction.csv; the muscle force rises
+    # with distraction (the adapted units stretch) and the hand feels 2 % of the load, never more.
+    t = read_csv(cwd / "demo-output" / "traction.csv")
+    m = search(r"traction \(muscles\)\s+(" + NUMBER + r") N along the shaft at full length \(20 mm shortening restored, ("
+               + NUMBER + r") mm pulled\); peak muscle tension (" + NUMBER + r") N, peak actuator load (" + NUMBER + ") N", out)
+    restored = next(f for d, f in zip(t["distraction_mm"], t["muscle_force_N"]) if d >= 20.0)
+    expect(near(float(m.group(1)), restored, 0.06), f"traction at full length {m.group(1)} N vs {restored} N in the CSV")
+    expect(near(float(m.group(2)), max(t["distraction_mm"]), 0.06), f"distraction {m.group(2)} mm")
+    expect(near(float(m.group(3)), max(t["peak_tension_N"]), 0.06), f"peak tension {m.group(3)} N")
+    expect(near(float(m.group(4)), max(t["actuator_load_N"]), 0.06), f"peak actuator load {m.group(4)} N")
+    search(r"traction output\s+demo-output/traction.csv \(" + str(len(t["time"])) + r" rows\)", out)
+    pulled = [(d, f) for d, f in zip(t["distraction_mm"], t["muscle_force_N"]) if d > 1.0]
+    expect(all(f1 >= f0 - 0.5 for (_, f0), (_, f1) in zip(pulled, pulled[1:])), "muscle force falls while pulling")
+    expect(0.0 < restored < 396.0, f"traction {restored} N outside (0, 396] N (Gosling 2006's measured maximum)")
+    expect(max(t["hand_force_N"]) <= 0.02 * max(t["muscle_force_N"]) * 1.05 + 0.5, "the hand felt more than its share")
 
 
 def check_fluoroscopy_demo(out, cwd):

@@ -1,10 +1,6 @@
-# robossis::tissue: the muscle-set loader. nlohmann-json (header-only) stays PRIVATE to it, so the public
-# tissue headers need only Eigen.
-find_package(nlohmann_json 3.9 QUIET)
-if(NOT nlohmann_json_FOUND)
-  message(STATUS "robossis: nlohmann-json not found (Debian: nlohmann-json3-dev); robossis::tissue not built")
-  return()
-endif()
+# robossis::tissue: the muscle-set loader. nlohmann-json (header-only; Debian's nlohmann-json3-dev, in the
+# quick start's package list) stays PRIVATE to it, so the public tissue headers need only Eigen.
+find_package(nlohmann_json 3.9 REQUIRED)
 
 add_library(robossis_tissue load_muscles.cpp)
 add_library(robossis::tissue ALIAS robossis_tissue)

@@ -1,9 +1,5 @@
 robossis_add_test(test_tissue SOURCES test_muscle_curves.cpp test_muscle_tendon.cpp test_muscle_path.cpp
   test_soft_tissue.cpp)
-if(NOT TARGET robossis_tissue)
-  message(STATUS "robossis: muscle-set tests skipped (robossis::tissue not built: nlohmann-json missing)")
-  return()
-endif()
 robossis_add_test(test_tissue_muscle_set SOURCES test_load_muscles.cpp test_muscle_set.cpp test_muscle_set_validation.cpp
   LIBS robossis_tissue)
 # Its own executable: it replaces operator new and the malloc family to count heap calls.
