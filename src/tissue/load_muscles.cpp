@@ -162,7 +162,7 @@ MuscleSet parse_muscle_set(const std::string& json_text, const FragmentMounts& m
   Json doc;
   try {
     doc = Json::parse(json_text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for a number beyond a double
     throw FileError(source + ": not valid JSON: " + e.what());
   }
   check_keys(doc, source, {"format", "version", "frames", "muscles"},

@@ -134,3 +134,19 @@ TEST(LoadMuscleSet, TheDefaultPathFindsTheBundledFile) {
 
 }  // namespace
 }  // namespace robossis
+
+namespace robossis {
+namespace {
+
+TEST(LoadMuscleSet, ANumberBeyondADoubleIsAnErrorNotACrash) {
+  // nlohmann-json reports 1e999 as out_of_range, not parse_error (found by fuzz_muscle_set).
+  try {
+    (void)parse_muscle_set("{\"format\": 66666E666666666666}", {}, "test.json");
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace robossis
