@@ -62,13 +62,27 @@ void sweeps(const BoneModel& m, int n_sweeps, double v_max, double w_max, double
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double top = m.proximal_F[0].center.z() + m.proximal_F[0].half_extents.z();
   const double bottom = m.distal_M[0].center.z() - m.distal_M[0].half_extents.z();
+  // One draw per statement: the order in which function arguments are evaluated is unspecified, so GCC and
+  // clang would draw different sweeps from the same seed. The order below (last component first) keeps the
+  // sweeps the GCC builds have always drawn.
+  const auto gaussian_vector = [&g, &rng]() {
+    Vector3d v;
+    v.z() = g(rng);
+    v.y() = g(rng);
+    v.x() = g(rng);
+    return v;
+  };
   for (int s = 0; s < n_sweeps; ++s) {
-    Vector3d dir(g(rng), g(rng), g(rng));
+    Vector3d dir = gaussian_vector();
     dir.z() = -std::abs(dir.z()) - 1.0;  // toward the proximal fragment, within ~60 deg of -z
     dir.normalize();
-    const Vector3d axis = Vector3d(g(rng), g(rng), g(rng)).normalized();
-    const Matrix3d R0 = Eigen::AngleAxisd(0.15 * u(rng), Vector3d(g(rng), g(rng), g(rng)).normalized()).toRotationMatrix();
-    const Vector3d p0(0.01 * u(rng), 0.01 * u(rng), top - bottom + 0.002);
+    const Vector3d axis = gaussian_vector().normalized();
+    const Vector3d tilt_axis = gaussian_vector().normalized();
+    const double tilt = 0.15 * u(rng);
+    const Matrix3d R0 = Eigen::AngleAxisd(tilt, tilt_axis).toRotationMatrix();
+    const double p0_y = 0.01 * u(rng);
+    const double p0_x = 0.01 * u(rng);
+    const Vector3d p0(p0_x, p0_y, top - bottom + 0.002);
     for (int mode = 0; mode < 2; ++mode) {
       const ContactQualityOptions opt = mode == 0 ? ContactQualityOptions{} : ContactQualityOptions::coherent();
       cs.reset();
