@@ -31,106 +31,27 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <string>
-
-#include <Eigen/Geometry>
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/spatial.hpp"
+#include "robossis/core/tolerances.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
+#include "robossis/teleop/device_anchor.hpp"
 #include "robossis/teleop/euler.hpp"
+#include "robossis/teleop/mapper_increment.hpp"
+#include "robossis/teleop/mapper_mode.hpp"
+#include "robossis/teleop/mapper_output.hpp"
+#include "robossis/teleop/mapper_settings.hpp"
+#include "robossis/teleop/mapper_status.hpp"
+#include "robossis/teleop/mapper_target.hpp"
+#include "robossis/teleop/velocity_cap.hpp"
+#include "robossis/teleop/workspace_guard.hpp"
 
 namespace robossis {
-
-enum class MapperMode : std::uint8_t {
-  kSo3,    ///< SO(3)-correct increments (default)
-  kPaper,  ///< eq. 1-2 on [p; roll, pitch, yaw]
-};
-
-[[nodiscard]] inline const char* to_string(MapperMode m) noexcept { return m == MapperMode::kSo3 ? "so3" : "paper"; }
-
-/// "so3" or "paper"; throws InvalidArgument otherwise.
-[[nodiscard]] inline MapperMode mapper_mode_from_string(const std::string& s) {
-  if (s == "so3") return MapperMode::kSo3;
-  if (s == "paper") return MapperMode::kPaper;
-  ROBOSSIS_THROW_UNLESS(false, "mapper mode = \"" << s << "\"; expected \"so3\" or \"paper\"");
-  return MapperMode::kSo3;
-}
-
-enum class MapperStatus : std::uint8_t {
-  kOk,             ///< the target followed the (possibly capped) increment
-  kClutched,       ///< clutch engaged: target held, anchor follows the device
-  kNotReset,       ///< reset() was never called: nothing to map from
-  kInvalidDt,      ///< dt <= 0 or non-finite: step refused, target held
-  kInvalidInput,   ///< device pose (or twist) non-finite or not a rotation, or a target that overflows: refused, held
-  kGuardHeld,      ///< the target was unreachable (IK): the last reachable target is held
-  kGuardBoundary,  ///< the target was unreachable: moved to the reachable boundary along the increment
-  kJumpRejected,   ///< the device moved faster than the jump threshold (a tracking jump): re-anchored, held
-};
-
-[[nodiscard]] inline const char* to_string(MapperStatus s) noexcept {
-  switch (s) {
-    case MapperStatus::kOk: return "ok";
-    case MapperStatus::kClutched: return "clutched";
-    case MapperStatus::kNotReset: return "not reset";
-    case MapperStatus::kInvalidDt: return "invalid dt";
-    case MapperStatus::kInvalidInput: return "invalid device input";
-    case MapperStatus::kGuardHeld: return "unreachable: held";
-    case MapperStatus::kGuardBoundary: return "unreachable: boundary";
-    case MapperStatus::kJumpRejected: return "device jump rejected";
-  }
-  return "?";
-}
-
-enum class WorkspaceGuardMode : std::uint8_t {
-  kOff,       ///< targets are not checked
-  kHold,      ///< an unreachable target is replaced by the last reachable one
-  kBoundary,  ///< an unreachable target is replaced by the farthest reachable point along the increment
-};
-
-/// Bits of TeleopMapper::set_locks: components in the robot frame {F} that do not move.
-enum AxisLock : std::uint8_t {
-  kLockNone = 0,
-  kLockX = 1u << 0,
-  kLockY = 1u << 1,
-  kLockZ = 1u << 2,
-  kLockRotX = 1u << 3,  ///< so3: axis-angle component about x of {F}; paper: alpha
-  kLockRotY = 1u << 4,  ///< beta
-  kLockRotZ = 1u << 5,  ///< gamma
-  kLockTranslation = kLockX | kLockY | kLockZ,
-  kLockRotation = kLockRotX | kLockRotY | kLockRotZ,
-};
-
-/// Result of one mapper step.
-struct MapperOutput {
-  Vector3d robot_position = Vector3d::Zero();      ///< target P of {M} in {F} [m]
-  Matrix3d robot_rotation = Matrix3d::Identity();  ///< target R_FM
-  Vector3d linear_increment = Vector3d::Zero();    ///< applied increment [m], in {F}
-  Vector3d angular_increment = Vector3d::Zero();   ///< so3: applied axis-angle [rad] in {F}; paper: rpy increment
-  double linear_scale = 1.0;    ///< S_v of eq. 2 (1 when below the cap)
-  double angular_scale = 1.0;   ///< S_w of eq. 2
-  bool linear_capped = false;   ///< S_v < 1
-  bool angular_capped = false;  ///< S_w < 1
-  double guard_fraction = 1.0;  ///< fraction of the increment the guard let through (1 when not triggered)
-  IkStatus guard_ik = IkStatus::kOk;  ///< IK status of the refused target when the guard triggered
-  MapperStatus status = MapperStatus::kNotReset;
-
-  [[nodiscard]] bool ok() const noexcept { return status == MapperStatus::kOk; }
-  [[nodiscard]] bool refused() const noexcept {
-    return status == MapperStatus::kNotReset || status == MapperStatus::kInvalidDt || status == MapperStatus::kInvalidInput;
-  }
-  [[nodiscard]] bool guarded() const noexcept {
-    return status == MapperStatus::kGuardHeld || status == MapperStatus::kGuardBoundary;
-  }
-};
-
-/// Largest motion scale and rotation scale of TeleopMapper. A scale beyond it would turn sensor noise of the
-/// device (micrometres) into robot jumps, and keeps scale * increment far from overflow.
-inline constexpr double kTeleopMaxScale = 1e3;
 
 class TeleopMapper {
  public:
@@ -140,7 +61,7 @@ class TeleopMapper {
                MapperMode mode = MapperMode::kSo3) {
     set_max_velocities(max_linear_velocity, max_angular_velocity);
     set_scale(scale);
-    mode_ = mode;
+    settings_.mode = mode;
   }
   /// Python-style mode name: "so3" or "paper".
   TeleopMapper(double max_linear_velocity, double max_angular_velocity, double scale, const std::string& mode)
@@ -148,57 +69,47 @@ class TeleopMapper {
 
   // ---- configuration (API boundary: throws InvalidArgument) ------------------------------------------------
   void set_max_velocities(double max_linear_velocity, double max_angular_velocity) {
-    ROBOSSIS_THROW_UNLESS(max_linear_velocity > 0 && !std::isnan(max_linear_velocity),
-                          "max_linear_velocity = " << max_linear_velocity << " m/s; expected > 0 (inf: no cap)");
-    ROBOSSIS_THROW_UNLESS(max_angular_velocity > 0 && !std::isnan(max_angular_velocity),
-                          "max_angular_velocity = " << max_angular_velocity << " rad/s; expected > 0 (inf: no cap)");
-    max_v_ = max_linear_velocity;
-    max_w_ = max_angular_velocity;
+    validate_max_velocities(max_linear_velocity, max_angular_velocity);
+    settings_.max_linear_velocity = max_linear_velocity;
+    settings_.max_angular_velocity = max_angular_velocity;
   }
   /// Motion scale of the translation: robot increment = scale * registered device increment. Changing it
   /// never moves the robot (the mapping is incremental).
   void set_scale(double scale) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(scale) && scale > 0 && scale <= kTeleopMaxScale,
-                          "scale = " << scale << "; expected 0 < scale <= " << kTeleopMaxScale);
-    scale_ = scale;
+    validate_mapper_scale(scale, "scale");
+    settings_.scale = scale;
   }
   /// Scale of the rotation increment (default 1: the surgeon's rotations are reproduced 1:1), at most
   /// kTeleopMaxScale.
   void set_rotation_scale(double scale) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(scale) && scale > 0 && scale <= kTeleopMaxScale,
-                          "rotation_scale = " << scale << "; expected 0 < rotation_scale <= " << kTeleopMaxScale);
-    rotation_scale_ = scale;
+    validate_mapper_scale(scale, "rotation_scale");
+    settings_.rotation_scale = scale;
   }
   /// Switching modes never moves the robot: the paper-mode angles are re-read from the current poses.
   void set_mode(MapperMode mode) noexcept {
-    mode_ = mode;
-    robot_rpy_ = rpy_from_rotation(robot_rotation_);
-    if (reset_) reanchor(prev_device_position_, prev_device_rotation_);
+    settings_.mode = mode;
+    robot_.rpy = rpy_from_rotation(robot_.rotation);
+    if (reset_) reanchor(anchor_.position, anchor_.rotation);
   }
   /// Registration R_FD: device directions in the robot frame (v_F = R_FD v_D). Forces go back with R_FD^T.
   void set_registration(const Matrix3d& R_FD) {
     validate_rotation(R_FD, "registration R_FD");
-    R_FD_ = R_FD;
-    if (reset_) reanchor(prev_device_position_, prev_device_rotation_);  // paper mode keeps registered rpy
+    settings_.R_FD = R_FD;
+    if (reset_) reanchor(anchor_.position, anchor_.rotation);  // paper mode keeps registered rpy
   }
   /// Reject band (docs/teleoperation.md, "Rendering bounds"): a device increment faster than `speed` [m/s,
   /// device side] is taken as a discontinuity (tracking jump, resume after a dropout): the robot holds and
   /// the mapper re-anchors (kJumpRejected). Default +inf (off).
   void set_jump_threshold(double speed) {
-    ROBOSSIS_THROW_UNLESS(speed > 0 && !std::isnan(speed), "jump threshold = " << speed << " m/s; expected > 0 (inf: off)");
-    jump_speed_ = speed;
+    validate_jump_threshold(speed);
+    settings_.jump_speed = speed;
   }
-  [[nodiscard]] double jump_threshold() const noexcept { return jump_speed_; }
+  [[nodiscard]] double jump_threshold() const noexcept { return settings_.jump_speed; }
   /// Bit mask of AxisLock values (components in {F}).
-  void set_locks(std::uint8_t mask) noexcept { locks_ = static_cast<std::uint8_t>(mask & 0x3F); }
+  void set_locks(std::uint8_t mask) noexcept { settings_.locks = static_cast<std::uint8_t>(mask & (kLockTranslation | kLockRotation)); }
   /// Workspace guard with the robot's IK (the model is copied). kOff disables it.
-  void set_workspace_guard(const RobossisModel& model, WorkspaceGuardMode mode) {
-    model.validate();
-    guard_model_ = model;
-    guard_ = mode;
-    ++guard_version_;
-  }
-  void disable_workspace_guard() noexcept { guard_ = WorkspaceGuardMode::kOff; }
+  void set_workspace_guard(const RobossisModel& model, WorkspaceGuardMode mode) { guard_.set(model, mode); }
+  void disable_workspace_guard() noexcept { guard_.disable(); }
 
   /// Anchor the mapping: the robot target becomes (robot_position, robot_rotation) and the device's next
   /// increments are measured from (device_position, device_rotation). Throws InvalidArgument on non-finite
@@ -211,15 +122,15 @@ class TeleopMapper {
                                                                            << "]; expected finite values in m");
     validate_rotation(device_rotation, "device_rotation", kPoseInputRotationTolerance);
     validate_rotation(robot_rotation, "robot_rotation", kPoseInputRotationTolerance);
-    if (guard_ != WorkspaceGuardMode::kOff) {
-      const IkResult r = ik(guard_model_, robot_position, robot_rotation);
+    if (guard_.on()) {
+      const IkResult r = ik(guard_.model(), robot_position, robot_rotation);
       ROBOSSIS_THROW_UNLESS(r.ok(), "robot pose at reset (position [" << robot_position.transpose()
                                                                     << "] m) is not reachable: IK " << to_string(r.status)
                                                                     << "; expected a reachable pose with the guard on");
     }
-    robot_position_ = robot_position;
-    robot_rotation_ = orthonormalized(robot_rotation);
-    robot_rpy_ = rpy_from_rotation(robot_rotation_);
+    robot_.position = robot_position;
+    robot_.rotation = orthonormalized(robot_rotation);
+    robot_.rpy = rpy_from_rotation(robot_.rotation);
     reset_ = true;
     reanchor(device_position, device_rotation);
   }
@@ -227,10 +138,7 @@ class TeleopMapper {
   /// Measure the next increment from this device pose without moving the robot (after a clutch, a fault,
   /// a dropout). Ignored for non-finite input.
   void reanchor(const Vector3d& device_position, const Matrix3d& device_rotation) noexcept {
-    if (!device_position.allFinite() || !device_rotation.allFinite()) return;
-    prev_device_position_ = device_position;
-    prev_device_rotation_ = device_rotation;
-    prev_device_rpy_ = rpy_from_rotation(Matrix3d(R_FD_ * device_rotation * R_FD_.transpose()));
+    anchor_.move_to(device_position, device_rotation, settings_.R_FD);
   }
 
   /// Clutch: engaged -> the robot holds, the anchor follows the device.
@@ -249,174 +157,94 @@ class TeleopMapper {
   }
 
   // ---- state -----------------------------------------------------------------------------------------------
-  [[nodiscard]] const Vector3d& robot_position() const noexcept { return robot_position_; }
-  [[nodiscard]] const Matrix3d& robot_rotation() const noexcept { return robot_rotation_; }
-  [[nodiscard]] const Matrix3d& registration() const noexcept { return R_FD_; }
-  [[nodiscard]] double scale() const noexcept { return scale_; }
-  [[nodiscard]] double rotation_scale() const noexcept { return rotation_scale_; }
-  [[nodiscard]] double max_linear_velocity() const noexcept { return max_v_; }
-  [[nodiscard]] double max_angular_velocity() const noexcept { return max_w_; }
-  [[nodiscard]] MapperMode mode() const noexcept { return mode_; }
-  [[nodiscard]] std::uint8_t locks() const noexcept { return locks_; }
-  [[nodiscard]] WorkspaceGuardMode workspace_guard() const noexcept { return guard_; }
+  [[nodiscard]] const Vector3d& robot_position() const noexcept { return robot_.position; }
+  [[nodiscard]] const Matrix3d& robot_rotation() const noexcept { return robot_.rotation; }
+  [[nodiscard]] const Matrix3d& registration() const noexcept { return settings_.R_FD; }
+  [[nodiscard]] double scale() const noexcept { return settings_.scale; }
+  [[nodiscard]] double rotation_scale() const noexcept { return settings_.rotation_scale; }
+  [[nodiscard]] double max_linear_velocity() const noexcept { return settings_.max_linear_velocity; }
+  [[nodiscard]] double max_angular_velocity() const noexcept { return settings_.max_angular_velocity; }
+  [[nodiscard]] MapperMode mode() const noexcept { return settings_.mode; }
+  [[nodiscard]] std::uint8_t locks() const noexcept { return settings_.locks; }
+  [[nodiscard]] const MapperSettings& settings() const noexcept { return settings_; }
+  [[nodiscard]] WorkspaceGuardMode workspace_guard() const noexcept { return guard_.mode(); }
   /// The model the guard checks against (meaningful when workspace_guard() != kOff).
-  [[nodiscard]] const RobossisModel& guard_model() const noexcept { return guard_model_; }
+  [[nodiscard]] const RobossisModel& guard_model() const noexcept { return guard_.model(); }
   /// Incremented by every set_workspace_guard (lets a caller cache facts about guard_model()).
-  [[nodiscard]] std::uint64_t guard_version() const noexcept { return guard_version_; }
+  [[nodiscard]] std::uint64_t guard_version() const noexcept { return guard_.version(); }
   [[nodiscard]] bool is_reset() const noexcept { return reset_; }
   /// The guard's IK of the target returned by the last step(), or nullptr when the guard is off or the
   /// target was not the one checked last (saves the caller a second IK).
-  [[nodiscard]] const IkResult* last_target_ik() const noexcept { return guard_ik_valid_ ? &guard_ik_ : nullptr; }
+  [[nodiscard]] const IkResult* last_target_ik() const noexcept { return guard_.accepted_target_ik(); }
   /// Device force [N] / torque [N*m] for a robot-frame one: R_FD^T f_F.
-  [[nodiscard]] Vector3d to_device(const Vector3d& v_F) const noexcept { return R_FD_.transpose() * v_F; }
-  [[nodiscard]] Vector3d to_robot(const Vector3d& v_D) const noexcept { return R_FD_ * v_D; }
+  [[nodiscard]] Vector3d to_device(const Vector3d& v_F) const noexcept { return settings_.R_FD.transpose() * v_F; }
+  [[nodiscard]] Vector3d to_robot(const Vector3d& v_D) const noexcept { return settings_.R_FD * v_D; }
 
  private:
-  static Matrix3d orthonormalized(const Matrix3d& R) noexcept {
-    return Eigen::Quaterniond(R).normalized().toRotationMatrix();
-  }
-  void apply_locks(Vector3d& lin, Vector3d& ang) const noexcept {
-    for (int i = 0; i < 3; ++i) {
-      if (locks_ & (1u << i)) lin[i] = 0.0;
-      if (locks_ & (1u << (i + 3))) ang[i] = 0.0;
-    }
-  }
-  static double cap_factor(double speed, double max) noexcept { return speed > max ? max / speed : 1.0; }
-
-  // Candidate target for the fraction sigma of the increment.
-  void candidate(double sigma, const Vector3d& dp, const Vector3d& dang, Vector3d& P, Matrix3d& R,
-                 Vector3d& rpy) const noexcept {
-    P = robot_position_ + sigma * dp;
-    if (mode_ == MapperMode::kSo3) {
-      R = orthonormalized(so3_exp(Vector3d(sigma * dang)) * robot_rotation_);
-    } else {
-      rpy = robot_rpy_ + sigma * dang;
-      R = rotation_from_rpy(rpy);
-    }
-  }
-
+  // A step in passes: refuse what cannot be mapped; hold on a clutch or a jump (re-anchored); the device
+  // increment; its velocity cap (eq. 2); the target it leads to; the workspace guard; commit.
   MapperOutput step_impl(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt) noexcept {
-    guard_ik_valid_ = false;
+    guard_.forget_target();
     MapperOutput out;
-    out.robot_position = robot_position_;
-    out.robot_rotation = robot_rotation_;
-    if (!reset_) return out;  // kNotReset
-    if (!(dt > 0.0) || !std::isfinite(dt)) {
-      out.status = MapperStatus::kInvalidDt;
-      return out;
-    }
-    if (!p.allFinite() || !is_rotation(R, kPoseInputRotationTolerance) || (twist != nullptr && !twist->is_finite())) {
-      out.status = MapperStatus::kInvalidInput;
-      return out;
-    }
-    if (clutch_) {
+    out.robot_position = robot_.position;
+    out.robot_rotation = robot_.rotation;
+    out.status = refusal(p, R, twist, dt);
+    if (out.status != MapperStatus::kOk) return out;
+    if (clutch_ || is_jump(p, dt)) {
       reanchor(p, R);
-      out.status = MapperStatus::kClutched;
+      out.status = clutch_ ? MapperStatus::kClutched : MapperStatus::kJumpRejected;
       return out;
     }
-    if ((p - prev_device_position_).norm() > jump_speed_ * dt) {
-      reanchor(p, R);
-      out.status = MapperStatus::kJumpRejected;
-      return out;
-    }
-    Vector3d dp = scale_ * (R_FD_ * (p - prev_device_position_));
-    Vector3d dang;
-    Vector3d device_rpy = Vector3d::Zero();
-    if (mode_ == MapperMode::kSo3) {
-      dang = rotation_scale_ * (R_FD_ * so3_log(Matrix3d(R * prev_device_rotation_.transpose())));
-    } else {
-      device_rpy = rpy_from_rotation(Matrix3d(R_FD_ * R * R_FD_.transpose()));
-      for (int i = 0; i < 3; ++i) dang[i] = rotation_scale_ * wrap_to_pi(device_rpy[i] - prev_device_rpy_[i]);
-    }
-    apply_locks(dp, dang);
-    if (!dp.allFinite() || !dang.allFinite()) {  // finite poses whose scaled increment overflows (found by fuzz_mapper)
-      out.status = MapperStatus::kInvalidInput;
-      return out;
-    }
-    // Eq. 2: speeds of the (scaled) motion; paper mode reads them from the device twist when given.
-    double v = dp.norm() / dt, w = dang.norm() / dt;
-    if (mode_ == MapperMode::kPaper && twist != nullptr) {
-      v = scale_ * twist->linear.norm();
-      w = rotation_scale_ * twist->angular.norm();
-    }
-    out.linear_scale = cap_factor(v, max_v_);
-    out.angular_scale = cap_factor(w, max_w_);
-    out.linear_capped = out.linear_scale < 1.0;
-    out.angular_capped = out.angular_scale < 1.0;
-    dp *= out.linear_scale;
-    dang *= out.angular_scale;
-
-    Vector3d P, rpy = robot_rpy_;
-    Matrix3d Rt;
-    candidate(1.0, dp, dang, P, Rt, rpy);
-    if (!P.allFinite() || !Rt.allFinite() || !rpy.allFinite()) {  // finite increments whose sum with the target overflows
-      out.status = MapperStatus::kInvalidInput;
-      return out;
-    }
+    MapperIncrement inc = device_increment(settings_, anchor_, p, R);
+    if (!inc.finite()) return refused_input(out);  // finite poses whose scaled increment overflows (found by fuzz_mapper)
+    cap_increment(settings_, twist, dt, inc, out);
+    MapperTarget target = target_along(robot_, settings_.mode, 1.0, inc);
+    if (!target.finite()) return refused_input(out);  // finite increments whose sum with the target overflows
     out.status = MapperStatus::kOk;
-    guard_ik_valid_ = false;
-    if (guard_ != WorkspaceGuardMode::kOff) {
-      IkResult& r = guard_ik_;
-      ik(guard_model_, P, Rt, r);
-      guard_ik_valid_ = r.ok();  // the IK of the returned target, reusable by the caller
-      if (!r.ok()) {
-        out.guard_ik = r.status;
-        double lo = 0.0, hi = 1.0;
-        if (guard_ == WorkspaceGuardMode::kBoundary) {
-          for (int it = 0; it < 30; ++it) {  // the previous target (sigma = 0) is reachable by invariant
-            const double mid = 0.5 * (lo + hi);
-            Vector3d Pm, rpym;
-            Matrix3d Rm;
-            candidate(mid, dp, dang, Pm, Rm, rpym);
-            ik(guard_model_, Pm, Rm, r);
-            (r.ok() ? lo : hi) = mid;
-          }
-        }
-        out.guard_fraction = lo;
-        out.status = lo > 0.0 ? MapperStatus::kGuardBoundary : MapperStatus::kGuardHeld;
-        if (lo > 0.0) {
-          candidate(lo, dp, dang, P, Rt, rpy);
-        } else {  // hold exactly (no re-orthonormalisation drift)
-          P = robot_position_;
-          Rt = robot_rotation_;
-          rpy = robot_rpy_;
-        }
-        dp *= lo;
-        dang *= lo;
-      }
-    }
-    robot_position_ = P;
-    robot_rotation_ = Rt;
-    prev_device_position_ = p;
-    prev_device_rotation_ = R;
-    if (mode_ == MapperMode::kPaper) {  // so3 mode does not need the angles (set_mode re-reads them)
-      robot_rpy_ = rpy;
-      prev_device_rpy_ = device_rpy;
-    }
-    out.robot_position = robot_position_;
-    out.robot_rotation = robot_rotation_;
-    out.linear_increment = dp;
-    out.angular_increment = dang;
+    guard_.limit(robot_, settings_.mode, inc, target, out);
+    commit(p, R, inc, target, out);
     return out;
   }
+  // kOk, or why the sample cannot be mapped at all (the target holds).
+  MapperStatus refusal(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt) const noexcept {
+    if (!reset_) return MapperStatus::kNotReset;
+    if (!(dt > 0.0) || !std::isfinite(dt)) return MapperStatus::kInvalidDt;
+    if (!p.allFinite() || !is_rotation(R, kPoseInputRotationTolerance) || (twist != nullptr && !twist->is_finite())) {
+      return MapperStatus::kInvalidInput;
+    }
+    return MapperStatus::kOk;
+  }
+  // A device increment faster than the jump threshold: a tracking jump, not a motion.
+  bool is_jump(const Vector3d& p, double dt) const noexcept {
+    return (p - anchor_.position).norm() > settings_.jump_speed * dt;
+  }
+  static MapperOutput& refused_input(MapperOutput& out) noexcept {
+    out.status = MapperStatus::kInvalidInput;
+    return out;
+  }
+  // The target becomes the robot's, the sample the next anchor (so3 mode does not need the angles:
+  // set_mode re-reads them).
+  void commit(const Vector3d& p, const Matrix3d& R, const MapperIncrement& inc, const MapperTarget& target,
+              MapperOutput& out) noexcept {
+    robot_.position = target.position;
+    robot_.rotation = target.rotation;
+    anchor_.position = p;
+    anchor_.rotation = R;
+    if (settings_.mode == MapperMode::kPaper) {
+      robot_.rpy = target.rpy;
+      anchor_.rpy = inc.device_rpy;
+    }
+    out.robot_position = robot_.position;
+    out.robot_rotation = robot_.rotation;
+    out.linear_increment = inc.linear;
+    out.angular_increment = inc.angular;
+  }
 
-  double max_v_ = 0.0, max_w_ = 0.0, scale_ = 1.0, rotation_scale_ = 1.0;
-  double jump_speed_ = std::numeric_limits<double>::infinity();
-  MapperMode mode_ = MapperMode::kSo3;
-  Matrix3d R_FD_ = Matrix3d::Identity();
-  std::uint8_t locks_ = kLockNone;
-  WorkspaceGuardMode guard_ = WorkspaceGuardMode::kOff;
-  RobossisModel guard_model_{};
-  IkResult guard_ik_{};
-  bool guard_ik_valid_ = false;
-  std::uint64_t guard_version_ = 0;
+  MapperSettings settings_{};
+  WorkspaceGuard guard_{};
   bool reset_ = false, clutch_ = false;
-  Vector3d robot_position_ = Vector3d::Zero();
-  Matrix3d robot_rotation_ = Matrix3d::Identity();
-  Vector3d robot_rpy_ = Vector3d::Zero();
-  Vector3d prev_device_position_ = Vector3d::Zero();
-  Matrix3d prev_device_rotation_ = Matrix3d::Identity();
-  Vector3d prev_device_rpy_ = Vector3d::Zero();
+  MapperTarget robot_{};     // the target the last step returned
+  DeviceAnchor anchor_{};    // where the next increment is measured from
 };
 
 }  // namespace robossis
