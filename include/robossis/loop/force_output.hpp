@@ -25,6 +25,7 @@
 #include "robossis/loop/haptic_loop_config.hpp"
 #include "robossis/loop/haptic_snapshot.hpp"
 #include "robossis/loop/passivity_controller.hpp"
+#include "robossis/teleop/finite_entries.hpp"
 #include "robossis/teleop/mapper.hpp"
 
 namespace robossis {
@@ -84,7 +85,7 @@ class ForceOutput {
     out.torque_D_request = torque_gain_ * mapper.to_device(wrench_F.torque);
     if (stability_refused) {
       out.force_status = LoopStatus::kStabilityRefused;  // zero force
-    } else if (out.force_D_request.allFinite() && out.torque_D_request.allFinite()) {
+    } else if (all_entries_finite(out.force_D_request) && all_entries_finite(out.torque_D_request)) {
       c.force_D = out.force_D_request;
       c.torque_D = out.torque_D_request;
       if (passivity_control_) damp(r, dt, c, out);

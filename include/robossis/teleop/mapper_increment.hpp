@@ -9,6 +9,7 @@
 #include "robossis/core/types.hpp"
 #include "robossis/teleop/device_anchor.hpp"
 #include "robossis/teleop/euler.hpp"
+#include "robossis/teleop/finite_entries.hpp"
 #include "robossis/teleop/mapper_settings.hpp"
 
 namespace robossis {
@@ -19,7 +20,7 @@ struct MapperIncrement {
   Vector3d device_rpy = Vector3d::Zero();  ///< paper mode: registered rpy of this sample (the next anchor's)
 
   /// False for finite poses whose scaled increment overflows.
-  [[nodiscard]] bool finite() const noexcept { return linear.allFinite() && angular.allFinite(); }
+  [[nodiscard]] bool finite() const noexcept { return all_entries_finite(linear) && all_entries_finite(angular); }
 };
 
 /// The increment from `anchor` to the device pose (p, R) under `settings`.

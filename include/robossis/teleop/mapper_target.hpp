@@ -10,6 +10,7 @@
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/teleop/euler.hpp"
+#include "robossis/teleop/finite_entries.hpp"
 #include "robossis/teleop/mapper_increment.hpp"
 #include "robossis/teleop/mapper_mode.hpp"
 
@@ -21,7 +22,9 @@ struct MapperTarget {
   Vector3d rpy = Vector3d::Zero();           ///< paper mode: the integrated roll-pitch-yaw of R_FM
 
   /// False for finite increments whose sum with the target overflows.
-  [[nodiscard]] bool finite() const noexcept { return position.allFinite() && rotation.allFinite() && rpy.allFinite(); }
+  [[nodiscard]] bool finite() const noexcept {
+    return all_entries_finite(position) && all_entries_finite(rotation) && all_entries_finite(rpy);
+  }
 };
 
 /// The nearest rotation to an almost-orthonormal R (through the unit quaternion).
