@@ -41,6 +41,8 @@ class MotionStage {
   /// Measure the next increment from this sample without moving the robot target.
   void reanchor(const DeviceReading& reading) noexcept { mapper_.reanchor(reading.X_DH.position, reading.X_DH.rotation); }
 
+  /// `sample` is the sample gate's verdict: an accepted sample has passed is_valid_sample, so the mapper
+  /// does not check it a second time.
   const MotionResult& tick(const SampleGateResult& sample, MotionResult& out) noexcept {
     out.motion_status = LoopStatus::kOk;
     if (!sample.sample_accepted) {  // hold: the target, joint targets and the last mapper output stay
@@ -55,23 +57,17 @@ class MotionStage {
       out.mapper.robot_position = mapper_.robot_position();
       out.mapper.robot_rotation = mapper_.robot_rotation();
       out.mapper.status = MapperStatus::kOk;
-    } else {
+    } else {  // the gate accepted the sample: it passed is_valid_mapper_input
       mapper_.set_clutch(clutch_button_ >= 0 && r.button(clutch_button_));
-      out.mapper = mapper_.step(r.X_DH.position, r.X_DH.rotation, r.V_D, sample.device_dt);
+      mapper_.step_checked_input(r.X_DH.position, r.X_DH.rotation, r.V_D, sample.device_dt, out.mapper);
     }
     out.clutched = mapper_.clutched();
     out.X_FM_command = {out.mapper.robot_position, out.mapper.robot_rotation};
     if (out.mapper.refused()) return out;
-    const bool guard_is_ours = guard_ik_is_ours();
-    const IkResult* guard_ik = mapper_.last_target_ik();
-    if (guard_ik != nullptr && guard_is_ours) {
-      target_ik_ = *guard_ik;
-    } else {
-      ik(model_, out.X_FM_command.position, out.X_FM_command.rotation, target_ik_);
-    }
-    out.ik_status = target_ik_.status;
-    if (target_ik_.ok()) {
-      out.q_target = target_ik_.q();
+    const IkResult& target_ik = solve_target(out.X_FM_command);
+    out.ik_status = target_ik.status;
+    if (target_ik.ok()) {
+      out.q_target = target_ik.q();
     } else {
       out.motion_status = LoopStatus::kIkRefused;
     }
@@ -82,6 +78,14 @@ class MotionStage {
   [[nodiscard]] const TeleopMapper& mapper() const noexcept { return mapper_; }
 
  private:
+  // The IK of the mapper's target: the guard's own when it solved this very target on this robot (read in
+  // place, not copied), else solved here.
+  const IkResult& solve_target(const Pose& X) noexcept {
+    const bool guard_is_ours = guard_ik_is_ours();
+    const IkResult* guard_ik = mapper_.last_target_ik();
+    if (guard_ik != nullptr && guard_is_ours) return *guard_ik;
+    return solve(X);
+  }
   // Whether the guard's IK is this robot's, decided once per guard model (a new one bumps guard_version).
   bool guard_ik_is_ours() noexcept {
     if (mapper_.guard_version() != guard_version_) follow_guard_model();

@@ -20,12 +20,14 @@
 #include "robossis/loop/haptic_loop_config.hpp"
 #include "robossis/loop/haptic_snapshot.hpp"
 #include "robossis/loop/loop_status.hpp"
+#include "robossis/teleop/mapper_input.hpp"
 
 namespace robossis {
 
-/// A sample the loop can use: finite time, pose and twist, and a rotation.
+/// A sample the loop can use: finite time, and a pose and twist the mapper accepts (finite, a rotation), so
+/// that the motion stage need not check an accepted sample again.
 [[nodiscard]] inline bool is_valid_sample(const DeviceReading& r) noexcept {
-  return std::isfinite(r.time) && r.X_DH.position.allFinite() && is_rotation(r.X_DH.rotation, kPoseInputRotationTolerance) && r.V_D.is_finite();
+  return std::isfinite(r.time) && is_valid_mapper_input(r.X_DH.position, r.X_DH.rotation, &r.V_D);
 }
 
 class SampleGate {

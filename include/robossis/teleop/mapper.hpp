@@ -23,6 +23,11 @@
 /// the last reachable target (kHold) or moves to the boundary point along the increment (kBoundary,
 /// bisection on the fraction of the increment) and says so in the status.
 ///
+/// A step runs as passes, each in its own header: the input check (teleop/mapper_input.hpp), the device
+/// increment since the anchor (mapper_increment.hpp, device_anchor.hpp), its velocity cap (velocity_cap.hpp),
+/// the target it leads to (mapper_target.hpp) and the workspace guard (workspace_guard.hpp); the settings and
+/// the checks of their setters are in mapper_settings.hpp.
+///
 /// Python: `TeleopMapper(max_linear_velocity, max_angular_velocity, scale=1.0, mode="so3" | "paper")`,
 /// `mapper.reset(device_position, device_rotation, robot_position, robot_rotation)`,
 /// `mapper.step(device_position, device_rotation, dt)` -> `(robot_position, robot_rotation)` (the binding
@@ -43,6 +48,7 @@
 #include "robossis/teleop/device_anchor.hpp"
 #include "robossis/teleop/euler.hpp"
 #include "robossis/teleop/mapper_increment.hpp"
+#include "robossis/teleop/mapper_input.hpp"
 #include "robossis/teleop/mapper_mode.hpp"
 #include "robossis/teleop/mapper_output.hpp"
 #include "robossis/teleop/mapper_settings.hpp"
@@ -147,13 +153,24 @@ class TeleopMapper {
 
   /// One step from the device pose; velocities are the increments over dt. Noexcept, no heap.
   MapperOutput step(const Vector3d& device_position, const Matrix3d& device_rotation, double dt) noexcept {
-    return step_impl(device_position, device_rotation, nullptr, dt);
+    MapperOutput out;
+    step_impl(device_position, device_rotation, nullptr, dt, InputCheck::kCheck, out);
+    return out;
   }
   /// Same with the device twist V_D (paper mode takes |v|, |w| from it, Algorithm 1 line 9; so3 mode caps
   /// the increments themselves and only checks that the twist is finite).
   MapperOutput step(const Vector3d& device_position, const Matrix3d& device_rotation, const Twist& device_twist,
                     double dt) noexcept {
-    return step_impl(device_position, device_rotation, &device_twist, dt);
+    MapperOutput out;
+    step_impl(device_position, device_rotation, &device_twist, dt, InputCheck::kCheck, out);
+    return out;
+  }
+  /// The step with the twist for a sample the caller has already checked (is_valid_mapper_input is true:
+  /// the haptic loop's sample gate checks every sample it accepts), written into `out`: the same result
+  /// without checking the sample a second time at the haptic rate. Noexcept, no heap.
+  void step_checked_input(const Vector3d& device_position, const Matrix3d& device_rotation, const Twist& device_twist,
+                          double dt, MapperOutput& out) noexcept {
+    step_impl(device_position, device_rotation, &device_twist, dt, InputCheck::kAlreadyChecked, out);
   }
 
   // ---- state -----------------------------------------------------------------------------------------------
@@ -181,46 +198,48 @@ class TeleopMapper {
   [[nodiscard]] Vector3d to_robot(const Vector3d& v_D) const noexcept { return settings_.R_FD * v_D; }
 
  private:
+  enum class InputCheck : bool { kCheck, kAlreadyChecked };
+
   // A step in passes: refuse what cannot be mapped; hold on a clutch or a jump (re-anchored); the device
   // increment; its velocity cap (eq. 2); the target it leads to; the workspace guard; commit.
-  MapperOutput step_impl(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt) noexcept {
+  void step_impl(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt, InputCheck check,
+                 MapperOutput& out) noexcept {
     guard_.forget_target();
-    MapperOutput out;
+    out = MapperOutput{};
     out.robot_position = robot_.position;
     out.robot_rotation = robot_.rotation;
-    out.status = refusal(p, R, twist, dt);
-    if (out.status != MapperStatus::kOk) return out;
+    out.status = refusal(p, R, twist, dt, check);
+    if (out.status != MapperStatus::kOk) return;
     if (clutch_ || is_jump(p, dt)) {
       reanchor(p, R);
       out.status = clutch_ ? MapperStatus::kClutched : MapperStatus::kJumpRejected;
-      return out;
+      return;
     }
     MapperIncrement inc = device_increment(settings_, anchor_, p, R);
-    if (!inc.finite()) return refused_input(out);  // finite poses whose scaled increment overflows (found by fuzz_mapper)
+    if (!inc.finite()) {  // finite poses whose scaled increment overflows (found by fuzz_mapper)
+      out.status = MapperStatus::kInvalidInput;
+      return;
+    }
     cap_increment(settings_, twist, dt, inc, out);
     MapperTarget target = target_along(robot_, settings_.mode, 1.0, inc);
-    if (!target.finite()) return refused_input(out);  // finite increments whose sum with the target overflows
+    if (!target.finite()) {  // finite increments whose sum with the target overflows
+      out.status = MapperStatus::kInvalidInput;
+      return;
+    }
     out.status = MapperStatus::kOk;
     guard_.limit(robot_, settings_.mode, inc, target, out);
     commit(p, R, inc, target, out);
-    return out;
   }
   // kOk, or why the sample cannot be mapped at all (the target holds).
-  MapperStatus refusal(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt) const noexcept {
+  MapperStatus refusal(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt, InputCheck check) const noexcept {
     if (!reset_) return MapperStatus::kNotReset;
     if (!(dt > 0.0) || !std::isfinite(dt)) return MapperStatus::kInvalidDt;
-    if (!p.allFinite() || !is_rotation(R, kPoseInputRotationTolerance) || (twist != nullptr && !twist->is_finite())) {
-      return MapperStatus::kInvalidInput;
-    }
+    if (check == InputCheck::kCheck && !is_valid_mapper_input(p, R, twist)) return MapperStatus::kInvalidInput;
     return MapperStatus::kOk;
   }
   // A device increment faster than the jump threshold: a tracking jump, not a motion.
   bool is_jump(const Vector3d& p, double dt) const noexcept {
     return (p - anchor_.position).norm() > settings_.jump_speed * dt;
-  }
-  static MapperOutput& refused_input(MapperOutput& out) noexcept {
-    out.status = MapperStatus::kInvalidInput;
-    return out;
   }
   // The target becomes the robot's, the sample the next anchor (so3 mode does not need the angles:
   // set_mode re-reads them).
