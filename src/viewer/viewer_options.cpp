@@ -1,0 +1,94 @@
+#include "viewer_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "robossis/core/check.hpp"
+#include "robossis/session/loop_runner.hpp"
+
+namespace robossis::viewer {
+namespace {
+
+double parse_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(text.c_str(), &end);
+  ROBOSSIS_THROW_UNLESS(!text.empty() && end == text.c_str() + text.size() && errno == 0 && std::isfinite(x),
+                        option << " \"" << text << "\"; expected a finite number");
+  return x;
+}
+
+}  // namespace
+
+std::string viewer_usage() {
+  std::ostringstream o;
+  o << "usage: robossis-viewer [options]\n"
+       "Serves a live 3D view of a fracture-reduction session at http://HOST:PORT/ (WebSocket at /ws).\n"
+       "  --host ADDR         address to bind (default 127.0.0.1; 0.0.0.0 exposes the session to the network)\n"
+       "  --port N            TCP port (default 8080; 0 picks a free port)\n"
+       "  --web DIR           the page's files (default: share/robossis/web next to the program, else the build's)\n"
+       "  --rate HZ           haptic loop rate, 10..4000 (default 1000)\n"
+       "  --stream-rate HZ    state messages per second to each client, 1..240 (default 60)\n"
+       "  --timeout S         browser silence after which the hand lets go, (0, 10] s (default 0.25)\n"
+       "  --scale X           fragment motion per hand motion, (0, 2] (default 0.5)\n"
+       "  --device NAME       simulated (default) or force-dimension (needs the SDK build)\n"
+       "  --at-home           start the fragment at the robot's home pose (default: the demo's fracture)\n"
+       "  --duration S        exit after S seconds (default: run until Ctrl-C)\n"
+       "  --replay FILE       play a recorded session CSV (not available yet)\n"
+       "  --help              this text\n";
+  return o.str();
+}
+
+ViewerOptions parse_viewer_options(const std::vector<std::string>& args) {
+  ViewerOptions v;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      ROBOSSIS_THROW_UNLESS(i + 1 < args.size(), a << " needs a value (see --help)");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      v.help = true;
+    } else if (a == "--host") {
+      v.server.host = value();
+    } else if (a == "--port") {
+      const std::string& t = value();
+      const double p = parse_number(a, t);
+      ROBOSSIS_THROW_UNLESS(p >= 0 && p <= 65535 && p == std::floor(p), "--port " << t << "; expected 0..65535");
+      v.server.port = static_cast<unsigned short>(p);
+    } else if (a == "--web") {
+      v.server.web_dir = value();
+    } else if (a == "--rate") {
+      const std::string& t = value();
+      v.session.rate = parse_number(a, t);
+      ROBOSSIS_THROW_UNLESS(v.session.rate >= LoopRunner::kMinRateHz && v.session.rate <= LoopRunner::kMaxRateHz,
+                            "--rate " << t << " Hz; expected in [" << LoopRunner::kMinRateHz << ", "
+                                      << LoopRunner::kMaxRateHz << "]");
+    } else if (a == "--stream-rate") {
+      v.server.stream_rate = parse_number(a, value());
+    } else if (a == "--timeout") {
+      v.session.setpoint_timeout = parse_number(a, value());
+    } else if (a == "--scale") {
+      v.session.motion_scale = parse_number(a, value());
+    } else if (a == "--device") {
+      v.session.device = value();
+      ROBOSSIS_THROW_UNLESS(v.session.device == "simulated" || v.session.device == "force-dimension",
+                            "--device " << v.session.device << "; expected simulated or force-dimension");
+    } else if (a == "--at-home") {
+      v.session.fracture = false;
+    } else if (a == "--duration") {
+      const std::string& t = value();
+      v.server.duration = parse_number(a, t);
+      ROBOSSIS_THROW_UNLESS(v.server.duration >= 0, "--duration " << t << " s; expected >= 0");
+    } else if (a == "--replay") {
+      v.replay = value();
+    } else {
+      ROBOSSIS_THROW_UNLESS(false, "unknown option \"" << a << "\" (see --help)");
+    }
+  }
+  return v;
+}
+
+}  // namespace robossis::viewer

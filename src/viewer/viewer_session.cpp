@@ -1,0 +1,212 @@
+// The session's construction lives in make_parts() alone, so a change of the loop's construction API
+// touches one function.
+#include "viewer_session.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "hand_presence_device.hpp"
+#include "robossis/core/check.hpp"
+#include "robossis/device/simulated_sigma7.hpp"
+#include "robossis/imaging/fluoroscopy_render.hpp"
+#include "robossis/imaging/robossis_xray_scene.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/robot/load_robossis.hpp"
+#include "robossis/session/loop_runner.hpp"
+#include "robossis/sigma7/load_sigma7.hpp"
+#include "setpoint_script.hpp"
+
+namespace robossis::viewer {
+
+struct ViewerSession::Parts {
+  explicit Parts(double timeout) : mailbox(timeout) {}
+  SetpointMailbox mailbox;
+  RobossisModel robot;
+  Sigma7Model sigma7;
+  std::shared_ptr<SetpointScript> script;
+  std::unique_ptr<SimulatedSigma7> simulated;
+  std::unique_ptr<HandPresenceDevice> device;
+  std::unique_ptr<TeleopMapper> mapper;
+  HapticLoopConfig config;
+  std::unique_ptr<HapticLoop> loop;
+  std::unique_ptr<LoopRunner> runner;
+  Pose start_D{};
+};
+
+namespace {
+
+// The surgeon faces the leg: device x (toward the operator) is the robot's y; z (up) is the femur axis.
+Matrix3d registration_FD() { return Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitZ()).toRotationMatrix(); }
+
+void make_parts(ViewerSession::Parts& p, const SessionOptions& o) {
+  ROBOSSIS_THROW_UNLESS(o.device == "simulated", "device = \""
+                                                     << o.device
+                                                     << "\"; this build has only \"simulated\" (force-dimension needs "
+                                                        "the Force Dimension SDK: docs/real_sigma7.md)");
+  p.robot = load_robossis();
+  p.sigma7 = load_sigma7();
+  p.config.drive = JointDriveParameters::for_model(p.robot);
+  if (o.fracture) {  // the session demo's fracture: -8 deg about the femur axis, 2 mm lateral
+    p.config.start_pose_is_home = false;
+    p.config.start_pose = {p.robot.home_position + Vector3d(0.0, 0.002, 0.0),
+                           Eigen::AngleAxisd(-0.14, Vector3d::UnitZ()).toRotationMatrix() * p.robot.home_rotation};
+  }
+  p.script = std::make_shared<SetpointScript>(p.mailbox, p.start_D, p.config.clutch_button);
+  p.simulated = std::make_unique<SimulatedSigma7>(p.sigma7, p.script);
+  p.device = std::make_unique<HandPresenceDevice>(*p.simulated, p.mailbox);
+  p.mapper = std::make_unique<TeleopMapper>(0.025, 0.3, o.motion_scale, MapperMode::kSo3);
+  p.mapper->set_registration(registration_FD());
+  p.mapper->set_workspace_guard(p.robot, WorkspaceGuardMode::kBoundary);
+  p.loop = std::make_unique<HapticLoop>(p.robot, *p.device, *p.mapper, p.config);
+  p.loop->start();
+  p.runner = std::make_unique<LoopRunner>(*p.loop, o.rate);
+  p.runner->start();
+}
+
+BoxDescription describe(const Obb& b) { return {b.center, Eigen::Quaterniond(b.rotation), b.half_extents}; }
+
+}  // namespace
+
+ViewerSession::ViewerSession(const SessionOptions& options) : options_(options) {
+  ROBOSSIS_THROW_UNLESS(std::isfinite(options.setpoint_timeout) && options.setpoint_timeout > 0 &&
+                            options.setpoint_timeout <= 10.0,
+                        "setpoint timeout = " << options.setpoint_timeout << " s; expected in (0, 10]");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(options.motion_scale) && options.motion_scale > 0 && options.motion_scale <= 2.0,
+                        "motion scale = " << options.motion_scale << "; expected in (0, 2]");
+  parts_ = std::make_unique<Parts>(options.setpoint_timeout);
+  make_parts(*parts_, options);
+}
+
+ViewerSession::~ViewerSession() {
+  if (parts_ && parts_->runner) parts_->runner->stop();
+}
+
+void ViewerSession::post_setpoint(const SetpointMessage& m) {
+  Setpoint s;
+  s.position_D = m.position_D;
+  s.rotation_D = m.rotation_D.toRotationMatrix();
+  s.gripper = m.gripper;
+  s.clutch = m.clutch;
+  s.sequence = m.sequence;
+  client_time_ = m.client_time;
+  parts_->mailbox.post(s);
+}
+
+void ViewerSession::release() {
+  Setpoint s;
+  if (!parts_->mailbox.latest(s)) s.position_D = parts_->start_D.position;
+  s.released = true;
+  parts_->mailbox.post(s);
+}
+
+std::string ViewerSession::reenable() {
+  parts_->runner->stop();
+  std::string why;
+  try {
+    parts_->loop->reenable();
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  parts_->runner->start();
+  return why;
+}
+
+const SetpointMailbox& ViewerSession::mailbox() const noexcept { return parts_->mailbox; }
+
+Vector3d ViewerSession::setpoint_D() const {
+  Setpoint s;
+  return parts_->mailbox.latest(s) ? s.position_D : parts_->start_D.position;
+}
+
+void ViewerSession::fill_welcome(WelcomeMessage& w) const {
+  const Parts& p = *parts_;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Leg& l = p.robot.legs[i];
+    w.legs[i] = {l.base_anchor, l.platform_anchor, l.length.lower, l.length.upper};
+  }
+  w.home_FM = p.robot.home();
+  w.proximal_F.clear();
+  w.distal_M.clear();
+  for (const Obb& b : p.robot.bones.proximal_F) w.proximal_F.push_back(describe(b));
+  for (const Obb& b : p.robot.bones.distal_M) w.distal_M.push_back(describe(b));
+  w.registration_FD = Eigen::Quaterniond(p.mapper->registration());
+  w.motion_scale = p.mapper->scale();
+  w.max_linear_speed = p.mapper->max_linear_velocity();
+  w.max_angular_speed = p.mapper->max_angular_velocity();
+  w.setpoint_timeout = p.mailbox.timeout();
+  w.loop_rate = 1.0 / p.runner->period();
+  const DeviceCapabilities caps = p.device->capabilities();
+  w.workspace_center_D = Vector3d::Zero();
+  w.workspace_radius = caps.workspace_radius;
+  w.setpoint_D = setpoint_D();
+}
+
+void ViewerSession::fill_state(StateMessage& m) const {
+  const Parts& p = *parts_;
+  HapticSnapshot s;
+  if (p.runner->latest(s)) {
+    m.tick = s.tick;
+    m.loop_time = s.time;
+    m.status = to_string(s.status);
+    m.fault_latched = s.fault_latched;
+    m.fault = s.fault_latched ? to_string(s.latched_fault) : "none";
+    m.capped_ticks = s.counters.capped;
+    m.ik_refusals = s.counters.ik_refusals;
+    m.X_FM = s.X_FM;
+    m.X_FM_command = s.X_FM_command;
+    for (int i = 0; i < 6; ++i) m.q[static_cast<std::size_t>(i)] = s.q[i];
+    m.contact_count = s.contact_count;
+    m.penetration = s.max_depth;
+    m.pairs.clear();
+    for (int i = 0; i < s.pair_count; ++i) {
+      const SnapshotPair& pr = s.pairs[static_cast<std::size_t>(i)];
+      if (pr.colliding) m.pairs.push_back({pr.point, pr.normal, pr.depth});
+    }
+    m.force_F = s.wrench_F.force;
+    m.torque_F = s.wrench_F.torque;
+    m.tracking_translation = s.tracking_translation;
+    m.tracking_rotation = s.tracking_rotation;
+    m.X_DH = s.reading.X_DH;
+    m.clutched = s.clutched;
+  }
+  const RunnerStatistics st = p.runner->statistics();
+  m.achieved_rate = st.achieved_rate;
+  m.latency_p50 = st.latency_p50;
+  m.latency_p99 = st.latency_p99;
+  m.overruns = st.overruns;
+  HandOutput h;
+  if (p.device->last_output(h)) m.hand_force_D = h.force_D;
+  Setpoint sp;
+  const bool have = p.mailbox.latest(sp);
+  m.released = p.mailbox.released(sp, have);
+  m.setpoint_D = have ? sp.position_D : p.start_D.position;
+  m.setpoint_sequence = have ? sp.sequence : 0;
+  m.setpoint_client_time = client_time_;
+  m.shots = shots_;
+}
+
+ShotFrame ViewerSession::shot(const ShotMessage& m, double& render_seconds) {
+  HapticSnapshot s;
+  const Pose X = parts_->runner->latest(s) ? s.X_FM : parts_->loop->snapshot().X_FM;
+  RobossisXrayScene scene(parts_->robot);
+  scene.set_pose(X);
+  CArm carm = scene.make_carm(CArmView::kAp, m.pixels);
+  carm.set_angles(m.orbital, m.angular);
+  FluoroImage image;
+  const auto t0 = std::chrono::steady_clock::now();
+  render_fluoroscopy(scene.scene(), carm, image);
+  render_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ShotFrame f;
+  f.number = static_cast<std::uint32_t>(++shots_);
+  f.height = static_cast<std::uint32_t>(image.rows());
+  f.width = static_cast<std::uint32_t>(image.cols());
+  f.pixels.resize(static_cast<std::size_t>(image.size()));
+  for (Eigen::Index i = 0; i < image.size(); ++i) {
+    const float v = image.data()[i];
+    f.pixels[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(v, 0.0f, 1.0f)));
+  }
+  return f;
+}
+
+}  // namespace robossis::viewer
