@@ -1,0 +1,163 @@
+// The viewer server with a live session and two WebSocket clients: one controls, the other watches and
+// sees the same state; bad messages get error replies; closing the controller leaves the loop running with
+// the hand released and no force on it. Also run under ThreadSanitizer (scripts/quickstart test).
+#include <chrono>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+#include <gtest/gtest.h>
+
+#include "protocol.hpp"
+#include "viewer_server.hpp"
+#include "viewer_session.hpp"
+
+namespace robossis::viewer {
+namespace {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+using tcp = boost::asio::ip::tcp;
+
+class Client {
+ public:
+  explicit Client(unsigned short port) : ws_(io_) {
+    tcp::resolver resolver(io_);
+    boost::asio::connect(ws_.next_layer(), resolver.resolve("127.0.0.1", std::to_string(port)));
+    ws_.handshake("127.0.0.1", "/ws");
+  }
+  void send(const std::string& text) {
+    ws_.text(true);
+    ws_.write(boost::asio::buffer(text));
+  }
+  void send(const ClientMessage& m) { send(encode(m)); }
+  // Next text message, or the binary frame's bytes (binary = true).
+  std::string next(bool& binary) {
+    beast::flat_buffer b;
+    ws_.read(b);
+    binary = !ws_.got_text();
+    return beast::buffers_to_string(b.data());
+  }
+  template <class T>
+  T wait_for(const std::function<bool(const T&)>& done, double seconds = 5.0) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (std::chrono::steady_clock::now() < end) {
+      bool binary = false;
+      const std::string text = next(binary);
+      if (binary) continue;
+      const Decoded<ServerMessage> d = decode_server(text);
+      EXPECT_TRUE(d.ok) << d.error.message;
+      if (const T* m = std::get_if<T>(&d.message))
+        if (done(*m)) return *m;
+    }
+    ADD_FAILURE() << "timed out waiting for a message";
+    return T{};
+  }
+  void close() { ws_.close(websocket::close_code::normal); }
+
+ private:
+  boost::asio::io_context io_;
+  websocket::stream<tcp::socket> ws_;
+};
+
+SetpointMessage setpoint(std::uint64_t seq, const Vector3d& p) {
+  SetpointMessage m;
+  m.sequence = seq;
+  m.position_D = p;
+  return m;
+}
+
+TEST(ViewerServer, TwoClientsOneControlsTheOtherWatches) {
+  SessionOptions so;
+  so.fracture = false;
+  ViewerSession session(so);
+  ServerOptions opt;
+  opt.port = 0;
+  ViewerServer server(session, opt);
+  ASSERT_NE(server.port(), 0);
+  std::thread io([&] { server.run(); });
+
+  Client a(server.port()), b(server.port());
+  a.send(ClientMessage{HelloMessage{true, "a"}});
+  const WelcomeMessage wa = a.wait_for<WelcomeMessage>([](const WelcomeMessage&) { return true; });
+  b.send(ClientMessage{HelloMessage{true, "b"}});
+  const WelcomeMessage wb = b.wait_for<WelcomeMessage>([](const WelcomeMessage&) { return true; });
+  EXPECT_TRUE(wa.controlling);
+  EXPECT_FALSE(wb.controlling);
+  EXPECT_EQ(wa.proximal_F.size(), wb.proximal_F.size());
+  EXPECT_FALSE(wa.distal_M.empty());
+  EXPECT_EQ(wa.motion_scale, 0.5);
+
+  const StateMessage s0 = b.wait_for<StateMessage>([](const StateMessage& s) { return s.tick > 0; });
+  EXPECT_EQ(s0.clients, 2);
+  EXPECT_EQ(s0.controller, wa.client_id);
+
+  // The controller moves the hand 4 mm along device x: the fragment moves 2 mm (scale 0.5) along {F} y.
+  const Vector3d target(0.004, 0.0, 0.0);
+  for (int i = 0; i < 90; ++i) {
+    a.send(ClientMessage{setpoint(static_cast<std::uint64_t>(i + 1), target * std::min(1.0, i / 30.0))});
+    std::this_thread::sleep_for(std::chrono::milliseconds(16));
+  }
+  const StateMessage moved = b.wait_for<StateMessage>([](const StateMessage& s) { return s.setpoint_sequence == 90; });
+  const Vector3d dF = moved.X_FM.position - s0.X_FM.position;
+  const Vector3d expected = Eigen::Quaterniond(wa.registration_FD).toRotationMatrix() * (0.5 * target);
+  EXPECT_LT((dF - expected).norm(), 3e-4)
+      << "moved [" << dF.transpose() << "], expected [" << expected.transpose() << "]";
+  EXPECT_FALSE(moved.released);
+
+  // The watcher cannot steer, and bad messages are answered and dropped.
+  b.send(ClientMessage{setpoint(1, Vector3d::Zero())});
+  EXPECT_EQ(b.wait_for<ErrorMessage>([](const ErrorMessage&) { return true; }).code, "not_controller");
+  b.send("{\"v\":1,\"type\":\"setpoint\",\"seq\":1,\"position_D\":[\"NaN\",0,0],\"rotation_D\":[1,0,0,0]}");
+  const ErrorMessage nan = b.wait_for<ErrorMessage>([](const ErrorMessage&) { return true; });
+  EXPECT_NE(nan.message.find("NaN"), std::string::npos) << nan.message;
+  b.send(std::string(kMaxClientMessageBytes + 1, ' '));
+  EXPECT_EQ(b.wait_for<ErrorMessage>([](const ErrorMessage&) { return true; }).code, "too_large");
+  b.send("not json");
+  EXPECT_EQ(b.wait_for<ErrorMessage>([](const ErrorMessage&) { return true; }).code, "malformed");
+
+  // A shot reaches every client: the JSON announcement, then the image.
+  b.send(ClientMessage{ShotMessage{0.0, 0.0, 64}});
+  const ShotInfoMessage info = a.wait_for<ShotInfoMessage>([](const ShotInfoMessage&) { return true; });
+  EXPECT_EQ(info.pixels, 64);
+  bool binary = false;
+  std::string bytes;
+  for (int i = 0; i < 20 && !binary; ++i) bytes = a.next(binary);
+  ASSERT_TRUE(binary);
+  const Decoded<ShotFrame> frame = decode_shot_frame(bytes);
+  ASSERT_TRUE(frame.ok) << frame.error.message;
+  EXPECT_EQ(frame.message.width, 64u);
+
+  // The controller leaves: the loop keeps running, the hand lets go, no force on it.
+  a.close();
+  const StateMessage after =
+      b.wait_for<StateMessage>([](const StateMessage& s) { return s.controller == 0 && s.clients == 1; });
+  EXPECT_TRUE(after.released);
+  const StateMessage later = b.wait_for<StateMessage>([&](const StateMessage& s) { return s.tick > after.tick + 50; });
+  EXPECT_TRUE(later.hand_force_D.isZero());
+  EXPECT_EQ(later.status, "ok");
+  EXPECT_LT((later.X_FM.position - after.X_FM.position).norm(), 1e-5) << "released: the robot holds";
+
+  // Control can now be taken by the watcher.
+  b.send(ClientMessage{ControlMessage{true}});
+  EXPECT_EQ(b.wait_for<StateMessage>([&](const StateMessage& s) { return s.controller != 0; }).controller,
+            wb.client_id);
+  b.close();
+  server.stop();
+  io.join();
+}
+
+TEST(ViewerServer, RefusesABadAddress) {
+  SessionOptions so;
+  ViewerSession session(so);
+  ServerOptions opt;
+  opt.host = "not-an-address";
+  EXPECT_THROW(ViewerServer(session, opt), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace robossis::viewer
