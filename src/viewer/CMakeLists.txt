@@ -46,7 +46,7 @@ if(ROBOSSIS_NPM AND ROBOSSIS_NODE)
     COMMAND ${CMAKE_COMMAND} -E copy ${_web_static} "${ROBOSSIS_VIEWER_WEB_DIR}/"
     COMMAND ${CMAKE_COMMAND} -E env "NODE_PATH=${_npm_dir}/node_modules"
             "${_npm_dir}/node_modules/.bin/esbuild" "${_web_src}/src/main.js" --bundle --format=esm --minify
-            --sourcemap "--outfile=${ROBOSSIS_VIEWER_WEB_DIR}/viewer.js" --log-level=warning
+            "--outfile=${ROBOSSIS_VIEWER_WEB_DIR}/viewer.js" --log-level=warning
     DEPENDS "${_npm_dir}/node_modules/.package-lock.json" ${_web_sources} ${_web_static}
     COMMENT "esbuild: the viewer page"
     VERBATIM)

@@ -36,6 +36,8 @@ struct ViewerSession::Parts {
 
 namespace {
 
+constexpr double kHandSpeedFraction = 0.8;  // of the speed at which the mapper's caps start
+
 // The surgeon faces the leg: device x (toward the operator) is the robot's y; z (up) is the femur axis.
 Matrix3d registration_FD() { return Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitZ()).toRotationMatrix(); }
 
@@ -52,12 +54,17 @@ void make_parts(ViewerSession::Parts& p, const SessionOptions& o) {
     p.config.start_pose = {p.robot.home_position + Vector3d(0.0, 0.002, 0.0),
                            Eigen::AngleAxisd(-0.14, Vector3d::UnitZ()).toRotationMatrix() * p.robot.home_rotation};
   }
-  p.script = std::make_shared<SetpointScript>(p.mailbox, p.start_D, p.config.clutch_button);
-  p.simulated = std::make_unique<SimulatedSigma7>(p.sigma7, p.script);
-  p.device = std::make_unique<HandPresenceDevice>(*p.simulated, p.mailbox);
   p.mapper = std::make_unique<TeleopMapper>(0.025, 0.3, o.motion_scale, MapperMode::kSo3);
   p.mapper->set_registration(registration_FD());
   p.mapper->set_workspace_guard(p.robot, WorkspaceGuardMode::kBoundary);
+  // The hand walks to the setpoint below the robot's velocity caps: capped motion would be lost (eq. 1-2),
+  // and a key press would then move the fragment less than it commands.
+  SetpointScriptLimits limits;
+  limits.max_speed = kHandSpeedFraction * p.mapper->max_linear_velocity() / p.mapper->scale();
+  limits.max_angular_speed = kHandSpeedFraction * p.mapper->max_angular_velocity() / p.mapper->rotation_scale();
+  p.script = std::make_shared<SetpointScript>(p.mailbox, p.start_D, p.config.clutch_button, limits);
+  p.simulated = std::make_unique<SimulatedSigma7>(p.sigma7, p.script);
+  p.device = std::make_unique<HandPresenceDevice>(*p.simulated, p.mailbox);
   p.loop = std::make_unique<HapticLoop>(p.robot, *p.device, *p.mapper, p.config);
   p.loop->start();
   p.runner = std::make_unique<LoopRunner>(*p.loop, o.rate);

@@ -1,0 +1,175 @@
+// Browser end-to-end test of robossis-viewer: playwright-core drives Debian's chromium (headless, software
+// WebGL) against a viewer on a free loopback port, and checks what a person would: the robot is drawn, keys
+// move the fragment by the commanded amount (in the server's state), pushing the fragments together shows
+// the force, a fluoroscopy shot shows the bone, a second client sees the same state, and closing the
+// controlling client leaves the loop running with no force on the hand.
+// usage: node browser_e2e.mjs VIEWER_PROGRAM WEB_DIR NODE_MODULES OUTPUT_DIR [CHROMIUM]
+import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import path from 'node:path';
+
+const [viewerProgram, webDir, nodeModules, outDir, chromiumPath = '/usr/bin/chromium'] = process.argv.slice(2);
+const require = createRequire(path.join(path.resolve(nodeModules), 'noop.js'));
+const { chromium } = require('playwright-core');
+fs.mkdirSync(outDir, { recursive: true });
+
+let failures = 0, passes = 0;
+function check(ok, what, detail = '') {
+  if (ok) ++passes;
+  else ++failures;
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
+}
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+async function until(page, fn, arg, what, timeout = 10000) {
+  try {
+    return await page.waitForFunction(fn, arg, { timeout, polling: 50 });
+  } catch (e) {
+    check(false, `waiting for ${what}`, e.message.split('\n')[0]);
+    throw e;
+  }
+}
+const state = (page) => page.evaluate(() => window.viewer.state);
+const norm = (v) => Math.hypot(v[0], v[1], v[2]);
+
+function startViewer() {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(viewerProgram, ['--port', '0', '--web', webDir], { stdio: ['ignore', 'pipe', 'inherit'] });
+    let out = '';
+    proc.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/open (http:\/\/127\.0\.0\.1:\d+\/)/);
+      if (m) resolve({ proc, url: m[1] });
+    });
+    proc.on('exit', (code) => reject(new Error(`robossis-viewer exited (${code}) before printing its URL: ${out}`)));
+    setTimeout(() => reject(new Error('robossis-viewer printed no URL within 20 s')), 20000);
+  });
+}
+
+async function main() {
+  const { proc, url } = await startViewer();
+  const exited = new Promise((r) => proc.on('exit', (code, signal) => r({ code, signal })));
+  const browser = await chromium.launch({
+    executablePath: chromiumPath,
+    headless: true,
+    args: ['--no-sandbox', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--ignore-gpu-blocklist'],
+  });
+  const report = { url };
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const a = await context.newPage();
+    a.on('pageerror', (e) => check(false, 'page A has no script error', e.message));
+    await a.goto(url);
+    await until(a, () => window.viewer && window.viewer.welcome && window.viewer.state && window.viewer.state.controller === window.viewer.clientId, null, 'the first state, in control');
+    await sleep(500);
+
+    // The canvas is not blank and the robot is drawn.
+    const px = await a.evaluate(() => {
+      const s = window.viewer.scene;
+      s.render();
+      const box = s.robotScreenBox();
+      const w = s.renderer.domElement.width;
+      return { box, robot: s.pixelStats(box), corner: s.pixelStats({ x0: w - 60, y0: 0, x1: w, y1: 60 }) };
+    });
+    check(px.robot.fraction > 0.05, 'the robot is drawn: its screen region differs from the background', `${(100 * px.robot.fraction).toFixed(1)} % of ${px.robot.pixels} px`);
+    check(px.corner.fraction < 0.02, 'an empty corner shows the background', `${(100 * px.corner.fraction).toFixed(1)} %`);
+    await a.screenshot({ path: path.join(outDir, 'viewer_start.png') });
+
+    // Keys move the fragment by the commanded amount: 4 presses of 1 mm along device y = 2 mm of fragment.
+    const w = await a.evaluate(() => window.viewer.welcome);
+    const before = await state(a);
+    for (let i = 0; i < 4; ++i) {
+      await a.keyboard.press('ArrowRight');
+      await sleep(30);
+    }
+    await sleep(1200);
+    const after = await state(a);
+    const d = after.X_FM.position.map((x, i) => x - before.X_FM.position[i]);
+    // R_FD applied to 0.5 * (0, 4 mm, 0) in {D}
+    const [qw, qx, qy, qz] = w.registration_FD;
+    const v = [0, 0.5 * 0.004, 0];
+    const rot = (p) => {
+      const t = [2 * (qy * p[2] - qz * p[1]), 2 * (qz * p[0] - qx * p[2]), 2 * (qx * p[1] - qy * p[0])];
+      return [p[0] + qw * t[0] + (qy * t[2] - qz * t[1]), p[1] + qw * t[1] + (qz * t[0] - qx * t[2]), p[2] + qw * t[2] + (qx * t[1] - qy * t[0])];
+    };
+    const expected = rot(v);
+    const err = norm(d.map((x, i) => x - expected[i]));
+    check(err < 3e-4, 'four 1 mm key presses move the fragment 2 mm in the server state', `moved ${d.map((x) => (1000 * x).toFixed(3)).join(', ')} mm, expected ${expected.map((x) => (1000 * x).toFixed(3)).join(', ')} mm`);
+    const lat = await a.evaluate(() => window.viewer.keyLatencies.slice());
+    check(lat.length > 0, 'key press to robot motion on screen was measured', `${lat.map((x) => x.toFixed(1)).join(', ')} ms`);
+    report.key_to_motion_ms = lat;
+
+    // Push the fragments together (hand down the femur axis) until the force shows.
+    let s = await state(a);
+    for (let i = 0; i < 80 && !(norm(s.force_F) > 0.2); ++i) {
+      await a.keyboard.press('PageDown');
+      await sleep(120);
+      s = await state(a);
+    }
+    await sleep(300);
+    s = await state(a);
+    const arrow = await a.evaluate(() => window.viewer.scene.force.visible);
+    const hudForce = await a.evaluate(() => parseFloat(document.getElementById('hud-force').textContent));
+    check(norm(s.force_F) > 0.05, 'pushing the fragments together gives a contact force', `${norm(s.force_F).toFixed(3)} N, penetration ${(1000 * s.penetration).toFixed(3)} mm`);
+    check(arrow, 'the force arrow is drawn');
+    check(hudForce > 0, 'the HUD shows a non-zero force', `${hudForce} N`);
+    report.push = { force: norm(s.force_F), penetration: s.penetration, hand_force: norm(s.hand_force_D) };
+    await a.screenshot({ path: path.join(outDir, 'viewer_contact.png') });
+
+    // A fluoroscopy shot arrives and shows the bone (not a uniform image).
+    await a.click('#shot-ap-button');
+    await until(a, () => window.viewer.shots.length >= 1, null, 'a fluoroscopy shot');
+    const shot = await a.evaluate(() => window.viewer.shots[0]);
+    check(shot.width === 256 && shot.std > 10, 'the AP shot arrived and is not uniform', `${shot.width} px, mean ${shot.mean.toFixed(1)}, std ${shot.std.toFixed(1)}`);
+    await a.click('#shot-lat-button');
+    await until(a, () => window.viewer.shots.length >= 2, null, 'the lateral shot');
+    const shots = await a.evaluate(() => window.viewer.shots.length);
+    const counted = await a.evaluate(() => window.viewer.state.shots);
+    check(counted >= 2, 'shots are counted by the server', `${counted} counted, ${shots} received`);
+    await a.screenshot({ path: path.join(outDir, 'viewer_fluoroscopy.png') });
+
+    // A second client watches and sees the same state (the same frame carries the same pose).
+    const b = await context.newPage();
+    await b.goto(`${url}?role=watch`);
+    await until(b, () => window.viewer && window.viewer.state && window.viewer.welcome, null, 'the watcher\'s first state');
+    const bState = await state(b);
+    check(bState.controller !== 0 && bState.controller !== (await b.evaluate(() => window.viewer.clientId)), 'the second client watches', `controller ${bState.controller}, clients ${bState.clients}`);
+    const frame = bState.frame;
+    await until(a, (f) => window.viewer.byFrame.has(f), frame, 'the same frame on the controller');
+    const pa = await a.evaluate((f) => window.viewer.byFrame.get(f), frame);
+    const pb = await b.evaluate((f) => window.viewer.byFrame.get(f), frame);
+    check(pa && pb && pa.every((x, i) => x === pb[i]), 'both clients see the same state', `frame ${frame}`);
+    check(bState.clients === 2, 'the server counts two clients');
+
+    // Closing the controller: the loop keeps running, the hand lets go, no force on it.
+    await a.close();
+    await until(b, () => window.viewer.state.controller === 0 && window.viewer.state.clients === 1, null, 'the controller to leave');
+    const t0 = (await state(b)).tick;
+    await sleep(500);
+    const left = await state(b);
+    check(left.tick > t0 + 200, 'the loop keeps running after the controller left', `${left.tick - t0} ticks in 0.5 s`);
+    check(left.released, 'the hand let go');
+    check(norm(left.hand_force_D) === 0, 'no force on the hand', `${norm(left.hand_force_D)} N`);
+    check(left.status === 'ok' && !left.fault_latched, 'the loop status is ok', left.status);
+    await b.screenshot({ path: path.join(outDir, 'viewer_watcher.png') });
+  } finally {
+    await browser.close();
+    proc.kill('SIGTERM');
+  }
+  const { code, signal } = await exited;
+  check(code === 0, 'robossis-viewer exits cleanly on SIGTERM', `code ${code}, signal ${signal}`);
+  fs.writeFileSync(path.join(outDir, 'browser_e2e.json'), JSON.stringify(report, null, 2));
+  if (report.key_to_motion_ms && report.key_to_motion_ms.length) {
+    const sorted = report.key_to_motion_ms.slice().sort((x, y) => x - y);
+    console.log(`key press to robot motion on screen: median ${sorted[Math.floor(sorted.length / 2)].toFixed(1)} ms, max ${sorted[sorted.length - 1].toFixed(1)} ms (goal <= 50 ms)`);
+  }
+  console.log(`screenshots in ${outDir}`);
+  console.log(`${passes} passed, ${failures} failed`);
+  process.exit(failures === 0 ? 0 : 1);
+}
+
+main().catch((e) => {
+  console.error(`browser_e2e: ${e.stack || e}`);
+  console.log(`${passes} passed, ${failures + 1} failed`);
+  process.exit(1);
+});

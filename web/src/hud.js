@@ -1,0 +1,97 @@
+// Heads-up display: loop status, the fault banner with its re-enable button, rate, tick latency, force,
+// penetration, tracking error, capped ticks, and 10 s plots of force, tracking error and penetration.
+const PLOT_SECONDS = 10;
+
+function fmt(x, digits) {
+  if (typeof x !== 'number') return String(x);
+  if (Number.isNaN(x)) return 'NaN';
+  if (!Number.isFinite(x)) return x > 0 ? '∞' : '-∞';
+  return x.toFixed(digits);
+}
+const norm = (v) => Math.hypot(v[0], v[1], v[2]);
+
+export class Hud {
+  constructor() {
+    this.table = document.getElementById('readout');
+    this.rows = {};
+    this.history = [];  // {t, force, tracking, penetration}
+    this.plots = document.getElementById('plots');
+  }
+
+  row(key, label) {
+    if (!this.rows[key]) {
+      const tr = document.createElement('tr');
+      tr.innerHTML = `<td>${label}</td><td class="value" id="hud-${key}"></td>`;
+      this.table.appendChild(tr);
+      this.rows[key] = tr.lastChild;
+    }
+    return this.rows[key];
+  }
+  set(key, label, text) { this.row(key, label).textContent = text; }
+
+  connection(text) { document.getElementById('connection').textContent = text; }
+
+  welcome(w) {
+    this.connection(`client ${w.client_id}${w.controlling ? ' (in control)' : ' (watching)'}`);
+    this.set('scale', 'motion scale', `${fmt(w.motion_scale, 2)} (fragment / hand)`);
+    this.set('caps', 'velocity caps', `${fmt(1000 * w.max_linear_speed, 0)} mm/s, ${fmt(w.max_angular_speed, 2)} rad/s`);
+    this.set('timeout', 'hand lets go after', `${fmt(1000 * w.setpoint_timeout, 0)} ms of silence`);
+  }
+
+  state(s, controlling, id) {
+    const banner = document.getElementById('banner');
+    banner.hidden = !s.fault_latched;
+    if (s.fault_latched) document.getElementById('banner-text').textContent = `Loop fault latched: ${s.fault} (force zero, robot holding)`;
+    document.getElementById('reenable').disabled = !controlling;
+    document.getElementById('control').textContent = controlling ? 'Release control' : 'Take control';
+    this.connection(`client ${id} ${controlling ? 'in control' : s.controller ? `watching (client ${s.controller} controls)` : 'watching (nobody controls)'}; ${s.clients} connected`);
+    const force = norm(s.force_F);
+    this.set('status', 'loop', `${s.status}${s.released ? ', hand released' : ''}${s.clutched ? ', clutched' : ''}`);
+    this.set('rate', 'rate', `${fmt(s.achieved_rate, 0)} Hz`);
+    this.set('latency', 'tick p50 / p99', `${fmt(1e6 * s.latency_p50, 1)} / ${fmt(1e6 * s.latency_p99, 1)} µs`);
+    this.set('force', 'force on fragment', `${fmt(force, 2)} N`);
+    this.set('hand', 'force at hand', `${fmt(norm(s.hand_force_D), 2)} N`);
+    this.set('penetration', 'penetration', `${fmt(1000 * s.penetration, 2)} mm (${s.contact_count} pairs)`);
+    this.set('tracking', 'tracking error', `${fmt(1000 * s.tracking_translation, 3)} mm, ${fmt((180 / Math.PI) * s.tracking_rotation, 3)}°`);
+    this.set('capped', 'capped ticks', `${s.capped_ticks}`);
+    this.set('legs', 'legs d1 d2 d3', `${fmt(1000 * s.q[0], 1)} ${fmt(1000 * s.q[2], 1)} ${fmt(1000 * s.q[4], 1)} mm`);
+    const p = s.X_FM.position;
+    this.set('pose', 'fragment (F)', `${fmt(1000 * p[0], 2)} ${fmt(1000 * p[1], 2)} ${fmt(1000 * p[2], 2)} mm`);
+    this.history.push({ t: s.loop_time, force, tracking: 1000 * s.tracking_translation, penetration: 1000 * s.penetration });
+    while (this.history.length && this.history[0].t < s.loop_time - PLOT_SECONDS) this.history.shift();
+  }
+
+  error(m) {
+    this.set('error', 'last error', `${m.code}: ${m.message}`.slice(0, 80));
+  }
+
+  plot() {
+    const c = this.plots, ctx = c.getContext('2d');
+    ctx.clearRect(0, 0, c.width, c.height);
+    if (this.history.length < 2) return;
+    const series = [
+      ['force', 'N', '#4dff88'],
+      ['tracking', 'mm', '#9ad1ff'],
+      ['penetration', 'mm', '#ff6b6b'],
+    ];
+    const h = c.height / series.length, t1 = this.history[this.history.length - 1].t, t0 = t1 - PLOT_SECONDS;
+    ctx.font = '10px sans-serif';
+    series.forEach(([key, unit, color], k) => {
+      const top = k * h;
+      let max = 1e-9;
+      for (const e of this.history) if (Number.isFinite(e[key])) max = Math.max(max, e[key]);
+      ctx.strokeStyle = '#2a3242';
+      ctx.strokeRect(0.5, top + 0.5, c.width - 1, h - 1);
+      ctx.strokeStyle = color;
+      ctx.beginPath();
+      this.history.forEach((e, i) => {
+        const x = ((e.t - t0) / PLOT_SECONDS) * c.width, y = top + h - 2 - (Number.isFinite(e[key]) ? e[key] / max : 0) * (h - 12);
+        if (i === 0) ctx.moveTo(x, y);
+        else ctx.lineTo(x, y);
+      });
+      ctx.stroke();
+      ctx.fillStyle = color;
+      ctx.fillText(`${key} (max ${max.toFixed(3)} ${unit}, last 10 s)`, 4, top + 10);
+    });
+  }
+}

@@ -1,0 +1,148 @@
+// The robossis viewer page: connects to /ws, draws the session, sends the hand setpoint at 60 Hz while it
+// controls, shows the HUD, the plots and the fluoroscopy shots. window.viewer exposes the page's state to
+// the browser test.
+import { ReductionScene } from './scene.js';
+import { decodeServerMessage, decodeShotFrame, encodeClientMessage } from './protocol.js';
+import { HandInput } from './input.js';
+import { Hud } from './hud.js';
+
+const scene = new ReductionScene(document.getElementById('view'));
+const hud = new Hud();
+const viewer = {
+  connected: false,
+  welcome: null,
+  state: null,
+  states: 0,
+  errors: [],
+  shots: [],
+  keyLatencies: [],
+  byFrame: new Map(),  // state frame -> fragment position (a second client compares)
+  scene,
+};
+window.viewer = viewer;
+
+let socket = null;
+let seq = 0;
+const input = new HandInput(scene, (kind) => onInput(kind));
+let pendingKey = null;  // {time, from: [x, y, z] of X_FM}: key press -> robot motion on screen
+
+function send(type, fields) {
+  if (socket && socket.readyState === WebSocket.OPEN) socket.send(encodeClientMessage(type, fields));
+}
+
+function onInput(kind) {
+  if (kind === 'key' && viewer.state && !pendingKey) {
+    pendingKey = { time: performance.now(), from: viewer.state.X_FM.position.slice() };
+  }
+}
+
+function connect() {
+  socket = new WebSocket(`ws://${location.host}/ws`);
+  socket.binaryType = 'arraybuffer';
+  socket.onopen = () => {
+    viewer.connected = true;
+    const role = new URLSearchParams(location.search).get('role') === 'watch' ? 'watch' : 'control';
+    send('hello', { role, name: navigator.userAgent.slice(0, 60) });
+  };
+  socket.onclose = () => {
+    viewer.connected = false;
+    hud.connection('disconnected: reload the page to reconnect');
+  };
+  socket.onmessage = (event) => {
+    if (event.data instanceof ArrayBuffer) return onShotFrame(event.data);
+    const m = decodeServerMessage(event.data);
+    if (!m) return;
+    if (m.type === 'welcome') onWelcome(m);
+    else if (m.type === 'state') onState(m);
+    else if (m.type === 'error') {
+      viewer.errors.push(m);
+      hud.error(m);
+    } else if (m.type === 'shot') viewer.lastShotInfo = m;
+  };
+}
+
+function onWelcome(w) {
+  viewer.welcome = w;
+  viewer.clientId = w.client_id;
+  scene.build(w);
+  input.reset(w, w.setpoint_D);
+  hud.welcome(w);
+}
+
+function onState(s) {
+  const wasControlling = viewer.state && viewer.state.controller === viewer.clientId;
+  viewer.state = s;
+  viewer.states += 1;
+  viewer.byFrame.set(s.frame, s.X_FM.position);
+  if (viewer.byFrame.size > 600) viewer.byFrame.delete(viewer.byFrame.keys().next().value);
+  const controlling = s.controller === viewer.clientId;
+  if (controlling && !wasControlling) input.reset(viewer.welcome, s.setpoint_D);  // start where the hand is
+  input.controlling = controlling;
+  scene.update(s);
+  hud.state(s, controlling, viewer.clientId);
+  if (pendingKey) {
+    const p = s.X_FM.position, q = pendingKey.from;
+    if (Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) > 2e-5) {
+      // drawn on the next animation frame: count until then
+      const t0 = pendingKey.time;
+      pendingKey = null;
+      requestAnimationFrame(() => viewer.keyLatencies.push(performance.now() - t0));
+    }
+  }
+}
+
+function onShotFrame(buffer) {
+  const f = decodeShotFrame(buffer);
+  if (!f) return;
+  const info = viewer.lastShotInfo || {};
+  const lateral = Math.abs(Math.abs(info.orbital || 0) - Math.PI / 2) < Math.PI / 4;
+  const canvas = document.getElementById(lateral ? 'shot-lat' : 'shot-ap');
+  const tmp = document.createElement('canvas');
+  tmp.width = f.width;
+  tmp.height = f.height;
+  const ctx = tmp.getContext('2d');
+  const img = ctx.createImageData(f.width, f.height);
+  let sum = 0, sum2 = 0;
+  for (let i = 0; i < f.pixels.length; ++i) {
+    const v = f.pixels[i];
+    img.data[4 * i] = img.data[4 * i + 1] = img.data[4 * i + 2] = v;
+    img.data[4 * i + 3] = 255;
+    sum += v;
+    sum2 += v * v;
+  }
+  ctx.putImageData(img, 0, 0);
+  canvas.getContext('2d').drawImage(tmp, 0, 0, canvas.width, canvas.height);
+  const mean = sum / f.pixels.length;
+  viewer.shots.push({ number: f.number, width: f.width, height: f.height, lateral, mean, std: Math.sqrt(Math.max(0, sum2 / f.pixels.length - mean * mean)) });
+  document.getElementById('shot-count').textContent = `${viewer.shots.length} shots`;
+}
+
+function shot(orbitalDeg) {
+  const orbital = (orbitalDeg * Math.PI) / 180;
+  const angular = (Number(document.getElementById('angular').value) * Math.PI) / 180;
+  send('shot', { orbital, angular, pixels: 256 });
+}
+document.getElementById('shot-ap-button').onclick = () => shot(Number(document.getElementById('orbital').value));
+document.getElementById('shot-lat-button').onclick = () => shot(90 + Number(document.getElementById('orbital').value));
+document.getElementById('reenable').onclick = () => send('reenable', {});
+document.getElementById('control').onclick = () => {
+  const controlling = viewer.state && viewer.state.controller === viewer.clientId;
+  send('control', { take: !controlling });
+};
+
+// 60 Hz setpoints while in control (a timer, not the frame callback, so a hidden tab keeps sending).
+setInterval(() => {
+  input.pollGamepad(1 / 60);
+  if (!input.controlling) return;
+  const s = input.setpoint();
+  seq += 1;
+  send('setpoint', { seq, position_D: s.position, rotation_D: s.rotation, gripper: 0, clutch: s.clutch, client_time: performance.now() });
+}, 1000 / 60);
+
+function frame() {
+  scene.render();
+  hud.plot();
+  requestAnimationFrame(frame);
+}
+requestAnimationFrame(frame);
+connect();
