@@ -6,3 +6,23 @@ endif()
 robossis_add_test(test_viewer_protocol SOURCES test_viewer_protocol.cpp LIBS robossis_viewer_core)
 robossis_add_test(test_viewer_mailbox SOURCES test_viewer_mailbox.cpp LIBS robossis_viewer_core)
 robossis_add_test(test_viewer_server SOURCES test_viewer_server.cpp LIBS robossis_viewer_core)
+
+# The browser end-to-end test: node + playwright-core (from the viewer's npm ci) driving Debian's chromium.
+# Missing node or chromium: in CI (CI=true at configure) the test fails loudly; a developer build skips it.
+find_program(ROBOSSIS_CHROMIUM NAMES chromium chromium-browser)
+set(_e2e_out "${CMAKE_CURRENT_BINARY_DIR}/browser-e2e")
+if(ROBOSSIS_VIEWER_NODE AND ROBOSSIS_CHROMIUM AND TARGET robossis_viewer_web)
+  add_test(NAME viewer.browser_e2e
+    COMMAND "${ROBOSSIS_VIEWER_NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser_e2e.mjs" $<TARGET_FILE:robossis_viewer>
+            "${ROBOSSIS_VIEWER_WEB_DIR}" "${ROBOSSIS_VIEWER_NODE_MODULES}" "${_e2e_out}" "${ROBOSSIS_CHROMIUM}")
+  # Alone: chromium's software WebGL and the 1 kHz loop share the machine's cores with nothing else.
+  set_tests_properties(viewer.browser_e2e PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS browser)
+else()
+  set(_e2e_missing "node=${ROBOSSIS_VIEWER_NODE} chromium=${ROBOSSIS_CHROMIUM}")
+  if("$ENV{CI}" STREQUAL "true")
+    add_test(NAME viewer.browser_e2e COMMAND sh -c "echo 'viewer.browser_e2e: FAILED: node or chromium missing in CI (${_e2e_missing}); scripts/quickstart installs nodejs, npm and chromium' >&2; exit 1")
+  else()
+    add_test(NAME viewer.browser_e2e COMMAND sh -c "echo 'viewer.browser_e2e: skipped: needs node, npm and chromium (${_e2e_missing}): apt-get install nodejs npm chromium'; exit 77")
+    set_tests_properties(viewer.browser_e2e PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endif()

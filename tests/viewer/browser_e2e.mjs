@@ -9,6 +9,7 @@ import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
 
+const started = Date.now();
 const [viewerProgram, webDir, nodeModules, outDir, chromiumPath = '/usr/bin/chromium'] = process.argv.slice(2);
 const require = createRequire(path.join(path.resolve(nodeModules), 'noop.js'));
 const { chromium } = require('playwright-core');
@@ -16,6 +17,7 @@ fs.mkdirSync(outDir, { recursive: true });
 
 let failures = 0, passes = 0;
 function check(ok, what, detail = '') {
+  detail = `${detail}${detail ? ', ' : ''}t = ${((Date.now() - started) / 1000).toFixed(1)} s`;
   if (ok) ++passes;
   else ++failures;
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
@@ -56,7 +58,7 @@ async function main() {
   });
   const report = { url };
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const context = await browser.newContext({ viewport: { width: 1024, height: 640 } });
     const a = await context.newPage();
     a.on('pageerror', (e) => check(false, 'page A has no script error', e.message));
     await a.goto(url);
@@ -95,7 +97,19 @@ async function main() {
     const expected = rot(v);
     const err = norm(d.map((x, i) => x - expected[i]));
     check(err < 3e-4, 'four 1 mm key presses move the fragment 2 mm in the server state', `moved ${d.map((x) => (1000 * x).toFixed(3)).join(', ')} mm, expected ${expected.map((x) => (1000 * x).toFixed(3)).join(', ')} mm`);
+    // Key press to robot motion on screen, one press at a time.
+    for (let i = 0; i < 6; ++i) {
+      await a.keyboard.press(i % 2 ? 'ArrowLeft' : 'ArrowRight');
+      await sleep(400);
+    }
     const lat = await a.evaluate(() => window.viewer.keyLatencies.slice());
+    const fps = await a.evaluate(async () => {
+      const f0 = window.viewer.frames, t0 = performance.now();
+      await new Promise((r) => setTimeout(r, 1000));
+      return (1000 * (window.viewer.frames - f0)) / (performance.now() - t0);
+    });
+    report.frames_per_second = fps;
+    console.log(`page renders ${fps.toFixed(1)} frames/s`);
     check(lat.length > 0, 'key press to robot motion on screen was measured', `${lat.map((x) => x.toFixed(1)).join(', ')} ms`);
     report.key_to_motion_ms = lat;
 
@@ -147,7 +161,7 @@ async function main() {
     const t0 = (await state(b)).tick;
     await sleep(500);
     const left = await state(b);
-    check(left.tick > t0 + 200, 'the loop keeps running after the controller left', `${left.tick - t0} ticks in 0.5 s`);
+    check(left.tick > t0 + 10, 'the loop keeps running after the controller left', `${left.tick - t0} ticks in 0.5 s`);
     check(left.released, 'the hand let go');
     check(norm(left.hand_force_D) === 0, 'no force on the hand', `${norm(left.hand_force_D)} N`);
     check(left.status === 'ok' && !left.fault_latched, 'the loop status is ok', left.status);

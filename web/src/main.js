@@ -139,9 +139,14 @@ setInterval(() => {
   send('setpoint', { seq, position_D: s.position, rotation_D: s.rotation, gripper: 0, clutch: s.clutch, client_time: performance.now() });
 }, 1000 / 60);
 
+// Draw only when something changed (a state, the camera, the window): software WebGL stays cheap.
 function frame() {
-  scene.render();
-  hud.plot();
+  if (scene.dirty) {
+    scene.dirty = false;
+    scene.render();
+    viewer.frames = (viewer.frames || 0) + 1;
+    hud.plot();
+  }
   requestAnimationFrame(frame);
 }
 requestAnimationFrame(frame);

@@ -57,6 +57,8 @@ export class ReductionScene {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0, 0, 0.17);
     this.controls.update();
+    this.dirty = true;
+    this.controls.addEventListener('change', () => { this.dirty = true; });
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x303040, 1.6));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(1, -1, 2);
@@ -81,6 +83,7 @@ export class ReductionScene {
     this.renderer.setSize(w, h);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.dirty = true;
   }
 
   build(welcome) {
@@ -118,6 +121,7 @@ export class ReductionScene {
 
   update(state) {
     if (!this.welcome) return;
+    this.dirty = true;
     this.moving.position.copy(vec(state.X_FM.position));
     this.moving.quaternion.copy(quat(state.X_FM.rotation));
     this.moving.updateMatrixWorld();
