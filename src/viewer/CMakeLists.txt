@@ -4,7 +4,8 @@
 find_package(Boost 1.70 QUIET CONFIG)
 find_package(nlohmann_json 3 QUIET)
 find_package(Threads)
-if(Boost_FOUND AND nlohmann_json_FOUND AND Threads_FOUND)
+# A program, not part of the library: on by default only when robossis is the top-level project.
+if(PROJECT_IS_TOP_LEVEL AND Boost_FOUND AND nlohmann_json_FOUND AND Threads_FOUND)
   set(_robossis_viewer_default ON)
 else()
   set(_robossis_viewer_default OFF)

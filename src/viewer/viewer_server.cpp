@@ -78,11 +78,14 @@ class WsClient : public std::enable_shared_from_this<WsClient> {
  public:
   WsClient(tcp::socket socket, ViewerServer::Impl& server, int id) : ws_(std::move(socket)), server_(server), id_(id) {}
 
+  // Joins the broadcast only once the handshake is done: a frame written before it would go out with the
+  // stream's default (client) role, masked, inside the handshake's response.
   void start(http::request<http::string_body> request) {
     ws_.read_message_max(kMaxWebSocketMessage);
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
-      if (ec) return self->closed();
+      if (ec) return;
+      self->server_.clients[self->id_] = self;
       self->read();
     });
   }
@@ -160,7 +163,6 @@ class HttpClient : public std::enable_shared_from_this<HttpClient> {
       if (req.target() != "/ws") return reply(req, http::status::not_found, "text/plain", "WebSocket only at /ws\n");
       stream_.expires_never();
       auto c = std::make_shared<WsClient>(stream_.release_socket(), server_, server_.next_id++);
-      server_.clients[c->id()] = c;
       c->start(std::move(req));
       return;
     }

@@ -60,6 +60,11 @@ if(MODE STREQUAL "find_package")
   run(${CMAKE_COMMAND} --install "${WORK_DIR}/build")
   # Run the *installed* programs with no override: the library must find <prefix>/share/robossis/urdf.
   file(GLOB programs "${prefix}/bin/*")
+  # robossis-viewer is a server (it runs until stopped): its own tests run it; here only --help.
+  if(EXISTS "${prefix}/bin/robossis-viewer")
+    run("${prefix}/bin/robossis-viewer" --help)
+    list(FILTER programs EXCLUDE REGEX "/robossis-viewer$")
+  endif()
   if(NOT programs)
     message(FATAL_ERROR "no consumer program installed in ${prefix}/bin")
   endif()

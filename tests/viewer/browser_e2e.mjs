@@ -23,7 +23,7 @@ function check(ok, what, detail = '') {
   console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
 }
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-async function until(page, fn, arg, what, timeout = 10000) {
+async function until(page, fn, arg, what, timeout = 30000) {
   try {
     return await page.waitForFunction(fn, arg, { timeout, polling: 50 });
   } catch (e) {

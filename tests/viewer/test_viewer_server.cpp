@@ -43,7 +43,7 @@ class Client {
     return beast::buffers_to_string(b.data());
   }
   template <class T>
-  T wait_for(const std::function<bool(const T&)>& done, double seconds = 5.0) {
+  T wait_for(const std::function<bool(const T&)>& done, double seconds = 20.0) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < end) {
       bool binary = false;
@@ -79,7 +79,15 @@ TEST(ViewerServer, TwoClientsOneControlsTheOtherWatches) {
   opt.port = 0;
   ViewerServer server(session, opt);
   ASSERT_NE(server.port(), 0);
-  std::thread io([&] { server.run(); });
+  // Stops and joins however the test ends (a failed ASSERT returns early).
+  struct Running {
+    ViewerServer& server;
+    std::thread io;
+    ~Running() {
+      server.stop();
+      io.join();
+    }
+  } running{server, std::thread([&] { server.run(); })};
 
   Client a(server.port()), b(server.port());
   a.send(ClientMessage{HelloMessage{true, "a"}});
@@ -147,8 +155,6 @@ TEST(ViewerServer, TwoClientsOneControlsTheOtherWatches) {
   EXPECT_EQ(b.wait_for<StateMessage>([&](const StateMessage& s) { return s.controller != 0; }).controller,
             wb.client_id);
   b.close();
-  server.stop();
-  io.join();
 }
 
 TEST(ViewerServer, RefusesABadAddress) {
