@@ -26,3 +26,8 @@ else()
     set_tests_properties(viewer.browser_e2e PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endif()
+
+# The four-client performance report (a program, not a test: timings depend on the machine).
+add_executable(viewer_load_report EXCLUDE_FROM_ALL viewer_load_report.cpp)
+target_link_libraries(viewer_load_report PRIVATE robossis_viewer_core)
+robossis_target_warnings(viewer_load_report)

@@ -58,11 +58,11 @@ async function main() {
   });
   const report = { url };
   try {
-    const context = await browser.newContext({ viewport: { width: 1024, height: 640 } });
+    const context = await browser.newContext({ viewport: { width: 960, height: 600 } });
     const a = await context.newPage();
     a.on('pageerror', (e) => check(false, 'page A has no script error', e.message));
-    await a.goto(url);
-    await until(a, () => window.viewer && window.viewer.welcome && window.viewer.state && window.viewer.state.controller === window.viewer.clientId, null, 'the first state, in control');
+    await a.goto(`${url}?aa=0`);
+    await until(a, () => window.viewer && window.viewer.welcome && window.viewer.state && window.viewer.state.controller === window.viewer.clientId, null, 'the first state, in control', 90000);
     await sleep(500);
 
     // The canvas is not blank and the robot is drawn.
@@ -144,8 +144,8 @@ async function main() {
 
     // A second client watches and sees the same state (the same frame carries the same pose).
     const b = await context.newPage();
-    await b.goto(`${url}?role=watch`);
-    await until(b, () => window.viewer && window.viewer.state && window.viewer.welcome, null, 'the watcher\'s first state');
+    await b.goto(`${url}?role=watch&aa=0`);
+    await until(b, () => window.viewer && window.viewer.state && window.viewer.welcome, null, 'the watcher\'s first state', 90000);
     const bState = await state(b);
     check(bState.controller !== 0 && bState.controller !== (await b.evaluate(() => window.viewer.clientId)), 'the second client watches', `controller ${bState.controller}, clients ${bState.clients}`);
     const frame = bState.frame;

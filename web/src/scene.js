@@ -46,7 +46,9 @@ function boxMesh(b, color) {
 
 export class ReductionScene {
   constructor(container) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // ?aa=0 turns antialiasing off (software WebGL in the browser test).
+    const antialias = new URLSearchParams(location.search).get('aa') !== '0';
+    this.renderer = new THREE.WebGLRenderer({ antialias, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(1);
     this.renderer.setClearColor(COLORS.background);
     container.appendChild(this.renderer.domElement);
