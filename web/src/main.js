@@ -118,7 +118,8 @@ function onShotFrame(buffer) {
 }
 
 function shot(orbitalDeg) {
-  const orbital = (orbitalDeg * Math.PI) / 180;
+  const o = (orbitalDeg * Math.PI) / 180;
+  const orbital = Math.atan2(Math.sin(o), Math.cos(o));  // into [-pi, pi], the protocol's range
   const angular = (Number(document.getElementById('angular').value) * Math.PI) / 180;
   send('shot', { orbital, angular, pixels: 256 });
 }
