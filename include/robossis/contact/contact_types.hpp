@@ -44,6 +44,16 @@ enum class SatAxisKind : std::uint8_t {
   kEdge,   ///< edge-edge cross product a_i x b_j (axis 6-14)
 };
 
+[[nodiscard]] inline const char* to_string(SatAxisKind k) noexcept {
+  switch (k) {
+    case SatAxisKind::kNone: return "none";
+    case SatAxisKind::kFaceA: return "face_a";
+    case SatAxisKind::kFaceB: return "face_b";
+    case SatAxisKind::kEdge: return "edge";
+  }
+  return "?";
+}
+
 [[nodiscard]] constexpr SatAxisKind sat_axis_kind(int axis) noexcept {
   return axis < 0                        ? SatAxisKind::kNone
          : axis < kSatFirstFaceAxisOfB ? SatAxisKind::kFaceA

@@ -63,6 +63,15 @@ enum class BoneContactStatus : std::uint8_t {
   kSizeMismatch,    ///< the data was made for a model with other box counts: zero wrench
 };
 
+[[nodiscard]] inline const char* to_string(BoneContactStatus s) noexcept {
+  switch (s) {
+    case BoneContactStatus::kOk: return "ok";
+    case BoneContactStatus::kNonFiniteInput: return "non-finite input";
+    case BoneContactStatus::kSizeMismatch: return "size mismatch";
+  }
+  return "?";
+}
+
 /// Preallocated workspace and result of compute_bone_contact (Pinocchio's Model/Data split): make it once
 /// per model (allocates), then every update writes into it without allocating.
 template <class S>

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "robossis/core/check.hpp"
@@ -42,6 +43,26 @@ enum class SimulatedFault : std::uint8_t {
   kDisconnect,  ///< the link is gone: read() fails
   kNonFinite,   ///< NaN pose and twist in the readings
 };
+
+[[nodiscard]] inline const char* to_string(SimulatedFault f) noexcept {
+  switch (f) {
+    case SimulatedFault::kNone: return "none";
+    case SimulatedFault::kFreeze: return "freeze";
+    case SimulatedFault::kDisconnect: return "disconnect";
+    case SimulatedFault::kNonFinite: return "nan";
+  }
+  return "?";
+}
+
+/// "none", "freeze", "disconnect" or "nan" (also "non_finite"); throws InvalidArgument otherwise.
+[[nodiscard]] inline SimulatedFault simulated_fault_from_string(const std::string& s) {
+  if (s == "none") return SimulatedFault::kNone;
+  if (s == "freeze") return SimulatedFault::kFreeze;
+  if (s == "disconnect") return SimulatedFault::kDisconnect;
+  ROBOSSIS_THROW_UNLESS(s == "nan" || s == "non_finite",
+                        "fault = '" << s << "'; expected 'none', 'freeze', 'disconnect' or 'nan'");
+  return SimulatedFault::kNonFinite;
+}
 
 struct SimulatedSigma7Options {
   double sample_period = 0.001;  ///< [s] advance per read() when auto_advance

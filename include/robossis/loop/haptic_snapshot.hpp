@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <iterator>
 
 #include "robossis/contact/penalty_force.hpp"
 #include "robossis/core/pose.hpp"
@@ -60,6 +61,46 @@ struct LoopCounters {
   std::uint64_t force_wait_ticks = 0;  ///< ticks the force enable wait held the force at zero
   std::uint64_t drive_limited = 0;   ///< ticks a joint drive was stopped at its joint limit
 };
+
+/// One counter of LoopCounters by name: kLoopCounterFields lists them all, in declaration order, so that
+/// the bindings and reports that show the counters name each one the same way and miss none.
+struct LoopCounterField {
+  const char* name;
+  std::uint64_t LoopCounters::*member;
+};
+
+inline constexpr LoopCounterField kLoopCounterFields[] = {
+    {"ticks", &LoopCounters::ticks},
+    {"linear_capped", &LoopCounters::linear_capped},
+    {"angular_capped", &LoopCounters::angular_capped},
+    {"capped", &LoopCounters::capped},
+    {"guard", &LoopCounters::guard},
+    {"ik_refusals", &LoopCounters::ik_refusals},
+    {"clutched", &LoopCounters::clutched},
+    {"stale", &LoopCounters::stale},
+    {"non_finite", &LoopCounters::non_finite},
+    {"device_errors", &LoopCounters::device_errors},
+    {"fk_failures", &LoopCounters::fk_failures},
+    {"force_saturated", &LoopCounters::force_saturated},
+    {"torque_saturated", &LoopCounters::torque_saturated},
+    {"contact", &LoopCounters::contact},
+    {"jumps", &LoopCounters::jumps},
+    {"force_slew_limited", &LoopCounters::force_slew_limited},
+    {"torque_slew_limited", &LoopCounters::torque_slew_limited},
+    {"coherence_kept", &LoopCounters::coherence_kept},
+    {"pop_through_guarded", &LoopCounters::pop_through_guarded},
+    {"passivity_damped", &LoopCounters::passivity_damped},
+    {"stability_checks", &LoopCounters::stability_checks},
+    {"stability_warnings", &LoopCounters::stability_warnings},
+    {"fault_latches", &LoopCounters::fault_latches},
+    {"latched_ticks", &LoopCounters::latched_ticks},
+    {"reenables", &LoopCounters::reenables},
+    {"force_wait_ticks", &LoopCounters::force_wait_ticks},
+    {"drive_limited", &LoopCounters::drive_limited},
+};
+// A counter added to LoopCounters without a row here fails to compile.
+static_assert(sizeof(LoopCounters) == std::size(kLoopCounterFields) * sizeof(std::uint64_t),
+              "kLoopCounterFields must list every field of LoopCounters");
 
 /// Stage 1, the sample gate: the device reading and whether the loop may act on it.
 struct SampleGateResult {

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/types.hpp"
@@ -44,6 +45,15 @@ enum class DriveMode : std::uint8_t {
   kDynamic,  ///< PD drives on inertias with saturation
   kIdeal,    ///< joints equal their targets (kinematic)
 };
+
+[[nodiscard]] inline const char* to_string(DriveMode d) noexcept { return d == DriveMode::kIdeal ? "ideal" : "dynamic"; }
+
+/// "dynamic" or "ideal"; throws InvalidArgument otherwise.
+[[nodiscard]] inline DriveMode drive_mode_from_string(const std::string& s) {
+  if (s == "dynamic") return DriveMode::kDynamic;
+  ROBOSSIS_THROW_UNLESS(s == "ideal", "drive = '" << s << "'; expected 'dynamic' or 'ideal'");
+  return DriveMode::kIdeal;
+}
 
 struct JointDriveParameters {
   /// Linear actuators d_i: 0.5 kg, 2e5 N/m, critically damped, 500 N.

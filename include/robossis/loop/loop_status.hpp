@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+
+#include "robossis/core/check.hpp"
 
 namespace robossis {
 
@@ -79,6 +82,14 @@ enum class StabilityAction : std::uint8_t {
     case StabilityAction::kRefuse: return "refuse";
   }
   return "?";
+}
+
+/// "warn", "clamp" or "refuse"; throws InvalidArgument otherwise.
+[[nodiscard]] inline StabilityAction stability_action_from_string(const std::string& s) {
+  if (s == "warn") return StabilityAction::kWarn;
+  if (s == "clamp") return StabilityAction::kClamp;
+  ROBOSSIS_THROW_UNLESS(s == "refuse", "stability = '" << s << "'; expected 'warn', 'clamp' or 'refuse'");
+  return StabilityAction::kRefuse;
 }
 
 }  // namespace robossis

@@ -82,6 +82,17 @@ enum class LegAxisLayout {
   kTangent,  ///< actuated axis tangent (home is a Type-II singularity)
 };
 
+[[nodiscard]] inline const char* to_string(LegAxisLayout l) noexcept {
+  return l == LegAxisLayout::kRadial ? "radial" : "tangent";
+}
+
+/// "radial" or "tangent"; throws InvalidArgument otherwise.
+[[nodiscard]] inline LegAxisLayout leg_axis_layout_from_string(const std::string& s) {
+  if (s == "radial") return LegAxisLayout::kRadial;
+  ROBOSSIS_THROW_UNLESS(s == "tangent", "layout = '" << s << "'; expected 'radial' or 'tangent'");
+  return LegAxisLayout::kTangent;
+}
+
 /// Robossis model: three legs, home pose, characteristic length and the bone boxes. Built at load time
 /// (the bone model allocates); every kinematics function reads it without allocating.
 /// Python: `model.home_position`, `model.home_rotation`, `model.base_anchors`, `model.platform_anchors`.

@@ -92,6 +92,23 @@ enum class WorkspaceGuardMode : std::uint8_t {
   kBoundary,  ///< an unreachable target is replaced by the farthest reachable point along the increment
 };
 
+[[nodiscard]] inline const char* to_string(WorkspaceGuardMode g) noexcept {
+  switch (g) {
+    case WorkspaceGuardMode::kOff: return "off";
+    case WorkspaceGuardMode::kHold: return "hold";
+    case WorkspaceGuardMode::kBoundary: return "boundary";
+  }
+  return "?";
+}
+
+/// "off", "hold" or "boundary"; throws InvalidArgument otherwise.
+[[nodiscard]] inline WorkspaceGuardMode workspace_guard_mode_from_string(const std::string& s) {
+  if (s == "off") return WorkspaceGuardMode::kOff;
+  if (s == "hold") return WorkspaceGuardMode::kHold;
+  ROBOSSIS_THROW_UNLESS(s == "boundary", "guard mode = '" << s << "'; expected 'off', 'hold' or 'boundary'");
+  return WorkspaceGuardMode::kBoundary;
+}
+
 /// Bits of TeleopMapper::set_locks: components in the robot frame {F} that do not move.
 enum AxisLock : std::uint8_t {
   kLockNone = 0,
