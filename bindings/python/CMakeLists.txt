@@ -27,7 +27,18 @@ message(STATUS "robossis: Python bindings for ${Python3_EXECUTABLE} (Python ${Py
 
 set(ROBOSSIS_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/robossis")
 
-file(GLOB _robossis_py_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+# One source file per folder of include/robossis/ (src/<area>.cpp), plus the module itself.
+set(_robossis_py_sources
+  src/module.cpp
+  src/core.cpp
+  src/contact.cpp
+  src/robot.cpp
+  src/sigma7.cpp
+  src/device.cpp
+  src/teleop.cpp
+  src/loop.cpp
+  src/session.cpp
+  src/imaging.cpp)
 pybind11_add_module(robossis_python MODULE NO_EXTRAS ${_robossis_py_sources})
 target_link_libraries(robossis_python PRIVATE robossis::robossis)
 target_include_directories(robossis_python PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
@@ -39,7 +50,8 @@ set_target_properties(robossis_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY_RELWITHDEBINFO "${ROBOSSIS_PYTHON_PACKAGE_DIR}")
 robossis_target_warnings(robossis_python)
 
-# Pure-Python package files, copied next to the extension at build time.
+# Pure-Python package files, copied next to the extension at build time. Globbed: they are data to copy
+# (any .py/.pyi dropped into the package ships with it), not sources to compile.
 file(GLOB _robossis_py_package_files CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/robossis/*.py" "${CMAKE_CURRENT_SOURCE_DIR}/robossis/*.pyi"
   "${CMAKE_CURRENT_SOURCE_DIR}/robossis/py.typed")
@@ -63,7 +75,8 @@ add_custom_command(TARGET robossis_python POST_BUILD
   COMMENT "robossis python: _robossis.pyi" VERBATIM)
 
 # The package's own copy of the bundled URDFs (<package>/urdf): the extension looks there first (next to
-# itself), so a build tree's or an installed package reads its own data and never the source tree.
+# itself), so a build tree's or an installed package reads its own data and never the source tree. Globbed:
+# every bundled URDF is data the package carries.
 file(GLOB _robossis_py_urdf_files CONFIGURE_DEPENDS "${ROBOSSIS_URDF_DIR}/*.urdf")
 set(_robossis_py_urdf_copied "")
 foreach(_f IN LISTS _robossis_py_urdf_files)

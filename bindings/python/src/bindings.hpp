@@ -1,4 +1,4 @@
-// One bind_<area>() per source file of the Python module.
+// The bind functions of the Python module: one source file per folder of include/robossis/ (<area>.cpp).
 #pragma once
 
 #include <string>
@@ -16,10 +16,14 @@ void bind_contact(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
 void bind_sigma7(pybind11::module_& m);
 void bind_device(pybind11::module_& m);
-/// Optional areas (teleop, sim, imaging): each is compiled only when its header is present
-/// (__has_include), see extra.cpp.
-void bind_extra(pybind11::module_& m);
 void bind_teleop(pybind11::module_& m);
+/// loop.cpp and session.cpp bind two parts each: HapticLoop.run takes a SessionRecorder (which records
+/// HapticSnapshots) and LoopRunner takes a HapticLoop, and a type must be registered before a function
+/// that names it (else its signature and the stubs show the C++ name). module.cpp calls them in that order.
+void bind_haptic_snapshot(pybind11::module_& m);
+void bind_session_recorder(pybind11::module_& m);
+void bind_haptic_loop(pybind11::module_& m);
+void bind_loop_runner(pybind11::module_& m);
 void bind_imaging(pybind11::module_& m);
 
 /// Loader bindings record the path they were given, so the FileError translator can tell a missing file

@@ -22,6 +22,7 @@
 #include <pybind11/stl.h>
 
 #include "robossis/core/check.hpp"
+#include "robossis/core/pose.hpp"
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/types.hpp"
 
@@ -247,6 +248,24 @@ template <class T>
 T int_value(const IntArg& a, const char* name, T lo = std::numeric_limits<T>::min(),
             T hi = std::numeric_limits<T>::max()) {
   return int_value<T>(a.value, name, lo, hi);
+}
+
+}  // namespace robossis::python
+
+namespace robossis::python {
+
+/// A robossis.Pose argument, or `fallback` for None; ValueError naming `name` for anything else.
+inline Pose pose_arg(const py::object& obj, const char* name, const Pose& fallback) {
+  if (obj.is_none()) return fallback;
+  if (py::isinstance<Pose>(obj)) return obj.cast<Pose>();
+  ROBOSSIS_THROW_UNLESS(false, name << ": expected a robossis.Pose or None, got "
+                                    << py::str(py::type::of(obj)).cast<std::string>());
+  return fallback;
+}
+
+inline double positive(double x, const char* name, const char* unit) {
+  ROBOSSIS_THROW_UNLESS(std::isfinite(x) && x > 0, name << " = " << x << " " << unit << "; expected a finite value > 0");
+  return x;
 }
 
 }  // namespace robossis::python

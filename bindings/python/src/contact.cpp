@@ -13,25 +13,6 @@
 namespace robossis::python {
 namespace {
 
-const char* to_string(SatAxisKind k) {
-  switch (k) {
-    case SatAxisKind::kNone: return "none";
-    case SatAxisKind::kFaceA: return "face_a";
-    case SatAxisKind::kFaceB: return "face_b";
-    case SatAxisKind::kEdge: return "edge";
-  }
-  return "?";
-}
-
-const char* to_string(BoneContactStatus s) {
-  switch (s) {
-    case BoneContactStatus::kOk: return "ok";
-    case BoneContactStatus::kNonFiniteInput: return "non-finite input";
-    case BoneContactStatus::kSizeMismatch: return "size mismatch";
-  }
-  return "?";
-}
-
 Obb make_obb(const py::object& center, const py::object& rotation, const py::object& half_extents, const std::string& what) {
   const Vector3d c = vec3(center, (what + ".center").c_str());
   const Matrix3d R = mat3(rotation, (what + ".rotation").c_str());
@@ -85,7 +66,9 @@ inline int check_box(const Obb& o) noexcept {
 
 }  // namespace
 
-void bind_contact(py::module_& m) {
+namespace {
+
+void bind_obb(py::module_& m) {
   py::class_<Obb>(m, "Obb",
                   "Oriented box: center [m] (3,), rotation (3, 3) whose columns are the box axes, half_extents [m] "
                   "(3,) along those axes, all in one frame A.")
@@ -115,6 +98,9 @@ void bind_contact(py::module_& m) {
            "p"_a, "tol"_a = 0.0, "True when point p [m] (3,) lies inside the box inflated by tol [m].")
       .def("__repr__", &obb_repr);
 
+}
+
+void bind_contact_types(py::module_& m) {
   py::class_<Contact>(m, "Contact",
                       "Result of sat_contact(a, b) (not constructible from Python); vectors in the boxes' frame. normal "
                       "points from a toward b, so the force on b is +k * depth * normal.")
@@ -137,6 +123,9 @@ void bind_contact(py::module_& m) {
         return s.str();
       });
 
+}
+
+void bind_sat(py::module_& m) {
   m.def("sat_contact", [](const Obb& a, const Obb& b) { return sat_contact(a, b); }, "a"_a, "b"_a,
         "Separating-axis contact of two boxes in the same frame (paper eq. 3-5, Alg. 2): colliding flag, depth "
         "[m], normal (from a toward b), axis and contact point. Touching counts as colliding.");
@@ -154,6 +143,9 @@ void bind_contact(py::module_& m) {
         "Overlap [m] on each of the 15 SAT axes, numpy (15,) (axis numbering as Contact.axis; +inf for a "
         "skipped near-parallel edge pair). For diagnostics.");
 
+}
+
+void bind_sat_batch_contact(py::module_& m) {
   m.def(
       "sat_contact_batch",
       [](const py::object& ac, const py::object& ar, const py::object& ae, const py::object& bc, const py::object& br,
@@ -200,6 +192,9 @@ void bind_contact(py::module_& m) {
       "ValueError for a wrong shape/dtype, a non-contiguous array, NaN/Inf, a non-rotation or an extent <= 0 "
       "(the message names the array and row).");
 
+}
+
+void bind_sat_batch_overlap(py::module_& m) {
   m.def(
       "sat_overlap_batch",
       [](const py::object& ac, const py::object& ar, const py::object& ae, const py::object& bc, const py::object& br,
@@ -233,6 +228,9 @@ void bind_contact(py::module_& m) {
       "a_centers"_a, "a_rotations"_a, "a_half_extents"_a, "b_centers"_a, "b_rotations"_a, "b_half_extents"_a,
       "sat_overlap over N pairs (GIL released); same inputs as sat_contact_batch; returns colliding (N,) bool.");
 
+}
+
+void bind_bone_model(py::module_& m) {
   py::class_<BoneModel>(m, "BoneModel",
                         "Bone fragments as boxes (paper Fig. 4): proximal boxes in the base frame {F}, distal boxes in "
                         "the moving-ring frame {M}.")
@@ -250,6 +248,9 @@ void bind_contact(py::module_& m) {
                std::to_string(b.distal_M.size()) + " distal boxes)";
       });
 
+}
+
+void bind_penalty_force(py::module_& m) {
   py::class_<PenaltyParameters>(m, "PenaltyParameters", "Penalty force parameters (paper eq. 6-7).")
       .def(py::init([](double k, double c, double ca) { return PenaltyParameters::checked(k, c, ca); }),
            "stiffness"_a = 1000.0, "damping"_a = 10.0, "angular_damping"_a = 0.0,
@@ -288,7 +289,10 @@ void bind_contact(py::module_& m) {
                              "Eq. 6 alone: sum k d n [N], numpy (3,).")
       .def_property_readonly("spring_torque", [](const BoneContactData& d) { return to_numpy<3>(d.spring_F.torque); },
                              "Torque of eq. 6 alone [N m], numpy (3,).")
-      .def_property_readonly("wrench", [](const BoneContactData& d) { return d.wrench_F; }, "Wrench (eq. 7) in {F}.")
+      .def_property_readonly("wrench_F", [](const BoneContactData& d) { return d.wrench_F; },
+                             "Wrench (eq. 7) on the distal fragment in {F}, torque about the ring centre (Wrench).")
+      .def_property_readonly("spring_F", [](const BoneContactData& d) { return d.spring_F; },
+                             "Eq. 6 part alone, in {F} (Wrench).")
       .def_readonly("contact_count", &BoneContactData::contact_count, "Number of box pairs in contact.")
       .def_readonly("max_depth", &BoneContactData::max_depth, "Penetration depth of the deepest pair [m] (0 without contact).")
       .def_readonly("pairs", &BoneContactData::pairs, "list[PairContact], index = proximal * n_distal + distal.")
@@ -318,6 +322,18 @@ void bind_contact(py::module_& m) {
       "Contact and penalty wrench on the distal fragment (paper eq. 6-7) for the moving-ring pose X_FM = "
       "(position [m] (3,), rotation (3, 3)) and its twist in {F} (linear_velocity [m/s] (3,), angular_velocity "
       "[rad/s] (3,); default zero). Damping acts only while in contact. Returns BoneContactData.");
+}
+
+}  // namespace
+
+void bind_contact(py::module_& m) {
+  bind_obb(m);
+  bind_contact_types(m);
+  bind_sat(m);
+  bind_sat_batch_contact(m);
+  bind_sat_batch_overlap(m);
+  bind_bone_model(m);
+  bind_penalty_force(m);
 }
 
 }  // namespace robossis::python

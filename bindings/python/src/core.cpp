@@ -9,7 +9,9 @@
 
 namespace robossis::python {
 
-void bind_core(py::module_& m) {
+namespace {
+
+void bind_pose(py::module_& m) {
   py::class_<Pose>(m, "Pose",
                    "Rigid pose X_AB: the pose of frame B measured and expressed in frame A. A point p_B maps to A "
                    "as p_A = rotation @ p_B + position. Composition X_AC = X_AB * X_BC.")
@@ -66,6 +68,9 @@ void bind_core(py::module_& m) {
         return "Pose(position=" + fmt(X.position) + ", rotation=" + fmt_rot(X.rotation) + ")";
       });
 
+}
+
+void bind_spatial(py::module_& m) {
   py::class_<Twist>(m, "Twist", "Twist [v; w]: linear velocity v [m/s] of the frame origin and angular velocity w "
                                 "[rad/s], both expressed in the frame named by the variable.")
       .def(py::init([](const py::object& linear, const py::object& angular) {
@@ -94,6 +99,9 @@ void bind_core(py::module_& m) {
       .def("power", &Wrench::power, "twist"_a, "Power [W] on a twist expressed in the same frame about the same point.")
       .def("__repr__", [](const Wrench& w) { return "Wrench(force=" + fmt(w.force) + ", torque=" + fmt(w.torque) + ")"; });
 
+}
+
+void bind_rotation(py::module_& m) {
   m.attr("ROTATION_TOLERANCE") = kRotationTolerance;
   m.def("is_rotation",
         [](const py::object& R, double tol) { return is_rotation(mat3(R, "R"), finite_scalar(tol, "tol", "")); },
@@ -109,6 +117,14 @@ void bind_core(py::module_& m) {
         "SO(3) logarithm: axis-angle vector w (3,) with |w| in [0, pi] and so3_exp(w) = R (R a rotation (3, 3)).");
   m.def("hat", [](const py::object& w) { return to_numpy(hat(vec3(w, "w"))); }, "w"_a,
         "Skew-symmetric matrix [w]x (3, 3) with [w]x v = w x v.");
+}
+
+}  // namespace
+
+void bind_core(py::module_& m) {
+  bind_pose(m);
+  bind_spatial(m);
+  bind_rotation(m);
 }
 
 }  // namespace robossis::python

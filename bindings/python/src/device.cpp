@@ -20,7 +20,9 @@
 
 #include "bindings.hpp"
 #include "common.hpp"
+#include "robossis/device/device_script.hpp"
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/device/simulated_sigma7.hpp"
 
 namespace robossis::python {
 namespace {
@@ -258,6 +260,12 @@ std::string reading_repr(const DeviceReading& r) {
   return s.str();
 }
 
+py::tuple sample_tuple(const DeviceScript& s, double t) {
+  ScriptSample out;
+  s.sample(t, out);
+  return py::make_tuple(to_numpy<3>(out.X_DH.position), to_numpy(out.X_DH.rotation), out.gripper_angle, out.buttons);
+}
+
 }  // namespace
 
 bool device_interrupted(const HapticDevice& device) noexcept {
@@ -273,7 +281,9 @@ void raise_device_interrupt(HapticDevice& device) {
   if (auto* d = dynamic_cast<PyHapticDevice*>(&device)) d->raise_interrupt();
 }
 
-void bind_device(py::module_& m) {
+namespace {
+
+void bind_device_enums(py::module_& m) {
   py::enum_<DeviceState>(m, "DeviceState", "State of a haptic device.")
       .value("CLOSED", DeviceState::kClosed, "Not opened (or closed).")
       .value("DISABLED", DeviceState::kDisabled, "Open, forces off: commands give zero force.")
@@ -296,6 +306,9 @@ void bind_device(py::module_& m) {
       .value("REJECTED", DeviceResult::kRejected, "The input was invalid (e.g. a non-finite command); nothing was applied.")
       .value("FAULT", DeviceResult::kFault, "The device is in fault; see fault_reason().");
 
+}
+
+void bind_device_capabilities(py::module_& m) {
   py::class_<DeviceCapabilities>(m, "DeviceCapabilities",
                                  "What a device can render (defaults: Sigma.7 as configured by CHAI3D).")
       .def(py::init<>(), "The Sigma.7 defaults; set the fields afterwards.")
@@ -327,8 +340,7 @@ void bind_device(py::module_& m) {
                      "Radius [m] of the usable workspace around the origin of {D} (>= 0).")
       .def_property("handedness", [](const DeviceCapabilities& c) { return std::string(to_string(c.handedness)); },
                     [](DeviceCapabilities& c, const std::string& h) {
-                      ROBOSSIS_THROW_UNLESS(h == "right" || h == "left", "handedness = '" << h << "'; expected 'right' or 'left'");
-                      c.handedness = h == "right" ? Handedness::kRight : Handedness::kLeft;
+                      c.handedness = handedness_from_string(h);
                     }, "'right' or 'left'.")
       .def_readwrite("has_wrist", &DeviceCapabilities::has_wrist, "The device measures the handle orientation (wrist).")
       .def_readwrite("has_active_wrist", &DeviceCapabilities::has_active_wrist, "The wrist renders torques.")
@@ -342,6 +354,9 @@ void bind_device(py::module_& m) {
         return s.str();
       });
 
+}
+
+void bind_device_reading(py::module_& m) {
   py::class_<DeviceReading>(m, "DeviceReading",
                             "One timestamped device reading, in the device frame {D} (x toward the operator, y right, "
                             "z up). Set the fields from Python when implementing a HapticDevice.")
@@ -400,6 +415,9 @@ void bind_device(py::module_& m) {
            "True when button i (0..31) is pressed.")
       .def("__repr__", &reading_repr);
 
+}
+
+void bind_device_command(py::module_& m) {
   py::class_<DeviceCommand>(m, "DeviceCommand", "A force command in {D}; the device applies zero after `expiry`.")
       .def(py::init([](const py::object& force, const py::object& torque, double gripper_force, double expiry) {
              DeviceCommand c;
@@ -428,6 +446,9 @@ void bind_device(py::module_& m) {
         return s.str();
       });
 
+}
+
+void bind_haptic_device(py::module_& m) {
   py::class_<HapticDevice, PyHapticDevice, std::shared_ptr<HapticDevice>>(
       m, "HapticDevice",
       "Abstract haptic device. Subclass it in Python (call super().__init__()) and override read(self) -> "
@@ -466,6 +487,9 @@ void bind_device(py::module_& m) {
                                                                     "A device that reports the origin and ignores commands.")
       .def(py::init<>(), "A closed NullDevice: after open(), reads give the identity pose with a rising sequence.");
 
+}
+
+void bind_poll_device(py::module_& m) {
   m.def(
       "poll_device",
       [](HapticDevice& device, const IntArg& ticks, const py::object& command) {
@@ -506,6 +530,178 @@ void bind_device(py::module_& m) {
       "Drive a device from C++ for `ticks` cycles (read, then write `command`) with the GIL released, as a "
       "haptic loop does. Returns a dict of numpy arrays: read_results/write_results (N,) uint8 (DeviceResult "
       "values), sequences (N,) uint64, times (N,) [s], positions (N, 3) [m].");
+}
+
+
+void bind_line_and_sine_scripts(py::module_& m) {
+  py::class_<DeviceScript, std::shared_ptr<DeviceScript>>(m, "DeviceScript",
+                                                          "A scripted hand motion in the device frame {D}: the base "
+                                                          "of LineScript, SineScript, WaypointScript and "
+                                                          "CsvReplayScript.")
+      .def("sample", &sample_tuple, "t"_a,
+           "Desired hand state at time t [s]: (position [m] (3,), rotation (3, 3), gripper_angle [rad], buttons).")
+      .def_property_readonly("duration", &DeviceScript::duration, "Script length [s]; later times hold the last sample.");
+  py::class_<LineScript, DeviceScript, std::shared_ptr<LineScript>>(m, "LineScript",
+                                                                    "Minimum-jerk motion from start to end (Pose).")
+      .def(py::init([](const Pose& start, const Pose& end, double duration) { return std::make_shared<LineScript>(start, end, duration); }),
+           "start"_a, "end"_a, "duration"_a, "LineScript(start: Pose, end: Pose, duration [s] > 0).");
+  py::class_<SineScript, DeviceScript, std::shared_ptr<SineScript>>(
+      m, "SineScript", "6-DOF sine about a centre pose: x_i = a_i sin(2 pi f_i t + phase_i) (x, y, z [m]; rx, ry, rz [rad]).")
+      .def(py::init([](const py::object& centre, const py::object& amplitude, const py::object& frequency, const py::object& phase,
+                       double duration) {
+             return std::make_shared<SineScript>(pose_arg(centre, "centre", Pose{}), vecn<6>(amplitude, "amplitude"),
+                                                 vecn<6>(frequency, "frequency_hz"),
+                                                 phase.is_none() ? Vector6d::Zero() : vecn<6>(phase, "phase"), duration);
+           }),
+           "centre"_a, "amplitude"_a, "frequency_hz"_a, "phase"_a = py::none(), "duration"_a = 10.0,
+           "SineScript(centre: Pose or None, amplitude (6,) [m, rad], frequency_hz (6,), phase (6,) [rad], duration [s]).");
+}
+
+void bind_waypoint_and_csv_scripts(py::module_& m) {
+  py::class_<WaypointScript, DeviceScript, std::shared_ptr<WaypointScript>>(
+      m, "WaypointScript", "Piecewise minimum-jerk path through waypoints (strictly increasing times).")
+      .def(py::init([](const py::object& times, const py::object& positions, const py::object& rotations,
+                       const py::object& buttons, const py::object& gripper) {
+             const auto T = as_array(times, "times", {-1});
+             const auto P = as_array(positions, "positions", {-1, 3});
+             const auto R = as_array(rotations, "rotations", {-1, 3, 3});
+             const py::ssize_t n = rows(T);
+             ROBOSSIS_THROW_UNLESS(rows(P) == n && rows(R) == n, "times, positions, rotations: expected the same N, got "
+                                                                     << n << ", " << rows(P) << ", " << rows(R));
+             std::vector<std::uint32_t> b(static_cast<std::size_t>(n), 0u);
+             if (!buttons.is_none()) {
+               ROBOSSIS_THROW_UNLESS(py::isinstance<py::sequence>(buttons) && !py::isinstance<py::str>(buttons),
+                                     "buttons: expected a sequence of N = " << n << " integers, got "
+                                                                            << py::str(py::type::of(buttons)).cast<std::string>());
+               const auto seq = py::reinterpret_borrow<py::sequence>(buttons);
+               ROBOSSIS_THROW_UNLESS(static_cast<py::ssize_t>(seq.size()) == n, "buttons: expected N = " << n << " values, got " << seq.size());
+               for (py::ssize_t k = 0; k < n; ++k) {
+                 const std::string name = "buttons[" + std::to_string(k) + "]";
+                 b[static_cast<std::size_t>(k)] = int_value<std::uint32_t>(seq[static_cast<std::size_t>(k)], name.c_str());
+               }
+             }
+             py::array_t<double, py::array::c_style> G;
+             if (!gripper.is_none()) {
+               G = as_array(gripper, "gripper", {n});
+             }
+             std::vector<Waypoint> w(static_cast<std::size_t>(n));
+             for (py::ssize_t k = 0; k < n; ++k) {
+               Waypoint& x = w[static_cast<std::size_t>(k)];
+               x.time = T.data()[k];
+               x.pose.position = Eigen::Map<const Vector3d>(P.data() + 3 * k);
+               x.pose.rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data() + 9 * k);
+               validate_rotation(x.pose.rotation, "rotations[" + std::to_string(k) + "]");
+               x.buttons = b[static_cast<std::size_t>(k)];
+               x.gripper_angle = gripper.is_none() ? 0.0 : G.data()[k];
+             }
+             return std::make_shared<WaypointScript>(std::move(w));
+           }),
+           "times"_a, "positions"_a, "rotations"_a, "buttons"_a = py::none(), "gripper"_a = py::none(),
+           "WaypointScript(times (N,) [s], positions (N, 3) [m], rotations (N, 3, 3), buttons (N,) ints, gripper (N,) [rad]).");
+  py::class_<CsvReplayScript, DeviceScript, std::shared_ptr<CsvReplayScript>>(
+      m, "CsvReplayScript", "Replay of a recorded session CSV (columns time, dev_x..dev_z, dev_qw..dev_qz, gripper, buttons).")
+      .def(py::init([](const py::object& path) {
+             const std::string p = path_string(path, "path");
+             set_last_path(p);
+             auto s = std::make_shared<CsvReplayScript>(p);
+             set_last_path("");
+             return s;
+           }),
+           "path"_a, "CsvReplayScript(path). FileNotFoundError if missing, ValueError naming the line if malformed.")
+      .def("__len__", &CsvReplayScript::size, "Number of recorded samples (CSV rows).");
+}
+
+void bind_fracture_reduction_script(py::module_& m) {
+  m.def(
+      "fracture_reduction_script",
+      [](const py::object& femur_axis, const py::object& lateral_direction, double traction, double derotation,
+         double lateral, double push, double back_off, const py::object& start) {
+        FractureReductionParameters p;
+        p.femur_axis_D = vec3(femur_axis, "femur_axis");
+        p.lateral_D = vec3(lateral_direction, "lateral_direction");
+        ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < kUnitVectorTolerance, "femur_axis = " << fmt(p.femur_axis_D) << "; expected a unit vector");
+        ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < kUnitVectorTolerance, "lateral_direction = " << fmt(p.lateral_D) << "; expected a unit vector");
+        p.traction = finite_scalar(traction, "traction", "m");
+        p.derotation = finite_scalar(derotation, "derotation", "rad");
+        p.lateral = finite_scalar(lateral, "lateral", "m");
+        p.push = finite_scalar(push, "push", "m");
+        p.back_off = finite_scalar(back_off, "back_off", "m");
+        p.start = pose_arg(start, "start", Pose{});
+        return std::static_pointer_cast<WaypointScript>(fracture_reduction_script(p));
+      },
+      "femur_axis"_a = py::make_tuple(0.0, 0.0, 1.0), "lateral_direction"_a = py::make_tuple(1.0, 0.0, 0.0),
+      "traction"_a = 0.024, "derotation"_a = 0.14, "lateral"_a = -0.004, "push"_a = 0.060, "back_off"_a = 0.030,
+      "start"_a = py::none(),
+      "The fracture-reduction hand motion in {D}: hold, traction along femur_axis [m], derotation about it [rad], "
+      "lateral correction [m], push the fragments together and press, back off. Returns a WaypointScript.");
+}
+
+void bind_simulated_sigma7(py::module_& m) {
+  py::class_<SimulatedSigma7, HapticDevice, std::shared_ptr<SimulatedSigma7>>(
+      m, "SimulatedSigma7",
+      "A simulated Sigma.7 (HapticDevice): the hand follows a DeviceScript through a mass-spring-damper hand model "
+      "so rendered forces change the motion; readings are kinematically consistent (joints <-> pose). Fault "
+      "injection: 'freeze' (stale data), 'disconnect', 'nan', and timing jitter.")
+      .def(py::init([](const Sigma7Model& model, std::shared_ptr<DeviceScript> script, double sample_period, bool auto_advance,
+                       bool hand_model, const IntArg& seed, const py::object& capabilities) {
+             ROBOSSIS_THROW_UNLESS(script != nullptr, "script: expected a DeviceScript, got None");
+             SimulatedSigma7Options o;
+             o.sample_period = positive(sample_period, "sample_period", "s");
+             o.auto_advance = auto_advance;
+             o.hand_model = hand_model;
+             o.seed = int_value<std::uint64_t>(seed, "seed");
+             if (!capabilities.is_none()) o.capabilities = capabilities.cast<DeviceCapabilities>();
+             return std::make_shared<SimulatedSigma7>(model, std::shared_ptr<const DeviceScript>(script), o);
+           }),
+           "model"_a, "script"_a, "sample_period"_a = 0.001, "auto_advance"_a = true, "hand_model"_a = true,
+           "seed"_a = 0x5eed, "capabilities"_a = py::none(),
+           "SimulatedSigma7(model: Sigma7Model, script: DeviceScript, sample_period [s], auto_advance (each read "
+           "advances one period), hand_model, seed (timing jitter), capabilities).")
+      .def("advance", [](SimulatedSigma7& d, double dt) { d.advance(positive(dt, "dt", "s")); }, "dt"_a,
+           "Advance the device clock and the hand by dt [s] under the current output.")
+      .def("inject_fault", [](SimulatedSigma7& d, const std::string& f) { d.inject_fault(simulated_fault_from_string(f)); }, "fault"_a,
+           "'freeze', 'disconnect', 'nan' or 'none'.")
+      .def("clear_fault", &SimulatedSigma7::clear_fault, "The link is back (after a disconnect: enable_forces(True) too).")
+      .def_property_readonly("injected_fault", [](const SimulatedSigma7& d) { return std::string(to_string(d.injected_fault())); },
+                             "The injected fault: 'none', 'freeze', 'disconnect' or 'nan'.")
+      .def("set_timing_jitter", [](SimulatedSigma7& d, double f) {
+             ROBOSSIS_THROW_UNLESS(std::isfinite(f) && f >= 0 && f <= 0.9, "timing jitter = " << f << "; expected in [0, 0.9]");
+             d.set_timing_jitter(f);
+           }, "fraction"_a, "Sample intervals vary by +-fraction of the period (uniform), fraction in [0, 0.9].")
+      .def_property_readonly("time", &SimulatedSigma7::time, "Device clock [s].")
+      .def_property_readonly("hand_position", [](const SimulatedSigma7& d) { return to_numpy<3>(d.hand().X_DH.position); },
+                             "Simulated hand (handle) position [m] in {D}, numpy (3,).")
+      .def_property_readonly("hand_rotation", [](const SimulatedSigma7& d) { return to_numpy(d.hand().X_DH.rotation); },
+                             "Simulated hand rotation R_DH, numpy (3, 3).")
+      .def_property_readonly("applied_force", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_force()); },
+                             "Force [N] on the handle in {D} (saturated), numpy (3,).")
+      .def_property_readonly("applied_torque", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_torque()); },
+                             "Torque [N m] on the handle in {D} (saturated), numpy (3,).")
+      .def_property_readonly("force_saturated", &SimulatedSigma7::force_saturated,
+                             "The last applied force was saturated to the capabilities' max_force.")
+      .def_property_readonly("expired_ticks", &SimulatedSigma7::expired_ticks,
+                             "Device periods (advance steps) in which the last command had expired (zero force).")
+      .def_property_readonly("rejected_commands", &SimulatedSigma7::rejected_commands,
+                             "Commands write() rejected (non-finite values; nothing applied).")
+      .def_property_readonly("joints", [](const SimulatedSigma7& d) { return to_numpy<7>(d.joints()); },
+                             "The 7 joint angles [rad] (SDK order).")
+      .def_property_readonly("model", [](const SimulatedSigma7& d) { return d.model(); }, "The Sigma7Model (a copy).");
+}
+
+}  // namespace
+
+void bind_device(py::module_& m) {
+  bind_device_enums(m);
+  bind_device_capabilities(m);
+  bind_device_reading(m);
+  bind_device_command(m);
+  bind_haptic_device(m);
+  bind_poll_device(m);
+  bind_line_and_sine_scripts(m);
+  bind_waypoint_and_csv_scripts(m);
+  bind_fracture_reduction_script(m);
+
+  bind_simulated_sigma7(m);
 }
 
 }  // namespace robossis::python

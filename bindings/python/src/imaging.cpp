@@ -26,7 +26,9 @@ py::array_t<float> image_to_numpy(const FluoroImage& img) {
 
 }  // namespace
 
-void bind_imaging(py::module_& m) {
+namespace {
+
+void bind_xray_scene(py::module_& m) {
   py::class_<XrayScene>(m, "XrayScene",
                         "X-ray scene of analytic primitives with linear attenuation mu [1/m] (world frame, m). Each "
                         "add_* returns the primitive's index (for set_pose / set_mu).")
@@ -70,6 +72,9 @@ void bind_imaging(py::module_& m) {
       .def("__len__", &XrayScene::size, "Number of primitives in the scene.")
       .def("__repr__", [](const XrayScene& s) { return "XrayScene(" + std::to_string(s.size()) + " primitives)"; });
 
+}
+
+void bind_carm(py::module_& m) {
   py::class_<CArm>(m, "CArm",
                    "Virtual C-arm: point source and flat detector rotating about the isocenter. Distances in m; "
                    "angles in rad; pixel (0, 0) is the corner of the first pixel, the isocenter projects to "
@@ -119,6 +124,9 @@ void bind_imaging(py::module_& m) {
         return s.str();
       });
 
+}
+
+void bind_fluoroscopy(py::module_& m) {
   m.def(
       "render_fluoroscopy",
       [](const XrayScene& scene, const CArm& carm) {
@@ -176,6 +184,14 @@ void bind_imaging(py::module_& m) {
         return image_to_numpy(img);
       },
       "path"_a, "Read a grayscale PNG as float32 (H, W) in [0, 1].");
+}
+
+}  // namespace
+
+void bind_imaging(py::module_& m) {
+  bind_xray_scene(m);
+  bind_carm(m);
+  bind_fluoroscopy(m);
 }
 
 }  // namespace robossis::python

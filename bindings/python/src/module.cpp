@@ -60,5 +60,10 @@ PYBIND11_MODULE(_robossis, m) {
   rp::bind_robot(m);
   rp::bind_sigma7(m);
   rp::bind_device(m);
-  rp::bind_extra(m);
+  rp::bind_teleop(m);
+  rp::bind_haptic_snapshot(m);
+  rp::bind_session_recorder(m);
+  rp::bind_haptic_loop(m);
+  rp::bind_loop_runner(m);
+  rp::bind_imaging(m);
 }

@@ -43,7 +43,9 @@ std::string path_arg(const py::object& path) {
 
 }  // namespace
 
-void bind_robot(py::module_& m) {
+namespace {
+
+void bind_kinematics_results(py::module_& m) {
   py::class_<IkResult>(m, "IkResult",
                        "Closed-form IK of Robossis for one moving-ring pose X_FM (returned by RobossisModel.ik).")
       .def_property_readonly("ok", &IkResult::ok, "True when every joint is within its limits.")
@@ -93,6 +95,9 @@ void bind_robot(py::module_& m) {
         return s.str();
       });
 
+}
+
+void bind_workspace_results(py::module_& m) {
   py::class_<Conditioning>(m, "Conditioning",
                            "Singular values of the dimensionally homogeneous Jacobian J_h at a pose (returned by "
                            "RobossisModel.conditioning).")
@@ -143,11 +148,10 @@ void bind_robot(py::module_& m) {
                ", within_limits=" + (a.within_limits ? "True" : "False") + ")";
       });
 
-  py::class_<RobossisModel>(m, "RobossisModel",
-                            "The Robossis 3-RRPS model (legs, limits, home pose, bone boxes). Load with "
-                            "load_robossis(). Frames: {F} fixed ring, {M} moving ring; all kinematics take the "
-                            "moving-ring pose X_FM as position [m] (3,) and rotation (3, 3).")
-      .def_property_readonly("name", [](const RobossisModel& r) { return r.name; },
+}
+
+void bind_robossis_model_geometry(py::class_<RobossisModel>& c) {
+  c.def_property_readonly("name", [](const RobossisModel& r) { return r.name; },
                              "Model name: the URDF <robot name>, or 'robossis' / 'robossis_tangent_axes' from make_robossis_model.")
       .def_property_readonly("home_position", [](const RobossisModel& r) { return to_numpy<3>(r.home_position); },
                              "P0 of {M} in {F} [m], numpy (3,).")
@@ -171,8 +175,11 @@ void bind_robot(py::module_& m) {
                                return to_numpy<3>(Vector3d(r.legs[0].cone_limit, r.legs[1].cone_limit, r.legs[2].cone_limit));
                              },
                              "Max spherical cone angle per leg [rad], numpy (3,).")
-      .def_property_readonly("bones", [](const RobossisModel& r) { return r.bones; }, "The bone model (BoneModel).")
-      .def(
+      .def_property_readonly("bones", [](const RobossisModel& r) { return r.bones; }, "The bone model (BoneModel).");
+}
+
+void bind_robossis_model_ik_fk(py::class_<RobossisModel>& c) {
+  c.def(
           "ik",
           [](const RobossisModel& model, const py::object& position, const py::object& rotation) {
             return ik(model, vec3(position, "position"), rotation3(rotation, "rotation"));
@@ -248,8 +255,11 @@ void bind_robot(py::module_& m) {
           "positions"_a, "rotations"_a, "passive"_a = false,
           "IK over N poses in C++ with the GIL released: positions (N, 3) [m], rotations (N, 3, 3), float64 "
           "C-contiguous. Returns (ok (N,) bool, lengths (N, 3) [m], angles (N, 3) [rad]), plus passive angles "
-          "(N, 3) when passive=True; row k equals model.ik(positions[k], rotations[k]).")
-      .def(
+          "(N, 3) when passive=True; row k equals model.ik(positions[k], rotations[k]).");
+}
+
+void bind_robossis_model_fk_batch_and_jacobians(py::class_<RobossisModel>& c) {
+  c.def(
           "fk_batch",
           [](const RobossisModel& model, const py::object& lengths, const py::object& angles, bool warm_start) {
             const auto L = as_array(lengths, "lengths", {-1, 3});
@@ -317,8 +327,11 @@ void bind_robot(py::module_& m) {
             return conditioning(model, vec3(position, "position"), rotation3(rotation, "rotation"), th);
           },
           "position"_a, "rotation"_a, "min_sigma"_a = kSingularMinSigma, "max_condition"_a = kSingularMaxCondition,
-          "Conditioning of J_h at the pose (sigma_min, sigma_max, condition, singular flag).")
-      .def(
+          "Conditioning of J_h at the pose (sigma_min, sigma_max, condition, singular flag).");
+}
+
+void bind_robossis_model_statics(py::class_<RobossisModel>& c) {
+  c.def(
           "is_singular",
           [](const RobossisModel& model, const py::object& position, const py::object& rotation) {
             return is_singular(model, vec3(position, "position"), rotation3(rotation, "rotation"));
@@ -368,8 +381,11 @@ void bind_robot(py::module_& m) {
           [](const RobossisModel& model, const py::object& offset) { return workspace_pose(model, vecn<6>(offset, "offset")); },
           "offset"_a,
           "Pose displaced from home by offset (x, y, z [m], rx, ry, rz [rad]) (6,): P = P0 + offset[:3], R = "
-          "exp(offset[3:]) R0.")
-      .def(
+          "exp(offset[3:]) R0.");
+}
+
+void bind_robossis_model_workspace(py::class_<RobossisModel>& c) {
+  c.def(
           "workspace_report",
           [](const RobossisModel& model, const IntArg& samples, const IntArg& seed, double max_translation,
              double max_rotation, double translation_step, double rotation_step) {
@@ -419,6 +435,21 @@ void bind_robot(py::module_& m) {
         return "RobossisModel(name='" + r.name + "', home_position=" + fmt(r.home_position) + ")";
       });
 
+}
+
+void bind_robossis_model(py::module_& m) {
+  py::class_<RobossisModel> c(m, "RobossisModel",
+                            "The Robossis 3-RRPS model (legs, limits, home pose, bone boxes). Load with "
+                            "load_robossis(). Frames: {F} fixed ring, {M} moving ring; all kinematics take the "
+                            "moving-ring pose X_FM as position [m] (3,) and rotation (3, 3).");
+  bind_robossis_model_geometry(c);
+  bind_robossis_model_ik_fk(c);
+  bind_robossis_model_fk_batch_and_jacobians(c);
+  bind_robossis_model_statics(c);
+  bind_robossis_model_workspace(c);
+}
+
+void bind_robossis_loaders(py::module_& m) {
   m.def(
       "load_robossis",
       [](const py::object& path) {
@@ -439,13 +470,20 @@ void bind_robot(py::module_& m) {
   m.def(
       "make_robossis_model",
       [](const std::string& layout) {
-        ROBOSSIS_THROW_UNLESS(layout == "radial" || layout == "tangent",
-                              "layout = '" << layout << "'; expected 'radial' or 'tangent'");
-        return make_robossis_model<double>(layout == "radial" ? LegAxisLayout::kRadial : LegAxisLayout::kTangent);
+        return make_robossis_model<double>(leg_axis_layout_from_string(layout));
       },
       "layout"_a = "radial",
       "The documented default model built in code; layout 'tangent' moves the actuated axes to the ring "
       "tangent (singular at home, docs/robossis_kinematics.md section 7).");
+}
+
+}  // namespace
+
+void bind_robot(py::module_& m) {
+  bind_kinematics_results(m);
+  bind_workspace_results(m);
+  bind_robossis_model(m);
+  bind_robossis_loaders(m);
 }
 
 }  // namespace robossis::python

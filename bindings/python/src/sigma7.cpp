@@ -19,7 +19,9 @@ std::string hand(Handedness h) { return to_string(h); }
 
 }  // namespace
 
-void bind_sigma7(py::module_& m) {
+namespace {
+
+void bind_delta_results(py::module_& m) {
   py::class_<DeltaFkResult>(m, "DeltaFkResult",
                             "Delta forward kinematics result, position in {D} (returned by Sigma7Model.delta_fk).")
       .def_property_readonly("ok", &DeltaFkResult::ok, "True when status is 'ok' (an assembly exists for the angles).")
@@ -81,6 +83,9 @@ void bind_sigma7(py::module_& m) {
         return std::string("DeltaTorquesResult(ok=") + (r.ok() ? "True" : "False") + ", torques=" + fmt(r.torques) + ")";
       });
 
+}
+
+void bind_wrist_and_state_results(py::module_& m) {
   py::class_<WristIkResult>(m, "WristIkResult",
                             "Wrist inverse kinematics with gimbal / limit status (returned by "
                             "Sigma7Model.wrist_ik_detailed).")
@@ -138,10 +143,10 @@ void bind_sigma7(py::module_& m) {
                ", gripper_status='" + to_string(r.gripper_status) + "')";
       });
 
-  py::class_<Sigma7Model>(m, "Sigma7Model",
-                          "Sigma.7 delta + wrist + grasp model. Positions in the device frame {D}: x toward the "
-                          "operator, y right, z up, origin at the workspace centre. Load with load_sigma7().")
-      .def_property_readonly("handedness", [](const Sigma7Model& s) { return hand(s.handedness); }, "'right' or 'left'.")
+}
+
+void bind_sigma7_model_geometry(py::class_<Sigma7Model>& c) {
+  c.def_property_readonly("handedness", [](const Sigma7Model& s) { return hand(s.handedness); }, "'right' or 'left'.")
       .def_property_readonly("workspace_centre", [](const Sigma7Model& s) { return to_numpy<3>(s.workspace_centre); },
                              "Workspace centre c_0 (the origin of {D}) in the delta frame [m], numpy (3,).")
       .def_property_readonly("delta_to_device", [](const Sigma7Model& s) { return to_numpy(s.delta_to_device); },
@@ -168,8 +173,11 @@ void bind_sigma7(py::module_& m) {
                                d["finger_radius"] = s.grasp.finger_radius;
                                return d;
                              },
-                             "Delta geometry R_B, r_E, L_a, L_b [m], arm angles [rad], finger radius L_g [m] (dict).")
-      .def("delta_fk", [](const Sigma7Model& s, const py::object& q) { return s.delta_fk(vec3(q, "angles")); }, "angles"_a,
+                             "Delta geometry R_B, r_E, L_a, L_b [m], arm angles [rad], finger radius L_g [m] (dict).");
+}
+
+void bind_sigma7_model_kinematics(py::class_<Sigma7Model>& c) {
+  c.def("delta_fk", [](const Sigma7Model& s, const py::object& q) { return s.delta_fk(vec3(q, "angles")); }, "angles"_a,
            "Delta FK: joint angles q [rad] (3,) -> DeltaFkResult (.ok, .position [m] in {D}). No limit check.")
       .def("delta_ik", [](const Sigma7Model& s, const py::object& p) { return s.delta_ik(vec3(p, "position")); }, "position"_a,
            "Delta IK (elbow-out): position [m] (3,) in {D} -> DeltaIkResult (.ok, .angles [rad], .arm).")
@@ -226,6 +234,17 @@ void bind_sigma7(py::module_& m) {
       .def("mirrored", &Sigma7Model::mirrored, "The mirror-image device (left <-> right).")
       .def("__repr__", [](const Sigma7Model& s) { return "Sigma7Model(handedness='" + hand(s.handedness) + "')"; });
 
+}
+
+void bind_sigma7_model(py::module_& m) {
+  py::class_<Sigma7Model> c(m, "Sigma7Model",
+                          "Sigma.7 delta + wrist + grasp model. Positions in the device frame {D}: x toward the "
+                          "operator, y right, z up, origin at the workspace centre. Load with load_sigma7().");
+  bind_sigma7_model_geometry(c);
+  bind_sigma7_model_kinematics(c);
+}
+
+void bind_sigma7_loaders(py::module_& m) {
   m.def(
       "load_sigma7",
       [](const py::object& path) {
@@ -243,6 +262,15 @@ void bind_sigma7(py::module_& m) {
       [](const std::string& xml, const std::string& source) { return load_sigma7_from_string(xml, source); }, "xml"_a,
       "source"_a = "<string>", "Load the Sigma.7 model from URDF text; ValueError for malformed content.");
   m.def("default_sigma7_urdf_path", &default_sigma7_urdf_path, "Path of the bundled sigma7.urdf.");
+}
+
+}  // namespace
+
+void bind_sigma7(py::module_& m) {
+  bind_delta_results(m);
+  bind_wrist_and_state_results(m);
+  bind_sigma7_model(m);
+  bind_sigma7_loaders(m);
 }
 
 }  // namespace robossis::python

@@ -145,5 +145,5 @@ def test_bone_contact_distal_boxes_torque_and_wrench():
     # Eq. 7 (-c v) and the angular damping on the ring's angular velocity.
     np.testing.assert_allclose(d.force, f6 - c * v, atol=1e-12)
     np.testing.assert_allclose(d.torque, t6 - ca * w, atol=1e-14)
-    np.testing.assert_array_equal(d.wrench.force, d.force)
-    np.testing.assert_array_equal(d.wrench.torque, d.torque)
+    np.testing.assert_array_equal(d.wrench_F.force, d.force)
+    np.testing.assert_array_equal(d.wrench_F.torque, d.torque)

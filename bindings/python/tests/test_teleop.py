@@ -340,7 +340,7 @@ def test_loop_stale_latch_and_reenable(robot, sigma7):
     loop = push_loop(robot, sigma7, stale_timeout=0.0105, force_enable_threshold=0.0, force_rise_time=rise)
     s = loop.run(800, dt)
     assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0.5
-    held = s.command_pose.position.copy()
+    held = s.X_FM_command.position.copy()
     loop.device.inject_fault("freeze")
     for k in range(1, 11):  # 10 ms < 10.5 ms: stale, not latched
         s = loop.tick(dt)
@@ -357,7 +357,7 @@ def test_loop_stale_latch_and_reenable(robot, sigma7):
         s = loop.tick(dt)
         assert s.status == "fault latched"
         np.testing.assert_array_equal(s.command.force, 0.0)
-        np.testing.assert_array_equal(s.command_pose.position, held)
+        np.testing.assert_array_equal(s.X_FM_command.position, held)
     assert s.counters["latched_ticks"] == 31
     loop.reenable()
     assert not loop.fault_latched and loop.snapshot.counters["reenables"] == 1
@@ -365,9 +365,9 @@ def test_loop_stale_latch_and_reenable(robot, sigma7):
     s = loop.tick(dt)
     assert s.status == "ok"
     # one increment from the re-anchored handle (scale 0.5), and the rise from 0
-    assert np.linalg.norm(s.command_pose.position - held) == pytest.approx(0.5 * np.linalg.norm(s.reading.position - anchor), abs=1e-12)
+    assert np.linalg.norm(s.X_FM_command.position - held) == pytest.approx(0.5 * np.linalg.norm(s.reading.position - anchor), abs=1e-12)
     assert s.force_ramp == pytest.approx(dt / rise, abs=1e-9)
-    np.testing.assert_allclose(s.command.force, s.force_ramp * s.force_request, atol=1e-12)
+    np.testing.assert_allclose(s.command.force, s.force_ramp * s.force_D_request, atol=1e-12)
 
 
 def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
@@ -388,7 +388,7 @@ def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
     for _ in range(50):
         s = loop.tick(dt)
         assert s.status == "ok" and s.force_waiting
-        assert np.linalg.norm(s.force_request) > 1.0
+        assert np.linalg.norm(s.force_D_request) > 1.0
         np.testing.assert_array_equal(s.command.force, 0.0)
     assert s.counters["force_wait_ticks"] == 50 and s.counters["reenables"] == 1
 
@@ -425,8 +425,8 @@ def test_snapshot_joint_targets_tracking_and_efforts(robot, sigma7):
         for _ in range(600):
             s = loop.tick(0.001)
             assert s.status == "ok" and s.ik_status == "ok" and s.fk_status == "converged"
-            P_cmd, R_cmd = s.command_pose.position, s.command_pose.rotation
-            P, R = s.pose.position, s.pose.rotation
+            P_cmd, R_cmd = s.X_FM_command.position, s.X_FM_command.rotation
+            P, R = s.X_FM.position, s.X_FM.rotation
             # Targets: the leg lengths of the mapper's pose; the achieved pose: the one whose legs the drives hold.
             np.testing.assert_allclose(s.q_target[[0, 2, 4]], leg_lengths(robot, P_cmd, R_cmd), atol=1e-14)
             np.testing.assert_allclose(s.q[[0, 2, 4]], leg_lengths(robot, P, R), atol=1e-9)
@@ -438,7 +438,7 @@ def test_snapshot_joint_targets_tracking_and_efforts(robot, sigma7):
                 np.testing.assert_array_equal(s.q, s.q_target)
                 assert s.tracking_translation < 1e-9
             moved = max(moved, s.tracking_translation)
-        assert np.linalg.norm(s.pose.position - robot.home_position) > 0.005  # the script did move the robot
+        assert np.linalg.norm(s.X_FM.position - robot.home_position) > 0.005  # the script did move the robot
         if drive == "dynamic":
             assert moved > 1e-6  # the drives lag their targets
 

@@ -1,0 +1,28 @@
+// The HapticLoop as Python holds it (loop.cpp), shared with the LoopRunner (session.cpp), which must know
+// whether a runner thread ticks the loop.
+#pragma once
+
+#include <memory>
+
+#include "common.hpp"
+#include "robossis/device/haptic_device.hpp"
+#include "robossis/loop/haptic_loop.hpp"
+#include "robossis/robot/model.hpp"
+
+namespace robossis::python {
+
+// The loop plus what Python needs to keep alive (model copy, device, recorder).
+struct PyHapticLoop {
+  std::shared_ptr<const RobossisModel> model;
+  std::shared_ptr<HapticDevice> device;
+  std::unique_ptr<HapticLoop> loop;
+  int running_runners = 0;  // LoopRunners ticking the loop now; read and changed with the GIL held
+};
+
+// The loop is not thread-safe: while a runner thread ticks it, Python must not.
+inline void check_no_runner(const PyHapticLoop& l, const char* what) {
+  ROBOSSIS_THROW_UNLESS(l.running_runners == 0,
+                        what << ": a LoopRunner is running this loop; expected LoopRunner.stop() first");
+}
+
+}  // namespace robossis::python
