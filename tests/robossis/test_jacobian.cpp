@@ -135,6 +135,16 @@ TEST(RobossisStatics, HomeExamplesOfTheKinematicsDoc) {
   EXPECT_FALSE(efforts_within_ratings(m, solve(w)));
 }
 
+TEST(RobossisStatics, EffortsFromAWrenchEqualThoseFromItsVector) {
+  const RobossisModel m = load_robossis();
+  const Matrix6d J = jacobian(ik(m, m.home()));
+  const Wrench wrench_F{Vector3d(3.0, -2.0, 40.0), Vector3d(0.5, 0.25, -0.125)};
+  const EffortsResult from_wrench = efforts_from_wrench(J, wrench_F);
+  const EffortsResult from_vector = efforts_from_wrench(J, wrench_F.vector());
+  ASSERT_TRUE(from_wrench.ok);
+  EXPECT_EQ(from_wrench.efforts, from_vector.efforts);
+}
+
 TEST(RobossisConditioning, HomeIsRegular) {
   const RobossisModel m = load_robossis();
   const Conditioning c = conditioning(m, m.home_position, m.home_rotation);

@@ -356,14 +356,16 @@ void bind_robossis_model_statics(py::class_<RobossisModel>& c) {
           "moving ring in {F}, moment about the ring centre. ValueError when the product overflows.")
       .def(
           "efforts_from_wrench",
-          [](const RobossisModel& model, const py::object& position, const py::object& rotation, const py::object& wrench) {
+          [](const RobossisModel& model, const py::object& position, const py::object& rotation, const py::object& wrench_F) {
             const Matrix6d J = jacobian(model, vec3(position, "position"), rotation3(rotation, "rotation"));
-            const EffortsResult r = efforts_from_wrench(J, vecn<6>(wrench, "wrench"));
+            const Wrench w = py::isinstance<Wrench>(wrench_F) ? wrench_F.cast<Wrench>()
+                                                              : Wrench::from_vector(vecn<6>(wrench_F, "wrench_F"));
+            const EffortsResult r = efforts_from_wrench(J, w);
             return py::make_tuple(to_numpy<6>(r.efforts), r.ok);
           },
-          "position"_a, "rotation"_a, "wrench"_a,
-          "Actuator efforts (6,) that balance a wrench [f; m] (6,): solves J^T tau = wrench. Returns (efforts, ok); "
-          "ok is False at a singular J.")
+          "position"_a, "rotation"_a, "wrench_F"_a,
+          "Actuator efforts (6,) that balance a wrench on the moving ring in {F}, moment about the ring centre (a "
+          "Wrench or [f; m] (6,)): solves J^T tau = wrench_F. Returns (efforts, ok); ok is False at a singular J.")
       .def(
           "efforts_within_ratings",
           [](const RobossisModel& model, const py::object& efforts) {

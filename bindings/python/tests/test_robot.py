@@ -96,6 +96,9 @@ def test_statics_virtual_work(robot, rng):
         tau2, ok = robot.efforts_from_wrench(P[k], R[k], w)
         assert ok
         np.testing.assert_allclose(tau2, tau, atol=1e-9)
+        tau3, ok3 = robot.efforts_from_wrench(P[k], R[k], rb.Wrench.from_vector(w))
+        assert ok3
+        np.testing.assert_array_equal(tau3, tau2)
 
 
 def test_wrench_from_efforts_refuses_an_overflowing_product(robot):

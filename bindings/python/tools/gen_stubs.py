@@ -28,6 +28,7 @@ PARAMETER_TYPES = {
     "mapper": "TeleopMapper",
     "capabilities": "DeviceCapabilities",
     "buttons": "Sequence[int]",
+    "wrench_F": "Union[Wrench, numpy.typing.ArrayLike]",  # efforts_from_wrench: a Wrench or [f; m] (6,)
     "image": "numpy.ndarray",  # write_png takes numpy arrays only (float32 or float64)
 }
 
@@ -39,7 +40,7 @@ ARRAY_PARAMETERS = {
     "femur_axis", "force", "frequency_hz", "gripper", "half_extents", "isocenter", "joints", "lateral_direction",
     "lengths", "linear", "linear_velocity", "offset", "p", "p0", "p1", "p_B", "phase", "point", "position",
     "positions", "quaternion", "radii", "reference", "robot_position", "robot_rotation", "rotation", "rotations",
-    "seed", "times", "torque", "translation", "v_B", "w", "wrench", "wrist_joints", "x",
+    "seed", "times", "torque", "translation", "v_B", "w", "wrist_joints", "x",
 }
 ARRAY_LIKE = "numpy.typing.ArrayLike"
 

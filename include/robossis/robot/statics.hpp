@@ -67,6 +67,12 @@ template <class S>
   return r;
 }
 
+/// The same for a Wrench on the moving ring, expressed in {F} with the torque about the ring centre.
+template <class S>
+[[nodiscard]] inline EffortsResultT<S> efforts_from_wrench(const Matrix6<S>& J, const WrenchT<NonDeduced<S>>& wrench_F) noexcept {
+  return efforts_from_wrench(J, Vector6<S>(wrench_F.vector()));
+}
+
 /// True when every effort is within the leg ratings (|f_i| <= max_force, |tau_i| <= max_torque).
 template <class S>
 [[nodiscard]] inline bool efforts_within_ratings(const RobossisModelT<S>& model, const Vector6<NonDeduced<S>>& efforts) noexcept {
