@@ -166,14 +166,14 @@ ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_box(const robossis_bone_
                                                             int index, robossis_obb* out);
 
 /** Contact wrench on the distal fragment (paper eq. 6-7, Alg. 2 lines 25-26) for the moving-ring pose
- * X_FM and its twist V_F [v; w] in {F} (NULL = at rest). wrench_F = [force; torque about the ring centre]
- * in {F}; contacts = pairs in contact (may be NULL); max_depth [m] (may be NULL). Non-finite input:
- * ROBOSSIS_ERROR_INVALID_ARGUMENT and a zero wrench. This is the haptic-rate call: it allocates nothing
- * and does not check that rotation_FM is orthonormal (pass a rotation matrix). */
+ * X_FM (X_FM_position, X_FM_rotation) and its twist V_F [v; w] in {F} (NULL = at rest). wrench_F = [force;
+ * torque about the ring centre] in {F}; contacts = pairs in contact (may be NULL); max_depth [m] (may be
+ * NULL). Non-finite input: ROBOSSIS_ERROR_INVALID_ARGUMENT and a zero wrench. This is the haptic-rate call:
+ * it allocates nothing and does not check that X_FM_rotation is orthonormal (pass a rotation matrix). */
 ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones,
-                                                                const double position_FM[3],
-                                                                const double rotation_FM[9],
-                                                                const double twist_F[6], double wrench_F[6],
+                                                                const double X_FM_position[3],
+                                                                const double X_FM_rotation[9],
+                                                                const double V_F[6], double wrench_F[6],
                                                                 int* contacts, double* max_depth);
 
 /* ---------------------------------------------------------------- haptic devices from C callbacks */
@@ -285,26 +285,64 @@ typedef struct robossis_haptic_loop_config {
   double command_lifetime;     /**< [s] command expiry after the sample time (default 0.005) */
   int clutch_button;           /**< device button engaging the clutch, -1 = none (default 0) */
   int ideal_drives;            /**< 1: joints equal their targets; 0: PD drives from the URDF ratings (default 0) */
+  /* The fields below follow robossis::HapticLoopConfig (loop/haptic_loop_config.hpp), named as there with
+   * a nested member `a.b` written `a_b`. They are appended after the fields above, which keep their
+   * offsets; start from robossis_haptic_loop_config_default() so that every field has its default. */
+  double stale_timeout;          /**< [s] > 0: a sequence number not advancing for longer latches the loop fault
+                                      (default 0.02); may be INFINITY (never latches) */
+  int latch_device_faults;       /**< 1: a device error, fault or disconnect latches the loop fault (default 1);
+                                      0: that tick gets zero force and the loop recovers on good data */
+  double force_rise_time;        /**< [s] >= 0: the force rises from 0 over this time after start, reenable and
+                                      every recovery (default 0.1); 0: off */
+  double force_enable_threshold; /**< [N] >= 0: after start and reenable the rise waits until the requested
+                                      device force is at most this (default 1); 0: no wait */
+  double force_rate_limit;       /**< [N/s] >= 0: largest change of the written force per second (default 4000);
+                                      0: off */
+  double torque_rate_limit;      /**< [N*m/s] >= 0: the same for the torque (default 70); 0: off */
+  int passivity_control;         /**< 1: passivity observer/controller on the device port (default 0) */
+  double passivity_max_damping;  /**< [N*s/m] > 0: cap of the damping the controller adds (default 30) */
+  double passivity_velocity_floor; /**< [m/s] > 0: below this speed no damping is added (default 1e-4) */
+  int stability_action;          /**< ROBOSSIS_STABILITY_* : what the loop does when the stability bounds do not
+                                      hold (default ROBOSSIS_STABILITY_WARN) */
+  double stability_rate_hz;      /**< [Hz] > 0: loop rate the bounds assume (default 1000) */
+  double stability_delay;        /**< [s] >= 0: extra delay between the sample and the force (default 0) */
+  double stability_physical_damping; /**< [N*s/m] finite: the device's physical damping; < 0: estimated from its
+                                          capabilities (default -1) */
+  double stability_safety;       /**< (0, 1]: clamped values are this fraction of the limit (default 0.9) */
+  double stability_tunnelling_fraction; /**< (0, 1]: the largest step per tick, as a fraction of the smallest box
+                                             half extent (default 0.1) */
 } robossis_haptic_loop_config;
 
+/** robossis_haptic_loop_config.stability_action (robossis::StabilityAction). */
+enum {
+  ROBOSSIS_STABILITY_WARN = 0,   /**< report it; the configured stiffness and damping are used */
+  ROBOSSIS_STABILITY_CLAMP = 1,  /**< use the guard's clamped stiffness and damping */
+  ROBOSSIS_STABILITY_REFUSE = 2  /**< robossis_haptic_loop_create / _start fail naming the values */
+};
+
+/** The defaults of robossis::HapticLoopConfig and TeleopMapper. robossis_haptic_loop_create refuses a config
+ * with a NaN, an infinity (where not allowed above), a negative or otherwise out-of-range value, or a flag
+ * other than 0 or 1 (ROBOSSIS_ERROR_INVALID_ARGUMENT, the message naming the function and the field). */
 ROBOSSIS_C_EXPORT robossis_haptic_loop_config robossis_haptic_loop_config_default(void);
 
-/** What one tick computed (a subset of robossis::HapticSnapshot). */
+/** What one tick computed (a subset of robossis::HapticSnapshot). Names follow the C++ members, a nested
+ * member `a.b` written `a_b` and a pose X split into X_position and X_rotation (docs/conventions.md, "Names
+ * across C++, Python and C"). */
 typedef struct robossis_haptic_snapshot {
   uint64_t tick;
   double time;                   /**< [s] loop time */
   int status;                    /**< robossis::LoopStatus as an integer (0 = ok) */
   int clutched;
-  double position_FM_command[3]; /**< mapper target of {M} in {F} */
-  double rotation_FM_command[9];
-  double position_FM[3];         /**< achieved (FK of the driven joints) */
-  double rotation_FM[9];
+  double X_FM_command_position[3]; /**< mapper target: pose of {M} in {F} (HapticSnapshot::X_FM_command) */
+  double X_FM_command_rotation[9];
+  double X_FM_position[3];         /**< achieved pose of {M} in {F}, FK of the driven joints (X_FM) */
+  double X_FM_rotation[9];
   double q[6];                   /**< (d1, theta1, d2, theta2, d3, theta3) */
   int contact_count;
   double max_depth;              /**< [m] */
   double wrench_F[6];            /**< eq. 7 on the distal fragment, {F}, torque about the ring centre */
-  double force_D[3];             /**< [N] written to the device (after saturation) */
-  double torque_D[3];            /**< [N*m] written to the device */
+  double command_force_D[3];     /**< [N] written to the device, in {D} (after saturation; command.force_D) */
+  double command_torque_D[3];    /**< [N*m] written to the device, in {D} (command.torque_D) */
   int force_saturated, torque_saturated;
 } robossis_haptic_snapshot;
 

@@ -392,28 +392,28 @@ robossis_status robossis_bone_contact_box(const robossis_bone_contact* bones, in
   });
 }
 
-robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones, const double position_FM[3],
-                                              const double rotation_FM[9], const double twist_F[6],
+robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones, const double X_FM_position[3],
+                                              const double X_FM_rotation[9], const double V_F[6],
                                               double wrench_F[6], int* contacts, double* max_depth) {
   return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(bones);
-    ROBOSSIS_C_REQUIRE(position_FM);
-    ROBOSSIS_C_REQUIRE(rotation_FM);
+    ROBOSSIS_C_REQUIRE(X_FM_position);
+    ROBOSSIS_C_REQUIRE(X_FM_rotation);
     ROBOSSIS_C_REQUIRE(wrench_F);
     for (int i = 0; i < 6; ++i) wrench_F[i] = 0.0;
     if (contacts != nullptr) *contacts = 0;
     if (max_depth != nullptr) *max_depth = 0.0;
     // The haptic-rate path: no allocation unless the input is bad (then the message allocates).
     robossis::Twist V;
-    if (twist_F != nullptr) {
-      V.linear = vec3(twist_F);
-      V.angular = vec3(twist_F + 3);
+    if (V_F != nullptr) {
+      V.linear = vec3(V_F);
+      V.angular = vec3(V_F + 3);
     }
-    const robossis::Pose X{vec3(position_FM), mat3(rotation_FM)};
+    const robossis::Pose X{vec3(X_FM_position), mat3(X_FM_rotation)};
     const robossis::BoneContactStatus s = robossis::compute_bone_contact(bones->bones, bones->params, X, V, bones->data);
     if (s != robossis::BoneContactStatus::kOk)
       return fail(ROBOSSIS_ERROR_INVALID_ARGUMENT,
-                  "robossis_bone_contact_compute: position_FM, rotation_FM or twist_F is not finite; zero wrench");
+                  "robossis_bone_contact_compute: X_FM_position, X_FM_rotation or V_F is not finite; zero wrench");
     put3(bones->data.wrench_F.force, wrench_F);
     put3(bones->data.wrench_F.torque, wrench_F + 3);
     if (contacts != nullptr) *contacts = static_cast<int>(bones->data.contact_count);
@@ -562,6 +562,75 @@ int robossis_device_fault_reason(const robossis_device* device) {
 
 /* ----------------------------------------------------------------- haptic loop */
 
+namespace {
+
+// The config's checks name the C field (config.<field>) with its value and what was expected; the C++
+// config's validate() (in the HapticLoop constructor) checks the same ranges again under its own names.
+void check_config(bool ok, const char* field, double value, const char* unit, const char* expected) {
+  ROBOSSIS_THROW_UNLESS(ok, "config." << field << " = " << value << (*unit ? " " : "") << unit << "; expected "
+                                      << expected);
+}
+
+bool check_flag(int value, const char* field) {
+  ROBOSSIS_THROW_UNLESS(value == 0 || value == 1, "config." << field << " = " << value << "; expected 0 or 1");
+  return value == 1;
+}
+
+static_assert(ROBOSSIS_STABILITY_WARN == static_cast<int>(robossis::StabilityAction::kWarn) &&
+                  ROBOSSIS_STABILITY_CLAMP == static_cast<int>(robossis::StabilityAction::kClamp) &&
+                  ROBOSSIS_STABILITY_REFUSE == static_cast<int>(robossis::StabilityAction::kRefuse),
+              "ROBOSSIS_STABILITY_* mirror robossis::StabilityAction");
+
+void apply_appended_config(const robossis_haptic_loop_config& c, robossis::HapticLoopConfig& lc) {
+  using std::isfinite;
+  check_config(!std::isnan(c.stale_timeout) && c.stale_timeout > 0, "stale_timeout", c.stale_timeout, "s",
+               "> 0 (INFINITY: never latch)");
+  check_config(isfinite(c.force_rise_time) && c.force_rise_time >= 0, "force_rise_time", c.force_rise_time, "s",
+               "a finite value >= 0 (0: off)");
+  check_config(isfinite(c.force_enable_threshold) && c.force_enable_threshold >= 0, "force_enable_threshold",
+               c.force_enable_threshold, "N", "a finite value >= 0 (0: no wait)");
+  check_config(isfinite(c.force_rate_limit) && c.force_rate_limit >= 0, "force_rate_limit", c.force_rate_limit,
+               "N/s", "a finite value >= 0 (0: off)");
+  check_config(isfinite(c.torque_rate_limit) && c.torque_rate_limit >= 0, "torque_rate_limit",
+               c.torque_rate_limit, "N*m/s", "a finite value >= 0 (0: off)");
+  check_config(isfinite(c.passivity_max_damping) && c.passivity_max_damping > 0, "passivity_max_damping",
+               c.passivity_max_damping, "N*s/m", "a finite value > 0");
+  check_config(isfinite(c.passivity_velocity_floor) && c.passivity_velocity_floor > 0, "passivity_velocity_floor",
+               c.passivity_velocity_floor, "m/s", "a finite value > 0");
+  ROBOSSIS_THROW_UNLESS(c.stability_action >= ROBOSSIS_STABILITY_WARN && c.stability_action <= ROBOSSIS_STABILITY_REFUSE,
+                        "config.stability_action = " << c.stability_action
+                                                     << "; expected ROBOSSIS_STABILITY_WARN, _CLAMP or _REFUSE (0, 1, 2)");
+  check_config(isfinite(c.stability_rate_hz) && c.stability_rate_hz > 0, "stability_rate_hz", c.stability_rate_hz,
+               "Hz", "a finite value > 0");
+  check_config(isfinite(c.stability_delay) && c.stability_delay >= 0, "stability_delay", c.stability_delay, "s",
+               "a finite value >= 0");
+  check_config(isfinite(c.stability_physical_damping), "stability_physical_damping", c.stability_physical_damping,
+               "N*s/m", "a finite value (< 0: estimated from the device)");
+  check_config(isfinite(c.stability_safety) && c.stability_safety > 0 && c.stability_safety <= 1, "stability_safety",
+               c.stability_safety, "", "0 < value <= 1");
+  check_config(isfinite(c.stability_tunnelling_fraction) && c.stability_tunnelling_fraction > 0 &&
+                   c.stability_tunnelling_fraction <= 1,
+               "stability_tunnelling_fraction", c.stability_tunnelling_fraction, "", "0 < value <= 1");
+  lc.stale_timeout = c.stale_timeout;
+  lc.latch_device_faults = check_flag(c.latch_device_faults, "latch_device_faults");
+  lc.force_rise_time = c.force_rise_time;
+  lc.force_enable_threshold = c.force_enable_threshold;
+  lc.force_rate_limit = c.force_rate_limit;
+  lc.torque_rate_limit = c.torque_rate_limit;
+  lc.passivity_control = check_flag(c.passivity_control, "passivity_control");
+  lc.passivity.max_damping = c.passivity_max_damping;
+  lc.passivity.velocity_floor = c.passivity_velocity_floor;
+  lc.stability.action = static_cast<robossis::StabilityAction>(c.stability_action);
+  lc.stability.rate_hz = c.stability_rate_hz;
+  lc.stability.delay = c.stability_delay;
+  lc.stability.physical_damping = c.stability_physical_damping;
+  lc.stability.safety = c.stability_safety;
+  lc.stability.tunnelling_fraction = c.stability_tunnelling_fraction;
+}
+
+}  // namespace
+
+
 robossis_haptic_loop_config robossis_haptic_loop_config_default(void) {
   const robossis::HapticLoopConfig c;
   robossis_haptic_loop_config out{};
@@ -576,6 +645,21 @@ robossis_haptic_loop_config robossis_haptic_loop_config_default(void) {
   out.command_lifetime = c.command_lifetime;
   out.clutch_button = c.clutch_button;
   out.ideal_drives = 0;
+  out.stale_timeout = c.stale_timeout;
+  out.latch_device_faults = c.latch_device_faults ? 1 : 0;
+  out.force_rise_time = c.force_rise_time;
+  out.force_enable_threshold = c.force_enable_threshold;
+  out.force_rate_limit = c.force_rate_limit;
+  out.torque_rate_limit = c.torque_rate_limit;
+  out.passivity_control = c.passivity_control ? 1 : 0;
+  out.passivity_max_damping = c.passivity.max_damping;
+  out.passivity_velocity_floor = c.passivity.velocity_floor;
+  out.stability_action = static_cast<int>(c.stability.action);
+  out.stability_rate_hz = c.stability.rate_hz;
+  out.stability_delay = c.stability.delay;
+  out.stability_physical_damping = c.stability.physical_damping;
+  out.stability_safety = c.stability.safety;
+  out.stability_tunnelling_fraction = c.stability.tunnelling_fraction;
   return out;
 }
 
@@ -597,6 +681,7 @@ robossis_status robossis_haptic_loop_create(const robossis_robot* robot, robossi
     lc.torque_gain = c.torque_gain;
     lc.command_lifetime = c.command_lifetime;
     lc.clutch_button = c.clutch_button;
+    apply_appended_config(c, lc);
     *out = new robossis_haptic_loop{robossis::HapticLoop(robot->model, device->device, mapper, lc)};
     return ROBOSSIS_OK;
   });
@@ -629,17 +714,17 @@ robossis_status robossis_haptic_loop_tick(robossis_haptic_loop* loop, double dt,
     out->time = s.time;
     out->status = static_cast<int>(s.status);
     out->clutched = s.clutched ? 1 : 0;
-    put3(s.X_FM_command.position, out->position_FM_command);
-    put9(s.X_FM_command.rotation, out->rotation_FM_command);
-    put3(s.X_FM.position, out->position_FM);
-    put9(s.X_FM.rotation, out->rotation_FM);
+    put3(s.X_FM_command.position, out->X_FM_command_position);
+    put9(s.X_FM_command.rotation, out->X_FM_command_rotation);
+    put3(s.X_FM.position, out->X_FM_position);
+    put9(s.X_FM.rotation, out->X_FM_rotation);
     for (int i = 0; i < 6; ++i) out->q[i] = s.q[i];
     out->contact_count = s.contact_count;
     out->max_depth = s.max_depth;
     put3(s.wrench_F.force, out->wrench_F);
     put3(s.wrench_F.torque, out->wrench_F + 3);
-    put3(s.command.force_D, out->force_D);
-    put3(s.command.torque_D, out->torque_D);
+    put3(s.command.force_D, out->command_force_D);
+    put3(s.command.torque_D, out->command_torque_D);
     out->force_saturated = s.force_saturated ? 1 : 0;
     out->torque_saturated = s.torque_saturated ? 1 : 0;
   }

@@ -20,6 +20,9 @@ add_test(NAME c_api.header_c99
 # No allocation on the haptic-rate calls (the test program counts operator new and the malloc family).
 robossis_add_test(test_c_api_noalloc SOURCES test_c_api_noalloc.cpp LIBS robossis::c)
 
+# The loop config's fields that follow HapticLoopConfig: defaults, refused values, their effect on the loop.
+robossis_add_test(test_c_api_loop_config SOURCES test_c_api_loop_config.cpp LIBS robossis::c)
+
 # Hostile input through the C entry points (deep URDF, dt beyond the loop's maximum, a rewound sequence).
 robossis_add_test(test_c_api_hardening SOURCES test_c_api_hardening.cpp LIBS robossis::c)
 

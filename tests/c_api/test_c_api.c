@@ -374,14 +374,14 @@ static void test_haptic_loop(void) {
   for (k = 0; k < 50; ++k) ok = ok && robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_OK;
   CHECK(ok);
   CHECK(snap.tick == 50);
-  CHECK_NEAR(snap.position_FM[0] - P0[0], 50 * 1e-5, 1e-9);
-  CHECK_NEAR(snap.position_FM[1] - P0[1], 0.0, 1e-9);
-  CHECK_NEAR(snap.position_FM[2] - P0[2], 0.0, 1e-9);
-  for (k = 0; k < 3; ++k) CHECK(isfinite(snap.force_D[k]));
+  CHECK_NEAR(snap.X_FM_position[0] - P0[0], 50 * 1e-5, 1e-9);
+  CHECK_NEAR(snap.X_FM_position[1] - P0[1], 0.0, 1e-9);
+  CHECK_NEAR(snap.X_FM_position[2] - P0[2], 0.0, 1e-9);
+  for (k = 0; k < 3; ++k) CHECK(isfinite(snap.command_force_D[k]));
   /* Stale data: a device error and an exactly zero force in the same tick. */
   fd.freeze = 1;
   CHECK(robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_ERROR_DEVICE);
-  CHECK(snap.force_D[0] == 0.0 && snap.force_D[1] == 0.0 && snap.force_D[2] == 0.0);
+  CHECK(snap.command_force_D[0] == 0.0 && snap.command_force_D[1] == 0.0 && snap.command_force_D[2] == 0.0);
   CHECK(fd.last.force[0] == 0.0 && fd.last.force[1] == 0.0 && fd.last.force[2] == 0.0);
   /* Frozen past the stale timeout (20 ms by default): the fault latches and stays when data resumes, and
    * robossis_haptic_loop_reenable is refused while frozen, then recovers without moving the robot. */
@@ -392,14 +392,14 @@ static void test_haptic_loop(void) {
   fd.freeze = 0;
   CHECK(robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_ERROR_DEVICE);
   CHECK(snap.status == 9);
-  for (k = 0; k < 3; ++k) P0[k] = snap.position_FM[k];
+  for (k = 0; k < 3; ++k) P0[k] = snap.X_FM_position[k];
   CHECK(robossis_haptic_loop_reenable(NULL) == ROBOSSIS_ERROR_NULL_ARGUMENT);
   CHECK(robossis_haptic_loop_reenable(loop) == ROBOSSIS_OK);
   ok = 1;
   for (k = 0; k < 10; ++k) ok = ok && robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_OK;
   CHECK(ok);
   /* 10 device steps of dx after the re-anchor: the robot follows them, no jump from the frozen interval. */
-  CHECK_NEAR(snap.position_FM[0] - P0[0], 10 * 1e-5, 1e-9);
+  CHECK_NEAR(snap.X_FM_position[0] - P0[0], 10 * 1e-5, 1e-9);
   robossis_haptic_loop_free(loop);
   robossis_device_free(dev);
   robossis_robot_free(robot);

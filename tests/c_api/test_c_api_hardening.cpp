@@ -97,7 +97,7 @@ TEST(CApiHardening, ADtBeyondTheMaximumChangesNothing) {
     EXPECT_EQ(s.tick, before.tick);
     EXPECT_EQ(s.time, before.time);
     for (int i = 0; i < 6; ++i) EXPECT_EQ(s.q[i], before.q[i]);
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(s.force_D[i], 0.0);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(s.command_force_D[i], 0.0);
   }
   EXPECT_EQ(robossis_haptic_loop_tick(L.loop, 0.1, &s), ROBOSSIS_OK);
   EXPECT_EQ(robossis_haptic_loop_reenable(L.loop), ROBOSSIS_OK);
@@ -113,7 +113,7 @@ TEST(CApiHardening, ASequenceGoingBackwardsIsStale) {
   for (int k = 0; k < 5; ++k) {
     EXPECT_EQ(robossis_haptic_loop_tick(L.loop, 1e-3, &s), ROBOSSIS_ERROR_DEVICE);
     EXPECT_EQ(s.status, kLoopStatusStaleData);
-    for (int i = 0; i < 3; ++i) EXPECT_EQ(s.force_D[i], 0.0);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(s.command_force_D[i], 0.0);
   }
 }
 

@@ -60,7 +60,7 @@ TEST(CApiNoAlloc, HapticRateCallsDoNotAllocate) {
   const long n = robossis::test::count_allocations([&] {
     for (int k = 0; k < 300; ++k) {
       ok += robossis_haptic_loop_tick(loop, 1e-3, &snap) == ROBOSSIS_OK;
-      ok += robossis_bone_contact_compute(bones, snap.position_FM, snap.rotation_FM, nullptr, wrench, nullptr,
+      ok += robossis_bone_contact_compute(bones, snap.X_FM_position, snap.X_FM_rotation, nullptr, wrench, nullptr,
                                           nullptr) == ROBOSSIS_OK;
       ok += robossis_obb_contact(&a, &b, &c) == ROBOSSIS_OK;
       ok += robossis_robot_ik(robot, P, R, &ik) == ROBOSSIS_OK;

@@ -321,9 +321,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           s = robossis_haptic_loop_tick(t.loop[i], dt, op & 64 ? nullptr : &snap);
           check(s);
           if (!(op & 64) && t.loop[i] != nullptr) {
-            check_out(s, snap.position_FM_command, 3); check_out(s, snap.rotation_FM_command, 9);
-            check_out(s, snap.position_FM, 3); check_out(s, snap.rotation_FM, 9); check_out(s, snap.q, 6);
-            check_out(s, snap.wrench_F, 6); check_out(s, snap.force_D, 3); check_out(s, snap.torque_D, 3);
+            check_out(s, snap.X_FM_command_position, 3); check_out(s, snap.X_FM_command_rotation, 9);
+            check_out(s, snap.X_FM_position, 3); check_out(s, snap.X_FM_rotation, 9); check_out(s, snap.q, 6);
+            check_out(s, snap.wrench_F, 6); check_out(s, snap.command_force_D, 3); check_out(s, snap.command_torque_D, 3);
             check_out(s, &snap.max_depth, 1);
             if ((s == ROBOSSIS_OK) != (snap.status == 0)) std::abort();
           }
