@@ -218,8 +218,8 @@ typedef struct robossis_device_reading {
 
 /** One command, as DeviceCommand: the frontend applies it in its `write` callback. */
 typedef struct robossis_device_command {
-  double force[3];      /**< [N] on the handle, in {D} */
-  double torque[3];     /**< [N*m] in {D} */
+  double force_D[3];    /**< [N] on the handle, in {D} (DeviceCommand::force_D) */
+  double torque_D[3];   /**< [N*m] about the handle origin, in {D} */
   double gripper_force; /**< [N], positive closes */
   double expiry;        /**< [s] device clock after which the command is void */
 } robossis_device_command;

@@ -544,8 +544,8 @@ robossis_status robossis_device_write(robossis_device* device, const robossis_de
     ROBOSSIS_C_REQUIRE(device);
     ROBOSSIS_C_REQUIRE(command);
     robossis::DeviceCommand c;
-    c.force_D = vec3(command->force);
-    c.torque_D = vec3(command->torque);
+    c.force_D = vec3(command->force_D);
+    c.torque_D = vec3(command->torque_D);
     c.gripper_force = command->gripper_force;
     c.expiry = command->expiry;
     return device_status(device, device->device.write(c), api_function);

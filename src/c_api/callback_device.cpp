@@ -99,8 +99,8 @@ DeviceResult CallbackDevice::write(const DeviceCommand& command) noexcept {
   // Disabled or in fault: the device gets an explicit zero (never a stale force).
   if (state_ == DeviceState::kEnabled) {
     for (int i = 0; i < 3; ++i) {
-      c.force[i] = command.force_D[i];
-      c.torque[i] = command.torque_D[i];
+      c.force_D[i] = command.force_D[i];
+      c.torque_D[i] = command.torque_D[i];
     }
     c.gripper_force = command.gripper_force;
   }

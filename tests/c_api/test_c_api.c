@@ -280,26 +280,26 @@ static void test_device(void) {
   CHECK(r.sequence == 1 && r.position[1] == -0.02 && r.gripper_angle == 0.25 && r.buttons == 1u);
   CHECK(r.rotation[0] == 1.0 && r.rotation[4] == 1.0 && r.rotation[1] == 0.0);
   /* Disabled: the device receives an explicit zero. */
-  cmd.force[0] = 1.5; cmd.torque[2] = 0.05; cmd.gripper_force = 2.0; cmd.expiry = 1.0;
+  cmd.force_D[0] = 1.5; cmd.torque_D[2] = 0.05; cmd.gripper_force = 2.0; cmd.expiry = 1.0;
   CHECK(robossis_device_write(dev, &cmd) == ROBOSSIS_OK);
-  CHECK(fd.last.force[0] == 0.0 && fd.last.gripper_force == 0.0);
+  CHECK(fd.last.force_D[0] == 0.0 && fd.last.gripper_force == 0.0);
   CHECK(robossis_device_enable_forces(dev, 1) == ROBOSSIS_OK && fd.enabled == 1);
   CHECK(robossis_device_state(dev) == ROBOSSIS_DEVICE_ENABLED);
   CHECK(robossis_device_write(dev, &cmd) == ROBOSSIS_OK);
-  CHECK(fd.last.force[0] == 1.5 && fd.last.torque[2] == 0.05 && fd.last.gripper_force == 2.0);
+  CHECK(fd.last.force_D[0] == 1.5 && fd.last.torque_D[2] == 0.05 && fd.last.gripper_force == 2.0);
   /* A non-finite command is rejected: nothing reaches the device. */
   fd.writes = 0;
-  cmd.force[1] = NAN;
+  cmd.force_D[1] = NAN;
   CHECK(robossis_device_write(dev, &cmd) == ROBOSSIS_ERROR_INVALID_ARGUMENT);
   CHECK(fd.writes == 0);
-  cmd.force[1] = 0;
+  cmd.force_D[1] = 0;
   /* A failing write: fault with the frontend's reason and message, then a zero command. */
   fd.fail_write = 1;
   CHECK(robossis_device_write(dev, &cmd) == ROBOSSIS_ERROR_DEVICE);
   CHECK(strstr(robossis_last_error_message(), "cable unplugged") != NULL);
   CHECK(robossis_device_state(dev) == ROBOSSIS_DEVICE_FAULT);
   CHECK(robossis_device_fault_reason(dev) == ROBOSSIS_FAULT_DISCONNECTED);
-  CHECK(fd.writes == 2 && fd.last.force[0] == 0.0 && fd.last.gripper_force == 0.0);
+  CHECK(fd.writes == 2 && fd.last.force_D[0] == 0.0 && fd.last.gripper_force == 0.0);
   /* Re-enabling clears the fault. */
   CHECK(robossis_device_enable_forces(dev, 1) == ROBOSSIS_OK);
   CHECK(robossis_device_fault_reason(dev) == ROBOSSIS_FAULT_NONE);
@@ -382,7 +382,7 @@ static void test_haptic_loop(void) {
   fd.freeze = 1;
   CHECK(robossis_haptic_loop_tick(loop, 0.001, &snap) == ROBOSSIS_ERROR_DEVICE);
   CHECK(snap.command_force_D[0] == 0.0 && snap.command_force_D[1] == 0.0 && snap.command_force_D[2] == 0.0);
-  CHECK(fd.last.force[0] == 0.0 && fd.last.force[1] == 0.0 && fd.last.force[2] == 0.0);
+  CHECK(fd.last.force_D[0] == 0.0 && fd.last.force_D[1] == 0.0 && fd.last.force_D[2] == 0.0);
   /* Frozen past the stale timeout (20 ms by default): the fault latches and stays when data resumes, and
    * robossis_haptic_loop_reenable is refused while frozen, then recovers without moving the robot. */
   for (k = 0; k < 30; ++k) (void)robossis_haptic_loop_tick(loop, 0.001, &snap);

@@ -45,7 +45,7 @@ class Reading(C.Structure):
 
 
 class Command(C.Structure):
-    _fields_ = [("force", D3), ("torque", D3), ("gripper_force", C.c_double), ("expiry", C.c_double)]
+    _fields_ = [("force_D", D3), ("torque_D", D3), ("gripper_force", C.c_double), ("expiry", C.c_double)]
 
 
 OPEN = C.CFUNCTYPE(C.c_int, C.c_void_p)
@@ -186,7 +186,7 @@ def test_python_device_through_callbacks():
         return 0
 
     def on_write(_user, c):
-        state["writes"].append((tuple(c.contents.force), c.contents.gripper_force))
+        state["writes"].append((tuple(c.contents.force_D), c.contents.gripper_force))
         return 3 if state["fail"] else 0
 
     # Keep the CFUNCTYPE objects alive for as long as the device exists.

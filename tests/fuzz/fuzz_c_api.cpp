@@ -88,9 +88,9 @@ int dev_read(void* user, robossis_device_reading* out) {
   return ROBOSSIS_DEVICE_RESULT_OK;
 }
 int dev_write(void*, const robossis_device_command* c) {
-  for (double f : c->force)
+  for (double f : c->force_D)
     if (!std::isfinite(f)) std::abort();  // the HapticDevice layer rejects non-finite commands before us
-  for (double m : c->torque)
+  for (double m : c->torque_D)
     if (!std::isfinite(m)) std::abort();
   return ROBOSSIS_DEVICE_RESULT_OK;
 }

@@ -421,19 +421,19 @@ void bind_device_command(py::module_& m) {
   py::class_<DeviceCommand>(m, "DeviceCommand", "A force command in {D}; the device applies zero after `expiry`.")
       .def(py::init([](const py::object& force, const py::object& torque, double gripper_force, double expiry) {
              DeviceCommand c;
-             if (!force.is_none()) c.force_D = vec3(force, "force");
-             if (!torque.is_none()) c.torque_D = vec3(torque, "torque");
+             if (!force.is_none()) c.force_D = vec3(force, "force_D");
+             if (!torque.is_none()) c.torque_D = vec3(torque, "torque_D");
              c.gripper_force = finite_scalar(gripper_force, "gripper_force", "N");
              c.expiry = finite_scalar(expiry, "expiry", "s");
              return c;
            }),
-           "force"_a = py::none(), "torque"_a = py::none(), "gripper_force"_a = 0.0, "expiry"_a = 0.0,
-           "DeviceCommand(force [N] (3,), torque [N m] (3,), gripper_force [N], expiry [s] device clock).")
-      .def_property("force", [](const DeviceCommand& c) { return to_numpy<3>(c.force_D); },
-                    [](DeviceCommand& c, const py::object& f) { c.force_D = vec3(f, "force"); },
+           "force_D"_a = py::none(), "torque_D"_a = py::none(), "gripper_force"_a = 0.0, "expiry"_a = 0.0,
+           "DeviceCommand(force_D [N] (3,), torque_D [N m] (3,), gripper_force [N], expiry [s] device clock).")
+      .def_property("force_D", [](const DeviceCommand& c) { return to_numpy<3>(c.force_D); },
+                    [](DeviceCommand& c, const py::object& f) { c.force_D = vec3(f, "force_D"); },
                     "Force [N] on the handle in {D}, numpy (3,).")
-      .def_property("torque", [](const DeviceCommand& c) { return to_numpy<3>(c.torque_D); },
-                    [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque"); },
+      .def_property("torque_D", [](const DeviceCommand& c) { return to_numpy<3>(c.torque_D); },
+                    [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque_D"); },
                     "Torque [N m] about the handle origin in {D}, numpy (3,).")
       .def_readwrite("gripper_force", &DeviceCommand::gripper_force, "Gripper force [N], positive closes.")
       .def_property("expiry", [](const DeviceCommand& c) { return c.expiry; },
@@ -441,7 +441,7 @@ void bind_device_command(py::module_& m) {
                     "Device-clock time [s] after which the command is void and the device applies zero (finite).")
       .def("__repr__", [](const DeviceCommand& c) {
         std::ostringstream s;
-        s << "DeviceCommand(force=" << fmt(c.force_D) << ", torque=" << fmt(c.torque_D) << ", gripper_force=" << c.gripper_force
+        s << "DeviceCommand(force_D=" << fmt(c.force_D) << ", torque_D=" << fmt(c.torque_D) << ", gripper_force=" << c.gripper_force
           << ", expiry=" << c.expiry << ")";
         return s.str();
       });

@@ -30,7 +30,7 @@ class ScriptedPythonDevice(rb.HapticDevice):
                                 linear_velocity=self.velocity)
 
     def write(self, command):
-        self.commands.append(command.force.copy())
+        self.commands.append(command.force_D.copy())
         return rb.DeviceResult.OK
 
 
@@ -49,7 +49,7 @@ def test_null_device():
 def test_cpp_polls_python_device_and_maps_exceptions_to_fault():
     d = ScriptedPythonDevice(fail_at=3)
     assert d.open() == rb.DeviceResult.OK and d.state() == rb.DeviceState.DISABLED
-    out = rb.poll_device(d, 5, rb.DeviceCommand(force=[1, 2, 3]))
+    out = rb.poll_device(d, 5, rb.DeviceCommand(force_D=[1, 2, 3]))
     np.testing.assert_array_equal(out["read_results"], [0, 0, int(rb.DeviceResult.FAULT), 0, 0])
     np.testing.assert_array_equal(out["sequences"], [1, 2, 0, 4, 5])
     np.testing.assert_allclose(out["positions"][1], d.velocity * 0.002)
@@ -103,11 +103,11 @@ def test_loop_zero_force_when_python_device_faults(robot):
     loop.start()
     loop.run(897, 0.001)
     s = loop.tick(0.001)
-    assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0
+    assert s.contact_count >= 1 and np.linalg.norm(s.command.force_D) > 0
     s = loop.tick(0.001)  # read raises inside the C++ loop: a device fault, latched until reenable()
     assert s.status == "fault latched" and s.latched_fault == "device fault"
     assert s.latched_device_reason == rb.FaultReason.OTHER
-    np.testing.assert_array_equal(s.command.force, 0)
+    np.testing.assert_array_equal(s.command.force_D, 0)
     assert d.state() == rb.DeviceState.FAULT
 
 
@@ -158,7 +158,7 @@ def test_simulated_sigma7_output_saturation_expiry_and_hand(sigma7):
     assert d.open() == rb.DeviceResult.OK and d.enable_forces(True) == rb.DeviceResult.OK
     assert d.injected_fault == "none"
     # 50 N requested along (0.6, 0.8, 0): saturated to 12 N along the same direction; 1 N m to 0.2 N m.
-    assert d.write(rb.DeviceCommand(force=[30, 40, 0], torque=[0, 0, 1.0], expiry=0.4505)) == rb.DeviceResult.OK
+    assert d.write(rb.DeviceCommand(force_D=[30, 40, 0], torque_D=[0, 0, 1.0], expiry=0.4505)) == rb.DeviceResult.OK
     for k in range(1, 401):
         d.advance(0.001)
         t = k * 0.001
@@ -178,7 +178,7 @@ def test_simulated_sigma7_output_saturation_expiry_and_hand(sigma7):
     np.testing.assert_array_equal(d.applied_force, 0)
     assert d.expired_ticks == 200 - 51
     # A command within the limit is applied as is.
-    d.write(rb.DeviceCommand(force=[1.0, -2.0, 0.5], expiry=10.0))
+    d.write(rb.DeviceCommand(force_D=[1.0, -2.0, 0.5], expiry=10.0))
     d.advance(0.001)
     np.testing.assert_allclose(d.applied_force, [1.0, -2.0, 0.5], atol=0)
     assert not d.force_saturated

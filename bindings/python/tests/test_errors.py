@@ -54,7 +54,7 @@ def vector_calls(models):
         "joints_from_state": (lambda v: s7.joints_from_state(v, I), "position"),
         "mapper.reset": (lambda v: rb.TeleopMapper(1, 1).reset(v, I, GOOD3, I), "device_position"),
         "DeviceReading": (lambda v: rb.DeviceReading(position=v), "position"),
-        "DeviceCommand": (lambda v: rb.DeviceCommand(force=v), "force"),
+        "DeviceCommand": (lambda v: rb.DeviceCommand(force_D=v), "force_D"),
     }
 
 

@@ -169,7 +169,7 @@ def test_failed_write_is_reported_by_the_next_read(robot, how):
         assert s.read_result == rb.DeviceResult.FAULT and s.status == "device error"
         assert s.write_result == rb.DeviceResult.FAULT and s.reading.state == rb.DeviceState.FAULT
         assert s.counters["device_errors"] == k + 1
-        np.testing.assert_array_equal(s.command.force, 0)
+        np.testing.assert_array_equal(s.command.force_D, 0)
     assert d.enable_forces(True) == rb.DeviceResult.OK
     s = loop.tick(0.001)
     assert s.status == "ok" and s.counters["device_errors"] == 3
@@ -301,7 +301,7 @@ def test_keyboard_interrupt_in_a_python_device_is_re_raised(robot):
     assert s.counters["ticks"] == 5  # the run ended at the interrupted tick
     # That tick saw the previous sample again: stale, zero force, no device error.
     assert s.status == "stale data" and s.reading.sequence == 5 and s.counters["device_errors"] == 0
-    np.testing.assert_array_equal(s.command.force, 0)
+    np.testing.assert_array_equal(s.command.force_D, 0)
     assert d.state() == rb.DeviceState.ENABLED and d.fault_message() == ""
     s = loop.run(10, 0.001)  # nothing left over: the next run is not interrupted
     assert s.status == "ok" and s.counters["ticks"] == 15

@@ -48,7 +48,7 @@ def test_reading_time_and_command_expiry_must_be_finite(value):
         r.time = value
     assert r.time == 0.5
     with pytest.raises(ValueError, match="expiry = .* s; expected a finite value"):
-        rb.DeviceCommand(force=[0, 0, 1], expiry=value)
+        rb.DeviceCommand(force_D=[0, 0, 1], expiry=value)
     c = rb.DeviceCommand(expiry=0.25)
     with pytest.raises(ValueError, match="expiry = "):
         c.expiry = value
@@ -70,7 +70,7 @@ def test_dt_beyond_the_maximum_changes_nothing(robot, sigma7):
         assert s.status == "invalid dt"
         assert s.tick == before.tick and s.time == before.time
         np.testing.assert_array_equal(s.q, before.q)
-        np.testing.assert_array_equal(s.command.force, 0)
+        np.testing.assert_array_equal(s.command.force_D, 0)
     with pytest.raises(ValueError, match="dt = 0.5 s; expected at most 0.1 s"):
         loop.run(3, 0.5)
     assert loop.tick(0.1).status == "ok"

@@ -282,7 +282,7 @@ class GeneratedDevice(rb.HapticDevice):
 
     def write(self, command):
         self.writes += 1
-        if not (finite(command.force, command.torque) and np.linalg.norm(command.force) <= 12.0 * (1 + 1e-9)):
+        if not (finite(command.force_D, command.torque_D) and np.linalg.norm(command.force_D) <= 12.0 * (1 + 1e-9)):
             self.bad_writes += 1
         return rb.DeviceResult.OK
 
@@ -298,7 +298,7 @@ def test_haptic_loop_tick_on_generated_readings(robot):
         t.cases += 1
         s, called = t.call(lambda: loop.tick(h.around(1e-3, 5e-4, 0)))
         if called:
-            t.check(finite(s.command.force, s.command.torque), "non-finite command")
+            t.check(finite(s.command.force_D, s.command.torque_D), "non-finite command")
             if s.status == "ok":
                 t.ok += 1
     t.check(dev.bad_writes == 0, f"{dev.bad_writes} of {dev.writes} commands non-finite or beyond max_force")

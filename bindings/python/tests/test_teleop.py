@@ -295,14 +295,14 @@ def test_loop_slew_limit_and_invalid_dt(robot, sigma7):
     f_prev, limited = np.zeros(3), 0
     for _ in range(1500):
         s = loop.tick(dt)
-        assert np.linalg.norm(s.command.force - f_prev) <= rate * dt + 1e-12
-        f_prev = s.command.force
+        assert np.linalg.norm(s.command.force_D - f_prev) <= rate * dt + 1e-12
+        f_prev = s.command.force_D
         limited += s.force_slew_limited
     assert limited > 0 and s.counters["force_slew_limited"] == limited
     assert np.linalg.norm(f_prev) > 0.5
     s = loop.tick(0.0)  # invalid dt: zero written, and the snapshot says so
     assert s.status == "invalid dt"
-    np.testing.assert_array_equal(s.command.force, 0.0)
+    np.testing.assert_array_equal(s.command.force_D, 0.0)
 
 
 def test_loop_stability_guard_reruns_on_scale_change(robot, sigma7):
@@ -339,7 +339,7 @@ def test_loop_stale_latch_and_reenable(robot, sigma7):
     dt, rise = 0.001, 0.1
     loop = push_loop(robot, sigma7, stale_timeout=0.0105, force_enable_threshold=0.0, force_rise_time=rise)
     s = loop.run(800, dt)
-    assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0.5
+    assert s.contact_count >= 1 and np.linalg.norm(s.command.force_D) > 0.5
     held = s.X_FM_command.position.copy()
     loop.device.inject_fault("freeze")
     for k in range(1, 11):  # 10 ms < 10.5 ms: stale, not latched
@@ -356,7 +356,7 @@ def test_loop_stale_latch_and_reenable(robot, sigma7):
     for _ in range(30):
         s = loop.tick(dt)
         assert s.status == "fault latched"
-        np.testing.assert_array_equal(s.command.force, 0.0)
+        np.testing.assert_array_equal(s.command.force_D, 0.0)
         np.testing.assert_array_equal(s.X_FM_command.position, held)
     assert s.counters["latched_ticks"] == 31
     loop.reenable()
@@ -367,7 +367,7 @@ def test_loop_stale_latch_and_reenable(robot, sigma7):
     # one increment from the re-anchored handle (scale 0.5), and the rise from 0
     assert np.linalg.norm(s.X_FM_command.position - held) == pytest.approx(0.5 * np.linalg.norm(s.reading.position - anchor), abs=1e-12)
     assert s.force_ramp == pytest.approx(dt / rise, abs=1e-9)
-    np.testing.assert_allclose(s.command.force, s.force_ramp * s.force_D_request, atol=1e-12)
+    np.testing.assert_allclose(s.command.force_D, s.force_ramp * s.force_D_request, atol=1e-12)
 
 
 def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
@@ -378,7 +378,7 @@ def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
     s = loop.tick(dt)
     assert s.status == "fault latched" and s.latched_fault == "disconnected"
     assert s.latched_device_reason == rb.FaultReason.DISCONNECTED
-    np.testing.assert_array_equal(s.command.force, 0.0)
+    np.testing.assert_array_equal(s.command.force_D, 0.0)
     with pytest.raises(ValueError, match="'disconnected'.*enable_forces failed"):
         loop.reenable()
     loop.device.clear_fault()
@@ -389,7 +389,7 @@ def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
         s = loop.tick(dt)
         assert s.status == "ok" and s.force_waiting
         assert np.linalg.norm(s.force_D_request) > 1.0
-        np.testing.assert_array_equal(s.command.force, 0.0)
+        np.testing.assert_array_equal(s.command.force_D, 0.0)
     assert s.counters["force_wait_ticks"] == 50 and s.counters["reenables"] == 1
 
 

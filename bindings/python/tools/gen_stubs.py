@@ -37,10 +37,10 @@ ARRAY_PARAMETERS = {
     "R", "R_FD", "a_centers", "a_half_extents", "a_rotations", "amplitude", "angles", "angular",
     "angular_velocity", "b_centers", "b_half_extents", "b_rotations", "center", "delta_joints",
     "device_angular_velocity", "device_linear_velocity", "device_position", "device_rotation", "efforts",
-    "femur_axis", "force", "frequency_hz", "gripper", "half_extents", "isocenter", "joints", "lateral_direction",
+    "femur_axis", "force", "force_D", "frequency_hz", "gripper", "half_extents", "isocenter", "joints", "lateral_direction",
     "lengths", "linear", "linear_velocity", "offset", "p", "p0", "p1", "p_B", "phase", "point", "position",
     "positions", "quaternion", "radii", "reference", "robot_position", "robot_rotation", "rotation", "rotations",
-    "seed", "times", "torque", "translation", "v_B", "w", "wrist_joints", "x",
+    "seed", "times", "torque", "torque_D", "translation", "v_B", "w", "wrist_joints", "x",
 }
 ARRAY_LIKE = "numpy.typing.ArrayLike"
 
