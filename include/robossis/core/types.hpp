@@ -7,6 +7,8 @@
 ///   `p_B` given in B maps to A as `p_A = X_AB.rotation * p_B + X_AB.position`.
 /// - Twists and wrenches are 6-vectors ordered [linear; angular]: twist = [v; w], wrench = [f; tau]
 ///   (see core/spatial.hpp). The frame they are expressed in is part of the name (`V_F` = in frame F).
+/// - Names: one thing has one name in C++, Python and C, the C++ member's with its frame; the table is in
+///   docs/conventions.md, "Names across C++, Python and C".
 /// - Rotations are 3x3 matrices (orthonormal, det +1 within kRotationTolerance = 1e-9 at the API boundary;
 ///   core/rotation.hpp, core/tolerances.hpp).
 /// - Errors: invalid input at an API boundary (constructors, loaders, Python) throws
