@@ -6,12 +6,14 @@
 #include <cstdio>
 
 #include "robossis/robossis.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 
 int main() {
   using robossis::Vector3d;
-  const robossis::RobossisModel robot = robossis::load_robossis();  // bundled URDF ($ROBOSSIS_DATA_DIR overrides)
-  const robossis::BoneModel& bones = robot.bones;
+  // The bundled URDF's robot and femur ($ROBOSSIS_DATA_DIR overrides).
+  const robossis::Scene scene = robossis::load_robossis_scene();
+  const robossis::RobossisModel& robot = scene.robot;
+  const robossis::BoneModel& bones = scene.bones;
   const robossis::PenaltyParameters params;  // k = 1000 N/m, c = 10 N*s/m (paper)
   robossis::BoneContactData data(bones);
 

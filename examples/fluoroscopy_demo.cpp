@@ -10,12 +10,12 @@
 #include <Eigen/Geometry>
 
 #include "robossis/imaging/fluoroscopy_views.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 
 int main() {
   using robossis::Vector3d;
-  const robossis::RobossisModel model = robossis::load_robossis();  // bundled URDF
-  const robossis::Pose home = model.home();
+  const robossis::Scene robot_scene = robossis::load_robossis_scene();  // bundled URDF: the robot and the femur
+  const robossis::Pose home = robot_scene.robot.home();
 
   // Before the reduction: distal fragment 6 mm lateral, 4 mm posterior, 3 mm apart, 8 deg of angulation
   // and 12 deg of rotation about the shaft axis (assumed, typical of a displaced mid-shaft fracture).
@@ -28,13 +28,13 @@ int main() {
   const std::string dir = "demo-output";
   for (const auto& [name, pose] : {std::pair<const char*, robossis::Pose>{"fluoro_displaced", displaced},
                                    std::pair<const char*, robossis::Pose>{"fluoro_home", home}}) {
-    const auto files = robossis::write_fluoroscopy_views(model, pose, dir, name);
+    const auto files = robossis::write_fluoroscopy_views(robot_scene, pose, dir, name);
     std::printf("%-18s IK %-12s AP %s, lateral %s (two renders %.2f ms)\n", name, robossis::to_string(files.ik_status),
                 files.ap.c_str(), files.lateral.c_str(), 1e3 * files.render_seconds);
   }
 
   // Render time of one 512 x 512 frame (median of 15), as a frontend would call it per frame.
-  robossis::RobossisXrayScene scene(model);
+  robossis::RobossisXrayScene scene(robot_scene);
   scene.set_pose(displaced);
   robossis::CArm carm = scene.make_carm(robossis::CArmView::kAp);
   robossis::FluoroImage image;

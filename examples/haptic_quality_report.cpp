@@ -28,7 +28,7 @@
 
 #include "robossis/contact/contact_coherence.hpp"
 #include "robossis/device/simulated_sigma7.hpp"
-#include "robossis/robot/model.hpp"
+#include "robossis/scene/scene.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/loop/passivity_controller.hpp"
 #include "robossis/loop/stability_guard.hpp"
@@ -141,7 +141,7 @@ class CyclicPushScript final : public DeviceScript {
 };
 
 void energy(double dt) {
-  const RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   double e_without = 0.0;
   for (int with_pc = 0; with_pc < 2; ++with_pc) {
     TeleopMapper mapper(1.0, 10.0, 1.0);
@@ -151,7 +151,7 @@ void energy(double dt) {
     cfg.penalty.damping = 0.0;
     cfg.passivity_control = with_pc != 0;
     SimulatedSigma7 sim(Sigma7Model{}, std::make_shared<CyclicPushScript>(0.004, 0.005, 2.0, 0.3));
-    HapticLoop loop(robot, sim, mapper, cfg);
+    HapticLoop loop(scene, sim, mapper, cfg);
     loop.start();
     double e_hand = 0.0, e_max = 0.0, d_prev = 0.0, sum_dd2 = 0.0;
     long contact = 0;
@@ -209,7 +209,7 @@ class NanVelocityDevice final : public HapticDevice {
 enum class Case { kFreeze, kDisconnect, kNanPose, kNanVelocity, kDtZero, kDt50ms, kJitter, kIkUnreachable };
 
 void fault_case(Case fc, const char* name, LoopStatus expected) {
-  const RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   const Sigma7Model sigma7{};
   const double v_max = 0.05, w_max = 1.0;
   TeleopMapper mapper(v_max, w_max, 0.5);
@@ -234,7 +234,7 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   }
   SimulatedSigma7 sim(sigma7, script, opt);
   NanVelocityDevice dev(sim);
-  HapticLoop loop(robot, dev, mapper, cfg);
+  HapticLoop loop(scene, dev, mapper, cfg);
   loop.start();
   const double max_force = sim.capabilities().max_force;
   // 0.7 s of good ticks: the faults hit during the push (contact from ~0.33 s, the script moves until 1 s).
@@ -374,13 +374,13 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
 
 // The stability guard as HapticLoop runs it: at construction/start and again when the motion scale changes.
 void loop_guard() {
-  const RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   TeleopMapper mapper(0.05, 1.0, 0.5);
   SimulatedSigma7 sim(Sigma7Model{}, std::make_shared<LineScript>(Pose{}, Pose{}, 1.0));
   for (int a = 0; a < 2; ++a) {
     HapticLoopConfig cfg;
     cfg.stability.action = a == 0 ? StabilityAction::kWarn : StabilityAction::kClamp;
-    HapticLoop loop(robot, sim, mapper, cfg);
+    HapticLoop loop(scene, sim, mapper, cfg);
     loop.start();
     const HapticSnapshot s0 = loop.tick(1e-3);
     (void)loop.set_motion_scale(1.0);
@@ -400,8 +400,8 @@ void loop_guard() {
 }  // namespace
 
 int main() {
-  const RobossisModel robot = make_robossis_model<double>();
-  const BoneModel& m = robot.bones;
+  const Scene scene = default_scene();
+  const BoneModel& m = scene.bones;
   const double dt = 1e-3;
   const TunnellingCheck tc = check_tunnelling(m, 0.05, 1000.0);
   std::printf("0. Tunnelling: v_max dt = %.3f mm vs smallest half extent %.1f mm (ratio %.4f): %s\n", tc.step * 1e3,

@@ -19,7 +19,7 @@
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/imaging/fluoroscopy_views.hpp"
 #include "robossis/robossis.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/loop/latency_histogram.hpp"
@@ -29,7 +29,8 @@ namespace {
 
 int run() {
   using namespace robossis;
-  const RobossisModel robot = load_robossis();
+  const Scene scene = load_robossis_scene();
+  const RobossisModel& robot = scene.robot;
   const Sigma7Model sigma7 = load_sigma7();
   const double rad2deg = 180.0 / EIGEN_PI;
 
@@ -58,7 +59,7 @@ int run() {
   config.start_pose_is_home = false;
   config.start_pose = {robot.home_position + malposition,
                        Eigen::AngleAxisd(malrotation, Vector3d::UnitZ()).toRotationMatrix() * robot.home_rotation};
-  HapticLoop loop(robot, device, mapper, config);
+  HapticLoop loop(scene, device, mapper, config);
   loop.start();
   const RenderedImpedance imp = rendered_impedance(config, mapper, device.capabilities(), 1000.0);
 
@@ -83,8 +84,8 @@ int run() {
   const TrackingErrorSummary err = recorder.tracking_error();
   const TrackingErrorSummary dev = recorder.device_deviation();
   const HapticSnapshot& last = loop.snapshot();
-  const FluoroscopyViewFiles before = write_fluoroscopy_views(robot, config.start_pose, "demo-output", "before");
-  const FluoroscopyViewFiles after = write_fluoroscopy_views(robot, last.X_FM, "demo-output", "after");
+  const FluoroscopyViewFiles before = write_fluoroscopy_views(scene, config.start_pose, "demo-output", "before");
+  const FluoroscopyViewFiles after = write_fluoroscopy_views(scene, last.X_FM, "demo-output", "after");
   const Matrix3d R_rel = robot.home_rotation.transpose() * last.X_FM.rotation;
   const double residual_rotation = std::abs(so3_log(R_rel).z()) * rad2deg;
   const double residual_lateral = 1e3 * std::hypot(last.X_FM.position.x() - robot.home_position.x(),

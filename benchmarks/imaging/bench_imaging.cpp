@@ -8,8 +8,8 @@
 namespace {
 
 void render_view(benchmark::State& state, robossis::CArmView view, double orbital_offset) {
-  const auto model = robossis::make_robossis_model<double>();
-  robossis::RobossisXrayScene s(model);
+  const auto scene = robossis::default_scene();
+  robossis::RobossisXrayScene s(scene);
   robossis::CArm c = s.make_carm(view, 512);
   c.set_angles(c.orbital() + orbital_offset, 0.0);
   robossis::FluoroImage img;
@@ -33,8 +33,9 @@ void BM_Fluoroscopy512Oblique(benchmark::State& state) { render_view(state, robo
 
 // Moving the scene for a new pose (per frame of a frontend).
 void BM_RobossisXraySceneSetPose(benchmark::State& state) {
-  const auto model = robossis::make_robossis_model<double>();
-  robossis::RobossisXrayScene s(model);
+  const auto scene = robossis::default_scene();
+  const robossis::RobossisModel& model = scene.robot;
+  robossis::RobossisXrayScene s(scene);
   robossis::Pose X = model.home();
   double dx = 0;
   for (auto _ : state) {

@@ -9,7 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "robossis/device/simulated_sigma7.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/loop/latency_histogram.hpp"
@@ -45,7 +45,8 @@ class PlaybackDevice final : public HapticDevice {
 };
 
 struct Session {
-  RobossisModel robot = load_robossis();
+  Scene scene = load_robossis_scene();
+  const RobossisModel& robot = scene.robot;
   Sigma7Model sigma7 = load_sigma7();
   std::unique_ptr<SimulatedSigma7> device;
   std::unique_ptr<HapticLoop> loop;
@@ -57,7 +58,7 @@ struct Session {
     mapper.set_workspace_guard(robot, WorkspaceGuardMode::kBoundary);
     HapticLoopConfig config;
     config.drive = JointDriveParameters::for_model(robot);
-    loop = std::make_unique<HapticLoop>(robot, *device, mapper, config);
+    loop = std::make_unique<HapticLoop>(scene, *device, mapper, config);
     loop->start();
     for (int k = 0; k < 3000; ++k) loop->tick(1e-3);
   }
@@ -83,7 +84,7 @@ void BM_HapticTickLoopOnly(benchmark::State& state) {
   HapticLoopConfig config;
   config.start_pose_is_home = false;
   config.start_pose = s.loop->snapshot().X_FM_command;
-  HapticLoop loop(s.robot, dev, mapper, config);
+  HapticLoop loop(s.scene, dev, mapper, config);
   loop.start();
   for (int k = 0; k < 100; ++k) loop.tick(1e-3);
   if (loop.snapshot().contact_count == 0) state.SkipWithError("not in contact");

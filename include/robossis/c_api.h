@@ -60,9 +60,10 @@ ROBOSSIS_C_EXPORT robossis_status robossis_data_dir(char* buf, size_t size, size
 
 /* ---------------------------------------------------------------- Robossis 3-RRPS robot */
 
-typedef struct robossis_robot robossis_robot; /**< opaque: a loaded RobossisModel */
+typedef struct robossis_robot robossis_robot; /**< opaque: a loaded Scene (the robot and its bone boxes) */
 
-/** Load a Robossis URDF; `path` NULL = the bundled robossis.urdf. `*out` must be freed. */
+/** Load a Robossis URDF, the robot and its bones (load_robossis_scene); `path` NULL = the bundled
+ * robossis.urdf. `*out` must be freed. */
 ROBOSSIS_C_EXPORT robossis_status robossis_robot_load(const char* path, robossis_robot** out);
 ROBOSSIS_C_EXPORT void robossis_robot_free(robossis_robot* robot);
 /** Home pose of the moving ring {M} in the fixed ring {F}. */

@@ -18,7 +18,7 @@
 #include "robossis/core/rotation.hpp"
 #include "robossis/robot/fk.hpp"
 #include "robossis/robot/ik.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis/sigma7/device_state.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/teleop/mapper.hpp"
@@ -26,7 +26,7 @@
 #include "robossis/version.hpp"
 
 struct robossis_robot {
-  robossis::RobossisModel model;
+  robossis::Scene scene;  // the robot and the bones it holds: the loop and the contact handles read both
 };
 struct robossis_sigma7 {
   robossis::Sigma7Model model;
@@ -163,7 +163,7 @@ robossis_status robossis_robot_load(const char* path, robossis_robot** out) {
   return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(out);
     *out = nullptr;
-    *out = new robossis_robot{path != nullptr ? robossis::load_robossis(path) : robossis::load_robossis()};
+    *out = new robossis_robot{path != nullptr ? robossis::load_robossis_scene(path) : robossis::load_robossis_scene()};
     return ROBOSSIS_OK;
   });
 }
@@ -175,8 +175,8 @@ robossis_status robossis_robot_home(const robossis_robot* robot, double position
     ROBOSSIS_C_REQUIRE(robot);
     ROBOSSIS_C_REQUIRE(position);
     ROBOSSIS_C_REQUIRE(rotation);
-    put3(robot->model.home_position, position);
-    put9(robot->model.home_rotation, rotation);
+    put3(robot->scene.robot.home_position, position);
+    put9(robot->scene.robot.home_rotation, rotation);
     return ROBOSSIS_OK;
   });
 }
@@ -193,7 +193,7 @@ robossis_status robossis_robot_ik(const robossis_robot* robot, const double posi
     out->status = static_cast<int>(robossis::IkStatus::kInvalidInput);
     require_finite(position, 3, "position", "m");
     const Matrix3d R = checked_rotation(rotation, "rotation");
-    const robossis::IkResult r = robossis::ik(robot->model, vec3(position), R);
+    const robossis::IkResult r = robossis::ik(robot->scene.robot, vec3(position), R);
     if (!r.lengths.allFinite() || !r.angles.allFinite() || !r.passive_angles.allFinite()) {
       // A finite position so far away that the solution overflows: never an Inf or NaN to the caller.
       std::ostringstream msg;
@@ -236,7 +236,7 @@ robossis_status robossis_robot_fk(const robossis_robot* robot, const double leng
       require_finite(seed_passive_angles, 3, "seed_passive_angles", "rad");
       seed = vec3(seed_passive_angles);
     }
-    const robossis::FkResult r = robossis::fk(robot->model, vec3(lengths), vec3(angles), seed);
+    const robossis::FkResult r = robossis::fk(robot->scene.robot, vec3(lengths), vec3(angles), seed);
     if (!r.position.allFinite() || !r.rotation.allFinite() || !r.passive_angles.allFinite() ||
         !std::isfinite(r.residual)) {
       std::ostringstream msg;
@@ -355,7 +355,7 @@ robossis_status robossis_bone_contact_create(const robossis_robot* robot, const 
         params != nullptr
             ? robossis::PenaltyParameters::checked(params->stiffness, params->damping, params->angular_damping)
             : robossis::PenaltyParameters{};
-    robossis::BoneModel bones = robot != nullptr ? robot->model.bones : robossis::BoneModel::default_femur();
+    robossis::BoneModel bones = robot != nullptr ? robot->scene.bones : robossis::BoneModel::default_femur();
     robossis::BoneContactData data(bones);
     *out = new robossis_bone_contact{std::move(bones), p, std::move(data)};
     return ROBOSSIS_OK;
@@ -591,13 +591,13 @@ robossis_status robossis_haptic_loop_create(const robossis_robot* robot, robossi
     mapper.set_registration(checked_rotation(c.registration_FD, "config.registration_FD"));
     robossis::HapticLoopConfig lc;
     lc.penalty = robossis::PenaltyParameters::checked(c.stiffness, c.damping);
-    lc.drive = robossis::JointDriveParameters::for_model(robot->model);
+    lc.drive = robossis::JointDriveParameters::for_model(robot->scene.robot);
     if (c.ideal_drives) lc.drive.mode = robossis::DriveMode::kIdeal;
     lc.force_gain = c.force_gain;
     lc.torque_gain = c.torque_gain;
     lc.command_lifetime = c.command_lifetime;
     lc.clutch_button = c.clutch_button;
-    *out = new robossis_haptic_loop{robossis::HapticLoop(robot->model, device->device, mapper, lc)};
+    *out = new robossis_haptic_loop{robossis::HapticLoop(robot->scene, device->device, mapper, lc)};
     return ROBOSSIS_OK;
   });
 }

@@ -9,12 +9,12 @@
 
 namespace robossis {
 
-FluoroscopyViewFiles write_fluoroscopy_views(const RobossisModel& model, const Pose& X_FM, const std::string& directory,
+FluoroscopyViewFiles write_fluoroscopy_views(const Scene& robot_scene, const Pose& X_FM, const std::string& directory,
                                              const std::string& prefix, const PngWriteOptions& png, int pixels,
                                              const RobossisXrayOptions& options) {
   ROBOSSIS_THROW_UNLESS(!prefix.empty() && prefix.find('/') == std::string::npos,
                         "file prefix \"" << prefix << "\"; expected a non-empty name without '/'");
-  RobossisXrayScene scene(model, options);
+  RobossisXrayScene scene(robot_scene, options);
   scene.set_pose(X_FM);
   CArm carm = scene.make_carm(CArmView::kAp, pixels);
 

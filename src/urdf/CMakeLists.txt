@@ -1,9 +1,12 @@
 # robossis::urdf: the URDF loaders (Robossis, Sigma.7, ...). urdfdom (and the tinyxml it is built on) stay
-# PRIVATE to this library, so the public headers need only Eigen. Every src/urdf/*.cpp is compiled in.
+# PRIVATE to this library, so the public headers need only Eigen.
 find_package(urdfdom REQUIRED)
 
-file(GLOB _robossis_urdf_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-add_library(robossis_urdf ${_robossis_urdf_sources})
+add_library(robossis_urdf
+  load_robossis.cpp   # robot/load_robossis.hpp and scene/load_robossis_scene.hpp
+  load_sigma7.cpp     # sigma7/load_sigma7.hpp
+  urdf_reader.cpp     # the urdfdom document and the element checks both share
+  urdf_reader.hpp)
 add_library(robossis::urdf ALIAS robossis_urdf)
 set_target_properties(robossis_urdf PROPERTIES EXPORT_NAME urdf POSITION_INDEPENDENT_CODE ON)
 target_include_directories(robossis_urdf PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

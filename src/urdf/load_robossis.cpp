@@ -1,6 +1,7 @@
 /// @file
-/// robossis::load_robossis: build the RobossisModel from urdf/robossis.urdf (convention in
-/// include/robossis/robot/load_robossis.hpp and docs/robossis_kinematics.md).
+/// robossis::load_robossis and load_robossis_scene: build the RobossisModel (and, for the scene, the bone
+/// model) from urdf/robossis.urdf (convention in include/robossis/robot/load_robossis.hpp and
+/// docs/robossis_kinematics.md). One file parses once for both: the scene's robot is the robot loader's.
 #include "robossis/robot/load_robossis.hpp"
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include "robossis/core/tolerances.hpp"
 #include "robossis/core/units.hpp"
 #include "robossis/robot/ik.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "urdf_reader.hpp"
 
 namespace robossis {
@@ -205,7 +207,7 @@ void require_reachable_home(const UrdfDocument& doc, const RobossisModel& m) {
   throw InvalidArgument(s.str() + "; expected a reachable home pose");
 }
 
-RobossisModel build(const UrdfDocument& doc) {
+RobossisModel build_robot(const UrdfDocument& doc) {
   RobossisModel m;
   m.name = doc.model->getName();
   read_home(doc, m);
@@ -213,7 +215,6 @@ RobossisModel build(const UrdfDocument& doc) {
   double lc = 0.0;
   for (const Leg& l : m.legs) lc += l.platform_anchor.norm() / 3.0;
   m.characteristic_length = lc;
-  m.bones = read_bones(doc);
   try {
     m.validate();
   } catch (const InvalidArgument& e) {
@@ -223,16 +224,34 @@ RobossisModel build(const UrdfDocument& doc) {
   return m;
 }
 
+Scene build_scene(const UrdfDocument& doc) {
+  Scene scene{build_robot(doc), read_bones(doc)};
+  try {
+    scene.validate();
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(doc.source + ": " + e.what());
+  }
+  return scene;
+}
+
 }  // namespace
 
 RobossisModel load_robossis_from_string(const std::string& xml, const std::string& source) {
-  return build(read_urdf_string(xml, source));
+  return build_robot(read_urdf_string(xml, source));
 }
 
-RobossisModel load_robossis(const std::string& path) { return build(read_urdf_file(path)); }
+RobossisModel load_robossis(const std::string& path) { return build_robot(read_urdf_file(path)); }
 
 std::string default_robossis_urdf_path() { return data_file("robossis.urdf"); }
 
 RobossisModel load_robossis() { return load_robossis(default_robossis_urdf_path()); }
+
+Scene load_robossis_scene_from_string(const std::string& xml, const std::string& source) {
+  return build_scene(read_urdf_string(xml, source));
+}
+
+Scene load_robossis_scene(const std::string& path) { return build_scene(read_urdf_file(path)); }
+
+Scene load_robossis_scene() { return load_robossis_scene(default_robossis_urdf_path()); }
 
 }  // namespace robossis

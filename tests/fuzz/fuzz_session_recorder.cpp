@@ -68,7 +68,8 @@ std::string scratch_path() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const RobossisModel robot = make_robossis_model<double>();
+  static const Scene scene = default_scene();
+  const RobossisModel& robot = scene.robot;
   static const Sigma7Model sigma7;
   Bytes in{{data, size}};
 
@@ -100,7 +101,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const TeleopMapper mapper(0.025, 0.3, 1.0, flags & 4 ? MapperMode::kPaper : MapperMode::kSo3);
-  HapticLoop loop(robot, *device, mapper, config);
+  HapticLoop loop(scene, *device, mapper, config);
   try {
     loop.start();
   } catch (const InvalidArgument&) {

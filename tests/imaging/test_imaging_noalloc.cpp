@@ -12,8 +12,9 @@
 namespace {
 
 TEST(ImagingNoAlloc, RenderAndSetPose) {
-  const auto model = robossis::make_robossis_model<double>();
-  robossis::RobossisXrayScene s(model);
+  const auto scene = robossis::default_scene();
+  const robossis::RobossisModel& model = scene.robot;
+  robossis::RobossisXrayScene s(scene);
   robossis::CArm c = s.make_carm(robossis::CArmView::kAp, 96);
   robossis::FluoroImage img;
   robossis::render_fluoroscopy(s.scene(), c, img);  // sizes the image once

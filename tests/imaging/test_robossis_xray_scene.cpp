@@ -14,8 +14,8 @@ using robossis::Pose;
 using robossis::Vector3d;
 
 TEST(RobossisXrayScene, DefaultModelGeometry) {
-  const auto model = robossis::make_robossis_model<double>();
-  const robossis::RobossisXrayScene s(model);
+  const auto scene = robossis::default_scene();
+  const robossis::RobossisXrayScene s(scene);
   // Shafts from the contact boxes: proximal z in [-0.05, 0.15] (fracture at 0.15), distal z_M in
   // [-0.095, 0.055] (fracture at -0.095, i.e. 0.155 in {F} at home).
   EXPECT_NEAR((s.proximal_shaft().fracture_end - Vector3d(0, 0, 0.15)).norm(), 0, 1e-12);
@@ -28,8 +28,9 @@ TEST(RobossisXrayScene, DefaultModelGeometry) {
 }
 
 TEST(RobossisXrayScene, DistalPartsAndLegsFollowThePose) {
-  const auto model = robossis::make_robossis_model<double>();
-  robossis::RobossisXrayScene s(model);
+  const auto scene = robossis::default_scene();
+  const robossis::RobossisModel& model = scene.robot;
+  robossis::RobossisXrayScene s(scene);
   const robossis::XrayScene before = s.scene();
   Pose X = model.home();
   X.position += Vector3d(0.004, -0.003, 0.006);
@@ -69,8 +70,8 @@ TEST(RobossisXrayScene, DistalPartsAndLegsFollowThePose) {
 }
 
 TEST(RobossisXrayScene, ImageShowsBoneDarkerThanThighAndMatchesReference) {
-  const auto model = robossis::make_robossis_model<double>();
-  const robossis::RobossisXrayScene s(model);
+  const auto scene = robossis::default_scene();
+  const robossis::RobossisXrayScene s(scene);
   robossis::CArm c = s.make_carm(robossis::CArmView::kLateral, 128);
   const auto img = robossis::render_fluoroscopy(s.scene(), c);
   // A shaft point and a thigh-only point (lateral view: beam along -x, so offset along y).
@@ -91,8 +92,8 @@ TEST(RobossisXrayScene, ThighRowIsTheBeerLambertIntegralOverItsChords) {
   // plane z = 0.1525, across the axis: from the source (0, -SOD, z) toward the detector point at
   // x = -(u - N/2) pitch, y = SID - SOD. Each crosses the circle at distance b = SOD |x| / sqrt(x^2 + SID^2)
   // from the axis, over the chord 2 sqrt(r^2 - b^2): I / I0 = exp(-mu 2 sqrt(r^2 - b^2)).
-  const auto model = robossis::make_robossis_model<double>();
-  const robossis::RobossisXrayScene s(model);
+  const auto scene = robossis::default_scene();
+  const robossis::RobossisXrayScene s(scene);
   robossis::XrayScene thigh_only;
   thigh_only.add(s.scene().primitive(0));
   const int n = 129;
@@ -117,16 +118,17 @@ TEST(RobossisXrayScene, ThighRowIsTheBeerLambertIntegralOverItsChords) {
 }
 
 TEST(RobossisXrayScene, WritesViews) {
-  const auto model = robossis::make_robossis_model<double>();
+  const auto scene = robossis::default_scene();
+  const robossis::RobossisModel& model = scene.robot;
   const auto dir = std::filesystem::temp_directory_path() / "robossis_test_views";
-  const auto files = robossis::write_fluoroscopy_views(model, model.home(), dir.string(), "home", {}, 64);
+  const auto files = robossis::write_fluoroscopy_views(scene, model.home(), dir.string(), "home", {}, 64);
   const auto ap = robossis::read_png(files.ap);
   const auto lat = robossis::read_png(files.lateral);
   EXPECT_EQ(ap.rows, 64u);
   EXPECT_EQ(lat.cols, 64u);
   EXPECT_GT(files.render_seconds, 0.0);
   EXPECT_NE(ap.samples, lat.samples);
-  EXPECT_THROW(robossis::write_fluoroscopy_views(model, model.home(), dir.string(), "a/b"), robossis::InvalidArgument);
+  EXPECT_THROW(robossis::write_fluoroscopy_views(scene, model.home(), dir.string(), "a/b"), robossis::InvalidArgument);
 }
 
 }  // namespace

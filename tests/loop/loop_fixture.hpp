@@ -1,5 +1,5 @@
 /// @file
-/// A complete teleoperated setup for the loop tests: default Robossis model (built in code), default
+/// A complete teleoperated setup for the loop tests: default scene (robot and femur, built in code), default
 /// sigma.7 model, a simulated device running a script, a mapper and a HapticLoop.
 #pragma once
 
@@ -9,13 +9,13 @@
 #include <Eigen/Geometry>
 
 #include "robossis/device/simulated_sigma7.hpp"
-#include "robossis/robot/model.hpp"
 #include "robossis/loop/haptic_loop.hpp"
+#include "robossis/scene/scene.hpp"
 
 namespace robossis::test {
 
 struct LoopSetup {
-  RobossisModel robot = make_robossis_model<double>();
+  Scene scene = default_scene();
   Sigma7Model sigma7{};
   std::unique_ptr<SimulatedSigma7> device;
   std::unique_ptr<HapticLoop> loop;
@@ -23,7 +23,7 @@ struct LoopSetup {
   LoopSetup(std::shared_ptr<const DeviceScript> script, const TeleopMapper& mapper, HapticLoopConfig config = {},
             SimulatedSigma7Options options = {}) {
     device = std::make_unique<SimulatedSigma7>(sigma7, std::move(script), options);
-    loop = std::make_unique<HapticLoop>(robot, *device, mapper, config);
+    loop = std::make_unique<HapticLoop>(scene, *device, mapper, config);
     loop->start();
   }
   const HapticSnapshot& run(int ticks, double dt = 1e-3) {

@@ -182,7 +182,7 @@ TEST(HapticLoop, TorqueGainRendersTheContactTorqueAboutTheRingCentre) {
   // The contact point against the centroid of the two boxes' intersection, by brute force over a grid.
   // The fragments meet on the +x side of the proximal shaft, but the ring centre sits over the distal
   // shaft's axis, 5 mm further along +x: the patch (x in [-9, 14] mm) is centred 2.5 mm on the -x side of it.
-  const BoneModel& bones = L.robot.bones;
+  const BoneModel& bones = L.scene.bones;
   const Obb& a = bones.proximal_F[static_cast<std::size_t>(sp.proximal)];
   const Obb b = bones.distal_M[static_cast<std::size_t>(sp.distal)].transformed(s.X_FM);
   const auto inside = [](const Obb& o, const Vector3d& p) {
@@ -317,7 +317,7 @@ TEST(HapticLoop, ClutchButtonFreezesTheRobotWithoutJump) {
   }
   ASSERT_TRUE(held.allFinite());
   // The robot moved by s (10 mm + 5 mm) along +z of {F}; the clutched 10 mm back did not count.
-  EXPECT_LT((L.loop->snapshot().X_FM_command.position - (L.robot.home_position + Vector3d(0, 0, 0.0075))).norm(), 1e-8);  // device FK/IK round trip
+  EXPECT_LT((L.loop->snapshot().X_FM_command.position - (L.scene.robot.home_position + Vector3d(0, 0, 0.0075))).norm(), 1e-8);  // device FK/IK round trip
   EXPECT_GT(L.loop->snapshot().counters.clutched, 400u);
 }
 

@@ -242,10 +242,10 @@ TEST(HapticLoopSafety, StillFrozenReenableThrowsStale) {
 }
 
 TEST(HapticLoopSafety, DeviceFaultAndDeviceErrorLatchWithTheirReasons) {
-  const RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   SimulatedSigma7 sim(Sigma7Model{}, robossis::test::push_script(0.02));
   WatchdogDevice dev(sim);
-  HapticLoop loop(robot, dev, mapper_with(0.05), ideal_config(0.0));
+  HapticLoop loop(scene, dev, mapper_with(0.05), ideal_config(0.0));
   loop.start();
   for (int k = 0; k < 100; ++k) loop.tick(1e-3);
   dev.fault = true;

@@ -70,13 +70,13 @@ class TamperedDevice final : public HapticDevice {
 std::shared_ptr<const DeviceScript> still_hand() { return std::make_shared<LineScript>(Pose{}, Pose{}, 1.0); }
 
 struct Rig {
-  RobossisModel robot = make_robossis_model<double>();
+  Scene scene = default_scene();
   Sigma7Model sigma7{};
   SimulatedSigma7 sim;
   TamperedDevice dev;
   HapticLoop loop;
   explicit Rig(std::shared_ptr<const DeviceScript> script, HapticLoopConfig config = {}, SimulatedSigma7Options o = {})
-      : sim(sigma7, std::move(script), o), dev(sim), loop(robot, dev, TeleopMapper(0.05, 0.5, 0.5), config) {
+      : sim(sigma7, std::move(script), o), dev(sim), loop(scene, dev, TeleopMapper(0.05, 0.5, 0.5), config) {
     loop.start();
   }
 };
@@ -114,9 +114,9 @@ TEST(LoopHardening, CapabilitiesThatWouldGiveNanForcesAreRefused) {
       SimulatedSigma7 sim(s7, still_hand());
       TamperedDevice dev(sim);
       dev.caps = c;
-      const RobossisModel robot = make_robossis_model<double>();
+      const Scene scene = default_scene();
       try {
-        HapticLoop loop(robot, dev, TeleopMapper(0.05, 0.5));
+        HapticLoop loop(scene, dev, TeleopMapper(0.05, 0.5));
         ADD_FAILURE() << "HapticLoop accepted " << field << " = " << bad;
       } catch (const InvalidArgument& e) {
         EXPECT_NE(std::string(e.what()).find(std::string("HapticLoop: device capabilities: ") + field),
@@ -241,7 +241,7 @@ TEST(LoopHardening, ADtBeyondTheMaximumChangesNothing) {
   const HapticSnapshot& s = r.loop.tick(1e-3);
   EXPECT_EQ(s.status, LoopStatus::kOk);
   EXPECT_EQ(s.fk_status, FkStatus::kConverged);
-  EXPECT_TRUE(within_limits(r.robot, s.q));
+  EXPECT_TRUE(within_limits(r.scene.robot, s.q));
 }
 
 TEST(LoopHardening, JointsStayWithinTheirLimitsAtTheLargestDt) {
@@ -254,7 +254,7 @@ TEST(LoopHardening, JointsStayWithinTheirLimitsAtTheLargestDt) {
   Rig r(std::make_shared<SineScript>(Pose{}, amp, freq, Vector6d::Zero(), 60.0), {}, o);
   for (int k = 0; k < 300; ++k) {
     const HapticSnapshot& s = r.loop.tick(kMaxTickDt);
-    ASSERT_TRUE(within_limits(r.robot, s.q)) << "tick " << k << " q = " << s.q.transpose();
+    ASSERT_TRUE(within_limits(r.scene.robot, s.q)) << "tick " << k << " q = " << s.q.transpose();
     ASSERT_TRUE(s.q.allFinite() && s.X_FM.position.allFinite());
   }
 }
@@ -294,18 +294,18 @@ TEST(JointDriveHardening, LargeStepsStayStableAndTooLargeOnesAreRefused) {
 TEST(JointDriveHardening, ALoopRefusesDrivesTooStiffForItsLargestDt) {
   // omega_n = sqrt(k / m) beyond kMaxSubsteps * 0.25 / kMaxTickDt = 163840 rad/s: a 0.1 s tick could not be
   // integrated stably, so the loop would silently not move.
-  const RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   SimulatedSigma7 sim(Sigma7Model{}, still_hand());
   HapticLoopConfig c;
   c.drive.rotary.stiffness = 3e10 * c.drive.rotary.inertia;
   try {
-    HapticLoop loop(robot, sim, TeleopMapper(0.05, 0.5), c);
+    HapticLoop loop(scene, sim, TeleopMapper(0.05, 0.5), c);
     ADD_FAILURE() << "accepted";
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("expected at least kMaxTickDt = 0.1 s"), std::string::npos) << e.what();
   }
   c.drive.rotary.stiffness = 2e10 * c.drive.rotary.inertia;  // omega_n = 141421 rad/s: accepted
-  EXPECT_NO_THROW(HapticLoop(robot, sim, TeleopMapper(0.05, 0.5), c));
+  EXPECT_NO_THROW(HapticLoop(scene, sim, TeleopMapper(0.05, 0.5), c));
 }
 
 TEST(JointDriveHardening, JointLimitsAreHardStops) {

@@ -658,10 +658,10 @@ class GeneratedDevice final : public HapticDevice {
 TEST(PropertyLoop, HapticLoopTickOnGeneratedReadings) {
   Hostile h(909);
   Tally t{"HapticLoop::tick"};
-  const RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   TeleopMapper mapper(0.2, 1.0);
   GeneratedDevice dev(h);
-  HapticLoop loop(robot, dev, mapper);
+  HapticLoop loop(scene, dev, mapper);
   loop.start();
   for (std::size_t n = 0; n < property_cases(); ++n) {
     h.next_case();

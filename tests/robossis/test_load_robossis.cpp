@@ -1,5 +1,5 @@
-/// load_robossis: the bundled URDF equals the documented defaults (docs/robossis_kinematics.md), edits propagate, and malformed
-/// files are rejected with the right exception naming the element.
+/// load_robossis and load_robossis_scene: the bundled URDF equals the documented defaults (docs/robossis_kinematics.md),
+/// edits propagate, and malformed files are rejected with the right exception naming the element.
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +11,7 @@
 
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis_test_util.hpp"
 #include "support/eigen_matchers.hpp"
 
@@ -37,7 +38,8 @@ std::string write(const std::filesystem::path& dir, const std::string& file, con
 }
 
 TEST(LoadRobossis, BundledUrdfHoldsTheDocumentedDefaults) {
-  const RobossisModel u = load_robossis();
+  const Scene scene = load_robossis_scene();
+  const RobossisModel& u = scene.robot;
   const RobossisModel c = make_robossis_model<double>();
   EXPECT_EQ(u.name, "robossis");
   EXPECT_EIGEN_NEAR(u.home_position, Eigen::Vector3d(0, 0, 0.25), 1e-15);
@@ -65,16 +67,16 @@ TEST(LoadRobossis, BundledUrdfHoldsTheDocumentedDefaults) {
   EXPECT_EIGEN_NEAR(u.platform_anchors(), A, 1e-15);
   // Bone boxes = BoneModel::default_femur(), read from <collision><box>.
   const BoneModel ref = BoneModel::default_femur();
-  ASSERT_EQ(u.bones.proximal_F.size(), ref.proximal_F.size());
-  ASSERT_EQ(u.bones.distal_M.size(), ref.distal_M.size());
+  ASSERT_EQ(scene.bones.proximal_F.size(), ref.proximal_F.size());
+  ASSERT_EQ(scene.bones.distal_M.size(), ref.distal_M.size());
   for (std::size_t k = 0; k < ref.proximal_F.size(); ++k) {
-    EXPECT_EIGEN_NEAR(u.bones.proximal_F[k].center, ref.proximal_F[k].center, 1e-15);
-    EXPECT_EIGEN_NEAR(u.bones.proximal_F[k].half_extents, ref.proximal_F[k].half_extents, 1e-15);
-    EXPECT_EIGEN_NEAR(u.bones.proximal_F[k].rotation, ref.proximal_F[k].rotation, 1e-15);
+    EXPECT_EIGEN_NEAR(scene.bones.proximal_F[k].center, ref.proximal_F[k].center, 1e-15);
+    EXPECT_EIGEN_NEAR(scene.bones.proximal_F[k].half_extents, ref.proximal_F[k].half_extents, 1e-15);
+    EXPECT_EIGEN_NEAR(scene.bones.proximal_F[k].rotation, ref.proximal_F[k].rotation, 1e-15);
   }
   for (std::size_t k = 0; k < ref.distal_M.size(); ++k) {
-    EXPECT_EIGEN_NEAR(u.bones.distal_M[k].center, ref.distal_M[k].center, 1e-15);
-    EXPECT_EIGEN_NEAR(u.bones.distal_M[k].half_extents, ref.distal_M[k].half_extents, 1e-15);
+    EXPECT_EIGEN_NEAR(scene.bones.distal_M[k].center, ref.distal_M[k].center, 1e-15);
+    EXPECT_EIGEN_NEAR(scene.bones.distal_M[k].half_extents, ref.distal_M[k].half_extents, 1e-15);
   }
   EXPECT_EQ(load_robossis(robossis::test::bundled_urdf_path()).legs[1].base_anchor, u.legs[1].base_anchor);
 }
@@ -94,15 +96,16 @@ TEST(LoadRobossis, EditedCopyChangesTheKinematics) {
   text = replaced(text, "</link>\n  <joint name=\"proximal_bone_mount\"",
                   "  <collision><origin xyz=\"0 0 -0.2\"/><geometry><box size=\"0.01 0.02 0.03\"/></geometry></collision>\n"
                   "  </link>\n  <joint name=\"proximal_bone_mount\"");
-  const RobossisModel m = load_robossis(write(dir, "robossis.urdf", text));
+  const Scene edited = load_robossis_scene(write(dir, "robossis.urdf", text));
+  const RobossisModel& m = edited.robot;
   const RobossisModel ref = load_robossis();
   EXPECT_EIGEN_NEAR(m.legs[1].base_anchor, Eigen::Vector3d(0, 0.17, 0), 1e-15);
   EXPECT_DOUBLE_EQ(m.legs[2].length.upper, 0.30);
   EXPECT_DOUBLE_EQ(m.legs[0].length.upper, 0.33);
   EXPECT_NEAR(m.home_position.z(), 0.26, 1e-15);
   EXPECT_EIGEN_NEAR(m.legs[0].platform_anchor, Eigen::Vector3d(0.16, 0, 0.01), 1e-15);
-  ASSERT_EQ(m.bones.proximal_F.size(), 3u);
-  EXPECT_EIGEN_NEAR(m.bones.proximal_F[2].half_extents, Eigen::Vector3d(0.005, 0.01, 0.015), 1e-15);
+  ASSERT_EQ(edited.bones.proximal_F.size(), 3u);
+  EXPECT_EIGEN_NEAR(edited.bones.proximal_F[2].half_extents, Eigen::Vector3d(0.005, 0.01, 0.015), 1e-15);
   // The kinematics follow: leg 2's length at the reference home is now |(0, 0.15, 0.25) - (0, 0.17, 0)|.
   const IkResult r = ik(m, ref.home_position, ref.home_rotation);
   EXPECT_NEAR(r.lengths[1], std::hypot(0.02, 0.25), 1e-15);
@@ -139,7 +142,8 @@ void expect_error(Fn fn, std::initializer_list<const char*> fragments) {
 
 template <class E>
 void expect_rejected(const std::string& xml, std::initializer_list<const char*> fragments) {
-  expect_error<E>([&] { (void)load_robossis_from_string(xml, "edited.urdf"); }, fragments);
+  // The scene loader: it reads the robot as load_robossis does, then the bones.
+  expect_error<E>([&] { (void)load_robossis_scene_from_string(xml, "edited.urdf"); }, fragments);
 }
 
 TEST(LoadRobossisRejects, MissingLink) {

@@ -79,13 +79,13 @@ HapticLoopConfig config(DriveMode mode) {
 }
 
 struct Session {
-  RobossisModel robot = make_robossis_model<double>();
+  Scene scene = default_scene();
   ConstantTwistDevice device;
   HapticLoop loop;
   SessionRecorder rec;
   Session(const Vector3d& v, const Vector3d& w, const TeleopMapper& m, const HapticLoopConfig& c, std::size_t capacity,
       double period = 1e-3)
-      : device(v, w, period), loop(robot, device, m, c), rec(capacity, m) {
+      : device(v, w, period), loop(scene, device, m, c), rec(capacity, m) {
     loop.start();
   }
 };

@@ -14,6 +14,7 @@ namespace robossis::python {
 void bind_core(pybind11::module_& m);
 void bind_contact(pybind11::module_& m);
 void bind_robot(pybind11::module_& m);
+void bind_scene(pybind11::module_& m);
 void bind_sigma7(pybind11::module_& m);
 void bind_device(pybind11::module_& m);
 /// Optional areas (teleop, sim, imaging): each is compiled only when its header is present

@@ -134,14 +134,14 @@ void bind_imaging(py::module_& m) {
 
   m.def(
       "robossis_xray_scene",
-      [](const RobossisModel& model, const py::object& position, const py::object& rotation, bool robot) {
+      [](const Scene& scene, const py::object& position, const py::object& rotation, bool robot) {
         RobossisXrayOptions o;
         o.robot = robot;
-        const Pose X{position.is_none() ? model.home_position : vec3(position, "position"),
-                     rotation.is_none() ? model.home_rotation : rotation3(rotation, "rotation")};
-        return build_robossis_xray_scene(model, X, o);
+        const Pose X{position.is_none() ? scene.robot.home_position : vec3(position, "position"),
+                     rotation.is_none() ? scene.robot.home_rotation : rotation3(rotation, "rotation")};
+        return build_robossis_xray_scene(scene, X, o);
       },
-      "model"_a, "position"_a = py::none(), "rotation"_a = py::none(), "robot"_a = true,
+      "scene"_a, "position"_a = py::none(), "rotation"_a = py::none(), "robot"_a = true,
       "X-ray scene of the thigh, both bone fragments (distal at the moving-ring pose X_FM = (position, rotation), "
       "default home) and, with robot=True, the rings, pins and legs.");
 

@@ -58,6 +58,7 @@ PYBIND11_MODULE(_robossis, m) {
   rp::bind_core(m);
   rp::bind_contact(m);
   rp::bind_robot(m);
+  rp::bind_scene(m);
   rp::bind_sigma7(m);
   rp::bind_device(m);
   rp::bind_extra(m);

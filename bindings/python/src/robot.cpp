@@ -144,8 +144,8 @@ void bind_robot(py::module_& m) {
       });
 
   py::class_<RobossisModel>(m, "RobossisModel",
-                            "The Robossis 3-RRPS model (legs, limits, home pose, bone boxes). Load with "
-                            "load_robossis(). Frames: {F} fixed ring, {M} moving ring; all kinematics take the "
+                            "The Robossis 3-RRPS model (legs, limits, home pose, actuator ratings; the bones are in "
+                            "Scene). Load with load_robossis(). Frames: {F} fixed ring, {M} moving ring; all kinematics take the "
                             "moving-ring pose X_FM as position [m] (3,) and rotation (3, 3).")
       .def_property_readonly("name", [](const RobossisModel& r) { return r.name; },
                              "Model name: the URDF <robot name>, or 'robossis' / 'robossis_tangent_axes' from make_robossis_model.")
@@ -171,7 +171,6 @@ void bind_robot(py::module_& m) {
                                return to_numpy<3>(Vector3d(r.legs[0].cone_limit, r.legs[1].cone_limit, r.legs[2].cone_limit));
                              },
                              "Max spherical cone angle per leg [rad], numpy (3,).")
-      .def_property_readonly("bones", [](const RobossisModel& r) { return r.bones; }, "The bone model (BoneModel).")
       .def(
           "ik",
           [](const RobossisModel& model, const py::object& position, const py::object& rotation) {
@@ -429,7 +428,8 @@ void bind_robot(py::module_& m) {
         return model;
       },
       "path"_a = py::none(),
-      "Load the Robossis model from a URDF file (None: the bundled urdf/robossis.urdf). FileNotFoundError when "
+      "Load the Robossis robot (without its bones: load_robossis_scene) from a URDF file (None: the bundled "
+      "urdf/robossis.urdf). FileNotFoundError when "
       "the file does not exist; ValueError naming the element for malformed content.");
   m.def(
       "load_robossis_from_string",

@@ -169,9 +169,9 @@ void row_values(const SessionRow& r, double* v) {
   std::copy(vals, vals + kColumnCount, v);
 }
 
-// The loop plus what Python needs to keep alive (model copy, device, recorder).
+// The loop plus what Python needs to keep alive (scene copy, device, recorder).
 struct PyHapticLoop {
-  std::shared_ptr<const RobossisModel> model;
+  std::shared_ptr<const Scene> scene;
   std::shared_ptr<HapticDevice> device;
   std::unique_ptr<HapticLoop> loop;
   int running_runners = 0;  // LoopRunners ticking the loop now; read and changed with the GIL held
@@ -718,7 +718,7 @@ void bind_teleop(py::module_& m) {
                            "The haptic cycle: read device -> mapper -> IK -> drives -> FK -> contact (eq. 6-7) -> "
                            "force back to the device. tick(dt) runs one cycle; run(ticks, dt) runs many in C++ with "
                            "the GIL released (a Python HapticDevice is called back with the GIL re-acquired).")
-      .def(py::init([](const RobossisModel& model, std::shared_ptr<HapticDevice> device, const TeleopMapper& mapper,
+      .def(py::init([](const Scene& scene, std::shared_ptr<HapticDevice> device, const TeleopMapper& mapper,
                        double stiffness, double damping, const std::string& drive, double force_gain, double torque_gain,
                        double command_lifetime, const IntArg& clutch_button, const py::object& start_pose, double force_rate_limit,
                        double torque_rate_limit, bool coherence, bool passivity, const std::string& stability,
@@ -728,7 +728,7 @@ void bind_teleop(py::module_& m) {
              ROBOSSIS_THROW_UNLESS(drive == "dynamic" || drive == "ideal", "drive = '" << drive << "'; expected 'dynamic' or 'ideal'");
              HapticLoopConfig c;
              c.penalty = PenaltyParameters::checked(stiffness, damping);
-             c.drive = JointDriveParameters::for_model(model);
+             c.drive = JointDriveParameters::for_model(scene.robot);
              c.drive.mode = drive == "ideal" ? DriveMode::kIdeal : DriveMode::kDynamic;
              c.force_gain = force_gain;
              c.torque_gain = torque_gain;
@@ -749,12 +749,12 @@ void bind_teleop(py::module_& m) {
                c.start_pose = pose_arg(start_pose, "start_pose", Pose{});
              }
              PyHapticLoop l;
-             l.model = std::make_shared<const RobossisModel>(model);
+             l.scene = std::make_shared<const Scene>(scene);
              l.device = std::move(device);
-             l.loop = std::make_unique<HapticLoop>(*l.model, *l.device, mapper, c);
+             l.loop = std::make_unique<HapticLoop>(*l.scene, *l.device, mapper, c);
              return l;
            }),
-           "model"_a, "device"_a, "mapper"_a, "stiffness"_a = 1000.0, "damping"_a = 10.0, "drive"_a = "dynamic",
+           "scene"_a, "device"_a, "mapper"_a, "stiffness"_a = 1000.0, "damping"_a = 10.0, "drive"_a = "dynamic",
            "force_gain"_a = 1.0, "torque_gain"_a = 0.0, "command_lifetime"_a = 0.005, "clutch_button"_a = 0,
            "start_pose"_a = py::none(), "force_rate_limit"_a = HapticLoopConfig{}.force_rate_limit,
            "torque_rate_limit"_a = HapticLoopConfig{}.torque_rate_limit, "coherence"_a = true, "passivity"_a = false,
@@ -763,7 +763,7 @@ void bind_teleop(py::module_& m) {
            "force_enable_threshold"_a = HapticLoopConfig{}.force_enable_threshold,
            "stale_timeout"_a = HapticLoopConfig{}.stale_timeout, "latch_device_faults"_a = HapticLoopConfig{}.latch_device_faults,
            py::keep_alive<1, 3>(),  // the device's Python object (a Python subclass's overrides live there)
-           "HapticLoop(model: RobossisModel (copied), device: HapticDevice (kept alive), mapper: TeleopMapper (copied), "
+           "HapticLoop(scene: Scene (robot and bones, copied), device: HapticDevice (kept alive), mapper: TeleopMapper (copied), "
            "stiffness k [N/m], damping c [N s/m], drive 'dynamic' | 'ideal', force_gain, torque_gain, command_lifetime "
            "[s], clutch_button (-1 none), start_pose: Pose (default: home), force_rate_limit [N/s] and torque_rate_limit "
            "[N m/s] (0: off), coherence: SAT axis coherence + pop-through guard, passivity: passivity controller on the "
@@ -860,7 +860,8 @@ void bind_teleop(py::module_& m) {
       .def_property_readonly("started", [](const PyHapticLoop& l) { return l.loop->started(); }, "True once start() succeeded.")
       .def_property_readonly("device", [](const PyHapticLoop& l) { return l.device; },
                              "The HapticDevice the loop drives (the object passed in).")
-      .def_property_readonly("model", [](const PyHapticLoop& l) { return *l.model; }, "The loop's RobossisModel (a copy).")
+      .def_property_readonly("model", [](const PyHapticLoop& l) { return l.scene->robot; }, "The loop's RobossisModel (a copy).")
+      .def_property_readonly("scene", [](const PyHapticLoop& l) { return *l.scene; }, "The loop's Scene (a copy).")
       .def("__repr__", [](const PyHapticLoop& l) {
         if (l.running_runners != 0) return std::string("HapticLoop(started=True, run by a LoopRunner)");
         const HapticSnapshot& s = l.loop->snapshot();

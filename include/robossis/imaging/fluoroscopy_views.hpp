@@ -22,7 +22,7 @@ struct FluoroscopyViewFiles {
 /// scene at X_FM and write `<directory>/<prefix>_ap.png` and `<directory>/<prefix>_lateral.png`
 /// (the directory is created). Throws InvalidArgument for a bad pose, prefix or pixel count, FileError
 /// naming the path when a file cannot be written.
-FluoroscopyViewFiles write_fluoroscopy_views(const RobossisModel& model, const Pose& X_FM,
+FluoroscopyViewFiles write_fluoroscopy_views(const Scene& scene, const Pose& X_FM,
                                              const std::string& directory, const std::string& prefix,
                                              const PngWriteOptions& png = {}, int pixels = 512,
                                              const RobossisXrayOptions& options = {});

@@ -42,6 +42,7 @@
 #include "robossis/imaging/xray_scene.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
+#include "robossis/scene/scene.hpp"
 
 namespace robossis {
 
@@ -137,20 +138,20 @@ inline Matrix3d frame_with_axis(const Vector3d& z, const Vector3d& x_hint) {
 /// allocates; set_pose() only moves primitives (no allocation).
 class RobossisXrayScene {
  public:
-  explicit RobossisXrayScene(const RobossisModel& model, const RobossisXrayOptions& options = {})
-      : model_(model), opt_(options) {
-    model_.validate();
+  explicit RobossisXrayScene(const Scene& scene, const RobossisXrayOptions& options = {})
+      : robot_scene_(scene), opt_(options) {
+    robot_scene_.validate();
     ROBOSSIS_THROW_UNLESS(opt_.thigh_radius > 0 && std::isfinite(opt_.thigh_radius),
                           "thigh_radius = " << opt_.thigh_radius << " m; expected finite > 0");
     ROBOSSIS_THROW_UNLESS(opt_.canal_ratio >= 0 && opt_.canal_ratio < 0.95,
                           "canal_ratio = " << opt_.canal_ratio << "; expected in [0, 0.95)");
     ROBOSSIS_THROW_UNLESS(opt_.ring_segments >= 1 && opt_.ring_segments <= 1000,
                           "ring_segments = " << opt_.ring_segments << "; expected 1..1000");
-    const Pose home = model_.home();
-    const Vector3d distal_center_F = home.transform_point(model_.bones.distal_M.front().center);
-    const Vector3d proximal_center_M = home.inverse().transform_point(model_.bones.proximal_F.front().center);
-    prox_ = imaging_detail::shaft_from_boxes(model_.bones.proximal_F, distal_center_F);
-    dist_ = imaging_detail::shaft_from_boxes(model_.bones.distal_M, proximal_center_M);
+    const Pose home = robot_scene_.robot.home();
+    const Vector3d distal_center_F = home.transform_point(robot_scene_.bones.distal_M.front().center);
+    const Vector3d proximal_center_M = home.inverse().transform_point(robot_scene_.bones.proximal_F.front().center);
+    prox_ = imaging_detail::shaft_from_boxes(robot_scene_.bones.proximal_F, distal_center_F);
+    dist_ = imaging_detail::shaft_from_boxes(robot_scene_.bones.distal_M, proximal_center_M);
     fracture_F_ = 0.5 * (prox_.fracture_end + home.transform_point(dist_.fracture_end));
     const XrayMaterials& m = opt_.materials;
 
@@ -164,13 +165,13 @@ class RobossisXrayScene {
     add_distal_bone(m.bone);
 
     if (opt_.robot) {
-      add_ring(model_.base_anchors(), false);
-      add_ring(model_.platform_anchors(), true);
-      add_pins(model_.base_anchors(), opt_.fixed_pin_offset * sign_toward_moving(), false);
-      add_pins(model_.platform_anchors(), -opt_.moving_pin_offset * sign_toward_moving(), true);
+      add_ring(robot_scene_.robot.base_anchors(), false);
+      add_ring(robot_scene_.robot.platform_anchors(), true);
+      add_pins(robot_scene_.robot.base_anchors(), opt_.fixed_pin_offset * sign_toward_moving(), false);
+      add_pins(robot_scene_.robot.platform_anchors(), -opt_.moving_pin_offset * sign_toward_moving(), true);
       const double mu_leg = m.actuator;
       for (std::size_t i = 0; i < 3; ++i) {
-        const Vector3d A = model_.legs[i].base_anchor;
+        const Vector3d A = robot_scene_.robot.legs[i].base_anchor;
         legs_[2 * i] =
             scene_.add_cylinder(A, Matrix3d::Identity(), kXrayActuatorRadius, kXrayActuatorHalfLength, mu_leg);
         legs_[2 * i + 1] = scene_.add_cylinder(A, Matrix3d::Identity(), kXrayRodRadius, kXrayRodHalfLength, mu_leg);
@@ -188,9 +189,9 @@ class RobossisXrayScene {
     for (const Attached& a : moving_)
       scene_.set_pose(a.index, X.transform_point(a.center_M), X.rotation * a.rotation_M);
     if (!opt_.robot) return;
-    ik(model_, X.position, X.rotation, ik_);
+    ik(robot_scene_.robot, X.position, X.rotation, ik_);
     for (std::size_t i = 0; i < 3; ++i) {
-      const Vector3d A = model_.legs[i].base_anchor;
+      const Vector3d A = robot_scene_.robot.legs[i].base_anchor;
       const Vector3d B = ik_.spherical_centers[i];
       const double d = (B - A).norm();
       if (!(d > kXrayMinSegmentLength)) continue;
@@ -209,7 +210,8 @@ class RobossisXrayScene {
   [[nodiscard]] const Vector3d& fracture_site() const noexcept { return fracture_F_; }
   [[nodiscard]] const XrayShaft& proximal_shaft() const noexcept { return prox_; }
   [[nodiscard]] const XrayShaft& distal_shaft() const noexcept { return dist_; }
-  [[nodiscard]] const RobossisModel& model() const noexcept { return model_; }
+  [[nodiscard]] const RobossisModel& model() const noexcept { return robot_scene_.robot; }
+  [[nodiscard]] const Scene& robot_scene() const noexcept { return robot_scene_; }
 
   /// Default C-arm (1.0 m / 0.6 m / 0.3 m / `pixels`) centred on the fracture site, in `view`.
   [[nodiscard]] CArm make_carm(CArmView view = CArmView::kAp, int pixels = kDefaultDetectorPixels) const {
@@ -225,7 +227,7 @@ class RobossisXrayScene {
     Matrix3d rotation_M;
   };
 
-  double sign_toward_moving() const { return model_.home_position.z() >= 0 ? 1.0 : -1.0; }
+  double sign_toward_moving() const { return robot_scene_.robot.home_position.z() >= 0 ? 1.0 : -1.0; }
 
   void attach(std::size_t index, bool moving) {
     if (!moving) return;
@@ -303,7 +305,7 @@ class RobossisXrayScene {
     }
   }
 
-  RobossisModel model_;
+  Scene robot_scene_;
   RobossisXrayOptions opt_;
   XrayScene scene_;
   XrayShaft prox_, dist_;
@@ -314,10 +316,10 @@ class RobossisXrayScene {
   Pose pose_{};
 };
 
-/// One-shot scene for a pose (Python helper `robossis_xray_scene(model, X_FM)`).
-[[nodiscard]] inline XrayScene build_robossis_xray_scene(const RobossisModel& model, const Pose& X_FM,
+/// One-shot scene for a pose (Python helper `robossis_xray_scene(scene, X_FM)`).
+[[nodiscard]] inline XrayScene build_robossis_xray_scene(const Scene& scene, const Pose& X_FM,
                                                          const RobossisXrayOptions& options = {}) {
-  RobossisXrayScene s(model, options);
+  RobossisXrayScene s(scene, options);
   s.set_pose(X_FM);
   return s.scene();
 }

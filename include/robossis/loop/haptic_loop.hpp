@@ -58,6 +58,7 @@
 #include "robossis/loop/simulated_follower.hpp"
 #include "robossis/loop/stability_monitor.hpp"
 #include "robossis/robot/model.hpp"
+#include "robossis/scene/scene.hpp"
 #include "robossis/teleop/mapper.hpp"
 
 namespace robossis {
@@ -66,20 +67,21 @@ class LoopRunner;
 
 class HapticLoop {
  public:
-  /// The model and device must outlive the loop. Throws InvalidArgument for a bad config, or (stability
-  /// action kRefuse) when the stability guard refuses the configuration at the mapper's scale.
-  HapticLoop(const RobossisModel& model, HapticDevice& device, const TeleopMapper& mapper, const HapticLoopConfig& config = {})
-      : model_(model),
+  /// The scene (robot and bones) and the device must outlive the loop. Throws InvalidArgument for a bad
+  /// config or scene, or (stability action kRefuse) when the stability guard refuses the configuration at the
+  /// mapper's scale.
+  HapticLoop(const Scene& scene, HapticDevice& device, const TeleopMapper& mapper, const HapticLoopConfig& config = {})
+      : scene_(scene),
         device_(device),
         config_(config),
         gate_(config),
-        motion_(model, mapper, config.clutch_button),
-        simulated_follower_(model, config.drive),
-        contact_(model.bones, config.contact_quality),
+        motion_(scene.robot, mapper, config.clutch_button),
+        simulated_follower_(scene.robot, config.drive),
+        contact_(scene.bones, config.contact_quality),
         force_(config),
-        stability_(config, model.bones) {
+        stability_(config, scene.bones) {
     config_.validate();
-    model_.validate();
+    scene_.validate();
     const DeviceCapabilities caps = device_.capabilities();
     caps.validate("HapticLoop: device capabilities");
     simulated_follower_.use_joint_limits();
@@ -89,6 +91,8 @@ class HapticLoop {
     stability_.run_or_throw(motion_.mapper(), "HapticLoop");
     stability_.report(snapshot_);
   }
+  /// A temporary scene would dangle: the loop keeps a reference to it.
+  HapticLoop(const Scene&&, HapticDevice&, const TeleopMapper&, const HapticLoopConfig& = {}) = delete;
 
   /// Open the device if needed, enable forces, read a first sample and anchor the mapper there with the
   /// robot at its start pose. Throws InvalidArgument if the device gives no valid sample or the start pose
@@ -103,7 +107,7 @@ class HapticLoop {
     DeviceReading r;
     const DeviceResult rr = device_.read(r);
     ROBOSSIS_THROW_UNLESS(rr == DeviceResult::kOk && is_valid_sample(r), "HapticLoop::start: no valid first device sample");
-    const Pose X0 = config_.start_pose_is_home ? model_.home() : config_.start_pose;
+    const Pose X0 = config_.start_pose_is_home ? scene_.robot.home() : config_.start_pose;
     const IkResult& at_start = motion_.solve(X0);
     ROBOSSIS_THROW_UNLESS(at_start.ok(), "HapticLoop::start: start pose [" << X0.position.transpose()
                                                                            << "] m is not reachable (IK " << to_string(at_start.status) << ")");
@@ -201,7 +205,8 @@ class HapticLoop {
   [[nodiscard]] TeleopMapper& mapper() noexcept { return motion_.mapper(); }
   [[nodiscard]] const TeleopMapper& mapper() const noexcept { return motion_.mapper(); }
   [[nodiscard]] const HapticLoopConfig& config() const noexcept { return config_; }
-  [[nodiscard]] const RobossisModel& model() const noexcept { return model_; }
+  [[nodiscard]] const Scene& scene() const noexcept { return scene_; }
+  [[nodiscard]] const RobossisModel& model() const noexcept { return scene_.robot; }
   [[nodiscard]] HapticDevice& device() noexcept { return device_; }
   [[nodiscard]] const BoneContactData& contact() const noexcept { return contact_.data(); }
   [[nodiscard]] bool started() const noexcept { return started_; }
@@ -330,7 +335,7 @@ class HapticLoop {
     ROBOSSIS_THROW_UNLESS(!runner_active(), where << ": a LoopRunner is running this loop; expected it stopped first");
   }
 
-  const RobossisModel& model_;
+  const Scene& scene_;
   HapticDevice& device_;
   HapticLoopConfig config_;
   // The stages, in the order a tick runs them (their construction validates their part of the config).

@@ -7,11 +7,11 @@
 ///   -leg{i}_sph_z (revolute/continuous)-> -leg{i}_sph_y (revolute)-> -leg{i}_sph_x (revolute)-> leg{i}_tip;
 /// the moving ring `moving_ring` = {M} attached by the floating joint `moving_ring_float` whose origin is
 /// the home pose; loop-closure frames `ring_anchor{i}` fixed to moving_ring (origin b_i, rotation C_i),
-/// which must coincide with `leg{i}_tip`; links `proximal_bone` (fixed to fixed_ring) and `distal_bone`
-/// (fixed to moving_ring) whose <collision><box> elements are the bone OBBs.
+/// which must coincide with `leg{i}_tip`. The links `proximal_bone` and `distal_bone` (the bone boxes) belong
+/// to the scene: load_robossis_scene (scene/load_robossis_scene.hpp) reads them, load_robossis ignores them.
 /// Read from the file: A_i (leg{i}_theta origin), Q_i = [a1 a2 e0] (the three joint axes in {F}), b_i and
 /// C_i (ring_anchor{i}), limits of theta/psi/d (<limit>), the cone limit (min |limit| of leg{i}_sph_y and
-/// leg{i}_sph_x), actuator ratings (<limit effort> of leg{i}_d, leg{i}_theta), home pose, bone boxes.
+/// leg{i}_sph_x), actuator ratings (<limit effort> of leg{i}_d, leg{i}_theta), home pose.
 /// L_c = mean |b_i|.
 ///
 /// Errors: FileError if the file is missing/unreadable/not XML (message names the path); InvalidArgument
@@ -26,7 +26,7 @@
 
 namespace robossis {
 
-/// Load a Robossis model from a URDF file. Python: `load_robossis(path)`.
+/// Load the Robossis robot (without its bones) from a URDF file. Python: `load_robossis(path)`.
 [[nodiscard]] RobossisModel load_robossis(const std::string& path);
 
 /// Load the bundled urdf/robossis.urdf (default_robossis_urdf_path()). Python: `load_robossis()`.

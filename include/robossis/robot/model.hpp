@@ -1,6 +1,7 @@
 /// @file
-/// The Robossis 3-RRPS model: leg geometry, joint limits, home pose and bone boxes (docs/robossis_kinematics.md
-/// §3, §10).
+/// The Robossis 3-RRPS model: leg geometry, joint limits, home pose and actuator ratings
+/// (docs/robossis_kinematics.md §3, §10). The bones the robot holds are not part of it: scene/scene.hpp pairs
+/// the robot with its bone model.
 ///
 /// Leg model (docs/robossis_kinematics.md §3). Leg i has its universal-joint centre A_i (base frame {F}) and its
 /// spherical-joint centre b_i (moving-ring frame {M}). The leg frame Q_i = [a1 a2 e0] (columns, in {F}):
@@ -27,7 +28,6 @@
 
 #include <Eigen/Geometry>
 
-#include "robossis/contact/bone_model.hpp"
 #include "robossis/core/check.hpp"
 #include "robossis/core/non_deduced.hpp"
 #include "robossis/core/pose.hpp"
@@ -82,8 +82,8 @@ enum class LegAxisLayout {
   kTangent,  ///< actuated axis tangent (home is a Type-II singularity)
 };
 
-/// Robossis model: three legs, home pose, characteristic length and the bone boxes. Built at load time
-/// (the bone model allocates); every kinematics function reads it without allocating.
+/// Robossis model: three legs, home pose and characteristic length. Built at load time; every kinematics
+/// function reads it without allocating.
 /// Python: `model.home_position`, `model.home_rotation`, `model.base_anchors`, `model.platform_anchors`.
 template <class S>
 struct RobossisModelT {
@@ -92,7 +92,6 @@ struct RobossisModelT {
   Matrix3<S> home_rotation = Matrix3<S>::Identity();           ///< R0
   /// L_c of the dimensionally homogeneous Jacobian [m] (docs/robossis_kinematics.md §5: L_c = R_p, the mean |b_i|).
   S characteristic_length = S(0.15);
-  BoneModelT<S> bones;  ///< proximal boxes in {F}, distal boxes in {M}
   std::string name = "robossis";
 
   /// Home pose X_FM0.
@@ -175,7 +174,7 @@ template <class S>
 
 /// The default model of docs/robossis_kinematics.md §10 built in code (ASSUMPTIONS): R_b = R_p = 0.150 m, legs at
 /// 0/90/180 deg on both rings, home (0, 0, 0.250) m with R = I, d in [0.18, 0.33] m, theta and psi within
-/// +-35 deg, cone <= 40 deg, 500 N / 50 N*m actuators, bones = BoneModel::default_femur().
+/// +-35 deg, cone <= 40 deg, 500 N / 50 N*m actuators (make_default_scene() adds the default femur).
 /// The bundled URDF holds the same values (tested).
 template <class S>
 [[nodiscard]] RobossisModelT<S> make_robossis_model(LegAxisLayout layout = LegAxisLayout::kRadial) {
@@ -191,7 +190,6 @@ template <class S>
     l.socket_rotation = leg_frame(phi, LegAxisLayout::kRadial);  // = Rz(phi): R_S = I at home
   }
   m.characteristic_length = radius_platform;
-  m.bones = BoneModelT<S>::default_femur();
   if (layout == LegAxisLayout::kTangent) m.name = "robossis_tangent_axes";
   return m;
 }
