@@ -22,7 +22,8 @@ import robossis as rb
 out_dir = pathlib.Path(os.environ.get("ROBOSSIS_EXAMPLE_OUTPUT_DIR") or tempfile.mkdtemp(prefix="robossis-"))
 out_dir.mkdir(parents=True, exist_ok=True)
 
-robot, s7 = rb.load_robossis(), rb.load_sigma7()
+scene, s7 = rb.load_robossis_scene(), rb.load_sigma7()  # the robot with its bones, the haptic device
+robot = scene.robot
 R_FD = rb.so3_exp([0, 0, np.pi / 2])  # device x (toward the operator) = robot y; z = femur axis
 scale, malrotation, malposition = 0.5, -0.14, np.array([0, 0.002, 0])
 script = rb.fracture_reduction_script(femur_axis=R_FD.T @ [0, 0, 1], lateral_direction=R_FD.T @ [0, 1, 0],
@@ -32,7 +33,7 @@ mapper = rb.TeleopMapper(max_linear_velocity=0.025, max_angular_velocity=0.3, sc
 mapper.set_registration(R_FD)
 mapper.set_workspace_guard(robot, "boundary")
 start = rb.Pose(robot.home_position + malposition, rb.so3_exp([0, 0, malrotation]) @ robot.home_rotation)
-loop = rb.HapticLoop(robot, device, mapper, stiffness=1000.0, damping=10.0, start_pose=start)
+loop = rb.HapticLoop(scene, device, mapper, stiffness=1000.0, damping=10.0, start_pose=start)
 loop.start()
 dt = 0.001
 ticks = int((script.duration + 0.5) / dt)

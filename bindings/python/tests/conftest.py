@@ -15,6 +15,12 @@ def robot():
 
 
 @pytest.fixture(scope="session")
+def robot_scene():
+    """The bundled URDF's robot holding its bones (what the haptic loop and the X-ray scene take)."""
+    return rb.load_robossis_scene()
+
+
+@pytest.fixture(scope="session")
 def sigma7():
     return rb.load_sigma7()
 

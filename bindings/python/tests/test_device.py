@@ -75,12 +75,12 @@ def test_wrong_return_type_is_a_fault_not_a_crash():
     assert "expected" in d.fault_message()
 
 
-def test_python_device_drives_the_cpp_loop(robot):
+def test_python_device_drives_the_cpp_loop(robot, robot_scene):
     # The hand moves the distal fragment toward the proximal one (-z at 10 mm/s); the C++ loop reads the Python
     # device, maps, drives the robot and writes forces back through write().
     d = ScriptedPythonDevice(velocity=(0, 0, -0.01))
     mapper = rb.TeleopMapper(0.05, 1.0, 1.0)
-    loop = rb.HapticLoop(robot, d, mapper, drive="ideal", stiffness=1000.0, damping=0.0)
+    loop = rb.HapticLoop(robot_scene, d, mapper, drive="ideal", stiffness=1000.0, damping=0.0)
     loop.start()
     rec = rb.SessionRecorder(2000)
     last = loop.run(1000, 0.001, rec)
@@ -97,9 +97,9 @@ def test_python_device_drives_the_cpp_loop(robot):
     np.testing.assert_allclose(d.commands[-1], [a["dev_fx"][-1], a["dev_fy"][-1], a["dev_fz"][-1]], atol=1e-12)
 
 
-def test_loop_zero_force_when_python_device_faults(robot):
+def test_loop_zero_force_when_python_device_faults(robot_scene):
     d = ScriptedPythonDevice(velocity=(0, 0, -0.01), fail_at=900)
-    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop = rb.HapticLoop(robot_scene, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
     loop.start()
     loop.run(897, 0.001)
     s = loop.tick(0.001)
@@ -130,11 +130,11 @@ def test_simulated_sigma7_faults(sigma7):
     assert isinstance(d.read(), rb.DeviceReading)
 
 
-def test_python_device_on_the_runner_thread(robot):
+def test_python_device_on_the_runner_thread(robot_scene):
     # The C++ runner thread calls the Python device, taking the GIL per call; the main thread sleeps meanwhile.
     import time
     d = ScriptedPythonDevice(velocity=(0, 0, -0.001))
-    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop = rb.HapticLoop(robot_scene, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
     loop.start()
     runner = rb.LoopRunner(loop, rate_hz=500.0)
     runner.start()

@@ -163,7 +163,7 @@ def test_ik_batch_errors(models):
         robot.fk_batch(np.full((2, 3), np.nan), np.zeros((2, 3)))
 
 
-def test_scalar_and_option_errors(models):
+def test_scalar_and_option_errors(robot_scene, models):
     robot, s7 = models
     with pytest.raises(ValueError, match="lengths"):
         robot.fk([0.25, -0.1, 0.25], GOOD3)
@@ -190,9 +190,9 @@ def test_scalar_and_option_errors(models):
     with pytest.raises(ValueError, match="duration"):
         rb.LineScript(rb.Pose(), rb.Pose(), -1.0)
     with pytest.raises(ValueError, match="drive"):
-        rb.HapticLoop(robot, rb.NullDevice(), rb.TeleopMapper(1, 1), drive="magic")
+        rb.HapticLoop(robot_scene, rb.NullDevice(), rb.TeleopMapper(1, 1), drive="magic")
     with pytest.raises(ValueError, match="start"):
-        rb.HapticLoop(robot, rb.NullDevice(), rb.TeleopMapper(1, 1)).tick(0.001)
+        rb.HapticLoop(robot_scene, rb.NullDevice(), rb.TeleopMapper(1, 1)).tick(0.001)
     with pytest.raises(ValueError, match="quaternion"):
         rb.Pose.from_quaternion(GOOD3, [0, 0, 0, 0])
     with pytest.raises(ValueError, match="samples"):

@@ -64,9 +64,9 @@ def assert_no_abort(p):
 
 RUNNER_SCRIPT = '''
 import time
-robot = rb.load_robossis()
+robot_scene = rb.load_robossis_scene()
 device = LineDevice()
-loop = rb.HapticLoop(robot, device, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+loop = rb.HapticLoop(robot_scene, device, rb.TeleopMapper(0.05, 1.0), drive="ideal")
 loop.start()
 runner = rb.LoopRunner(loop, rate_hz=1000.0)
 runner.start()
@@ -122,14 +122,14 @@ def test_ctrl_c_while_a_runner_runs_is_clean(run):
     assert "KeyboardInterrupt" in p.stderr
 
 
-def test_garbage_collected_runner_stops_calling_the_device(robot):
+def test_garbage_collected_runner_stops_calling_the_device(robot_scene):
     import time
 
     class Holder:
         pass
 
     device = LineDevice()
-    loop = rb.HapticLoop(robot, device, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop = rb.HapticLoop(robot_scene, device, rb.TeleopMapper(0.05, 1.0), drive="ideal")
     loop.start()
     h = Holder()
     h.self = h
@@ -146,16 +146,16 @@ def test_garbage_collected_runner_stops_calling_the_device(robot):
 
 # ---- 2. a failed write() is a device fault the loop sees, as with the C callback device --------------------------
 
-def make_loop(robot, device, **kw):
-    loop = rb.HapticLoop(robot, device, rb.TeleopMapper(0.05, 1.0), drive="ideal", **kw)
+def make_loop(robot_scene, device, **kw):
+    loop = rb.HapticLoop(robot_scene, device, rb.TeleopMapper(0.05, 1.0), drive="ideal", **kw)
     loop.start()  # start() writes once (zero force): write number 1
     return loop
 
 
 @pytest.mark.parametrize("how", ["raises", "garbage"])
-def test_failed_write_is_reported_by_the_next_read(robot, how):
+def test_failed_write_is_reported_by_the_next_read(robot_scene, how):
     d = LineDevice(**{"fail_write_at" if how == "raises" else "bad_write_at": 6})
-    loop = make_loop(robot, d, latch_device_faults=False)
+    loop = make_loop(robot_scene, d, latch_device_faults=False)
     for _ in range(4):  # writes 2..5
         s = loop.tick(0.001)
         assert s.status == "ok" and s.write_result == rb.DeviceResult.OK
@@ -175,9 +175,9 @@ def test_failed_write_is_reported_by_the_next_read(robot, how):
     assert s.status == "ok" and s.counters["device_errors"] == 3
 
 
-def test_failed_write_latches_the_loop(robot):
+def test_failed_write_latches_the_loop(robot_scene):
     d = LineDevice(fail_write_at=3)
-    loop = make_loop(robot, d)
+    loop = make_loop(robot_scene, d)
     loop.tick(0.001)
     s = loop.tick(0.001)  # write 3 raises
     assert s.write_result == rb.DeviceResult.FAULT
@@ -208,10 +208,10 @@ def test_write_returning_fault_is_a_fault(robot):
 
 # ---- 3. the loop keeps the Python device alive --------------------------------------------------------------------
 
-def test_loop_keeps_a_python_device_alive(robot):
+def test_loop_keeps_a_python_device_alive(robot_scene):
     d = LineDevice()
     ref = weakref.ref(d)
-    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop = rb.HapticLoop(robot_scene, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
     del d
     gc.collect()
     assert ref() is not None
@@ -224,8 +224,8 @@ def test_loop_keeps_a_python_device_alive(robot):
     assert ref() is None  # released with the loop
 
 
-def test_loop_with_an_inline_python_device(robot):
-    loop = rb.HapticLoop(robot, LineDevice(), rb.TeleopMapper(0.05, 1.0), drive="ideal")
+def test_loop_with_an_inline_python_device(robot, robot_scene):
+    loop = rb.HapticLoop(robot_scene, LineDevice(), rb.TeleopMapper(0.05, 1.0), drive="ideal")
     gc.collect()
     loop.start()
     s = loop.run(20, 0.001)
@@ -237,9 +237,9 @@ def test_loop_with_an_inline_python_device(robot):
 
 CTRL_C_SCRIPT = '''
 import json, os, signal, threading, time
-robot = rb.load_robossis()
+robot_scene = rb.load_robossis_scene()
 device = {device}
-loop = rb.HapticLoop(robot, device, rb.TeleopMapper(0.05, 1.0), drive="ideal", latch_device_faults=False)
+loop = rb.HapticLoop(robot_scene, device, rb.TeleopMapper(0.05, 1.0), drive="ideal", latch_device_faults=False)
 loop.start()
 sent = []
 
@@ -281,7 +281,7 @@ def test_ctrl_c_interrupts_run(device, run):
     assert out["device_errors"] == 0, out
 
 
-def test_keyboard_interrupt_in_a_python_device_is_re_raised(robot):
+def test_keyboard_interrupt_in_a_python_device_is_re_raised(robot_scene):
     class Interrupting(LineDevice):
         def __init__(self, exc):
             super().__init__()
@@ -294,7 +294,7 @@ def test_keyboard_interrupt_in_a_python_device_is_re_raised(robot):
             return super().read()
 
     d = Interrupting(KeyboardInterrupt)
-    loop = make_loop(robot, d, latch_device_faults=False)
+    loop = make_loop(robot_scene, d, latch_device_faults=False)
     with pytest.raises(KeyboardInterrupt):
         loop.run(1000, 0.001)
     s = loop.snapshot
@@ -310,7 +310,7 @@ def test_keyboard_interrupt_in_a_python_device_is_re_raised(robot):
         rb.HapticDevice.read(d)
     # SystemExit (e.g. sys.exit() in a signal handler) is not a device fault either.
     d = Interrupting(SystemExit(3))
-    loop = make_loop(robot, d, latch_device_faults=False)
+    loop = make_loop(robot_scene, d, latch_device_faults=False)
     loop.run(4, 0.001)  # reads 2..5
     with pytest.raises(SystemExit):
         loop.tick(0.001)
@@ -318,7 +318,7 @@ def test_keyboard_interrupt_in_a_python_device_is_re_raised(robot):
     assert not loop.fault_latched
 
 
-def test_interrupt_in_start_tick_and_poll_is_re_raised(robot):
+def test_interrupt_in_start_tick_and_poll_is_re_raised(robot_scene):
     class InterruptAt(LineDevice):
         def __init__(self, at):
             super().__init__()
@@ -331,7 +331,7 @@ def test_interrupt_in_start_tick_and_poll_is_re_raised(robot):
             return super().read()
 
     d = InterruptAt(1)  # the first read, in start()
-    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop = rb.HapticLoop(robot_scene, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
     with pytest.raises(KeyboardInterrupt):
         loop.start()
     assert not loop.started
@@ -367,8 +367,8 @@ BAD_INTEGERS = [
     ("SessionRecorder(1.5)", lambda ctx: rb.SessionRecorder(1.5), r"capacity: expected an integer in \[0, \d+\], got <class 'float'>"),
     ("HapticLoop.run(-1)", lambda ctx: ctx["loop"].run(-1), r"ticks = -1; expected an integer in \[0, 18446744073709551615\]"),
     ("HapticLoop.run(2**64)", lambda ctx: ctx["loop"].run(U64), r"ticks = 18446744073709551616"),
-    ("HapticLoop clutch_button", lambda ctx: rb.HapticLoop(ctx["robot"], rb.NullDevice(), ctx["mapper"], clutch_button=2**40), r"clutch_button = 1099511627776; expected an integer in \[-1, 31\]"),
-    ("HapticLoop clutch_button -2", lambda ctx: rb.HapticLoop(ctx["robot"], rb.NullDevice(), ctx["mapper"], clutch_button=-2), r"clutch_button = -2"),
+    ("HapticLoop clutch_button", lambda ctx: rb.HapticLoop(ctx["robot_scene"], rb.NullDevice(), ctx["mapper"], clutch_button=2**40), r"clutch_button = 1099511627776; expected an integer in \[-1, 31\]"),
+    ("HapticLoop clutch_button -2", lambda ctx: rb.HapticLoop(ctx["robot_scene"], rb.NullDevice(), ctx["mapper"], clutch_button=-2), r"clutch_button = -2"),
     ("WaypointScript buttons [-1]", lambda ctx: rb.WaypointScript([0.0], [[0, 0, 0]], [np.eye(3)], buttons=[-1]), r"buttons\[0\] = -1; expected an integer in \[0, 4294967295\]"),
     ("WaypointScript buttons [2**32]", lambda ctx: rb.WaypointScript([0.0, 1.0], [[0, 0, 0]] * 2, [np.eye(3)] * 2, buttons=[0, 2**32]), r"buttons\[1\] = 4294967296"),
     ("XrayScene.set_pose(-1)", lambda ctx: ctx["scene"].set_pose(-1, [0, 0, 0], np.eye(3)), r"index = -1; expected an integer in \[0, 18446744073709551615\]"),
@@ -390,12 +390,12 @@ BAD_INTEGERS = [
 
 
 @pytest.fixture
-def ctx(robot, sigma7, tmp_path):
-    loop = rb.HapticLoop(robot, rb.NullDevice(), rb.TeleopMapper(0.05, 1.0), drive="ideal")
+def ctx(robot, robot_scene, sigma7, tmp_path):
+    loop = rb.HapticLoop(robot_scene, rb.NullDevice(), rb.TeleopMapper(0.05, 1.0), drive="ideal")
     loop.start()
     scene = rb.XrayScene()
     scene.add_box([0, 0, 0], np.eye(3), [0.01, 0.01, 0.01], 1.0)
-    return {"robot": robot, "sigma7": sigma7, "loop": loop, "mapper": rb.TeleopMapper(0.05, 1.0), "scene": scene,
+    return {"robot": robot, "robot_scene": robot_scene, "sigma7": sigma7, "loop": loop, "mapper": rb.TeleopMapper(0.05, 1.0), "scene": scene,
             "script": rb.LineScript(rb.Pose(), rb.Pose(), 1.0), "png": str(tmp_path / "x.png")}
 
 
@@ -436,9 +436,9 @@ def test_mapper_step_before_reset_is_an_error():
     np.testing.assert_allclose(p, [0.001, 0, 0.25], atol=1e-15)
 
 
-def test_start_twice_is_an_error(robot):
+def test_start_twice_is_an_error(robot_scene):
     d = LineDevice()
-    loop = make_loop(robot, d)
+    loop = make_loop(robot_scene, d)
     loop.run(10, 0.001)
     with pytest.raises(ValueError, match=r"HapticLoop.start: the loop is already started"):
         loop.start()

@@ -32,8 +32,8 @@ def test_single_box_center_pixel_beer_lambert():
     assert img[0, 0] == pytest.approx(1.0) and np.all((img > 0) & (img <= 1))
 
 
-def test_robossis_scene_and_png(tmp_path, robot):
-    scene = rb.robossis_xray_scene(robot)
+def test_robossis_scene_and_png(tmp_path, robot_scene):
+    scene = rb.robossis_xray_scene(robot_scene)
     assert len(scene) > 5
     c = rb.CArm(pixels=128)
     img = rb.render_fluoroscopy(scene, c)
@@ -51,7 +51,7 @@ def test_robossis_scene_and_png(tmp_path, robot):
     with pytest.raises(ValueError, match="view"):
         c.set_view("oblique")
     with pytest.raises(ValueError, match="rotation"):
-        rb.robossis_xray_scene(robot, rotation=2 * np.eye(3))
+        rb.robossis_xray_scene(robot_scene, rotation=2 * np.eye(3))
 
 
 # ---- Closed-form references: the pinhole geometry of a C-arm and exact chords through primitives ---------

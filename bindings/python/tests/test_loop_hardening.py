@@ -34,9 +34,9 @@ class BadCapsDevice(rb.HapticDevice):
         return rb.DeviceReading(sequence=1, time=0.0)
 
 
-def test_loop_refuses_a_device_with_bad_capabilities(robot):
+def test_loop_refuses_a_device_with_bad_capabilities(robot_scene):
     with pytest.raises(ValueError, match="HapticLoop: device capabilities: rated_rate_hz = nan"):
-        rb.HapticLoop(robot, BadCapsDevice(), rb.TeleopMapper(0.05, 1.0))
+        rb.HapticLoop(robot_scene, BadCapsDevice(), rb.TeleopMapper(0.05, 1.0))
 
 
 @pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
@@ -55,15 +55,15 @@ def test_reading_time_and_command_expiry_must_be_finite(value):
     assert c.expiry == 0.25
 
 
-def still_loop(robot, sigma7):
+def still_loop(robot_scene, sigma7):
     dev = rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(), 1.0))
-    loop = rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0))
+    loop = rb.HapticLoop(robot_scene, dev, rb.TeleopMapper(0.05, 1.0))
     loop.start()
     return loop
 
 
-def test_dt_beyond_the_maximum_changes_nothing(robot, sigma7):
-    loop = still_loop(robot, sigma7)
+def test_dt_beyond_the_maximum_changes_nothing(robot_scene, sigma7):
+    loop = still_loop(robot_scene, sigma7)
     before = loop.run(20, 0.001)
     for dt in [0.1000001, 5.0, 100.0, 1e308, math.inf, math.nan]:
         s = loop.tick(dt)
@@ -76,8 +76,8 @@ def test_dt_beyond_the_maximum_changes_nothing(robot, sigma7):
     assert loop.tick(0.1).status == "ok"
 
 
-def test_runner_rate_and_exclusive_use_of_the_loop(robot, sigma7):
-    loop = still_loop(robot, sigma7)
+def test_runner_rate_and_exclusive_use_of_the_loop(robot_scene, sigma7):
+    loop = still_loop(robot_scene, sigma7)
     for rate in [1e-9, 9.99, 4001.0]:
         with pytest.raises(ValueError, match=r"expected in \[10, 4000\]"):
             rb.LoopRunner(loop, rate_hz=rate)

@@ -287,11 +287,11 @@ class GeneratedDevice(rb.HapticDevice):
         return rb.DeviceResult.OK
 
 
-def test_haptic_loop_tick_on_generated_readings(robot):
+def test_haptic_loop_tick_on_generated_readings(robot_scene):
     h = Hostile(77)
     t = Tally("HapticLoop.tick")
     dev = GeneratedDevice(h)
-    loop = rb.HapticLoop(robot, dev, rb.TeleopMapper(0.2, 1.0))
+    loop = rb.HapticLoop(robot_scene, dev, rb.TeleopMapper(0.2, 1.0))
     loop.start()
     for _ in range(CASES):
         h.next_case()

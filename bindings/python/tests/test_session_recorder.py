@@ -29,22 +29,22 @@ def registration():
     return rb.so3_exp([np.pi / 2, 0, 0])  # device y -> robot z: the distal fragment moves away, no contact
 
 
-def run(robot, v, v_max, scale, ticks, with_mapper=True):
+def run(robot_scene, v, v_max, scale, ticks, with_mapper=True):
     mapper = rb.TeleopMapper(v_max, 10.0, scale)
     mapper.set_registration(registration())
     device = LineDevice([0.0, v, 0.0])  # kept referenced while the loop runs (its Python half lives here)
-    loop = rb.HapticLoop(robot, device, mapper, drive="ideal")
+    loop = rb.HapticLoop(robot_scene, device, mapper, drive="ideal")
     loop.start()
     rec = rb.SessionRecorder(ticks, loop.mapper if with_mapper else None)
     loop.run(ticks, 0.001, rec)
     return rec
 
 
-def test_deviation_grows_as_the_excess_speed_above_the_cap(robot):
+def test_deviation_grows_as_the_excess_speed_above_the_cap(robot, robot_scene):
     # 40 mm/s at the hand, scale 0.5, cap 10 mm/s: the reference runs 10 mm/s ahead of the (ideal) robot, so the
     # deviation at row k is 10 mm/s * k * 1 ms while the tracking error against the capped target stays 0.
     s, v, v_max, n = 0.5, 0.040, 0.010, 300
-    rec = run(robot, v, v_max, s, n)
+    rec = run(robot_scene, v, v_max, s, n)
     a = rec.arrays()
     k = np.arange(n)
     np.testing.assert_allclose(a["deviation_trans"], (s * v - v_max) * k * 1e-3, atol=1e-9)
@@ -60,11 +60,11 @@ def test_deviation_grows_as_the_excess_speed_above_the_cap(robot):
                                                "deviation_trans", "deviation_rot"]
 
 
-def test_below_the_cap_the_deviation_is_zero_for_an_ideal_robot(robot):
-    rec = run(robot, 0.010, 0.050, 0.5, 200)
+def test_below_the_cap_the_deviation_is_zero_for_an_ideal_robot(robot_scene):
+    rec = run(robot_scene, 0.010, 0.050, 0.5, 200)
     assert rec.device_deviation()["max_translation_mm"] < 1e-6
     # Without the mapper the registration is taken as the identity: the reference goes along y instead of z.
-    plain = run(robot, 0.010, 0.050, 0.5, 200, with_mapper=False)
+    plain = run(robot_scene, 0.010, 0.050, 0.5, 200, with_mapper=False)
     assert plain.arrays()["deviation_trans"][-1] == pytest.approx(np.sqrt(2) * 0.5 * 0.010 * 199e-3, abs=1e-9)
 
 

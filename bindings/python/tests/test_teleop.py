@@ -196,16 +196,16 @@ def test_mapper_workspace_guard_modes(robot):
         m.set_workspace_guard(robot, "sometimes")
 
 
-def run_session(robot, sigma7, seconds=None):
+def run_session(robot_scene, sigma7, seconds=None):
     R_FD = rb.so3_exp([0, 0, np.pi / 2])
     script = rb.fracture_reduction_script(femur_axis=R_FD.T @ [0, 0, 1], lateral_direction=R_FD.T @ [0, 1, 0],
                                           derotation=0.14, lateral=-0.004)
     dev = rb.SimulatedSigma7(sigma7, script)
     mapper = rb.TeleopMapper(0.025, 0.3, 0.5)
     mapper.set_registration(R_FD)
-    mapper.set_workspace_guard(robot, "boundary")
-    start = rb.Pose(robot.home_position + [0, 0.002, 0], rb.so3_exp([0, 0, -0.14]))
-    loop = rb.HapticLoop(robot, dev, mapper, start_pose=start)
+    mapper.set_workspace_guard(robot_scene.robot, "boundary")
+    start = rb.Pose(robot_scene.robot.home_position + [0, 0.002, 0], rb.so3_exp([0, 0, -0.14]))
+    loop = rb.HapticLoop(robot_scene, dev, mapper, start_pose=start)
     loop.start()
     n = int((seconds or script.duration + 0.5) / 0.001)
     rec = rb.SessionRecorder(n)
@@ -213,8 +213,8 @@ def run_session(robot, sigma7, seconds=None):
     return rec, loop
 
 
-def test_recording_arrays_agree_with_csv(robot, sigma7, out_dir):
-    rec, loop = run_session(robot, sigma7)
+def test_recording_arrays_agree_with_csv(robot_scene, sigma7, out_dir):
+    rec, loop = run_session(robot_scene, sigma7)
     path = out_dir / "pytest_session.csv"
     rec.write_csv(path)
     with open(path) as f:
@@ -241,8 +241,8 @@ def test_recording_arrays_agree_with_csv(robot, sigma7, out_dir):
     np.testing.assert_allclose(p, [a["dev_x"][100], a["dev_y"][100], a["dev_z"][100]], atol=1e-8)
 
 
-def test_tick_by_tick_equals_run(robot, sigma7):
-    rec1, _ = run_session(robot, sigma7, seconds=0.3)
+def test_tick_by_tick_equals_run(robot, robot_scene, sigma7):
+    rec1, _ = run_session(robot_scene, sigma7, seconds=0.3)
     R_FD = rb.so3_exp([0, 0, np.pi / 2])
     script = rb.fracture_reduction_script(femur_axis=R_FD.T @ [0, 0, 1], lateral_direction=R_FD.T @ [0, 1, 0],
                                           derotation=0.14, lateral=-0.004)
@@ -250,7 +250,7 @@ def test_tick_by_tick_equals_run(robot, sigma7):
     mapper = rb.TeleopMapper(0.025, 0.3, 0.5)
     mapper.set_registration(R_FD)
     mapper.set_workspace_guard(robot, "boundary")
-    loop = rb.HapticLoop(robot, dev, mapper, start_pose=rb.Pose(robot.home_position + [0, 0.002, 0], rb.so3_exp([0, 0, -0.14])))
+    loop = rb.HapticLoop(robot_scene, dev, mapper, start_pose=rb.Pose(robot.home_position + [0, 0.002, 0], rb.so3_exp([0, 0, -0.14])))
     loop.start()
     rec2 = rb.SessionRecorder(300)
     for _ in range(300):
@@ -258,12 +258,12 @@ def test_tick_by_tick_equals_run(robot, sigma7):
     np.testing.assert_array_equal(rec1.array(), rec2.array())
 
 
-def test_loop_runner_smoke(robot, sigma7):
+def test_loop_runner_smoke(robot_scene, sigma7):
     # Smoke test only (not a benchmark): the thread runs, publishes snapshots and stops.
     import time
     script = rb.SineScript(None, [0.005, 0, 0, 0, 0, 0], [0.5] * 6, None, 10.0)
     dev = rb.SimulatedSigma7(sigma7, script)
-    loop = rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0))
+    loop = rb.HapticLoop(robot_scene, dev, rb.TeleopMapper(0.05, 1.0))
     loop.start()
     runner = rb.LoopRunner(loop, rate_hz=1000.0)
     assert runner.latest() is None
@@ -279,19 +279,19 @@ def test_loop_runner_smoke(robot, sigma7):
         rb.LoopRunner(loop, rate_hz=1e5)
 
 
-def push_loop(robot, sigma7, **kwargs):
+def push_loop(robot_scene, sigma7, **kwargs):
     # The hand pushes along device -y (robot -z with this registration): into the shaft contact after 10 mm.
     script = rb.LineScript(rb.Pose(), rb.Pose([0, -0.03, 0], np.eye(3)), 0.5)
     mapper = rb.TeleopMapper(1.0, 10.0, 0.5)
     mapper.set_registration(rodrigues([np.pi / 2, 0, 0]))
-    loop = rb.HapticLoop(robot, rb.SimulatedSigma7(sigma7, script), mapper, drive="ideal", **kwargs)
+    loop = rb.HapticLoop(robot_scene, rb.SimulatedSigma7(sigma7, script), mapper, drive="ideal", **kwargs)
     loop.start()
     return loop
 
 
-def test_loop_slew_limit_and_invalid_dt(robot, sigma7):
+def test_loop_slew_limit_and_invalid_dt(robot_scene, sigma7):
     rate, dt = 100.0, 0.001
-    loop = push_loop(robot, sigma7, force_rate_limit=rate)
+    loop = push_loop(robot_scene, sigma7, force_rate_limit=rate)
     f_prev, limited = np.zeros(3), 0
     for _ in range(1500):
         s = loop.tick(dt)
@@ -305,8 +305,8 @@ def test_loop_slew_limit_and_invalid_dt(robot, sigma7):
     np.testing.assert_array_equal(s.command.force, 0.0)
 
 
-def test_loop_stability_guard_reruns_on_scale_change(robot, sigma7):
-    loop = push_loop(robot, sigma7)
+def test_loop_stability_guard_reruns_on_scale_change(robot_scene, sigma7):
+    loop = push_loop(robot_scene, sigma7)
     st = loop.snapshot.stability
     # paper k = 1000 N/m at s = 0.5: the hand feels 500 N/m = half the sigma.7's 4000 N/m scaled to 1 kHz
     assert st["hand_stiffness"] == pytest.approx(500.0) and st["stiffness_limit"] == pytest.approx(500.0)
@@ -315,29 +315,29 @@ def test_loop_stability_guard_reruns_on_scale_change(robot, sigma7):
     assert st["scale"] == 1.0 and st["hand_stiffness"] == pytest.approx(1000.0) and not st["device_limits_ok"]
     assert st["stiffness_in_use"] == 1000.0  # 'warn': reported, not applied
     assert loop.snapshot.counters["stability_checks"] == 2
-    clamp = push_loop(robot, sigma7, stability="clamp")
+    clamp = push_loop(robot_scene, sigma7, stability="clamp")
     assert clamp.snapshot.stability["clamped"] and clamp.snapshot.stability["stiffness_in_use"] < 1000.0
     with pytest.raises(ValueError, match="stability guard"):
-        push_loop(robot, sigma7, stability="refuse")
+        push_loop(robot_scene, sigma7, stability="refuse")
     with pytest.raises(ValueError, match="stability"):
-        push_loop(robot, sigma7, stability="sometimes")
+        push_loop(robot_scene, sigma7, stability="sometimes")
     with pytest.raises(ValueError, match="force_rate_limit"):
-        push_loop(robot, sigma7, force_rate_limit=-1.0)
+        push_loop(robot_scene, sigma7, force_rate_limit=-1.0)
 
 
-def test_loop_passivity_controller_reports_energy(robot, sigma7):
-    loop = push_loop(robot, sigma7, passivity=True, damping=0.0)
+def test_loop_passivity_controller_reports_energy(robot_scene, sigma7):
+    loop = push_loop(robot_scene, sigma7, passivity=True, damping=0.0)
     s = loop.run(1500, 0.001)
     assert s.counters["contact"] > 0
     assert np.isfinite(s.passivity_energy) and s.passivity_dissipated >= 0.0
-    off = push_loop(robot, sigma7, damping=0.0).run(1500, 0.001)
+    off = push_loop(robot_scene, sigma7, damping=0.0).run(1500, 0.001)
     assert off.passivity_energy == 0.0 and off.counters["passivity_damped"] == 0
 
 
-def test_loop_stale_latch_and_reenable(robot, sigma7):
+def test_loop_stale_latch_and_reenable(robot_scene, sigma7):
     # A freeze longer than stale_timeout latches; the data coming back changes nothing until reenable().
     dt, rise = 0.001, 0.1
-    loop = push_loop(robot, sigma7, stale_timeout=0.0105, force_enable_threshold=0.0, force_rise_time=rise)
+    loop = push_loop(robot_scene, sigma7, stale_timeout=0.0105, force_enable_threshold=0.0, force_rise_time=rise)
     s = loop.run(800, dt)
     assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0.5
     held = s.command_pose.position.copy()
@@ -370,9 +370,9 @@ def test_loop_stale_latch_and_reenable(robot, sigma7):
     np.testing.assert_allclose(s.command.force, s.force_ramp * s.force_request, atol=1e-12)
 
 
-def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
+def test_loop_disconnect_latches_then_enable_wait(robot_scene, sigma7):
     dt = 0.001
-    loop = push_loop(robot, sigma7)  # defaults: device faults latch, 1 N enable wait
+    loop = push_loop(robot_scene, sigma7)  # defaults: device faults latch, 1 N enable wait
     loop.run(800, dt)
     loop.device.inject_fault("disconnect")
     s = loop.tick(dt)
@@ -393,13 +393,13 @@ def test_loop_disconnect_latches_then_enable_wait(robot, sigma7):
     assert s.counters["force_wait_ticks"] == 50 and s.counters["reenables"] == 1
 
 
-def test_loop_safety_keywords_validated(robot, sigma7):
+def test_loop_safety_keywords_validated(robot_scene, sigma7):
     dev = rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(), 1.0))
     with pytest.raises(ValueError, match="stale_timeout"):
-        rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0), stale_timeout=0.0)
+        rb.HapticLoop(robot_scene, dev, rb.TeleopMapper(0.05, 1.0), stale_timeout=0.0)
     with pytest.raises(ValueError, match="force_enable_threshold"):
-        rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0), force_enable_threshold=-1.0)
-    loop = rb.HapticLoop(robot, dev, rb.TeleopMapper(0.05, 1.0), stale_timeout=float("inf"), latch_device_faults=False)
+        rb.HapticLoop(robot_scene, dev, rb.TeleopMapper(0.05, 1.0), force_enable_threshold=-1.0)
+    loop = rb.HapticLoop(robot_scene, dev, rb.TeleopMapper(0.05, 1.0), stale_timeout=float("inf"), latch_device_faults=False)
     with pytest.raises(ValueError, match="start"):
         loop.reenable()
 
@@ -412,12 +412,12 @@ def rotation_angle(R):
     return np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
 
 
-def test_snapshot_joint_targets_tracking_and_efforts(robot, sigma7):
+def test_snapshot_joint_targets_tracking_and_efforts(robot, robot_scene, sigma7):
     for drive in ("ideal", "dynamic"):
         script = rb.LineScript(rb.Pose(), rb.Pose([0.004, -0.03, 0.002], rodrigues([0.05, 0, 0.1])), 0.5)
         mapper = rb.TeleopMapper(1.0, 10.0, 0.5)
         mapper.set_registration(rodrigues([np.pi / 2, 0, 0]))
-        loop = rb.HapticLoop(robot, rb.SimulatedSigma7(sigma7, script), mapper, drive=drive)
+        loop = rb.HapticLoop(robot_scene, rb.SimulatedSigma7(sigma7, script), mapper, drive=drive)
         assert not loop.started
         loop.start()
         assert loop.started
@@ -443,8 +443,8 @@ def test_snapshot_joint_targets_tracking_and_efforts(robot, sigma7):
             assert moved > 1e-6  # the drives lag their targets
 
 
-def test_recorder_capacity_dropped_and_clear(robot, sigma7):
-    loop = rb.HapticLoop(robot, rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(), 1.0)), rb.TeleopMapper(0.05, 1.0))
+def test_recorder_capacity_dropped_and_clear(robot_scene, sigma7):
+    loop = rb.HapticLoop(robot_scene, rb.SimulatedSigma7(sigma7, rb.LineScript(rb.Pose(), rb.Pose(), 1.0)), rb.TeleopMapper(0.05, 1.0))
     loop.start()
     rec = rb.SessionRecorder(10)
     loop.run(15, 0.001, rec)
