@@ -16,6 +16,7 @@
 #include "robossis/contact/sat.hpp"
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/device/sigma7_capabilities.hpp"
 #include "robossis/robot/fk.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/scene/load_robossis_scene.hpp"
@@ -425,7 +426,7 @@ robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones, cons
 /* ----------------------------------------------------------------- devices */
 
 robossis_device_capabilities robossis_device_capabilities_default(void) {
-  const robossis::DeviceCapabilities c;
+  const robossis::DeviceCapabilities c = robossis::sigma7_capabilities();
   robossis_device_capabilities out{};
   std::strncpy(out.name, c.name.c_str(), sizeof out.name - 1);
   out.max_force = c.max_force;
@@ -449,7 +450,8 @@ robossis_status robossis_device_from_callbacks(const robossis_device_callbacks* 
     *out = nullptr;
     ROBOSSIS_C_REQUIRE(callbacks->read);
     ROBOSSIS_C_REQUIRE(callbacks->write);
-    robossis::DeviceCapabilities c;
+    // The Sigma.7's, with the fields the C struct has replaced: the stiffness and damping limits stay the Sigma.7's.
+    robossis::DeviceCapabilities c = robossis::sigma7_capabilities();
     if (caps != nullptr) {
       c.name.assign(caps->name, strnlen(caps->name, sizeof caps->name));
       c.max_force = caps->max_force;

@@ -412,7 +412,7 @@ TEST(TeleopMapper, JumpThresholdRejectsDiscontinuities) {
 TEST(HapticLoop, RenderedImpedanceAgainstTheDeviceLimits) {
   HapticLoopConfig c;  // k = 1000 N/m, c = 10 N s/m
   TeleopMapper m(1.0, 1.0, 0.5);
-  const DeviceCapabilities caps;  // sigma.7: 4000 N/m and 30 N s/m at 4 kHz
+  const DeviceCapabilities caps = sigma7_capabilities();  // 4000 N/m and 30 N s/m at 4 kHz
   const RenderedImpedance r = rendered_impedance(c, m, caps, 1000.0);
   EXPECT_DOUBLE_EQ(r.stiffness, 500.0);
   EXPECT_DOUBLE_EQ(r.damping, 5.0);

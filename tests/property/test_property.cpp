@@ -648,7 +648,7 @@ class GeneratedDevice final : public HapticDevice {
 
  private:
   Hostile& h_;
-  DeviceCapabilities caps_{};
+  DeviceCapabilities caps_ = sigma7_capabilities();
   DeviceState state_ = DeviceState::kClosed;
   double time_ = 0.0;
   std::uint64_t sequence_ = 0;

@@ -21,6 +21,7 @@
 #include "bindings.hpp"
 #include "common.hpp"
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/device/sigma7_capabilities.hpp"
 
 namespace robossis::python {
 namespace {
@@ -43,7 +44,7 @@ class PyHapticDevice : public HapticDevice {
     if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "capabilities")) {
       return f().cast<DeviceCapabilities>();
     }
-    DeviceCapabilities c;
+    DeviceCapabilities c = sigma7_capabilities();
     c.name = "python";
     return c;
   }
@@ -297,8 +298,9 @@ void bind_device(py::module_& m) {
       .value("FAULT", DeviceResult::kFault, "The device is in fault; see fault_reason().");
 
   py::class_<DeviceCapabilities>(m, "DeviceCapabilities",
-                                 "What a device can render (defaults: Sigma.7 as configured by CHAI3D).")
-      .def(py::init<>(), "The Sigma.7 defaults; set the fields afterwards.")
+                                 "What a device can render. The defaults declare nothing (zero limits: a loop renders no "
+                                 "force); sigma7_capabilities() gives the Sigma.7's.")
+      .def(py::init<>(), "Declares nothing (zero force, torque, stiffness and damping limits); set the fields afterwards.")
       .def_readwrite("name", &DeviceCapabilities::name, "Device name, e.g. 'sigma.7'.")
       .def_property("max_force", [](const DeviceCapabilities& c) { return c.max_force; },
                     [](DeviceCapabilities& c, double v) { c.max_force = non_negative_limit(v, "max_force", "N"); },
@@ -341,6 +343,9 @@ void bind_device(py::module_& m) {
           << ", workspace_radius=" << c.workspace_radius << ")";
         return s.str();
       });
+  m.def("sigma7_capabilities", &sigma7_capabilities,
+        "The Sigma.7's rendering limits as CHAI3D configures it: 12 N, 0.2 N m, 8 N grasp, 4000 N/m and 30 N s/m at "
+        "4 kHz, workspace radius 0.075 m.");
 
   py::class_<DeviceReading>(m, "DeviceReading",
                             "One timestamped device reading, in the device frame {D} (x toward the operator, y right, "

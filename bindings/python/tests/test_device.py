@@ -16,7 +16,7 @@ class ScriptedPythonDevice(rb.HapticDevice):
         self.commands = []
 
     def capabilities(self):
-        c = rb.DeviceCapabilities()
+        c = rb.sigma7_capabilities()
         c.name = "python-line"
         c.max_force = 5.0
         return c

@@ -24,6 +24,7 @@
 #include <cstdint>
 
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/device/sigma7_capabilities.hpp"
 
 namespace robossis {
 
@@ -31,9 +32,9 @@ struct ForceDimensionOptions {
   /// Which device: a serial number (> 0) wins over an index (>= 0); both negative: the first device.
   int serial_number = -1;
   int device_index = -1;
-  double max_force = 12.0;        ///< [N] dhdSetMaxForce (CHAI3D's Sigma.7 limit, docs/sigma7_kinematics.md §1)
-  double max_torque = 0.2;        ///< [N*m] dhdSetMaxTorque
-  double max_gripper_force = 8.0; ///< [N] dhdSetMaxGripperForce
+  double max_force = sigma7_capabilities().max_force;  ///< [N] dhdSetMaxForce (12 N, CHAI3D's Sigma.7 limit)
+  double max_torque = sigma7_capabilities().max_torque;  ///< [N*m] dhdSetMaxTorque (0.2 N m)
+  double max_gripper_force = sigma7_capabilities().max_gripper_force;  ///< [N] dhdSetMaxGripperForce (8 N)
   /// [s] SDK watchdog: forces drop if no command arrives within it. 0 disables (not recommended).
   double watchdog = 0.005;
   /// Read the delta and wrist joint angles every read (two more SDK calls).
@@ -80,7 +81,7 @@ class ForceDimensionDevice final : public HapticDevice {
   void write_zero() noexcept;
 
   ForceDimensionOptions options_;
-  DeviceCapabilities caps_;
+  DeviceCapabilities caps_ = sigma7_capabilities();  // the SDK's identity replaces name, hand, wrist, gripper
   int id_ = -1;
   DeviceState state_ = DeviceState::kClosed;
   FaultReason fault_ = FaultReason::kNone;

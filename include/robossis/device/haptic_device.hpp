@@ -66,22 +66,28 @@ enum class FaultReason : std::uint8_t {
   return "?";
 }
 
-/// What the device can render. Defaults: Sigma.7 as configured by CHAI3D (docs/sigma7_kinematics.md §1); the
-/// stiffness and damping limits are quoted at `rated_rate_hz`.
+/// What the device can render; the stiffness and damping limits are quoted at `rated_rate_hz`.
+/// The defaults declare nothing, so that a device never renders what it did not state: no force, torque
+/// or grip (the loop saturates its output to zero), zero stiffness and damping limits (the stability guard
+/// finds no passive stiffness: it reports the configuration refused, clamps nothing to a NaN and, with
+/// StabilityAction::kRefuse, the loop is not built), no wrist, gripper, buttons or workspace. A device
+/// states its own limits; sigma7_capabilities() (device/sigma7_capabilities.hpp) gives the Sigma.7's.
 struct DeviceCapabilities {
-  std::string name = "sigma.7";
-  double max_force = 12.0;               ///< [N]
-  double max_torque = 0.2;               ///< [N*m]
-  double max_gripper_force = 8.0;        ///< [N]
-  double max_linear_stiffness = 4000.0;  ///< [N/m] at rated_rate_hz
-  double max_angular_stiffness = 1.0;    ///< [N*m/rad]
-  double max_linear_damping = 30.0;      ///< [N*s/m]
-  double max_angular_damping = 0.07;     ///< [N*m*s/rad]
-  double rated_rate_hz = 4000.0;         ///< [Hz] rate at which the stiffness/damping limits hold
-  double workspace_radius = 0.075;       ///< [m] around the origin of {D}
+  std::string name = "unspecified";
+  double max_force = 0.0;              ///< [N]
+  double max_torque = 0.0;             ///< [N*m]
+  double max_gripper_force = 0.0;      ///< [N]
+  double max_linear_stiffness = 0.0;   ///< [N/m] at rated_rate_hz
+  double max_angular_stiffness = 0.0;  ///< [N*m/rad]
+  double max_linear_damping = 0.0;     ///< [N*s/m]
+  double max_angular_damping = 0.0;    ///< [N*m*s/rad]
+  /// [Hz] rate at which the stiffness/damping limits hold. Any finite rate > 0 is neutral with zero limits
+  /// (the guard scales the limits by it, never divides by a limit).
+  double rated_rate_hz = 1000.0;
+  double workspace_radius = 0.0;       ///< [m] around the origin of {D}
   Handedness handedness = Handedness::kRight;
-  bool has_wrist = true, has_active_wrist = true, has_gripper = true, has_active_gripper = true;
-  int button_count = 1;
+  bool has_wrist = false, has_active_wrist = false, has_gripper = false, has_active_gripper = false;
+  int button_count = 0;
 
   /// Throws InvalidArgument naming the field (prefixed by `where`) unless the force/torque limits are
   /// finite and >= 0 (the loop saturates to them: a NaN or negative one would send NaN forces), the
@@ -173,11 +179,8 @@ class HapticDevice {
 class NullDevice final : public HapticDevice {
  public:
   [[nodiscard]] DeviceCapabilities capabilities() const override {
-    DeviceCapabilities c;
+    DeviceCapabilities c;  // declares nothing: renders no force
     c.name = "null";
-    c.max_force = c.max_torque = c.max_gripper_force = 0.0;
-    c.has_wrist = c.has_active_wrist = c.has_gripper = c.has_active_gripper = false;
-    c.button_count = 0;
     return c;
   }
   DeviceResult open() override {

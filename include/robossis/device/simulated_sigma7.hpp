@@ -31,6 +31,7 @@
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/hand_model.hpp"
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/device/sigma7_capabilities.hpp"
 #include "robossis/sigma7/device_state.hpp"
 #include "robossis/sigma7/model.hpp"
 
@@ -48,7 +49,7 @@ struct SimulatedSigma7Options {
   bool auto_advance = true;
   bool hand_model = true;        ///< false: the handle follows the script exactly (forces ignored)
   HandModelParameters hand{};
-  DeviceCapabilities capabilities{};  ///< sigma.7 defaults
+  DeviceCapabilities capabilities = sigma7_capabilities();
   std::uint64_t seed = 0x5eed;       ///< for the timing jitter
 };
 

@@ -23,6 +23,7 @@
 #include "robossis/contact/bone_model.hpp"
 #include "robossis/core/check.hpp"
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/device/sigma7_capabilities.hpp"
 
 namespace robossis {
 
@@ -51,7 +52,7 @@ struct StabilityGuardInput {
   /// b [N*s/m] physical damping of the device. <0: estimated from the capabilities as the damping for
   /// which max_linear_stiffness at rated_rate_hz is the passivity limit with B = 0, b = k_max / (2 rate).
   double physical_damping = -1.0;
-  DeviceCapabilities capabilities{};
+  DeviceCapabilities capabilities = sigma7_capabilities();  ///< the device whose limits bound the impedance
   double safety = 0.9;            ///< clamped values are `safety` x the limit (strictly inside)
   StabilityPolicy policy = StabilityPolicy::kClamp;
 
