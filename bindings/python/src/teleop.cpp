@@ -878,7 +878,7 @@ void bind_teleop(py::module_& m) {
       .def(py::init([](PyHapticLoop& loop, double rate_hz) {
              return PyLoopRunner(std::make_unique<LoopRunner>(*loop.loop, rate_hz), loop);
            }),
-           "loop"_a, "rate_hz"_a = 1000.0, py::keep_alive<1, 2>(),
+           "loop"_a, "rate_hz"_a = kDefaultLoopRateHz, py::keep_alive<1, 2>(),
            "LoopRunner(loop: HapticLoop (started), rate_hz in [10, 4000] (the period is the loop's dt, at most 0.1 s)).")
       .def("start", &PyLoopRunner::start,
            "Start the thread (ValueError if the loop was not started or the runner is already running).")

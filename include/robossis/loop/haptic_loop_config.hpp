@@ -11,6 +11,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/core/pose.hpp"
 #include "robossis/loop/joint_drive.hpp"
+#include "robossis/loop/loop_rate.hpp"
 #include "robossis/loop/loop_status.hpp"
 #include "robossis/loop/passivity_controller.hpp"
 
@@ -22,7 +23,7 @@ struct LoopStabilitySettings {
   /// against the sigma.7's estimated physical damping (|B_dev| = 5 > b = 0.5 N s/m), so clamping by default
   /// would silently change the paper's force law; the loop reports it instead.
   StabilityAction action = StabilityAction::kWarn;
-  double rate_hz = 1000.0;          ///< nominal loop rate for the bounds (T = 1 / rate)
+  double rate_hz = kDefaultLoopRateHz;  ///< nominal loop rate for the bounds (T = 1 / rate)
   double delay = 0.0;               ///< [s] extra pure delay t_d between the sample and the force
   double physical_damping = -1.0;   ///< b [N s/m]; < 0: estimated from the device capabilities
   double safety = 0.9;              ///< clamped values are safety x the limit

@@ -7,6 +7,7 @@
 
 #include "robossis/device/haptic_device.hpp"
 #include "robossis/loop/haptic_loop_config.hpp"
+#include "robossis/loop/loop_rate.hpp"
 #include "robossis/teleop/mapper.hpp"
 
 namespace robossis {
@@ -22,7 +23,7 @@ struct RenderedImpedance {
 };
 
 [[nodiscard]] inline RenderedImpedance rendered_impedance(const HapticLoopConfig& c, const TeleopMapper& m,
-                                                          const DeviceCapabilities& caps, double rate_hz = 1000.0) noexcept {
+                                                          const DeviceCapabilities& caps, double rate_hz = kDefaultLoopRateHz) noexcept {
   RenderedImpedance r;
   r.stiffness = c.force_gain * m.scale() * c.penalty.stiffness;
   r.damping = c.force_gain * m.scale() * c.penalty.damping;

@@ -24,6 +24,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/device/haptic_device.hpp"
 #include "robossis/device/sigma7_capabilities.hpp"
+#include "robossis/loop/loop_rate.hpp"
 
 namespace robossis {
 
@@ -43,7 +44,7 @@ enum class StabilityStatus : std::uint8_t {
 enum class StabilityPolicy : std::uint8_t { kClamp, kRefuse };
 
 struct StabilityGuardInput {
-  double rate_hz = 1000.0;        ///< loop rate, T = 1 / rate
+  double rate_hz = kDefaultLoopRateHz;  ///< loop rate, T = 1 / rate
   double stiffness = 1000.0;      ///< k [N/m] of the penalty law (environment side)
   double damping = 10.0;          ///< c [N*s/m] of the penalty law
   double motion_scale = 1.0;      ///< s: robot increment = s * device increment

@@ -24,6 +24,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/loop/latency_histogram.hpp"
+#include "robossis/loop/loop_rate.hpp"
 
 namespace robossis {
 
@@ -82,10 +83,9 @@ class LoopRunner {
  public:
   static constexpr double kMaxRateHz = 4000.0;
   static constexpr double kMinRateHz = 1.0 / kMaxTickDt;  ///< the period is the loop's dt
-  static constexpr double kDefaultRateHz = 1000.0;  ///< the paper's haptic rate
 
   /// The loop must be started (HapticLoop::start) and outlive the runner. rate in [10, 4000] Hz.
-  explicit LoopRunner(HapticLoop& loop, double rate_hz = kDefaultRateHz) : loop_(loop), hist_(kLatencyBinWidth, kLatencyRange) {
+  explicit LoopRunner(HapticLoop& loop, double rate_hz = kDefaultLoopRateHz) : loop_(loop), hist_(kLatencyBinWidth, kLatencyRange) {
     ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz >= kMinRateHz && rate_hz <= kMaxRateHz,
                           "rate = " << rate_hz << " Hz; expected in [" << kMinRateHz << ", " << kMaxRateHz
                                     << "] (the period is the loop's dt, at most kMaxTickDt = " << kMaxTickDt << " s)");
@@ -185,7 +185,7 @@ class LoopRunner {
 
   HapticLoop& loop_;
   LatencyHistogram hist_;
-  double period_ = 1.0 / kDefaultRateHz;
+  double period_ = 1.0 / kDefaultLoopRateHz;
   std::unique_ptr<SeqlockCell<HapticSnapshot>> cell_;
   std::atomic<bool> running_{false};
   std::mutex mutex_;                 // guards stop_requested_ (the wait's predicate)
