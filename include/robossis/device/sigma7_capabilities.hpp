@@ -1,8 +1,9 @@
 /// @file
 /// The Force Dimension sigma.7's rendering limits as CHAI3D 3.3.0 configures the device ([CHAI3D] in
 /// docs/references.md, docs/sigma7_kinematics.md §1): conservative continuous values below the published
-/// peak figures of [Tobergte2011] (20 N, about 0.4 N m, 8 N grasp). The stiffness and damping limits are
-/// quoted at the sigma.7's top update rate, 4 kHz ([FDSigma7Datasheet]).
+/// peak figures of [Tobergte2011] (20 N, about 0.4 N m, 8 N grasp). rated_rate_hz = 4 kHz, the sigma.7's top
+/// update rate ([FDSigma7Datasheet]), is this library's reading of the rate the stiffness and damping limits
+/// hold at (docs/references.md quotes CHAI3D's limits at 1 kHz; the two are not yet reconciled).
 #pragma once
 
 #include "robossis/core/handedness.hpp"
