@@ -33,6 +33,7 @@ set(_robossis_py_sources
   src/core.cpp
   src/contact.cpp
   src/robot.cpp
+  src/scene.cpp
   src/sigma7.cpp
   src/device.cpp
   src/teleop.cpp

@@ -7,13 +7,13 @@
 #include "common.hpp"
 #include "robossis/device/haptic_device.hpp"
 #include "robossis/loop/haptic_loop.hpp"
-#include "robossis/robot/model.hpp"
+#include "robossis/scene/scene.hpp"
 
 namespace robossis::python {
 
-// The loop plus what Python needs to keep alive (model copy, device, recorder).
+// The loop plus what Python needs to keep alive (scene copy, device, recorder).
 struct PyHapticLoop {
-  std::shared_ptr<const RobossisModel> model;
+  std::shared_ptr<const Scene> scene;
   std::shared_ptr<HapticDevice> device;
   std::unique_ptr<HapticLoop> loop;
   int running_runners = 0;  // LoopRunners ticking the loop now; read and changed with the GIL held

@@ -174,8 +174,7 @@ void bind_robossis_model_geometry(py::class_<RobossisModel>& c) {
                              [](const RobossisModel& r) {
                                return to_numpy<3>(Vector3d(r.legs[0].cone_limit, r.legs[1].cone_limit, r.legs[2].cone_limit));
                              },
-                             "Max spherical cone angle per leg [rad], numpy (3,).")
-      .def_property_readonly("bones", [](const RobossisModel& r) { return r.bones; }, "The bone model (BoneModel).");
+                             "Max spherical cone angle per leg [rad], numpy (3,).");
 }
 
 void bind_robossis_model_ik_fk(py::class_<RobossisModel>& c) {
@@ -441,8 +440,8 @@ void bind_robossis_model_workspace(py::class_<RobossisModel>& c) {
 
 void bind_robossis_model(py::module_& m) {
   py::class_<RobossisModel> c(m, "RobossisModel",
-                            "The Robossis 3-RRPS model (legs, limits, home pose, bone boxes). Load with "
-                            "load_robossis(). Frames: {F} fixed ring, {M} moving ring; all kinematics take the "
+                            "The Robossis 3-RRPS model (legs, limits, home pose, actuator ratings; the bones are "
+                            "in Scene). Load with load_robossis(). Frames: {F} fixed ring, {M} moving ring; all kinematics take the "
                             "moving-ring pose X_FM as position [m] (3,) and rotation (3, 3).");
   bind_robossis_model_geometry(c);
   bind_robossis_model_ik_fk(c);
@@ -462,7 +461,8 @@ void bind_robossis_loaders(py::module_& m) {
         return model;
       },
       "path"_a = py::none(),
-      "Load the Robossis model from a URDF file (None: the bundled urdf/robossis.urdf). FileNotFoundError when "
+      "Load the Robossis robot (without its bones: load_robossis_scene) from a URDF file (None: the bundled "
+      "urdf/robossis.urdf). FileNotFoundError when "
       "the file does not exist; ValueError naming the element for malformed content.");
   m.def(
       "load_robossis_from_string",
