@@ -8,7 +8,7 @@
 #include "robossis/robot/assembly_modes.hpp"
 #include "robossis/robot/fk.hpp"
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis_test_util.hpp"
+#include "support/robossis_test_util.hpp"
 #include "support/eigen_matchers.hpp"
 
 namespace {

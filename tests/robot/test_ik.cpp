@@ -8,7 +8,7 @@
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/ik_batch.hpp"
 #include "robossis/robot/load_robossis.hpp"
-#include "robossis_test_util.hpp"
+#include "support/robossis_test_util.hpp"
 #include "support/eigen_matchers.hpp"
 
 namespace {

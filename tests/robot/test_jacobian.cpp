@@ -8,7 +8,7 @@
 #include "robossis/robot/jacobian.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/robot/statics.hpp"
-#include "robossis_test_util.hpp"
+#include "support/robossis_test_util.hpp"
 #include "support/eigen_matchers.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/scene/load_robossis_scene.hpp"
-#include "robossis_test_util.hpp"
+#include "support/robossis_test_util.hpp"
 #include "support/eigen_matchers.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/robot.hpp"
-#include "robossis_test_util.hpp"
+#include "support/robossis_test_util.hpp"
 #include "support/allocation_counter.hpp"
 
 namespace {

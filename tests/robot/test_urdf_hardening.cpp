@@ -9,7 +9,7 @@
 #include "robossis/core/check.hpp"
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
-#include "robossis_test_util.hpp"
+#include "support/robossis_test_util.hpp"
 
 namespace {
 

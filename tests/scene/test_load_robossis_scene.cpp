@@ -7,7 +7,7 @@
 #include "robossis/robot/load_robossis.hpp"
 #include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis/scene/scene.hpp"
-#include "robossis/robossis_test_util.hpp"
+#include "support/robossis_test_util.hpp"
 
 namespace {
 
