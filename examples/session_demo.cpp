@@ -26,7 +26,7 @@
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/imaging/fluoroscopy_views.hpp"
 #include "robossis/robossis.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "robossis/loop/haptic_loop.hpp"
 #include "robossis/loop/latency_histogram.hpp"
@@ -47,9 +47,10 @@ struct TractionResult {
 // Phase 2: traction against the muscles, from an overriding fracture (20 mm short, 30 mm lateral) out to
 // length. Rows of demo-output/traction.csv: time, distraction [mm], muscle force along the shaft [N], peak
 // unit tension [N], largest linear-actuator load [N], force at the hand [N].
-TractionResult run_traction_phase(const robossis::RobossisModel& robot, const robossis::Sigma7Model& sigma7,
+TractionResult run_traction_phase(const robossis::Scene& scene, const robossis::Sigma7Model& sigma7,
                                   const robossis::Matrix3d& R_FD) {
   using namespace robossis;
+  const RobossisModel& robot = scene.robot;
   constexpr double kShortening = 0.020, kLateral = 0.030, kScale = 0.5;
   const Pose anatomical{robot.home_position, robot.home_rotation};
   const Pose injured{robot.home_position + Vector3d(kLateral, 0.0, -kShortening), robot.home_rotation};
@@ -66,7 +67,7 @@ TractionResult run_traction_phase(const robossis::RobossisModel& robot, const ro
   config.start_pose_is_home = false;
   config.start_pose = injured;
   config.tissue.feedback_gain = 0.02;
-  HapticLoop loop(robot, device, mapper, config, &muscles);
+  HapticLoop loop(scene, device, mapper, config, &muscles);
   loop.start();
   std::FILE* csv = std::fopen("demo-output/traction.csv", "w");
   if (csv == nullptr) throw std::runtime_error("cannot write demo-output/traction.csv");
@@ -92,7 +93,8 @@ TractionResult run_traction_phase(const robossis::RobossisModel& robot, const ro
 
 int run() {
   using namespace robossis;
-  const RobossisModel robot = load_robossis();
+  const Scene scene = load_robossis_scene();
+  const RobossisModel& robot = scene.robot;
   const Sigma7Model sigma7 = load_sigma7();
   const double rad2deg = 180.0 / EIGEN_PI;
 
@@ -121,7 +123,7 @@ int run() {
   config.start_pose_is_home = false;
   config.start_pose = {robot.home_position + malposition,
                        Eigen::AngleAxisd(malrotation, Vector3d::UnitZ()).toRotationMatrix() * robot.home_rotation};
-  HapticLoop loop(robot, device, mapper, config);
+  HapticLoop loop(scene, device, mapper, config);
   loop.start();
   const RenderedImpedance imp = rendered_impedance(config, mapper, device.capabilities(), 1000.0);
 
@@ -146,14 +148,14 @@ int run() {
   const TrackingErrorSummary err = recorder.tracking_error();
   const TrackingErrorSummary dev = recorder.device_deviation();
   const HapticSnapshot& last = loop.snapshot();
-  const FluoroscopyViewFiles before = write_fluoroscopy_views(robot, config.start_pose, "demo-output", "before");
-  const FluoroscopyViewFiles after = write_fluoroscopy_views(robot, last.X_FM, "demo-output", "after");
+  const FluoroscopyViewFiles before = write_fluoroscopy_views(scene, config.start_pose, "demo-output", "before");
+  const FluoroscopyViewFiles after = write_fluoroscopy_views(scene, last.X_FM, "demo-output", "after");
   const Matrix3d R_rel = robot.home_rotation.transpose() * last.X_FM.rotation;
   const double residual_rotation = std::abs(so3_log(R_rel).z()) * rad2deg;
   const double residual_lateral = 1e3 * std::hypot(last.X_FM.position.x() - robot.home_position.x(),
                                                    last.X_FM.position.y() - robot.home_position.y());
   const LoopCounters& c = last.counters;
-  const TractionResult traction = run_traction_phase(robot, sigma7, R_FD);
+  const TractionResult traction = run_traction_phase(scene, sigma7, R_FD);
 
   std::printf("robossis fracture-reduction session (simulated sigma.7, %s mapper, scale %.2f, k = %.0f N/m, c = %.0f N s/m)\n",
               to_string(mapper.mode()), scale, config.penalty.stiffness, config.penalty.damping);

@@ -10,7 +10,7 @@
 
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/loop/haptic_loop.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "robossis/tissue/load_muscles.hpp"
 
@@ -36,7 +36,8 @@ void BM_MuscleWrench(benchmark::State& state) {
 BENCHMARK(BM_MuscleWrench);
 
 struct MuscleSession {
-  RobossisModel robot = load_robossis();
+  Scene scene = load_robossis_scene();
+  const RobossisModel& robot = scene.robot;
   Sigma7Model sigma7 = load_sigma7();
   MuscleSet muscles = load_default_muscle_set();
   std::unique_ptr<SimulatedSigma7> device;
@@ -49,7 +50,7 @@ struct MuscleSession {
     HapticLoopConfig config;
     config.drive = JointDriveParameters::for_model(robot);
     config.tissue.feedback_gain = 0.01;
-    loop = std::make_unique<HapticLoop>(robot, *device, mapper, config, &muscles);
+    loop = std::make_unique<HapticLoop>(scene, *device, mapper, config, &muscles);
     loop->start();
     for (int k = 0; k < 3000; ++k) loop->tick(1e-3);
   }

@@ -12,7 +12,7 @@
 #include "robossis/imaging/fluoroscopy_render.hpp"
 #include "robossis/imaging/robossis_xray_scene.hpp"
 #include "robossis/loop/haptic_loop.hpp"
-#include "robossis/robot/load_robossis.hpp"
+#include "robossis/scene/load_robossis_scene.hpp"
 #include "robossis/session/loop_runner.hpp"
 #include "robossis/sigma7/load_sigma7.hpp"
 #include "setpoint_script.hpp"
@@ -22,7 +22,7 @@ namespace robossis::viewer {
 struct ViewerSession::Parts {
   explicit Parts(double timeout) : mailbox(timeout) {}
   SetpointMailbox mailbox;
-  RobossisModel robot;
+  Scene scene;  // robot and bones
   Sigma7Model sigma7;
   std::shared_ptr<SetpointScript> script;
   std::unique_ptr<SimulatedSigma7> simulated;
@@ -46,17 +46,17 @@ void make_parts(ViewerSession::Parts& p, const SessionOptions& o) {
                                                      << o.device
                                                      << "\"; this build has only \"simulated\" (force-dimension needs "
                                                         "the Force Dimension SDK: docs/real_sigma7.md)");
-  p.robot = load_robossis();
+  p.scene = load_robossis_scene();
   p.sigma7 = load_sigma7();
-  p.config.drive = JointDriveParameters::for_model(p.robot);
+  p.config.drive = JointDriveParameters::for_model(p.scene.robot);
   if (o.fracture) {  // the session demo's fracture: -8 deg about the femur axis, 2 mm lateral
     p.config.start_pose_is_home = false;
-    p.config.start_pose = {p.robot.home_position + Vector3d(0.0, 0.002, 0.0),
-                           Eigen::AngleAxisd(-0.14, Vector3d::UnitZ()).toRotationMatrix() * p.robot.home_rotation};
+    p.config.start_pose = {p.scene.robot.home_position + Vector3d(0.0, 0.002, 0.0),
+                           Eigen::AngleAxisd(-0.14, Vector3d::UnitZ()).toRotationMatrix() * p.scene.robot.home_rotation};
   }
   p.mapper = std::make_unique<TeleopMapper>(0.025, 0.3, o.motion_scale, MapperMode::kSo3);
   p.mapper->set_registration(registration_FD());
-  p.mapper->set_workspace_guard(p.robot, WorkspaceGuardMode::kBoundary);
+  p.mapper->set_workspace_guard(p.scene.robot, WorkspaceGuardMode::kBoundary);
   // The hand walks to the setpoint below the robot's velocity caps: capped motion would be lost (eq. 1-2),
   // and a key press would then move the fragment less than it commands.
   SetpointScriptLimits limits;
@@ -65,7 +65,7 @@ void make_parts(ViewerSession::Parts& p, const SessionOptions& o) {
   p.script = std::make_shared<SetpointScript>(p.mailbox, p.start_D, p.config.clutch_button, limits);
   p.simulated = std::make_unique<SimulatedSigma7>(p.sigma7, p.script);
   p.device = std::make_unique<HandPresenceDevice>(*p.simulated, p.mailbox);
-  p.loop = std::make_unique<HapticLoop>(p.robot, *p.device, *p.mapper, p.config);
+  p.loop = std::make_unique<HapticLoop>(p.scene, *p.device, *p.mapper, p.config);
   p.loop->start();
   p.runner = std::make_unique<LoopRunner>(*p.loop, o.rate);
   p.runner->start();
@@ -129,14 +129,14 @@ Vector3d ViewerSession::setpoint_D() const {
 void ViewerSession::fill_welcome(WelcomeMessage& w) const {
   const Parts& p = *parts_;
   for (std::size_t i = 0; i < 3; ++i) {
-    const Leg& l = p.robot.legs[i];
+    const Leg& l = p.scene.robot.legs[i];
     w.legs[i] = {l.base_anchor, l.platform_anchor, l.length.lower, l.length.upper};
   }
-  w.home_FM = p.robot.home();
+  w.home_FM = p.scene.robot.home();
   w.proximal_F.clear();
   w.distal_M.clear();
-  for (const Obb& b : p.robot.bones.proximal_F) w.proximal_F.push_back(describe(b));
-  for (const Obb& b : p.robot.bones.distal_M) w.distal_M.push_back(describe(b));
+  for (const Obb& b : p.scene.bones.proximal_F) w.proximal_F.push_back(describe(b));
+  for (const Obb& b : p.scene.bones.distal_M) w.distal_M.push_back(describe(b));
   w.registration_FD = Eigen::Quaterniond(p.mapper->registration());
   w.motion_scale = p.mapper->scale();
   w.max_linear_speed = p.mapper->max_linear_velocity();
@@ -196,7 +196,7 @@ void ViewerSession::fill_state(StateMessage& m) const {
 ShotFrame ViewerSession::shot(const ShotMessage& m, double& render_seconds) {
   HapticSnapshot s;
   const Pose X = parts_->runner->latest(s) ? s.X_FM : parts_->loop->snapshot().X_FM;
-  RobossisXrayScene scene(parts_->robot);
+  RobossisXrayScene scene(parts_->scene);
   scene.set_pose(X);
   CArm carm = scene.make_carm(CArmView::kAp, m.pixels);
   carm.set_angles(m.orbital, m.angular);

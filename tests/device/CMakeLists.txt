@@ -11,3 +11,6 @@ robossis_add_test(test_force_dimension
   LIBS GTest::gmock)
 target_include_directories(test_force_dimension PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/fake_sdk"
   "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Device capabilities: the Sigma.7's figures and what a device that declares nothing gets from the loop.
+robossis_add_test(test_device_capabilities SOURCES test_sigma7_capabilities.cpp test_neutral_capabilities.cpp)

@@ -59,7 +59,7 @@ TEST(TissueStage, ReportsTheMuscleWrenchAndTheEffortsThatHoldIt) {
   EXPECT_EQ(snap.muscle_count, 2);
   EXPECT_GT(snap.muscle_tension[0], 0.0);
   ASSERT_TRUE(snap.load_solved);
-  const Matrix6d J = jacobian(s.robot, snap.X_FM.position, snap.X_FM.rotation);
+  const Matrix6d J = jacobian(s.scene.robot, snap.X_FM.position, snap.X_FM.rotation);
   const Vector6d produced = wrench_from_efforts(J, snap.actuator_load);
   EXPECT_NEAR((produced + snap.tissue_wrench_F.vector()).norm(), 0.0, 1e-6 * snap.tissue_wrench_F.vector().norm());
   EXPECT_EQ(snap.actuator_overloaded, 0);
@@ -111,7 +111,7 @@ TEST(TissueStage, FlagsActuatorsLoadedBeyondTheirRating) {
   const HapticSnapshot& snap = s.run(5);
   EXPECT_NE(snap.actuator_overloaded, 0);
   for (int i = 0; i < 6; ++i) {
-    const Leg& leg = s.robot.legs[static_cast<std::size_t>(i / 2)];
+    const Leg& leg = s.scene.robot.legs[static_cast<std::size_t>(i / 2)];
     const double rating = i % 2 == 0 ? leg.max_force : leg.max_torque;
     EXPECT_EQ((snap.actuator_overloaded >> i) & 1u, std::abs(snap.actuator_load[i]) > rating ? 1u : 0u) << i;
   }
@@ -153,10 +153,10 @@ TEST(TissueLoadConfig, RefusesABadShareOrSoftTissueNamingTheField) {
   // A muscle set that does not validate is refused by the loop's constructor.
   MuscleSet bad = two_units();
   bad.muscles[1].parameters.optimal_fiber_length = -0.1;
-  RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   Sigma7Model sigma7{};
   SimulatedSigma7 device(sigma7, hold_still());
-  EXPECT_THROW(HapticLoop(robot, device, test_mapper(), HapticLoopConfig{}, &bad), InvalidArgument);
+  EXPECT_THROW(HapticLoop(scene, device, test_mapper(), HapticLoopConfig{}, &bad), InvalidArgument);
 }
 
 }  // namespace

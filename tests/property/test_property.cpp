@@ -648,7 +648,7 @@ class GeneratedDevice final : public HapticDevice {
 
  private:
   Hostile& h_;
-  DeviceCapabilities caps_{};
+  DeviceCapabilities caps_ = sigma7_capabilities();
   DeviceState state_ = DeviceState::kClosed;
   double time_ = 0.0;
   std::uint64_t sequence_ = 0;
@@ -658,10 +658,10 @@ class GeneratedDevice final : public HapticDevice {
 TEST(PropertyLoop, HapticLoopTickOnGeneratedReadings) {
   Hostile h(909);
   Tally t{"HapticLoop::tick"};
-  const RobossisModel robot = make_robossis_model<double>();
+  const Scene scene = default_scene();
   TeleopMapper mapper(0.2, 1.0);
   GeneratedDevice dev(h);
-  HapticLoop loop(robot, dev, mapper);
+  HapticLoop loop(scene, dev, mapper);
   loop.start();
   for (std::size_t n = 0; n < property_cases(); ++n) {
     h.next_case();

@@ -62,15 +62,15 @@ class TamperedDevice final : public HapticDevice {
 /// A hand that holds still at the device origin.
 inline std::shared_ptr<const DeviceScript> still_hand() { return std::make_shared<LineScript>(Pose{}, Pose{}, 1.0); }
 
-/// The default robot and sigma.7 models, a simulated device behind a TamperedDevice, and a started loop.
+/// The default scene and sigma.7 model, a simulated device behind a TamperedDevice, and a started loop.
 struct Rig {
-  RobossisModel robot = make_robossis_model<double>();
+  Scene scene = default_scene();
   Sigma7Model sigma7{};
   SimulatedSigma7 sim;
   TamperedDevice dev;
   HapticLoop loop;
   explicit Rig(std::shared_ptr<const DeviceScript> script, HapticLoopConfig config = {}, SimulatedSigma7Options o = {})
-      : sim(sigma7, std::move(script), o), dev(sim), loop(robot, dev, TeleopMapper(0.05, 0.5, 0.5), config) {
+      : sim(sigma7, std::move(script), o), dev(sim), loop(scene, dev, TeleopMapper(0.05, 0.5, 0.5), config) {
     loop.start();
   }
 };

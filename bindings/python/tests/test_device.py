@@ -16,7 +16,7 @@ class ScriptedPythonDevice(rb.HapticDevice):
         self.commands = []
 
     def capabilities(self):
-        c = rb.DeviceCapabilities()
+        c = rb.sigma7_capabilities()
         c.name = "python-line"
         c.max_force = 5.0
         return c
@@ -30,7 +30,7 @@ class ScriptedPythonDevice(rb.HapticDevice):
                                 linear_velocity=self.velocity)
 
     def write(self, command):
-        self.commands.append(command.force.copy())
+        self.commands.append(command.force_D.copy())
         return rb.DeviceResult.OK
 
 
@@ -49,7 +49,7 @@ def test_null_device():
 def test_cpp_polls_python_device_and_maps_exceptions_to_fault():
     d = ScriptedPythonDevice(fail_at=3)
     assert d.open() == rb.DeviceResult.OK and d.state() == rb.DeviceState.DISABLED
-    out = rb.poll_device(d, 5, rb.DeviceCommand(force=[1, 2, 3]))
+    out = rb.poll_device(d, 5, rb.DeviceCommand(force_D=[1, 2, 3]))
     np.testing.assert_array_equal(out["read_results"], [0, 0, int(rb.DeviceResult.FAULT), 0, 0])
     np.testing.assert_array_equal(out["sequences"], [1, 2, 0, 4, 5])
     np.testing.assert_allclose(out["positions"][1], d.velocity * 0.002)
@@ -75,12 +75,12 @@ def test_wrong_return_type_is_a_fault_not_a_crash():
     assert "expected" in d.fault_message()
 
 
-def test_python_device_drives_the_cpp_loop(robot):
+def test_python_device_drives_the_cpp_loop(robot, robot_scene):
     # The hand moves the distal fragment toward the proximal one (-z at 10 mm/s); the C++ loop reads the Python
     # device, maps, drives the robot and writes forces back through write().
     d = ScriptedPythonDevice(velocity=(0, 0, -0.01))
     mapper = rb.TeleopMapper(0.05, 1.0, 1.0)
-    loop = rb.HapticLoop(robot, d, mapper, drive="ideal", stiffness=1000.0, damping=0.0)
+    loop = rb.HapticLoop(robot_scene, d, mapper, drive="ideal", stiffness=1000.0, damping=0.0)
     loop.start()
     rec = rb.SessionRecorder(2000)
     last = loop.run(1000, 0.001, rec)
@@ -97,17 +97,17 @@ def test_python_device_drives_the_cpp_loop(robot):
     np.testing.assert_allclose(d.commands[-1], [a["dev_fx"][-1], a["dev_fy"][-1], a["dev_fz"][-1]], atol=1e-12)
 
 
-def test_loop_zero_force_when_python_device_faults(robot):
+def test_loop_zero_force_when_python_device_faults(robot_scene):
     d = ScriptedPythonDevice(velocity=(0, 0, -0.01), fail_at=900)
-    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop = rb.HapticLoop(robot_scene, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
     loop.start()
     loop.run(897, 0.001)
     s = loop.tick(0.001)
-    assert s.contact_count >= 1 and np.linalg.norm(s.command.force) > 0
+    assert s.contact_count >= 1 and np.linalg.norm(s.command.force_D) > 0
     s = loop.tick(0.001)  # read raises inside the C++ loop: a device fault, latched until reenable()
     assert s.status == "fault latched" and s.latched_fault == "device fault"
     assert s.latched_device_reason == rb.FaultReason.OTHER
-    np.testing.assert_array_equal(s.command.force, 0)
+    np.testing.assert_array_equal(s.command.force_D, 0)
     assert d.state() == rb.DeviceState.FAULT
 
 
@@ -130,11 +130,11 @@ def test_simulated_sigma7_faults(sigma7):
     assert isinstance(d.read(), rb.DeviceReading)
 
 
-def test_python_device_on_the_runner_thread(robot):
+def test_python_device_on_the_runner_thread(robot_scene):
     # The C++ runner thread calls the Python device, taking the GIL per call; the main thread sleeps meanwhile.
     import time
     d = ScriptedPythonDevice(velocity=(0, 0, -0.001))
-    loop = rb.HapticLoop(robot, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
+    loop = rb.HapticLoop(robot_scene, d, rb.TeleopMapper(0.05, 1.0), drive="ideal")
     loop.start()
     runner = rb.LoopRunner(loop, rate_hz=500.0)
     runner.start()
@@ -158,7 +158,7 @@ def test_simulated_sigma7_output_saturation_expiry_and_hand(sigma7):
     assert d.open() == rb.DeviceResult.OK and d.enable_forces(True) == rb.DeviceResult.OK
     assert d.injected_fault == "none"
     # 50 N requested along (0.6, 0.8, 0): saturated to 12 N along the same direction; 1 N m to 0.2 N m.
-    assert d.write(rb.DeviceCommand(force=[30, 40, 0], torque=[0, 0, 1.0], expiry=0.4505)) == rb.DeviceResult.OK
+    assert d.write(rb.DeviceCommand(force_D=[30, 40, 0], torque_D=[0, 0, 1.0], expiry=0.4505)) == rb.DeviceResult.OK
     for k in range(1, 401):
         d.advance(0.001)
         t = k * 0.001
@@ -178,7 +178,7 @@ def test_simulated_sigma7_output_saturation_expiry_and_hand(sigma7):
     np.testing.assert_array_equal(d.applied_force, 0)
     assert d.expired_ticks == 200 - 51
     # A command within the limit is applied as is.
-    d.write(rb.DeviceCommand(force=[1.0, -2.0, 0.5], expiry=10.0))
+    d.write(rb.DeviceCommand(force_D=[1.0, -2.0, 0.5], expiry=10.0))
     d.advance(0.001)
     np.testing.assert_allclose(d.applied_force, [1.0, -2.0, 0.5], atol=0)
     assert not d.force_saturated

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "robossis/core/check.hpp"
@@ -31,6 +32,7 @@
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/hand_model.hpp"
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/device/sigma7_capabilities.hpp"
 #include "robossis/sigma7/device_state.hpp"
 #include "robossis/sigma7/model.hpp"
 
@@ -43,12 +45,32 @@ enum class SimulatedFault : std::uint8_t {
   kNonFinite,   ///< NaN pose and twist in the readings
 };
 
+[[nodiscard]] inline const char* to_string(SimulatedFault f) noexcept {
+  switch (f) {
+    case SimulatedFault::kNone: return "none";
+    case SimulatedFault::kFreeze: return "freeze";
+    case SimulatedFault::kDisconnect: return "disconnect";
+    case SimulatedFault::kNonFinite: return "nan";
+  }
+  return "?";
+}
+
+/// "none", "freeze", "disconnect" or "nan" (also "non_finite"); throws InvalidArgument otherwise.
+[[nodiscard]] inline SimulatedFault simulated_fault_from_string(const std::string& s) {
+  if (s == "none") return SimulatedFault::kNone;
+  if (s == "freeze") return SimulatedFault::kFreeze;
+  if (s == "disconnect") return SimulatedFault::kDisconnect;
+  ROBOSSIS_THROW_UNLESS(s == "nan" || s == "non_finite",
+                        "fault = '" << s << "'; expected 'none', 'freeze', 'disconnect' or 'nan'");
+  return SimulatedFault::kNonFinite;
+}
+
 struct SimulatedSigma7Options {
   double sample_period = 0.001;  ///< [s] advance per read() when auto_advance
   bool auto_advance = true;
   bool hand_model = true;        ///< false: the handle follows the script exactly (forces ignored)
   HandModelParameters hand{};
-  DeviceCapabilities capabilities{};  ///< sigma.7 defaults
+  DeviceCapabilities capabilities = sigma7_capabilities();
   std::uint64_t seed = 0x5eed;       ///< for the timing jitter
 };
 

@@ -23,6 +23,8 @@
 #include "robossis/contact/bone_model.hpp"
 #include "robossis/core/check.hpp"
 #include "robossis/device/haptic_device.hpp"
+#include "robossis/device/sigma7_capabilities.hpp"
+#include "robossis/loop/loop_rate.hpp"
 
 namespace robossis {
 
@@ -42,7 +44,7 @@ enum class StabilityStatus : std::uint8_t {
 enum class StabilityPolicy : std::uint8_t { kClamp, kRefuse };
 
 struct StabilityGuardInput {
-  double rate_hz = 1000.0;        ///< loop rate, T = 1 / rate
+  double rate_hz = kDefaultLoopRateHz;  ///< loop rate, T = 1 / rate
   double stiffness = 1000.0;      ///< k [N/m] of the penalty law (environment side)
   double damping = 10.0;          ///< c [N*s/m] of the penalty law
   double motion_scale = 1.0;      ///< s: robot increment = s * device increment
@@ -51,7 +53,7 @@ struct StabilityGuardInput {
   /// b [N*s/m] physical damping of the device. <0: estimated from the capabilities as the damping for
   /// which max_linear_stiffness at rated_rate_hz is the passivity limit with B = 0, b = k_max / (2 rate).
   double physical_damping = -1.0;
-  DeviceCapabilities capabilities{};
+  DeviceCapabilities capabilities = sigma7_capabilities();  ///< the device whose limits bound the impedance
   double safety = 0.9;            ///< clamped values are `safety` x the limit (strictly inside)
   StabilityPolicy policy = StabilityPolicy::kClamp;
 

@@ -7,7 +7,9 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
+#include "robossis/core/check.hpp"
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
 #include "robossis/teleop/mapper_increment.hpp"
@@ -23,6 +25,23 @@ enum class WorkspaceGuardMode : std::uint8_t {
   kHold,      ///< an unreachable target is replaced by the last reachable one
   kBoundary,  ///< an unreachable target is replaced by the farthest reachable point along the increment
 };
+
+[[nodiscard]] inline const char* to_string(WorkspaceGuardMode g) noexcept {
+  switch (g) {
+    case WorkspaceGuardMode::kOff: return "off";
+    case WorkspaceGuardMode::kHold: return "hold";
+    case WorkspaceGuardMode::kBoundary: return "boundary";
+  }
+  return "?";
+}
+
+/// "off", "hold" or "boundary"; throws InvalidArgument otherwise.
+[[nodiscard]] inline WorkspaceGuardMode workspace_guard_mode_from_string(const std::string& s) {
+  if (s == "off") return WorkspaceGuardMode::kOff;
+  if (s == "hold") return WorkspaceGuardMode::kHold;
+  ROBOSSIS_THROW_UNLESS(s == "boundary", "guard mode = '" << s << "'; expected 'off', 'hold' or 'boundary'");
+  return WorkspaceGuardMode::kBoundary;
+}
 
 /// Bisection steps of the boundary guard: the fraction it lets through is within 2^-30 of the boundary,
 /// far below the resolution of a device increment.
