@@ -6,6 +6,8 @@
 ///   3. follower (loop/follower.hpp; loop/simulated_follower.hpp by default): joint drives, FK of the
 ///      driven joints;
 ///   4. contact (loop/contact_stage.hpp): SAT contact and penalty force at the achieved pose (eq. 6-7);
+///      then the tissue load (loop/tissue_stage.hpp): muscles and soft tissue on the fragment, the actuator
+///      efforts that hold it, the joint load the drives carry next tick, and a share felt by the surgeon;
 ///   5. force output (loop/force_output.hpp): to the device frame, [passivity], saturation, enable wait
 ///      and rise, slew limit;
 ///   6. the write to the device, with an expiry.
@@ -57,6 +59,7 @@
 #include "robossis/loop/sample_gate.hpp"
 #include "robossis/loop/simulated_follower.hpp"
 #include "robossis/loop/stability_monitor.hpp"
+#include "robossis/loop/tissue_stage.hpp"
 #include "robossis/robot/model.hpp"
 #include "robossis/scene/scene.hpp"
 #include "robossis/teleop/mapper.hpp"
@@ -67,10 +70,11 @@ class LoopRunner;
 
 class HapticLoop {
  public:
-  /// The scene (robot and bones) and the device must outlive the loop. Throws InvalidArgument for a bad
-  /// config or scene, or (stability action kRefuse) when the stability guard refuses the configuration at the
-  /// mapper's scale.
-  HapticLoop(const Scene& scene, HapticDevice& device, const TeleopMapper& mapper, const HapticLoopConfig& config = {})
+  /// The scene (robot and bones), the device and the muscles (null: none) must outlive the loop. Throws
+  /// InvalidArgument for a bad config, scene or muscle set, or (stability action kRefuse) when the stability
+  /// guard refuses the configuration at the mapper's scale.
+  HapticLoop(const Scene& scene, HapticDevice& device, const TeleopMapper& mapper, const HapticLoopConfig& config = {},
+             const MuscleSet* muscles = nullptr)
       : scene_(scene),
         device_(device),
         config_(config),
@@ -78,6 +82,7 @@ class HapticLoop {
         motion_(scene.robot, mapper, config.clutch_button),
         simulated_follower_(scene.robot, config.drive),
         contact_(scene.bones, config.contact_quality),
+        tissue_(scene.robot, muscles, config.tissue),
         force_(config),
         stability_(config, scene.bones) {
     config_.validate();
@@ -92,7 +97,7 @@ class HapticLoop {
     stability_.report(snapshot_);
   }
   /// A temporary scene would dangle: the loop keeps a reference to it.
-  HapticLoop(const Scene&&, HapticDevice&, const TeleopMapper&, const HapticLoopConfig& = {}) = delete;
+  HapticLoop(const Scene&&, HapticDevice&, const TeleopMapper&, const HapticLoopConfig& = {}, const MuscleSet* = nullptr) = delete;
 
   /// Open the device if needed, enable forces, read a first sample and anchor the mapper there with the
   /// robot at its start pose. Throws InvalidArgument if the device gives no valid sample or the start pose
@@ -119,6 +124,7 @@ class HapticLoop {
     motion_.reset(r, X0, at_start.q(), fresh);
     follower_.reset(at_start.q(), at_start.passive_angles, X0, fresh);
     contact_.reset();
+    tissue_.reset(fresh);
     force_.reset(r.X_DH.position, 0.0);
     gate_.reset(r, rr, fresh);
     time_ = 0.0;
@@ -209,6 +215,8 @@ class HapticLoop {
   [[nodiscard]] const RobossisModel& model() const noexcept { return scene_.robot; }
   [[nodiscard]] HapticDevice& device() noexcept { return device_; }
   [[nodiscard]] const BoneContactData& contact() const noexcept { return contact_.data(); }
+  /// The tissue stage: whether it is active, each muscle unit's state of the last tick.
+  [[nodiscard]] const TissueStage& tissue() const noexcept { return tissue_; }
   [[nodiscard]] bool started() const noexcept { return started_; }
   /// Last stability-guard result and tunnelling check (also in every snapshot).
   [[nodiscard]] const StabilityGuardResult& stability() const noexcept { return stability_.result(); }
@@ -237,8 +245,11 @@ class HapticLoop {
     const MotionResult& motion = motion_.tick(sample, s);
     const FollowerResult& robot = follower_.tick(motion.q_target, motion.X_FM_command, dt, s);
     const ContactResult& contact = contact_.tick(robot.X_FM, robot.V_F, stability_.penalty(), s);
+    const TissueResult& load = tissue_.tick(robot.X_FM, robot.V_F, s);
+    if (tissue_.drives_carry_load()) (void)simulated_follower_.set_joint_load(tissue_.joint_load());
+    const Wrench& felt = tissue_.feeds_back() ? (felt_ = tissue_.rendered(contact.wrench_F, load)) : contact.wrench_F;
     const ForceOutputResult& force =
-        sample.sample_accepted ? force_.render(sample, contact.wrench_F, motion_.mapper(), stability_.refused(), time_, dt, s)
+        sample.sample_accepted ? force_.render(sample, felt, motion_.mapper(), stability_.refused(), time_, dt, s)
                                : force_.withhold(gate_.latest_finite_time(s), s);
     s.write_result = device_.write(force.command);
     s.status = tick_status(s);
@@ -344,6 +355,7 @@ class HapticLoop {
   SimulatedFollower simulated_follower_;
   Follower& follower_ = simulated_follower_;
   ContactStage contact_;
+  TissueStage tissue_;
   ForceOutput force_;
   StabilityMonitor stability_;
   HapticSnapshot snapshot_{};
@@ -351,6 +363,7 @@ class HapticLoop {
   std::atomic<bool> runner_active_{false};  // set and cleared by LoopRunner (start/stop)
   LoopCounters counters_{};
   double time_ = 0.0;  // loop time [s], the sum of the accepted dt since start()
+  Wrench felt_{};      // contact + the felt share of the tissue load (only while the tissue stage feeds back)
   bool started_ = false;
 };
 
