@@ -21,9 +21,9 @@ int main() {
   // and 12 deg of rotation about the shaft axis (assumed, typical of a displaced mid-shaft fracture).
   robossis::Pose displaced = home;
   displaced.position += Vector3d(0.006, -0.004, 0.003);
-  displaced.rotation = (Eigen::AngleAxisd(0.21, Vector3d::UnitZ()) * Eigen::AngleAxisd(0.14, Vector3d::UnitX()))
-                           .toRotationMatrix() *
-                       home.rotation;
+  displaced.rotation =
+      (Eigen::AngleAxisd(0.21, Vector3d::UnitZ()) * Eigen::AngleAxisd(0.14, Vector3d::UnitX())).toRotationMatrix() *
+      home.rotation;
 
   const std::string dir = "demo-output";
   for (const auto& [name, pose] : {std::pair<const char*, robossis::Pose>{"fluoro_displaced", displaced},
@@ -46,9 +46,10 @@ int main() {
     ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
-  std::printf("512 x 512 render: median %.2f ms (min %.2f ms), %zu primitives, %zu ray-primitive tests, "
-              "I/I0 in [%.3g, %.3g]\n",
-              ms[ms.size() / 2], ms.front(), scene.scene().size(), stats.pixel_visits,
-              static_cast<double>(image.minCoeff()), static_cast<double>(image.maxCoeff()));
+  std::printf(
+      "512 x 512 render: median %.2f ms (min %.2f ms), %zu primitives, %zu ray-primitive tests, "
+      "I/I0 in [%.3g, %.3g]\n",
+      ms[ms.size() / 2], ms.front(), scene.scene().size(), stats.pixel_visits, static_cast<double>(image.minCoeff()),
+      static_cast<double>(image.maxCoeff()));
   return 0;
 }

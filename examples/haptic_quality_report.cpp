@@ -107,7 +107,8 @@ void sweeps(const BoneModel& m, int n_sweeps, double v_max, double w_max, double
         const double df = (data.wrench_F.force - f_prev).norm();
         f_prev = data.wrench_F.force;
         if (data.contact_count > 0) ++stat[mode].ticks_in_contact;
-        const double bound = data.contact_count * pp.stiffness * (v_max + w_max * r_max) * dt + pp.damping * v_max + 1e-9;
+        const double bound =
+            data.contact_count * pp.stiffness * (v_max + w_max * r_max) * dt + pp.damping * v_max + 1e-9;
         if (switched) {
           ++stat[mode].switches;
           stat[mode].max_df_switch = std::max(stat[mode].max_df_switch, df);
@@ -119,14 +120,17 @@ void sweeps(const BoneModel& m, int n_sweeps, double v_max, double w_max, double
       }
     }
   }
-  std::printf("1. Sweeps: %d directions x 2 modes, v_max = %.3f m/s, w_max = %.2f rad/s, dt = %.0f ms, k = %.0f N/m, c = %.0f N*s/m\n",
-              n_sweeps, v_max, w_max, dt * 1e3, pp.stiffness, pp.damping);
+  std::printf(
+      "1. Sweeps: %d directions x 2 modes, v_max = %.3f m/s, w_max = %.2f rad/s, dt = %.0f ms, k = %.0f N/m, c = %.0f "
+      "N*s/m\n",
+      n_sweeps, v_max, w_max, dt * 1e3, pp.stiffness, pp.damping);
   const char* names[2] = {"plain SAT (paper)", "coherent + guard "};
   for (int mode = 0; mode < 2; ++mode) {
     const SweepStats& st = stat[mode];
-    std::printf("   %s: ticks in contact %ld, max |dF|/tick (no axis change) %.4f N = %.3f x bound, axis-change ticks %ld "
-                "(max |dF| %.4f N), normal flips %ld\n",
-                names[mode], st.ticks_in_contact, st.max_df_smooth, st.max_ratio, st.switches, st.max_df_switch, st.flips);
+    std::printf(
+        "   %s: ticks in contact %ld, max |dF|/tick (no axis change) %.4f N = %.3f x bound, axis-change ticks %ld "
+        "(max |dF| %.4f N), normal flips %ld\n",
+        names[mode], st.ticks_in_contact, st.max_df_smooth, st.max_ratio, st.switches, st.max_df_switch, st.flips);
     check(st.max_ratio <= 1.0, "force change per tick above k (v + w r) dt + c v");
   }
   check(stat[1].flips <= stat[0].flips, "coherence flips more than plain SAT");
@@ -180,20 +184,23 @@ void energy(double dt) {
     }
     const double k = cfg.penalty.stiffness, ref = 0.5 * k * sum_dd2 - 0.5 * k * d_prev * d_prev;
     const HapticSnapshot& s = loop.snapshot();
-    std::printf("2. Energy into the hand through HapticLoop, 10 cycles at 2 Hz into the shaft contact, k = %.0f N/m, c = 0, "
-                "1 tick delay, %s passivity controller: %.3e J (max running %.3e J; sampled-spring closed form %.3e J; "
-                "%ld contact ticks)\n",
-                k, with_pc ? "with   " : "without", e_hand, e_max, ref, contact);
+    std::printf(
+        "2. Energy into the hand through HapticLoop, 10 cycles at 2 Hz into the shaft contact, k = %.0f N/m, c = 0, "
+        "1 tick delay, %s passivity controller: %.3e J (max running %.3e J; sampled-spring closed form %.3e J; "
+        "%ld contact ticks)\n",
+        k, with_pc ? "with   " : "without", e_hand, e_max, ref, contact);
     if (with_pc) {
       std::printf("   controller: observed E %.3e J (= -energy into the hand), dissipated %.3e J, %llu damped ticks\n",
-                  s.passivity_energy, s.passivity_dissipated, static_cast<unsigned long long>(s.counters.passivity_damped));
+                  s.passivity_energy, s.passivity_dissipated,
+                  static_cast<unsigned long long>(s.counters.passivity_damped));
       check(e_hand <= 1e-6, "passivity controller let more than 1 uJ into the hand");
       check(e_hand < 0.01 * e_without, "passivity controller did not remove 99 % of the injected energy");
       check(std::abs(s.passivity_energy + e_hand) <= 1e-12, "observer differs from the port energy");
     } else {
       e_without = e_hand;
       check(e_hand > 0.0, "the delayed wall was expected to be active (report construction)");
-      check(std::abs(e_hand - ref) <= 0.01 * ref, "energy without the controller differs from the closed form by > 1 %");
+      check(std::abs(e_hand - ref) <= 0.01 * ref,
+            "energy without the controller differs from the closed form by > 1 %");
     }
   }
 }
@@ -296,22 +303,25 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
     robot_held = robot_held && (s.status != LoopStatus::kIkRefused || step <= 1e-12);
     if (latches && ticks_to_latch < 0 && s.fault_latched) ticks_to_latch = k + 1;
     if (fc == Case::kFreeze) {  // stale until the timeout, then latched for good
-      all_expected = all_expected && s.status == (ticks_to_latch < 0 ? LoopStatus::kStaleData : LoopStatus::kFaultLatched);
+      all_expected =
+          all_expected && s.status == (ticks_to_latch < 0 ? LoopStatus::kStaleData : LoopStatus::kFaultLatched);
       continue;
     }
-    if (fc != Case::kIkUnreachable && fc != Case::kJitter && fc != Case::kDt50ms) all_expected = all_expected && s.status == expected;
+    if (fc != Case::kIkUnreachable && fc != Case::kJitter && fc != Case::kDt50ms)
+      all_expected = all_expected && s.status == expected;
     if (fc == Case::kJitter || fc == Case::kDt50ms) all_expected = all_expected && (s.status == LoopStatus::kOk);
   }
   const HapticSnapshot& s = loop.snapshot();
-  const bool zero_expected = fc == Case::kFreeze || fc == Case::kDisconnect || fc == Case::kNanPose || fc == Case::kNanVelocity ||
-                             fc == Case::kDtZero;
-  std::printf("   %-15s contact before %d | status %-15s (expected %-15s) | max |F| %.3f N (limit %.0f) | final |F| %.3f N | "
-              "max step / (v_max dt) %.3f\n",
-              name, contact_before, to_string(s.status), to_string(expected), max_f, max_force, sim.last_command().force_D.norm(),
-              max_step_ratio);
+  const bool zero_expected = fc == Case::kFreeze || fc == Case::kDisconnect || fc == Case::kNanPose ||
+                             fc == Case::kNanVelocity || fc == Case::kDtZero;
+  std::printf(
+      "   %-15s contact before %d | status %-15s (expected %-15s) | max |F| %.3f N (limit %.0f) | final |F| %.3f N | "
+      "max step / (v_max dt) %.3f\n",
+      name, contact_before, to_string(s.status), to_string(expected), max_f, max_force,
+      sim.last_command().force_D.norm(), max_step_ratio);
   if (fc == Case::kJitter) {
-    std::printf("   %-15s %ld ticks in contact while the script still moved (device time %.3f s at the end)\n", "", contact_moving,
-                sim_time);
+    std::printf("   %-15s %ld ticks in contact while the script still moved (device time %.3f s at the end)\n", "",
+                contact_moving, sim_time);
     check(contact_moving > 10, "jitter case did not run during the motion into contact");
   }
   check(finite, "non-finite force");
@@ -329,7 +339,8 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   std::printf("   %-15s latched '%s' (device reason '%s') after %d tick(s)", "", to_string(s.latched_fault),
               to_string(s.latched_device_reason), ticks_to_latch);
   if (fc == Case::kFreeze) {
-    std::printf(" = the first 1 ms tick past stale_timeout %.0f ms (expected %d)", cfg.stale_timeout * 1e3, timeout_ticks);
+    std::printf(" = the first 1 ms tick past stale_timeout %.0f ms (expected %d)", cfg.stale_timeout * 1e3,
+                timeout_ticks);
     check(ticks_to_latch == timeout_ticks, "stale latch not on the first tick past the timeout");
   } else {
     check(ticks_to_latch == 1, "disconnect did not latch in its first tick");
@@ -342,7 +353,8 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   } catch (const InvalidArgument& e) {
     refused = e.what();
   }
-  check(refused.find(to_string(want)) != std::string::npos, "reenable() with the device still faulty did not refuse naming the reason");
+  check(refused.find(to_string(want)) != std::string::npos,
+        "reenable() with the device still faulty did not refuse naming the reason");
   sim.clear_fault();
   bool held = true;
   double rec_step = 0.0;
@@ -375,10 +387,11 @@ void fault_case(Case fc, const char* name, LoopStatus expected) {
   }
   const HapticSnapshot& e = loop.snapshot();
   std::printf("   %-15s reenable() while faulty refused: \"%s\"\n", "", refused.c_str());
-  std::printf("   %-15s after reenable(): wait %ld ticks (request up to %.2f N > threshold %.1f N), rise from tick %d, "
-              "ramp %.2f at the end, final |F| %.3f N (request %.3f N), max step / (v_max dt) %.3f, reenables %llu\n",
-              "", waited, wait_request, cfg.force_enable_threshold, rise_tick, e.force_ramp, sim.last_command().force_D.norm(),
-              e.force_D_request.norm(), rec_step, static_cast<unsigned long long>(e.counters.reenables));
+  std::printf(
+      "   %-15s after reenable(): wait %ld ticks (request up to %.2f N > threshold %.1f N), rise from tick %d, "
+      "ramp %.2f at the end, final |F| %.3f N (request %.3f N), max step / (v_max dt) %.3f, reenables %llu\n",
+      "", waited, wait_request, cfg.force_enable_threshold, rise_tick, e.force_ramp, sim.last_command().force_D.norm(),
+      e.force_D_request.norm(), rec_step, static_cast<unsigned long long>(e.counters.reenables));
   check(rec_ok, "status not ok after reenable()");
   check(rec_step <= 1.0, "robot step above v_max dt after reenable()");
   check(bad_force == 0, "force after reenable() not zero while waiting or not ramp x request after");
@@ -399,15 +412,18 @@ void loop_guard() {
     const HapticSnapshot s0 = loop.tick(1e-3);
     (void)loop.set_motion_scale(1.0);
     const HapticSnapshot& s1 = loop.tick(1e-3);
-    std::printf("   HapticLoop guard (%s): s = 0.5 -> %s (margin %.2f N*s/m), s = 1 -> %s (margin %.2f N*s/m, hand k %.0f / %.0f N/m); "
-                "k, c in use %.1f N/m, %.2f N*s/m; checks %llu, warnings %llu\n",
-                to_string(cfg.stability.action), to_string(s0.stability.status), s0.stability.passivity_margin,
-                to_string(s1.stability.status), s1.stability.passivity_margin, s1.stability.hand_stiffness,
-                s1.stability.stiffness_limit, s1.penalty.stiffness, s1.penalty.damping,
-                static_cast<unsigned long long>(s1.counters.stability_checks),
-                static_cast<unsigned long long>(s1.counters.stability_warnings));
+    std::printf(
+        "   HapticLoop guard (%s): s = 0.5 -> %s (margin %.2f N*s/m), s = 1 -> %s (margin %.2f N*s/m, hand k %.0f / "
+        "%.0f N/m); "
+        "k, c in use %.1f N/m, %.2f N*s/m; checks %llu, warnings %llu\n",
+        to_string(cfg.stability.action), to_string(s0.stability.status), s0.stability.passivity_margin,
+        to_string(s1.stability.status), s1.stability.passivity_margin, s1.stability.hand_stiffness,
+        s1.stability.stiffness_limit, s1.penalty.stiffness, s1.penalty.damping,
+        static_cast<unsigned long long>(s1.counters.stability_checks),
+        static_cast<unsigned long long>(s1.counters.stability_warnings));
     check(s1.counters.stability_checks == 2, "the scale change did not re-run the guard");
-    check(a == 0 ? s1.penalty.stiffness == cfg.penalty.stiffness : s1.stability_clamped, "guard action not applied as configured");
+    check(a == 0 ? s1.penalty.stiffness == cfg.penalty.stiffness : s1.stability_clamped,
+          "guard action not applied as configured");
   }
 }
 
@@ -424,10 +440,12 @@ int main() {
   StabilityGuardInput si;
   si.motion_scale = 0.5;
   const StabilityGuardResult sr = check_stability(si);
-  std::printf("   Stability guard (paper k = 1000 N/m, c = 10 N*s/m, s = 0.5, 1 kHz, b estimated %.2f N*s/m): %s, passivity margin %.2f "
-              "N*s/m, hand k %.0f / limit %.0f N/m, hand c %.1f / limit %.1f N*s/m -> k %.1f N/m, c %.2f N*s/m\n",
-              sr.physical_damping, to_string(sr.status), sr.passivity_margin, sr.hand_stiffness, sr.stiffness_limit,
-              sr.hand_damping, sr.damping_limit, sr.stiffness, sr.damping);
+  std::printf(
+      "   Stability guard (paper k = 1000 N/m, c = 10 N*s/m, s = 0.5, 1 kHz, b estimated %.2f N*s/m): %s, passivity "
+      "margin %.2f "
+      "N*s/m, hand k %.0f / limit %.0f N/m, hand c %.1f / limit %.1f N*s/m -> k %.1f N/m, c %.2f N*s/m\n",
+      sr.physical_damping, to_string(sr.status), sr.passivity_margin, sr.hand_stiffness, sr.stiffness_limit,
+      sr.hand_damping, sr.damping_limit, sr.stiffness, sr.damping);
   sweeps(m, 1000, 0.05, 0.2, dt);
   energy(dt);
   loop_guard();

@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
       const bool rot = k >= 3;
       const double f = rot ? rad2deg : 1000.0;
       std::printf("| %-4s | %+7.1f %-3s| %+7.1f %-3s|\n", robossis::to_string(static_cast<robossis::WorkspaceAxis>(k)),
-                  w.lower[static_cast<std::size_t>(k)] * f, rot ? "deg" : "mm", w.upper[static_cast<std::size_t>(k)] * f,
-                  rot ? "deg" : "mm");
+                  w.lower[static_cast<std::size_t>(k)] * f, rot ? "deg" : "mm",
+                  w.upper[static_cast<std::size_t>(k)] * f, rot ? "deg" : "mm");
     }
     std::printf("\nreachable fraction of that 6-D box: %.4f (%zu of %zu seeded samples)\n", w.reachable_fraction,
                 w.reachable, w.samples);

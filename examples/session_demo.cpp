@@ -77,7 +77,8 @@ TractionResult run_traction_phase(const robossis::Scene& scene, const robossis::
     const HapticSnapshot& s = loop.tick(1e-3);
     const double distraction = 1e3 * (s.X_FM.position.z() - injured.position.z());
     const double along = -s.muscle_wrench_F.force.z();
-    const double actuator = std::max({std::abs(s.actuator_load[0]), std::abs(s.actuator_load[2]), std::abs(s.actuator_load[4])});
+    const double actuator =
+        std::max({std::abs(s.actuator_load[0]), std::abs(s.actuator_load[2]), std::abs(s.actuator_load[4])});
     std::fprintf(csv, "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f\n", s.time, distraction, along, s.muscle_peak_tension, actuator,
                  s.command.force_D.norm());
     r.peak_muscle_tension = std::max(r.peak_muscle_tension, s.muscle_peak_tension);
@@ -100,9 +101,9 @@ int run() {
 
   // The surgeon faces the leg: device x (toward the operator) is the robot's y; z (up) is the femur axis.
   const Matrix3d R_FD = Eigen::AngleAxisd(EIGEN_PI / 2, Vector3d::UnitZ()).toRotationMatrix();
-  const double scale = 0.5;                                       // 2 mm of hand motion -> 1 mm of fragment
-  const double malrotation = -0.14;                               // [rad] about the femur axis (-8 deg)
-  const Vector3d malposition(0.0, 0.002, 0.0);                    // [m] lateral offset in {F}
+  const double scale = 0.5;                     // 2 mm of hand motion -> 1 mm of fragment
+  const double malrotation = -0.14;             // [rad] about the femur axis (-8 deg)
+  const Vector3d malposition(0.0, 0.002, 0.0);  // [m] lateral offset in {F}
 
   FractureReductionParameters script;  // device-side motion; derotation +0.14 rad, lateral -4 mm (-> -2 mm)
   script.femur_axis_D = R_FD.transpose() * Vector3d::UnitZ();
@@ -157,21 +158,25 @@ int run() {
   const LoopCounters& c = last.counters;
   const TractionResult traction = run_traction_phase(scene, sigma7, R_FD);
 
-  std::printf("robossis fracture-reduction session (simulated sigma.7, %s mapper, scale %.2f, k = %.0f N/m, c = %.0f N s/m)\n",
-              to_string(mapper.mode()), scale, config.penalty.stiffness, config.penalty.damping);
+  std::printf(
+      "robossis fracture-reduction session (simulated sigma.7, %s mapper, scale %.2f, k = %.0f N/m, c = %.0f N s/m)\n",
+      to_string(mapper.mode()), scale, config.penalty.stiffness, config.penalty.damping);
   std::printf("  rendered at the hand  %.0f N/m, %.1f N s/m (limits %.0f N/m, %.1f N s/m: %s)\n", imp.stiffness,
               imp.damping, imp.stiffness_limit, imp.damping_limit, imp.ok() ? "ok" : "TOO STIFF");
   std::printf("  ticks                 %zu at %.0f Hz (%.3f s simulated, %.3f s wall)\n", sum.ticks, 1.0 / dt,
               sum.duration, wall);
   std::printf("  tracking error        max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (robot vs the capped target)\n",
               err.max_translation_mm, err.max_rotation_deg, err.rms_translation_mm, err.rms_rotation_deg);
-  std::printf("  device deviation      max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (Fig. 5C: robot vs the scaled "
-              "hand motion, caps included)\n",
-              dev.max_translation_mm, dev.max_rotation_deg, dev.rms_translation_mm, dev.rms_rotation_deg);
-  std::printf("  peak contact force    %.3f N on the fragment, %.3f N at the hand\n", sum.peak_force, sum.peak_device_force);
+  std::printf(
+      "  device deviation      max %.4f mm / %.4f deg, RMS %.4f mm / %.4f deg (Fig. 5C: robot vs the scaled "
+      "hand motion, caps included)\n",
+      dev.max_translation_mm, dev.max_rotation_deg, dev.rms_translation_mm, dev.rms_rotation_deg);
+  std::printf("  peak contact force    %.3f N on the fragment, %.3f N at the hand\n", sum.peak_force,
+              sum.peak_device_force);
   std::printf("  contact time          %.3f s (first contact at t = %.3f s)\n", sum.contact_time, sum.first_contact);
   std::printf("  max penetration       %.3f mm\n", 1e3 * sum.max_penetration);
-  std::printf("  capped ticks          %zu (velocity caps), %zu force-saturated\n", sum.capped_ticks, sum.saturated_ticks);
+  std::printf("  capped ticks          %zu (velocity caps), %zu force-saturated\n", sum.capped_ticks,
+              sum.saturated_ticks);
   std::printf("  IK refusals           %zu (workspace guard %llu)\n", sum.ik_refusals,
               static_cast<unsigned long long>(c.guard));
   std::printf("  loop latency          p50 %.2f us, p99 %.2f us, max %.2f us\n", 1e6 * latency.quantile(0.5),
@@ -179,10 +184,11 @@ int run() {
   std::printf("  reduction             residual malrotation %.3f deg (from %.1f), lateral offset %.3f mm (from %.1f)\n",
               residual_rotation, std::abs(malrotation) * rad2deg, residual_lateral, 1e3 * malposition.norm());
   std::printf("  output                demo-output/session.csv (%zu rows)\n", recorder.rows().size());
-  std::printf("  traction (muscles)    %.1f N along the shaft at full length (20 mm shortening restored, %.1f mm pulled); "
-              "peak muscle tension %.1f N, peak actuator load %.1f N%s\n",
-              traction.traction_needed, traction.distraction, traction.peak_muscle_tension, traction.peak_actuator_load,
-              traction.overloaded ? " (OVER RATING)" : "");
+  std::printf(
+      "  traction (muscles)    %.1f N along the shaft at full length (20 mm shortening restored, %.1f mm pulled); "
+      "peak muscle tension %.1f N, peak actuator load %.1f N%s\n",
+      traction.traction_needed, traction.distraction, traction.peak_muscle_tension, traction.peak_actuator_load,
+      traction.overloaded ? " (OVER RATING)" : "");
   std::printf("  traction output       demo-output/traction.csv (%zu rows)\n", traction.rows);
   std::printf("  fluoroscopy           %s, %s, %s, %s (%.1f ms per view)\n", before.ap.c_str(), before.lateral.c_str(),
               after.ap.c_str(), after.lateral.c_str(), 1e3 * (before.render_seconds + after.render_seconds) / 4);

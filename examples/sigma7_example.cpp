@@ -10,7 +10,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 int main() {
   const robossis::Sigma7Model model = robossis::load_sigma7();  // urdf/sigma7.urdf
-  const robossis::Vector3d force(0.0, 0.0, -5.0);                // 5 N pushing down on the handle
+  const robossis::Vector3d force(0.0, 0.0, -5.0);               // 5 N pushing down on the handle
   std::printf("   t     x [mm]   y [mm]   z [mm] | q0..q2 [deg]            | tau0..tau2 [N m]\n");
   for (int k = 0; k <= 8; ++k) {
     const double t = k / 8.0;
@@ -27,8 +27,8 @@ int main() {
     const auto tau = model.delta_joint_torques(joints.joints.head<3>(), force);
     const robossis::Vector3d p = state.state.pose.position * 1e3;
     const robossis::Vector3d q = joints.joints.head<3>() * 180.0 / kPi;
-    std::printf("%5.3f %8.2f %8.2f %8.2f | %6.2f %6.2f %6.2f | %7.4f %7.4f %7.4f\n", t, p.x(), p.y(), p.z(), q[0],
-                q[1], q[2], tau.torques[0], tau.torques[1], tau.torques[2]);
+    std::printf("%5.3f %8.2f %8.2f %8.2f | %6.2f %6.2f %6.2f | %7.4f %7.4f %7.4f\n", t, p.x(), p.y(), p.z(), q[0], q[1],
+                q[2], tau.torques[0], tau.torques[1], tau.torques[2]);
     if ((state.state.pose.position - X_DH.position).norm() > 1e-12) return 2;
   }
   const auto radius = robossis::reachable_workspace_radius(model, 4.0, 500);

@@ -209,8 +209,8 @@ void BM_BoneModelForce(benchmark::State& state) {
     robossis::Pose X{Eigen::Vector3d(0, 0, 0.250 - 0.005 - robossis::test::uniform(rng, 0.0005, 0.004)),
                      Eigen::AngleAxisd(robossis::test::uniform(rng, -0.05, 0.05), robossis::test::unit_vector(rng))
                          .toRotationMatrix()};
-    X.position.head<2>() += Eigen::Vector2d(robossis::test::uniform(rng, -0.005, 0.005),
-                                            robossis::test::uniform(rng, -0.005, 0.005));
+    X.position.head<2>() +=
+        Eigen::Vector2d(robossis::test::uniform(rng, -0.005, 0.005), robossis::test::uniform(rng, -0.005, 0.005));
     poses.push_back(X);
   }
   const robossis::Twist V{Eigen::Vector3d(0, 0, -0.01), Eigen::Vector3d::Zero()};

@@ -22,8 +22,8 @@ void render_view(benchmark::State& state, robossis::CArmView view, double orbita
   state.counters["primitives"] = static_cast<double>(s.scene().size());
   state.counters["pixel_visits"] = static_cast<double>(st.pixel_visits);
   state.counters["ns_per_pixel"] =
-      benchmark::Counter(static_cast<double>(512 * 512), benchmark::Counter::kIsIterationInvariantRate |
-                                                             benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(512 * 512),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["target_ms"] = 20.0;
 }
 

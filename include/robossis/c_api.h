@@ -109,8 +109,7 @@ ROBOSSIS_C_EXPORT void robossis_sigma7_free(robossis_sigma7* model);
 /** Handle pose X_DH in the device frame {D} and gripper for the 7 joint angles (delta 0-2, wrist 3-5,
  * gripper 6) [rad]. ROBOSSIS_ERROR_NOT_CONVERGED if the delta FK has no solution. */
 ROBOSSIS_C_EXPORT robossis_status robossis_sigma7_forward(const robossis_sigma7* model, const double joints[7],
-                                                          double position[3], double rotation[9],
-                                                          double* gripper_gap);
+                                                          double position[3], double rotation[9], double* gripper_gap);
 /** Joint angles for a handle pose and gripper angle. ROBOSSIS_ERROR_UNREACHABLE if out of reach, or if the gripper
  * angle is outside the hand's range (joints are still filled, joints[6] at the nearer stop). */
 ROBOSSIS_C_EXPORT robossis_status robossis_sigma7_inverse(const robossis_sigma7* model, const double position[3],
@@ -159,12 +158,12 @@ ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_create(const robossis_ro
                                                                robossis_bone_contact** out);
 ROBOSSIS_C_EXPORT void robossis_bone_contact_free(robossis_bone_contact* bones);
 /** Number of proximal and distal boxes. */
-ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_box_counts(const robossis_bone_contact* bones,
-                                                                   int* proximal, int* distal);
+ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_box_counts(const robossis_bone_contact* bones, int* proximal,
+                                                                   int* distal);
 
 /** Box `index` of the proximal fragment (`distal` = 0, in {F}) or of the distal one (`distal` = 1, in {M}). */
-ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_box(const robossis_bone_contact* bones, int distal,
-                                                            int index, robossis_obb* out);
+ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_box(const robossis_bone_contact* bones, int distal, int index,
+                                                            robossis_obb* out);
 
 /** Contact wrench on the distal fragment (paper eq. 6-7, Alg. 2 lines 25-26) for the moving-ring pose
  * X_FM (X_FM_position, X_FM_rotation) and its twist V_F [v; w] in {F} (NULL = at rest). wrench_F = [force;
@@ -173,9 +172,8 @@ ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_box(const robossis_bone_
  * it allocates nothing and does not check that X_FM_rotation is orthonormal (pass a rotation matrix). */
 ROBOSSIS_C_EXPORT robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones,
                                                                 const double X_FM_position[3],
-                                                                const double X_FM_rotation[9],
-                                                                const double V_F[6], double wrench_F[6],
-                                                                int* contacts, double* max_depth);
+                                                                const double X_FM_rotation[9], const double V_F[6],
+                                                                double wrench_F[6], int* contacts, double* max_depth);
 
 /* ---------------------------------------------------------------- haptic devices from C callbacks */
 
@@ -206,15 +204,15 @@ enum {
 
 /** One reading, as DeviceReading: the frontend fills it in its `read` callback. */
 typedef struct robossis_device_reading {
-  uint64_t sequence;       /**< must advance for every new sample */
-  double time;             /**< [s] device clock */
-  double position[3];      /**< handle in {D} [m] */
-  double rotation[9];      /**< row-major, handle axes in {D} */
-  double twist[6];         /**< [v; w] in {D} */
-  double delta_joints[3];  /**< [rad] */
-  double wrist_joints[3];  /**< [rad] */
-  double gripper_angle;    /**< [rad] */
-  uint32_t buttons;        /**< bit i = button i */
+  uint64_t sequence;      /**< must advance for every new sample */
+  double time;            /**< [s] device clock */
+  double position[3];     /**< handle in {D} [m] */
+  double rotation[9];     /**< row-major, handle axes in {D} */
+  double twist[6];        /**< [v; w] in {D} */
+  double delta_joints[3]; /**< [rad] */
+  double wrist_joints[3]; /**< [rad] */
+  double gripper_angle;   /**< [rad] */
+  uint32_t buttons;       /**< bit i = button i */
 } robossis_device_reading;
 
 /** One command, as DeviceCommand: the frontend applies it in its `write` callback. */
@@ -248,8 +246,8 @@ typedef struct robossis_device_callbacks {
   int (*enable_forces)(void* user, int on);
   int (*read)(void* user, robossis_device_reading* out);
   int (*write)(void* user, const robossis_device_command* command);
-  int (*fault_reason)(void* user);           /**< ROBOSSIS_FAULT_*; NULL = ROBOSSIS_FAULT_OTHER */
-  const char* (*fault_message)(void* user);  /**< NULL = "" */
+  int (*fault_reason)(void* user);          /**< ROBOSSIS_FAULT_*; NULL = ROBOSSIS_FAULT_OTHER */
+  const char* (*fault_message)(void* user); /**< NULL = "" */
 } robossis_device_callbacks;
 
 typedef struct robossis_device robossis_device; /**< opaque: a robossis::HapticDevice */
@@ -289,36 +287,36 @@ typedef struct robossis_haptic_loop_config {
   /* The fields below follow robossis::HapticLoopConfig (loop/haptic_loop_config.hpp), named as there with
    * a nested member `a.b` written `a_b`. They are appended after the fields above, which keep their
    * offsets; start from robossis_haptic_loop_config_default() so that every field has its default. */
-  double stale_timeout;          /**< [s] > 0: a sequence number not advancing for longer latches the loop fault
+  double stale_timeout;                 /**< [s] > 0: a sequence number not advancing for longer latches the loop fault
                                       (default 0.02); may be INFINITY (never latches) */
-  int latch_device_faults;       /**< 1: a device error, fault or disconnect latches the loop fault (default 1);
+  int latch_device_faults;              /**< 1: a device error, fault or disconnect latches the loop fault (default 1);
                                       0: that tick gets zero force and the loop recovers on good data */
-  double force_rise_time;        /**< [s] >= 0: the force rises from 0 over this time after start, reenable and
+  double force_rise_time;               /**< [s] >= 0: the force rises from 0 over this time after start, reenable and
                                       every recovery (default 0.1); 0: off */
-  double force_enable_threshold; /**< [N] >= 0: after start and reenable the rise waits until the requested
+  double force_enable_threshold;        /**< [N] >= 0: after start and reenable the rise waits until the requested
                                       device force is at most this (default 1); 0: no wait */
-  double force_rate_limit;       /**< [N/s] >= 0: largest change of the written force per second (default 4000);
+  double force_rate_limit;              /**< [N/s] >= 0: largest change of the written force per second (default 4000);
                                       0: off */
-  double torque_rate_limit;      /**< [N*m/s] >= 0: the same for the torque (default 70); 0: off */
-  int passivity_control;         /**< 1: passivity observer/controller on the device port (default 0) */
-  double passivity_max_damping;  /**< [N*s/m] > 0: cap of the damping the controller adds (default 30) */
-  double passivity_velocity_floor; /**< [m/s] > 0: below this speed no damping is added (default 1e-4) */
-  int stability_action;          /**< ROBOSSIS_STABILITY_* : what the loop does when the stability bounds do not
+  double torque_rate_limit;             /**< [N*m/s] >= 0: the same for the torque (default 70); 0: off */
+  int passivity_control;                /**< 1: passivity observer/controller on the device port (default 0) */
+  double passivity_max_damping;         /**< [N*s/m] > 0: cap of the damping the controller adds (default 30) */
+  double passivity_velocity_floor;      /**< [m/s] > 0: below this speed no damping is added (default 1e-4) */
+  int stability_action;                 /**< ROBOSSIS_STABILITY_* : what the loop does when the stability bounds do not
                                       hold (default ROBOSSIS_STABILITY_WARN) */
-  double stability_rate_hz;      /**< [Hz] > 0: loop rate the bounds assume (default 1000) */
-  double stability_delay;        /**< [s] >= 0: extra delay between the sample and the force (default 0) */
-  double stability_physical_damping; /**< [N*s/m] finite: the device's physical damping; < 0: estimated from its
+  double stability_rate_hz;             /**< [Hz] > 0: loop rate the bounds assume (default 1000) */
+  double stability_delay;               /**< [s] >= 0: extra delay between the sample and the force (default 0) */
+  double stability_physical_damping;    /**< [N*s/m] finite: the device's physical damping; < 0: estimated from its
                                           capabilities (default -1) */
-  double stability_safety;       /**< (0, 1]: clamped values are this fraction of the limit (default 0.9) */
+  double stability_safety;              /**< (0, 1]: clamped values are this fraction of the limit (default 0.9) */
   double stability_tunnelling_fraction; /**< (0, 1]: the largest step per tick, as a fraction of the smallest box
                                              half extent (default 0.1) */
 } robossis_haptic_loop_config;
 
 /** robossis_haptic_loop_config.stability_action (robossis::StabilityAction). */
 enum {
-  ROBOSSIS_STABILITY_WARN = 0,   /**< report it; the configured stiffness and damping are used */
-  ROBOSSIS_STABILITY_CLAMP = 1,  /**< use the guard's clamped stiffness and damping */
-  ROBOSSIS_STABILITY_REFUSE = 2  /**< robossis_haptic_loop_create / _start fail naming the values */
+  ROBOSSIS_STABILITY_WARN = 0,  /**< report it; the configured stiffness and damping are used */
+  ROBOSSIS_STABILITY_CLAMP = 1, /**< use the guard's clamped stiffness and damping */
+  ROBOSSIS_STABILITY_REFUSE = 2 /**< robossis_haptic_loop_create / _start fail naming the values */
 };
 
 /** The defaults of robossis::HapticLoopConfig and TeleopMapper. robossis_haptic_loop_create refuses a config
@@ -331,19 +329,19 @@ ROBOSSIS_C_EXPORT robossis_haptic_loop_config robossis_haptic_loop_config_defaul
  * across C++, Python and C"). */
 typedef struct robossis_haptic_snapshot {
   uint64_t tick;
-  double time;                   /**< [s] loop time */
-  int status;                    /**< robossis::LoopStatus as an integer (0 = ok) */
+  double time; /**< [s] loop time */
+  int status;  /**< robossis::LoopStatus as an integer (0 = ok) */
   int clutched;
   double X_FM_command_position[3]; /**< mapper target: pose of {M} in {F} (HapticSnapshot::X_FM_command) */
   double X_FM_command_rotation[9];
-  double X_FM_position[3];         /**< achieved pose of {M} in {F}, FK of the driven joints (X_FM) */
+  double X_FM_position[3]; /**< achieved pose of {M} in {F}, FK of the driven joints (X_FM) */
   double X_FM_rotation[9];
-  double q[6];                   /**< (d1, theta1, d2, theta2, d3, theta3) */
+  double q[6]; /**< (d1, theta1, d2, theta2, d3, theta3) */
   int contact_count;
-  double max_depth;              /**< [m] */
-  double wrench_F[6];            /**< eq. 7 on the distal fragment, {F}, torque about the ring centre */
-  double command_force_D[3];     /**< [N] written to the device, in {D} (after saturation; command.force_D) */
-  double command_torque_D[3];    /**< [N*m] written to the device, in {D} (command.torque_D) */
+  double max_depth;           /**< [m] */
+  double wrench_F[6];         /**< eq. 7 on the distal fragment, {F}, torque about the ring centre */
+  double command_force_D[3];  /**< [N] written to the device, in {D} (after saturation; command.force_D) */
+  double command_torque_D[3]; /**< [N*m] written to the device, in {D} (command.torque_D) */
   int force_saturated, torque_saturated;
 } robossis_haptic_snapshot;
 

@@ -215,7 +215,7 @@ robossis_status robossis_robot_ik(const robossis_robot* robot, const double posi
              std::to_string(leg.excess) + " beyond its limit)";
     }
     return fail(r.status == robossis::IkStatus::kJointLimit ? ROBOSSIS_ERROR_UNREACHABLE
-                                                             : ROBOSSIS_ERROR_INVALID_ARGUMENT,
+                                                            : ROBOSSIS_ERROR_INVALID_ARGUMENT,
                 msg);
   });
 }
@@ -253,7 +253,7 @@ robossis_status robossis_robot_fk(const robossis_robot* robot, const double leng
     out->status = static_cast<int>(r.status);
     if (r.ok()) return ROBOSSIS_OK;
     return fail(r.status == robossis::FkStatus::kInvalidInput ? ROBOSSIS_ERROR_INVALID_ARGUMENT
-                                                               : ROBOSSIS_ERROR_NOT_CONVERGED,
+                                                              : ROBOSSIS_ERROR_NOT_CONVERGED,
                 std::string("robossis_robot_fk: ") + robossis::to_string(r.status));
   });
 }
@@ -394,8 +394,8 @@ robossis_status robossis_bone_contact_box(const robossis_bone_contact* bones, in
 }
 
 robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones, const double X_FM_position[3],
-                                              const double X_FM_rotation[9], const double V_F[6],
-                                              double wrench_F[6], int* contacts, double* max_depth) {
+                                              const double X_FM_rotation[9], const double V_F[6], double wrench_F[6],
+                                              int* contacts, double* max_depth) {
   return guard(__func__, [&]([[maybe_unused]] const char* api_function) -> robossis_status {
     ROBOSSIS_C_REQUIRE(bones);
     ROBOSSIS_C_REQUIRE(X_FM_position);
@@ -411,7 +411,8 @@ robossis_status robossis_bone_contact_compute(robossis_bone_contact* bones, cons
       V.angular = vec3(V_F + 3);
     }
     const robossis::Pose X{vec3(X_FM_position), mat3(X_FM_rotation)};
-    const robossis::BoneContactStatus s = robossis::compute_bone_contact(bones->bones, bones->params, X, V, bones->data);
+    const robossis::BoneContactStatus s =
+        robossis::compute_bone_contact(bones->bones, bones->params, X, V, bones->data);
     if (s != robossis::BoneContactStatus::kOk)
       return fail(ROBOSSIS_ERROR_INVALID_ARGUMENT,
                   "robossis_bone_contact_compute: X_FM_position, X_FM_rotation or V_F is not finite; zero wrench");
@@ -591,19 +592,20 @@ void apply_appended_config(const robossis_haptic_loop_config& c, robossis::Hapti
                "a finite value >= 0 (0: off)");
   check_config(isfinite(c.force_enable_threshold) && c.force_enable_threshold >= 0, "force_enable_threshold",
                c.force_enable_threshold, "N", "a finite value >= 0 (0: no wait)");
-  check_config(isfinite(c.force_rate_limit) && c.force_rate_limit >= 0, "force_rate_limit", c.force_rate_limit,
-               "N/s", "a finite value >= 0 (0: off)");
-  check_config(isfinite(c.torque_rate_limit) && c.torque_rate_limit >= 0, "torque_rate_limit",
-               c.torque_rate_limit, "N*m/s", "a finite value >= 0 (0: off)");
+  check_config(isfinite(c.force_rate_limit) && c.force_rate_limit >= 0, "force_rate_limit", c.force_rate_limit, "N/s",
+               "a finite value >= 0 (0: off)");
+  check_config(isfinite(c.torque_rate_limit) && c.torque_rate_limit >= 0, "torque_rate_limit", c.torque_rate_limit,
+               "N*m/s", "a finite value >= 0 (0: off)");
   check_config(isfinite(c.passivity_max_damping) && c.passivity_max_damping > 0, "passivity_max_damping",
                c.passivity_max_damping, "N*s/m", "a finite value > 0");
   check_config(isfinite(c.passivity_velocity_floor) && c.passivity_velocity_floor > 0, "passivity_velocity_floor",
                c.passivity_velocity_floor, "m/s", "a finite value > 0");
-  ROBOSSIS_THROW_UNLESS(c.stability_action >= ROBOSSIS_STABILITY_WARN && c.stability_action <= ROBOSSIS_STABILITY_REFUSE,
-                        "config.stability_action = " << c.stability_action
-                                                     << "; expected ROBOSSIS_STABILITY_WARN, _CLAMP or _REFUSE (0, 1, 2)");
-  check_config(isfinite(c.stability_rate_hz) && c.stability_rate_hz > 0, "stability_rate_hz", c.stability_rate_hz,
-               "Hz", "a finite value > 0");
+  ROBOSSIS_THROW_UNLESS(c.stability_action >= ROBOSSIS_STABILITY_WARN &&
+                            c.stability_action <= ROBOSSIS_STABILITY_REFUSE,
+                        "config.stability_action = "
+                            << c.stability_action << "; expected ROBOSSIS_STABILITY_WARN, _CLAMP or _REFUSE (0, 1, 2)");
+  check_config(isfinite(c.stability_rate_hz) && c.stability_rate_hz > 0, "stability_rate_hz", c.stability_rate_hz, "Hz",
+               "a finite value > 0");
   check_config(isfinite(c.stability_delay) && c.stability_delay >= 0, "stability_delay", c.stability_delay, "s",
                "a finite value >= 0");
   check_config(isfinite(c.stability_physical_damping), "stability_physical_damping", c.stability_physical_damping,
@@ -631,7 +633,6 @@ void apply_appended_config(const robossis_haptic_loop_config& c, robossis::Hapti
 }
 
 }  // namespace
-
 
 robossis_haptic_loop_config robossis_haptic_loop_config_default(void) {
   const robossis::HapticLoopConfig c;

@@ -59,19 +59,20 @@ ROBOSSIS_SAT_SIMD_FN __m256d simd_coded(__m256d k, long long r) noexcept {
 #endif
 /// Rows of the 3x3 matrix with columns x0, x1, x2 (lanes 0-2).
 ROBOSSIS_SAT_SIMD_FN void simd_transpose3(__m256d x0, __m256d x1, __m256d x2, __m256d& r0, __m256d& r1,
-                                      __m256d& r2) noexcept {
+                                          __m256d& r2) noexcept {
   const __m256d lo = _mm256_unpacklo_pd(x0, x1);  // (x0[0], x1[0], x0[2], x1[2])
   const __m256d hi = _mm256_unpackhi_pd(x0, x1);  // (x0[1], x1[1], x0[3], x1[3])
   const __m128d x2lo = _mm256_castpd256_pd128(x2);
-  r0 = _mm256_insertf128_pd(lo, x2lo, 1);                           // (x0[0], x1[0], x2[0], x2[1])
-  r1 = _mm256_insertf128_pd(hi, _mm_unpackhi_pd(x2lo, x2lo), 1);   // (x0[1], x1[1], x2[1], x2[1])
-  r2 = _mm256_permute2f128_pd(lo, x2, 0x31);                        // (x0[2], x1[2], x2[2], x2[3])
+  r0 = _mm256_insertf128_pd(lo, x2lo, 1);                         // (x0[0], x1[0], x2[0], x2[1])
+  r1 = _mm256_insertf128_pd(hi, _mm_unpackhi_pd(x2lo, x2lo), 1);  // (x0[1], x1[1], x2[1], x2[1])
+  r2 = _mm256_permute2f128_pd(lo, x2, 0x31);                      // (x0[2], x1[2], x2[2], x2[3])
 }
 
 /// Column j of R = Ra^T Rb from the rows RA_m of Ra and column b_j of Rb:
 /// R(., j) = (RA_0 Rb(0, j) + RA_1 Rb(1, j)) + RA_2 Rb(2, j) (the portable core's order).
 ROBOSSIS_SAT_SIMD_FN __m256d simd_column(__m256d r0, __m256d r1, __m256d r2, const double* bj) noexcept {
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r0, _mm256_broadcast_sd(bj)), _mm256_mul_pd(r1, _mm256_broadcast_sd(bj + 1))),
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r0, _mm256_broadcast_sd(bj)),
+                                     _mm256_mul_pd(r1, _mm256_broadcast_sd(bj + 1))),
                        _mm256_mul_pd(r2, _mm256_broadcast_sd(bj + 2)));
 }
 /// Edges a_i x b_j of one i, lanes j: w1 = R(i1, .), w2 = R(i2, .) (aw*: their absolute values, aw: of
@@ -79,12 +80,10 @@ ROBOSSIS_SAT_SIMD_FN __m256d simd_column(__m256d r0, __m256d r1, __m256d r2, con
 /// ebn/ebp = (eb_j1)/(eb_j2) by lane. Stores overlap, projection and |L|^2 (unless length2_out is null),
 /// accumulates the separation sign bits of tested lanes into sep, sets inv_len2 = 1 / |L|^2 and returns the
 /// coded keys of register r (sat_edge_key, simd_coded).
-ROBOSSIS_SAT_SIMD_FN __m256d simd_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2,
-                                           __m256d t1,
-                                           __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2,
-                                           __m256d ebn, __m256d ebp, double* overlap_out, double* projection_out,
-                                           double* length2_out, __m256d& sep, __m256d& inv_len2,
-                                           long long r) noexcept {
+ROBOSSIS_SAT_SIMD_FN __m256d simd_edge_row(__m256d w1, __m256d w2, __m256d aw, __m256d aw1, __m256d aw2, __m256d t1,
+                                           __m256d t2, __m256d ea1, __m256d ea2, __m256d s1, __m256d s2, __m256d ebn,
+                                           __m256d ebp, double* overlap_out, double* projection_out,
+                                           double* length2_out, __m256d& sep, __m256d& inv_len2, long long r) noexcept {
   const __m256d proj = _mm256_sub_pd(_mm256_mul_pd(t2, w1), _mm256_mul_pd(t1, w2));
   const __m256d ra = _mm256_add_pd(_mm256_mul_pd(ea1, aw2), _mm256_mul_pd(ea2, aw1));
   const __m256d rb = _mm256_add_pd(_mm256_mul_pd(ebn, simd_prev(aw)), _mm256_mul_pd(ebp, simd_next(aw)));
@@ -138,8 +137,10 @@ ROBOSSIS_SAT_SIMD_FN void sat_core_simd(const ObbT<double>& a, const ObbT<double
   const __m256d d = _mm256_sub_pd(_mm256_loadu_pd(b.center.data()), _mm256_loadu_pd(a.center.data()));
   const __m256d D0 = _mm256_permute4x64_pd(d, 0x00), D1 = _mm256_permute4x64_pd(d, 0x55),
                 D2 = _mm256_permute4x64_pd(d, 0xAA);
-  const __m256d T = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RA0, D0), _mm256_mul_pd(RA1, D1)), _mm256_mul_pd(RA2, D2));
-  const __m256d TB = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RB0, D0), _mm256_mul_pd(RB1, D1)), _mm256_mul_pd(RB2, D2));
+  const __m256d T =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RA0, D0), _mm256_mul_pd(RA1, D1)), _mm256_mul_pd(RA2, D2));
+  const __m256d TB =
+      _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(RB0, D0), _mm256_mul_pd(RB1, D1)), _mm256_mul_pd(RB2, D2));
   // Rows of R: W_i = (R(i, 0), R(i, 1), R(i, 2)).
   __m256d W0, W1, W2;
   simd_transpose3(C0, C1, C2, W0, W1, W2);
@@ -152,12 +153,14 @@ ROBOSSIS_SAT_SIMD_FN void sat_core_simd(const ObbT<double>& a, const ObbT<double
   const __m256d EA0 = _mm256_broadcast_sd(ea), EA1 = _mm256_broadcast_sd(ea + 1), EA2 = _mm256_broadcast_sd(ea + 2);
   const __m256d EB0 = _mm256_broadcast_sd(eb), EB1 = _mm256_broadcast_sd(eb + 1), EB2 = _mm256_broadcast_sd(eb + 2);
   // face a_i: ea_i + sum_j |R(i, j)| eb_j - |t_i|;  face b_j: eb_j + sum_i |R(i, j)| ea_i - |tb_j|.
-  const __m256d FA = _mm256_sub_pd(
-      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EA, _mm256_mul_pd(aC0, EB0)), _mm256_mul_pd(aC1, EB1)), _mm256_mul_pd(aC2, EB2)),
-      simd_abs(T));
-  const __m256d FB = _mm256_sub_pd(
-      _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EB, _mm256_mul_pd(aW0, EA0)), _mm256_mul_pd(aW1, EA1)), _mm256_mul_pd(aW2, EA2)),
-      simd_abs(TB));
+  const __m256d FA =
+      _mm256_sub_pd(_mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EA, _mm256_mul_pd(aC0, EB0)), _mm256_mul_pd(aC1, EB1)),
+                                  _mm256_mul_pd(aC2, EB2)),
+                    simd_abs(T));
+  const __m256d FB =
+      _mm256_sub_pd(_mm256_add_pd(_mm256_add_pd(_mm256_add_pd(EB, _mm256_mul_pd(aW0, EA0)), _mm256_mul_pd(aW1, EA1)),
+                                  _mm256_mul_pd(aW2, EA2)),
+                    simd_abs(TB));
 
   if (kFull) {
     _mm256_storeu_pd(c.R, C0);  // overlapping stores, in order: lane 3 of each is overwritten by the next
@@ -176,9 +179,9 @@ ROBOSSIS_SAT_SIMD_FN void sat_core_simd(const ObbT<double>& a, const ObbT<double
   // NaN, Inf or beyond the documented range (sat_out_of_range in detail/sat_core.hpp) in a face overlap or a
   // projection (not <= is true for NaN); then separation by a sign bit (an overlap is never -0, see sat_core_sse2.hpp).
   const __m256d lim = _mm256_set1_pd(kSatMaxMagnitude);
-  const __m256d out_of_range =
-      _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(simd_abs(FA), lim, _CMP_NLE_UQ), _mm256_cmp_pd(simd_abs(FB), lim, _CMP_NLE_UQ)),
-                   _mm256_cmp_pd(simd_abs(T), lim, _CMP_NLE_UQ));
+  const __m256d out_of_range = _mm256_or_pd(_mm256_or_pd(_mm256_cmp_pd(simd_abs(FA), lim, _CMP_NLE_UQ),
+                                                         _mm256_cmp_pd(simd_abs(FB), lim, _CMP_NLE_UQ)),
+                                            _mm256_cmp_pd(simd_abs(T), lim, _CMP_NLE_UQ));
 #if ROBOSSIS_SAT_SIMD_AVX512
   if (_mm256_movemask_pd(out_of_range) & 7) {
     c.state = SatCoreSimd::kNonFinite;
@@ -207,12 +210,12 @@ ROBOSSIS_SAT_SIMD_FN void sat_core_simd(const ObbT<double>& a, const ObbT<double
   const __m256d EBn = simd_next(EB), EBp = simd_prev(EB);  // eb_j1, eb_j2
   const __m256d S0 = _mm256_mul_pd(W0, W0), S1 = _mm256_mul_pd(W1, W1), S2 = _mm256_mul_pd(W2, W2);
   __m256d sep = _mm256_setzero_pd(), I0, I1, I2;
-  const __m256d q0 = simd_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp,
-                                     c.overlaps + 6, c.projections + 6, kFull ? c.lengths2 + 6 : nullptr, sep, I0, 2);
-  const __m256d q1 = simd_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp,
-                                     c.overlaps + 9, c.projections + 9, kFull ? c.lengths2 + 9 : nullptr, sep, I1, 3);
-  const __m256d q2 = simd_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp,
-                                     c.overlaps + 12, c.projections + 12, kFull ? c.lengths2 + 12 : nullptr, sep, I2, 4);
+  const __m256d q0 = simd_edge_row(W1, W2, aW0, aW1, aW2, T1, T2, EA1, EA2, S1, S2, EBn, EBp, c.overlaps + 6,
+                                   c.projections + 6, kFull ? c.lengths2 + 6 : nullptr, sep, I0, 2);
+  const __m256d q1 = simd_edge_row(W2, W0, aW1, aW2, aW0, T2, T0, EA2, EA0, S2, S0, EBn, EBp, c.overlaps + 9,
+                                   c.projections + 9, kFull ? c.lengths2 + 9 : nullptr, sep, I1, 3);
+  const __m256d q2 = simd_edge_row(W0, W1, aW2, aW0, aW1, T0, T1, EA0, EA1, S0, S1, EBn, EBp, c.overlaps + 12,
+                                   c.projections + 12, kFull ? c.lengths2 + 12 : nullptr, sep, I2, 4);
   if (kMode == SatCoreMode::kContact) {
     // Issue the divisions (1 / |L|^2) before the separation branch: the compiler would otherwise sink them
     // below it, and the divider (then the square roots) would start late on the critical path.
@@ -240,7 +243,8 @@ ROBOSSIS_SAT_SIMD_FN void sat_core_simd(const ObbT<double>& a, const ObbT<double
   // sat_finish in vector registers: depth = o r, normal = L f with f = sign(p) r = copysign(r, p + 0)
   // (r > 0).
   const __m128d o = _mm_load_sd(c.overlaps + w), r = _mm_load_sd(c.inverse_lengths + w);
-  const __m128d f = _mm_or_pd(_mm_and_pd(_mm_add_sd(_mm_load_sd(c.projections + w), _mm_setzero_pd()), _mm_set_sd(-0.0)), r);
+  const __m128d f =
+      _mm_or_pd(_mm_and_pd(_mm_add_sd(_mm_load_sd(c.projections + w), _mm_setzero_pd()), _mm_set_sd(-0.0)), r);
   const __m128d depth = _mm_mul_sd(o, r);
   // Columns loaded for axis w, 3 times the column index in 4-bit fields of a constant: ai = column 3 w of
   // Ra for a face of a, column i of Ra for edge a_i x b_j; bj = column w - 3 of Rb for a face of b,
@@ -255,7 +259,7 @@ ROBOSSIS_SAT_SIMD_FN void sat_core_simd(const ObbT<double>& a, const ObbT<double
   const __m256d n = _mm256_mul_pd(L, _mm256_broadcastsd_pd(f));
   // (depth, n0, n1, n2) in one store, the layout of ContactT's depth and normal.
   _mm256_storeu_pd(c.depth_normal, _mm256_blend_pd(_mm256_permute4x64_pd(n, _MM_SHUFFLE(2, 1, 0, 3)),
-                                         _mm256_castpd128_pd256(depth), 0x1));
+                                                   _mm256_castpd128_pd256(depth), 0x1));
   // result_finite from the registers: depth + ((n0 + n1) + n2), without the round trip through c.normal.
   const __m128d n01 = _mm256_castpd256_pd128(n);
   const __m128d sum =

@@ -20,7 +20,7 @@ namespace robossis::detail {
 
 /// sat_edge_key on two lanes (untested: the mask of lanes with |L|^2 < epsilon^2).
 [[nodiscard]] ROBOSSIS_SAT_INLINE __m128d sse2_edge_key(__m128d o, __m128d len2, __m128d untested,
-                                                       __m128d inf) noexcept {
+                                                        __m128d inf) noexcept {
   const __m128d q = _mm_mul_pd(_mm_mul_pd(o, o), _mm_div_pd(_mm_set1_pd(1.0), len2));
   const __m128d valid = _mm_andnot_pd(untested, _mm_cmpord_pd(q, q));
   return _mm_or_pd(_mm_and_pd(valid, q), _mm_andnot_pd(valid, inf));
@@ -112,10 +112,10 @@ ROBOSSIS_SAT_INLINE void sat_core_sse2(const ObbT<double>& a, const ObbT<double>
   }
 
   // Edges (i = 0, 1) of column j: R(i1, j) = (R(1, j), R(2, j)), R(i2, j) = (R(2, j), R(0, j)).
-  const __m128d T_i1 = _mm_shuffle_pd(T01, _mm_set_sd(t2), 1);    // (t1, t2)
-  const __m128d T_i2 = _mm_unpacklo_pd(_mm_set_sd(t2), T01);      // (t2, t0)
-  const __m128d EA_i1 = _mm_loadu_pd(ea + 1);                     // (ea1, ea2)
-  const __m128d EA_i2 = _mm_unpacklo_pd(EA2, EA01);               // (ea2, ea0)
+  const __m128d T_i1 = _mm_shuffle_pd(T01, _mm_set_sd(t2), 1);  // (t1, t2)
+  const __m128d T_i2 = _mm_unpacklo_pd(_mm_set_sd(t2), T01);    // (t2, t0)
+  const __m128d EA_i1 = _mm_loadu_pd(ea + 1);                   // (ea1, ea2)
+  const __m128d EA_i2 = _mm_unpacklo_pd(EA2, EA01);             // (ea2, ea0)
   const __m128d eps2 = _mm_set1_pd(kParallelEdgeEpsilon2), inf = _mm_set1_pd(std::numeric_limits<double>::infinity());
   // Separation: a tested edge with overlap < 0, read from the sign bit (an overlap is never -0: it is
   // (E_a + E_b) - |p| with E_a + E_b >= +0, and x - x = +0).
@@ -145,9 +145,8 @@ ROBOSSIS_SAT_INLINE void sat_core_sse2(const ObbT<double>& a, const ObbT<double>
       edge_pair(_mm_shuffle_pd(C2, X2, 1), _mm_unpacklo_pd(X2, C2), T_i1, T_i2, EA_i1, EA_i2, EB0, aC1, EB1, aC0, 4);
   // Edges (2, 0) and (2, 1): R(i1, j) = R(0, j), R(i2, j) = R(1, j).
   const __m128d aX2 = _mm_set_sd(ar22);
-  const __m128d q3 = edge_pair(Row0, Row1, dup_lo(T01), dup_hi(T01), EA0, EA1,
-                               _mm_loadu_pd(eb + 1), _mm_unpacklo_pd(aX2, aR2), _mm_unpacklo_pd(EB2, EB01),
-                               _mm_shuffle_pd(aR2, aX2, 1), 6);
+  const __m128d q3 = edge_pair(Row0, Row1, dup_lo(T01), dup_hi(T01), EA0, EA1, _mm_loadu_pd(eb + 1),
+                               _mm_unpacklo_pd(aX2, aR2), _mm_unpacklo_pd(EB2, EB01), _mm_shuffle_pd(aR2, aX2, 1), 6);
   // Edge (2, 2) (slot 8): R(i1, j) = R(0, 2), R(i2, j) = R(1, 2).
   double o8s, l8s;
   {

@@ -155,7 +155,8 @@ void write_png(const std::string& path, const float* data, std::size_t rows, std
   File f(std::fopen(path.c_str(), "wb"));
   if (!f) file_error(path, std::string("cannot open for writing (") + std::strerror(errno) + ")");
   ErrorState st{};
-  if (!write_rows(f.get(), bytes.data(), rows, cols, depth, &st)) file_error(path, std::string("write failed: ") + st.message);
+  if (!write_rows(f.get(), bytes.data(), rows, cols, depth, &st))
+    file_error(path, std::string("write failed: ") + st.message);
   std::FILE* raw = f.release();
   if (std::fclose(raw) != 0) file_error(path, "write failed when closing the file");
 }
@@ -186,8 +187,8 @@ PngImage read_png(const std::string& path) {
   img.bit_depth = h.depth;
   img.samples.resize(img.rows * img.cols);
   for (std::size_t k = 0; k < img.samples.size(); ++k) {
-    img.samples[k] = bps == 1 ? bytes[k]
-                              : static_cast<std::uint16_t>((static_cast<unsigned>(bytes[2 * k]) << 8) | bytes[2 * k + 1]);
+    img.samples[k] =
+        bps == 1 ? bytes[k] : static_cast<std::uint16_t>((static_cast<unsigned>(bytes[2 * k]) << 8) | bytes[2 * k + 1]);
   }
   return img;
 }

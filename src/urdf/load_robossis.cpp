@@ -35,8 +35,8 @@ std::string fmt(const Vector3d& v) {
 
 void require_zero_offset(const UrdfDocument& doc, const urdf::Joint& j, const std::string& why) {
   const Vector3d p = joint_origin(j).position;
-  ROBOSSIS_THROW_UNLESS(p.norm() <= kPositionTol, doc.source << ": joint '" << j.name << "' <origin xyz=\"" << p.transpose()
-                                                             << "\">: expected 0 0 0 (" << why << ")");
+  ROBOSSIS_THROW_UNLESS(p.norm() <= kPositionTol, doc.source << ": joint '" << j.name << "' <origin xyz=\""
+                                                             << p.transpose() << "\">: expected 0 0 0 (" << why << ")");
 }
 
 void require_chain(const UrdfDocument& doc, const urdf::Joint& j, const urdf::Joint& parent) {
@@ -60,8 +60,9 @@ double tilt_limit(const UrdfDocument& doc, const urdf::Joint& j) {
   const JointLimits l = require_limits(doc, j);
   const double v = std::min(-l.lower, l.upper);
   ROBOSSIS_THROW_UNLESS(v > 0.0, doc.source << ": joint '" << j.name << "' <limit lower=\"" << l.lower << "\" upper=\""
-                                            << l.upper << "\">: expected lower < 0 < upper (the cone half-angle "
-                                                          "of the spherical joint)");
+                                            << l.upper
+                                            << "\">: expected lower < 0 < upper (the cone half-angle "
+                                               "of the spherical joint)");
   return std::min(v, kPi);
 }
 
@@ -69,14 +70,15 @@ double tilt_limit(const UrdfDocument& doc, const urdf::Joint& j) {
 void read_home(const UrdfDocument& doc, RobossisModel& m) {
   (void)require_link(doc, "fixed_ring", "the fixed ring, base frame {F}");
   const auto root = doc.model->getRoot();
-  ROBOSSIS_THROW_UNLESS(root != nullptr && root->name == "fixed_ring",
-                        doc.source << ": root link is '" << (root ? root->name : std::string()) << "'; expected 'fixed_ring'");
+  ROBOSSIS_THROW_UNLESS(root != nullptr && root->name == "fixed_ring", doc.source << ": root link is '"
+                                                                                  << (root ? root->name : std::string())
+                                                                                  << "'; expected 'fixed_ring'");
   (void)require_link(doc, "moving_ring", "the moving ring, frame {M}");
-  const urdf::Joint& fl = require_joint(doc, "moving_ring_float", {urdf::Joint::FLOATING},
-                                        "the moving ring and its home pose");
+  const urdf::Joint& fl =
+      require_joint(doc, "moving_ring_float", {urdf::Joint::FLOATING}, "the moving ring and its home pose");
   ROBOSSIS_THROW_UNLESS(fl.child_link_name == "moving_ring", doc.source << ": joint 'moving_ring_float' has child '"
-                                                                       << fl.child_link_name
-                                                                       << "'; expected 'moving_ring'");
+                                                                        << fl.child_link_name
+                                                                        << "'; expected 'moving_ring'");
   const Pose home = fixed_pose_in(doc, fl.parent_link_name, "fixed_ring") * joint_origin(fl);
   m.home_position = home.position;
   m.home_rotation = home.rotation;
@@ -199,11 +201,11 @@ void require_reachable_home(const UrdfDocument& doc, const RobossisModel& m) {
   if (r.ok()) return;
   const int i = r.failed_leg();
   std::ostringstream s;
-  s << doc.source << ": the home pose (origin of joint 'moving_ring_float') is not within the joint limits: "
-    << to_string(r.status);
+  s << doc.source
+    << ": the home pose (origin of joint 'moving_ring_float') is not within the joint limits: " << to_string(r.status);
   if (i >= 0)
-    s << ", leg " << i + 1 << " joint " << to_string(r.legs[static_cast<std::size_t>(i)].joint) << " beyond its limit by "
-      << r.legs[static_cast<std::size_t>(i)].excess;
+    s << ", leg " << i + 1 << " joint " << to_string(r.legs[static_cast<std::size_t>(i)].joint)
+      << " beyond its limit by " << r.legs[static_cast<std::size_t>(i)].excess;
   throw InvalidArgument(s.str() + "; expected a reachable home pose");
 }
 

@@ -58,7 +58,8 @@ void require_rotation(const UrdfDocument& doc, const urdf::Joint& j, const Matri
                                    << Eigen::AngleAxisd(R).axis().transpose() << "; expected " << why);
 }
 
-void require_translation(const UrdfDocument& doc, const urdf::Joint& j, const Vector3d& expected, const std::string& why) {
+void require_translation(const UrdfDocument& doc, const urdf::Joint& j, const Vector3d& expected,
+                         const std::string& why) {
   const Vector3d p = joint_origin(j).position;
   ROBOSSIS_THROW_UNLESS((p - expected).norm() <= kLengthTol, doc.source << ": joint '" << j.name << "' <origin xyz=\""
                                                                         << p.transpose() << "\">: expected "
@@ -69,8 +70,8 @@ void require_translation(const UrdfDocument& doc, const urdf::Joint& j, const Ve
 double length_along_x(const UrdfDocument& doc, const urdf::Joint& j, const std::string& what) {
   const Vector3d p = joint_origin(j).position;
   ROBOSSIS_THROW_UNLESS(p.x() > 0.0 && std::abs(p.y()) <= kLengthTol && std::abs(p.z()) <= kLengthTol,
-                        doc.source << ": joint '" << j.name << "' <origin xyz=\"" << p.transpose()
-                                   << "\">: expected (" << what << ", 0, 0) with " << what << " > 0");
+                        doc.source << ": joint '" << j.name << "' <origin xyz=\"" << p.transpose() << "\">: expected ("
+                                   << what << ", 0, 0) with " << what << " > 0");
   require_rotation(doc, j, Matrix3d::Identity(), "no rotation (rpy=\"0 0 0\")");
   return p.x();
 }
@@ -110,7 +111,8 @@ void read_mount(const UrdfDocument& doc, Sigma7Model& m) {
   const urdf::Joint& floating = joint_between(doc, "effector_floating", {urdf::Joint::FLOATING}, "delta_base",
                                               "effector", "the effector in the tree");
   require_translation(doc, floating, c0, "the home pose: the workspace centre c_0 = -M^T delta_mount.xyz");
-  require_rotation(doc, floating, Matrix3d::Identity(), "no rotation: the parallelograms keep the effector parallel to the base");
+  require_rotation(doc, floating, Matrix3d::Identity(),
+                   "no rotation: the parallelograms keep the effector parallel to the base");
   m.delta_to_device = M;
   m.workspace_centre = c0;
 }
@@ -125,17 +127,18 @@ struct ArmGeometry {
 ArmGeometry read_arm(const UrdfDocument& doc, int i, const ArmGeometry* arm0, Sigma7Model& m) {
   ArmGeometry g;
   const std::string a = "arm" + std::to_string(i);
-  const urdf::Joint& motor =
-      joint_between(doc, a + "_motor", {urdf::Joint::REVOLUTE}, "delta_base", a + "_upper", "active joint of arm " +
-                                                                                              std::to_string(i));
+  const urdf::Joint& motor = joint_between(doc, a + "_motor", {urdf::Joint::REVOLUTE}, "delta_base", a + "_upper",
+                                           "active joint of arm " + std::to_string(i));
   const Vector3d pm = joint_origin(motor).position;
   ROBOSSIS_THROW_UNLESS(std::abs(pm.z()) <= kLengthTol && std::hypot(pm.x(), pm.y()) > kLengthTol,
-                        doc.source << ": joint '" << motor.name << "' <origin xyz=\"" << pm.transpose()
-                                   << "\">: expected (R_B cos phi, R_B sin phi, 0) with R_B > 0 (motor in the base plane)");
+                        doc.source
+                            << ": joint '" << motor.name << "' <origin xyz=\"" << pm.transpose()
+                            << "\">: expected (R_B cos phi, R_B sin phi, 0) with R_B > 0 (motor in the base plane)");
   g.RB = std::hypot(pm.x(), pm.y());
   g.phi = std::atan2(pm.y(), pm.x());
-  require_rotation(doc, motor, yaw(g.phi), "a pure yaw by phi = atan2(y, x) = " + std::to_string(g.phi) +
-                                               " rad (motor axis tangent to the base circle)");
+  require_rotation(doc, motor, yaw(g.phi),
+                   "a pure yaw by phi = atan2(y, x) = " + std::to_string(g.phi) +
+                       " rad (motor axis tangent to the base circle)");
   require_axis(doc, motor, Vector3d::UnitY(), "the motor axis is the arm frame's y");
   const JointLimits lim = require_limits(doc, motor);
   ROBOSSIS_THROW_UNLESS(lim.lower < lim.upper, doc.source << ": joint '" << motor.name << "' <limit lower=\""
@@ -154,8 +157,8 @@ ArmGeometry read_arm(const UrdfDocument& doc, int i, const ArmGeometry* arm0, Si
   require_translation(doc, swing, Vector3d::Zero(), "the elbow joints intersect");
   require_rotation(doc, swing, Matrix3d::Identity(), "no rotation (rpy=\"0 0 0\")");
   require_axis(doc, swing, Vector3d::UnitZ(), "parallelogram swing");
-  const urdf::Joint& eswing = joint_between(doc, a + "_effector_swing", kPassiveTypes, a + "_forearm",
-                                            a + "_distal", "effector end of arm " + std::to_string(i));
+  const urdf::Joint& eswing = joint_between(doc, a + "_effector_swing", kPassiveTypes, a + "_forearm", a + "_distal",
+                                            "effector end of arm " + std::to_string(i));
   g.Lb = length_along_x(doc, eswing, "L_b");
   require_axis(doc, eswing, Vector3d::UnitZ(), "parallelogram swing, undoing elbow_swing");
   const urdf::Joint& eflex = joint_between(doc, a + "_effector_flex", kPassiveTypes, a + "_distal", a + "_tip",
@@ -166,9 +169,9 @@ ArmGeometry read_arm(const UrdfDocument& doc, int i, const ArmGeometry* arm0, Si
 
   // Loop closure: effector_arm<i> (fixed to the effector) is where arm<i>_tip must be.
   (void)require_link(doc, a + "_tip", "loop closure of arm " + std::to_string(i));
-  const urdf::Joint& attach = joint_between(doc, "effector_arm" + std::to_string(i) + "_mount", {urdf::Joint::FIXED},
-                                            "effector", "effector_arm" + std::to_string(i),
-                                            "loop-closure frame of arm " + std::to_string(i));
+  const urdf::Joint& attach =
+      joint_between(doc, "effector_arm" + std::to_string(i) + "_mount", {urdf::Joint::FIXED}, "effector",
+                    "effector_arm" + std::to_string(i), "loop-closure frame of arm " + std::to_string(i));
   const Vector3d pe = joint_origin(attach).position;
   g.rE = std::hypot(pe.x(), pe.y());
   require_translation(doc, attach, g.rE * Vector3d(std::cos(g.phi), std::sin(g.phi), 0.0),
@@ -206,14 +209,15 @@ void read_wrist(const UrdfDocument& doc, Sigma7Model& m) {
   int index[3];
   for (int k = 0; k < 3; ++k) {
     const std::string name = "wrist_" + std::to_string(k + 1);
-    const urdf::Joint& j = joint_between(doc, name, {urdf::Joint::REVOLUTE}, wl[k], wl[k + 1],
-                                         "wrist joint " + std::to_string(k + 1));
+    const urdf::Joint& j =
+        joint_between(doc, name, {urdf::Joint::REVOLUTE}, wl[k], wl[k + 1], "wrist joint " + std::to_string(k + 1));
     require_translation(doc, j, Vector3d::Zero(), "the wrist axes intersect at the effector centre");
     if (k == 0) {
       R_chain = M * joint_origin(j).rotation;
       ROBOSSIS_THROW_UNLESS((R_chain - Matrix3d::Identity()).cwiseAbs().maxCoeff() <= kAngleTol,
-                            doc.source << ": joint 'wrist_1' <origin rpy>: the handle frame at zero wrist angles is not "
-                                          "the identity in the device frame; expected the rotation M^T of delta_mount");
+                            doc.source
+                                << ": joint 'wrist_1' <origin rpy>: the handle frame at zero wrist angles is not "
+                                   "the identity in the device frame; expected the rotation M^T of delta_mount");
     } else {
       require_rotation(doc, j, Matrix3d::Identity(), "no rotation (rpy=\"0 0 0\")");
     }
@@ -222,7 +226,8 @@ void read_wrist(const UrdfDocument& doc, Sigma7Model& m) {
     m.wrist.sign[k] = sign;
     const JointLimits lim = require_limits(doc, j);
     ROBOSSIS_THROW_UNLESS(lim.lower < lim.upper, doc.source << ": joint '" << name << "' <limit lower=\"" << lim.lower
-                                                            << "\" upper=\"" << lim.upper << "\">: expected lower < upper");
+                                                            << "\" upper=\"" << lim.upper
+                                                            << "\">: expected lower < upper");
     m.wrist_lower[k] = lim.lower;
     m.wrist_upper[k] = lim.upper;
   }
@@ -246,7 +251,8 @@ void read_grasp(const UrdfDocument& doc, Sigma7Model& m) {
     m.grasp.max_opening = -gl.lower;
   } else {
     ROBOSSIS_THROW_UNLESS(false, doc.source << ": joint 'grasp' <limit lower=\"" << gl.lower << "\" upper=\""
-                                            << gl.upper << "\">: expected [0, max] (right hand) or [-max, 0] (left hand)");
+                                            << gl.upper
+                                            << "\">: expected [0, max] (right hand) or [-max, 0] (left hand)");
   }
   const urdf::Joint& tip = joint_between(doc, "grasp_finger_tip_mount", {urdf::Joint::FIXED}, "grasp_finger",
                                          "grasp_finger_tip", "the gripper finger radius L_g");
@@ -274,9 +280,7 @@ Sigma7Model build(const UrdfDocument& doc) {
 
 }  // namespace
 
-Sigma7Model load_sigma7(const std::string& path) {
-  return build(read_urdf_file(path));
-}
+Sigma7Model load_sigma7(const std::string& path) { return build(read_urdf_file(path)); }
 
 Sigma7Model load_sigma7_from_string(const std::string& xml, const std::string& source) {
   return build(read_urdf_string(xml, source));

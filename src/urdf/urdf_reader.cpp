@@ -92,16 +92,35 @@ struct NumericAttribute {
 
 // Every numeric attribute urdfdom reads (urdf_model 1.0 / urdfdom 3.0).
 constexpr NumericAttribute kNumericAttributes[] = {
-    {"origin", "xyz", 3},         {"origin", "rpy", 3},           {"axis", "xyz", 3},
-    {"limit", "lower", 1},        {"limit", "upper", 1},          {"limit", "effort", 1},
-    {"limit", "velocity", 1},     {"box", "size", 3},             {"cylinder", "radius", 1},
-    {"cylinder", "length", 1},    {"sphere", "radius", 1},        {"mesh", "scale", 3},
-    {"mass", "value", 1},         {"inertia", "ixx", 1},          {"inertia", "ixy", 1},
-    {"inertia", "ixz", 1},        {"inertia", "iyy", 1},          {"inertia", "iyz", 1},
-    {"inertia", "izz", 1},        {"dynamics", "damping", 1},     {"dynamics", "friction", 1},
-    {"color", "rgba", 4},         {"mimic", "multiplier", 1},     {"mimic", "offset", 1},
-    {"calibration", "rising", 1}, {"calibration", "falling", 1},  {"safety_controller", "soft_lower_limit", 1},
-    {"safety_controller", "soft_upper_limit", 1},                 {"safety_controller", "k_position", 1},
+    {"origin", "xyz", 3},
+    {"origin", "rpy", 3},
+    {"axis", "xyz", 3},
+    {"limit", "lower", 1},
+    {"limit", "upper", 1},
+    {"limit", "effort", 1},
+    {"limit", "velocity", 1},
+    {"box", "size", 3},
+    {"cylinder", "radius", 1},
+    {"cylinder", "length", 1},
+    {"sphere", "radius", 1},
+    {"mesh", "scale", 3},
+    {"mass", "value", 1},
+    {"inertia", "ixx", 1},
+    {"inertia", "ixy", 1},
+    {"inertia", "ixz", 1},
+    {"inertia", "iyy", 1},
+    {"inertia", "iyz", 1},
+    {"inertia", "izz", 1},
+    {"dynamics", "damping", 1},
+    {"dynamics", "friction", 1},
+    {"color", "rgba", 4},
+    {"mimic", "multiplier", 1},
+    {"mimic", "offset", 1},
+    {"calibration", "rising", 1},
+    {"calibration", "falling", 1},
+    {"safety_controller", "soft_lower_limit", 1},
+    {"safety_controller", "soft_upper_limit", 1},
+    {"safety_controller", "k_position", 1},
     {"safety_controller", "k_velocity", 1},
 };
 
@@ -136,27 +155,28 @@ struct RequiredAttribute {
 
 // Attributes urdfdom needs when the element is present (it logs and fails, or skips, without them).
 constexpr RequiredAttribute kRequiredAttributes[] = {
-    {"box", "size"},     {"cylinder", "radius"}, {"cylinder", "length"}, {"sphere", "radius"},
-    {"mesh", "filename"}, {"mass", "value"},      {"inertia", "ixx"},     {"inertia", "ixy"},
-    {"inertia", "ixz"},  {"inertia", "iyy"},     {"inertia", "iyz"},     {"inertia", "izz"},
-    {"color", "rgba"},   {"material", "name"},
+    {"box", "size"},    {"cylinder", "radius"}, {"cylinder", "length"}, {"sphere", "radius"}, {"mesh", "filename"},
+    {"mass", "value"},  {"inertia", "ixx"},     {"inertia", "ixy"},     {"inertia", "ixz"},   {"inertia", "iyy"},
+    {"inertia", "iyz"}, {"inertia", "izz"},     {"color", "rgba"},      {"material", "name"},
 };
 
 void check_required_elements(const std::string& source, const TiXmlElement* e) {
   const std::string tag = e->ValueStr();
   for (const auto& ra : kRequiredAttributes) {
     if (tag != ra.element) continue;
-    ROBOSSIS_THROW_UNLESS(e->Attribute(ra.attribute) != nullptr,
-                          where(source, e) << ": missing attribute " << ra.attribute << "; expected " << ra.attribute
-                                           << "=\"...\"");
+    ROBOSSIS_THROW_UNLESS(e->Attribute(ra.attribute) != nullptr, where(source, e)
+                                                                     << ": missing attribute " << ra.attribute
+                                                                     << "; expected " << ra.attribute << "=\"...\"");
   }
   if (tag == "geometry") {
     const TiXmlElement* shape = e->FirstChildElement();
-    ROBOSSIS_THROW_UNLESS(shape != nullptr, where(source, e) << ": no shape element; expected one of <box>, <cylinder>, "
-                                                                "<sphere>, <mesh>");
+    ROBOSSIS_THROW_UNLESS(shape != nullptr, where(source, e)
+                                                << ": no shape element; expected one of <box>, <cylinder>, "
+                                                   "<sphere>, <mesh>");
     const std::string s = shape->ValueStr();
     ROBOSSIS_THROW_UNLESS(s == "box" || s == "cylinder" || s == "sphere" || s == "mesh",
-                          where(source, e) << ": shape <" << s << ">; expected one of <box>, <cylinder>, <sphere>, <mesh>");
+                          where(source, e)
+                              << ": shape <" << s << ">; expected one of <box>, <cylinder>, <sphere>, <mesh>");
   }
   if (tag == "inertial") {
     ROBOSSIS_THROW_UNLESS(e->FirstChildElement("mass") != nullptr && e->FirstChildElement("inertia") != nullptr,
@@ -194,8 +214,8 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
     const char* name = l->Attribute("name");
     ROBOSSIS_THROW_UNLESS(name != nullptr && *name != '\0',
                           source << ":" << l->Row() << ": <link> without a name attribute; expected name=\"...\"");
-    ROBOSSIS_THROW_UNLESS(links.insert(name).second,
-                          source << ":" << l->Row() << ": link '" << name << "' is defined twice; expected unique names");
+    ROBOSSIS_THROW_UNLESS(links.insert(name).second, source << ":" << l->Row() << ": link '" << name
+                                                            << "' is defined twice; expected unique names");
   }
   std::set<std::string> joints;
   std::set<std::string> children;
@@ -221,8 +241,9 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
     }
     const char* child = j->FirstChildElement("child")->Attribute("link");
     ROBOSSIS_THROW_UNLESS(children.insert(child).second, source << ":" << j->Row() << ": joint '" << name << "': link '"
-                                                                << child << "' is already the child of another "
-                                                                            "joint; expected one parent per link");
+                                                                << child
+                                                                << "' is already the child of another "
+                                                                   "joint; expected one parent per link");
     parent_of[child] = j->FirstChildElement("parent")->Attribute("link");
     const std::string t(type);
     if (t == "revolute" || t == "prismatic") {
@@ -231,8 +252,8 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
                                                    << ") has no <limit> element; expected <limit lower=\"...\" "
                                                       "upper=\"...\" effort=\"...\" velocity=\"...\"/>");
       for (const char* a : {"lower", "upper", "effort", "velocity"}) {
-        ROBOSSIS_THROW_UNLESS(lim->Attribute(a) != nullptr, where(source, lim) << ": missing attribute " << a
-                                                                               << "; expected a finite number");
+        ROBOSSIS_THROW_UNLESS(lim->Attribute(a) != nullptr,
+                              where(source, lim) << ": missing attribute " << a << "; expected a finite number");
       }
     }
   }
@@ -257,8 +278,10 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
     for (auto at = parent_of.find(link); at != parent_of.end() && reaches_root.count(at->first) == 0;
          at = parent_of.find(at->second)) {
       walked.push_back(&at->first);
-      ROBOSSIS_THROW_UNLESS(walked.size() <= links.size(), source << ": link '" << link << "' is in a cycle of joints "
-                                                                     "(its parents never reach the root); expected a tree");
+      ROBOSSIS_THROW_UNLESS(walked.size() <= links.size(),
+                            source << ": link '" << link
+                                   << "' is in a cycle of joints "
+                                      "(its parents never reach the root); expected a tree");
     }
     for (const std::string* w : walked) reaches_root.insert(*w);
   }
@@ -266,8 +289,8 @@ void check_raw_structure(const std::string& source, const TiXmlElement* robot) {
 
 /// Lines ('\n') in xml[from, to).
 int lines_in(const std::string& xml, std::size_t from, std::size_t to) {
-  return static_cast<int>(std::count(xml.begin() + static_cast<std::ptrdiff_t>(from),
-                                     xml.begin() + static_cast<std::ptrdiff_t>(to), '\n'));
+  return static_cast<int>(
+      std::count(xml.begin() + static_cast<std::ptrdiff_t>(from), xml.begin() + static_cast<std::ptrdiff_t>(to), '\n'));
 }
 
 /// TinyXML (and urdfdom's own parse on top of it) recurses once per nesting level, so a deep enough
@@ -327,7 +350,8 @@ void check_depth(const std::string& xml, const std::string& source) {
     }
     if (!(k < n && xml[k - 1] == '/') && ++depth > kMaxElementDepth) {
       std::size_t e = i + 1;
-      while (e < n && e < i + 64 && !std::isspace(static_cast<unsigned char>(xml[e])) && xml[e] != '>' && xml[e] != '/') ++e;
+      while (e < n && e < i + 64 && !std::isspace(static_cast<unsigned char>(xml[e])) && xml[e] != '>' && xml[e] != '/')
+        ++e;
       ROBOSSIS_THROW_UNLESS(false, source << ":" << tag_line << ": element <" << xml.substr(i + 1, e - i - 1)
                                           << "> is nested " << depth << " elements deep; expected at most "
                                           << kMaxElementDepth << " (a URDF is a flat list of links and joints)");
@@ -397,8 +421,7 @@ std::filesystem::path this_binary() {
 #if defined(__unix__) || defined(__APPLE__)
   static const char marker = 0;  // any object defined in this binary
   Dl_info info{};
-  if (dladdr(&marker, &info) != 0 && info.dli_fname != nullptr &&
-      std::strchr(info.dli_fname, '/') != nullptr) {
+  if (dladdr(&marker, &info) != 0 && info.dli_fname != nullptr && std::strchr(info.dli_fname, '/') != nullptr) {
     std::error_code ec;
     const auto p = std::filesystem::canonical(info.dli_fname, ec);
     if (!ec) return p;
@@ -492,8 +515,9 @@ JointLimits require_limits(const UrdfDocument& doc, const urdf::Joint& joint) {
   const bool angular = joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS;
   const double bound = angular ? kMaxRevoluteLimit : kMaxPrismaticTravel;
   for (const auto& [attribute, value] : {std::pair<const char*, double>{"lower", l.lower}, {"upper", l.upper}}) {
-    ROBOSSIS_THROW_UNLESS(std::abs(value) <= bound, limit_text(attribute, value) << ": expected |" << attribute << "| <= "
-                                                        << bound << (angular ? " rad (one turn)" : " m"));
+    ROBOSSIS_THROW_UNLESS(std::abs(value) <= bound, limit_text(attribute, value)
+                                                        << ": expected |" << attribute << "| <= " << bound
+                                                        << (angular ? " rad (one turn)" : " m"));
   }
   ROBOSSIS_THROW_UNLESS(l.lower <= l.upper, doc.source << ": joint '" << joint.name << "' <limit lower=\"" << l.lower
                                                        << "\" upper=\"" << l.upper << "\">: expected lower <= upper");
@@ -533,8 +557,8 @@ Pose fixed_pose_in(const UrdfDocument& doc, const std::string& link, const std::
   std::string current = link;
   while (current != ancestor) {
     const urdf::Joint* j = parent_joint(doc, current);
-    ROBOSSIS_THROW_UNLESS(j != nullptr, doc.source << ": link '" << link << "' is not a descendant of link '" << ancestor
-                                                   << "'; expected it to be attached to '" << ancestor
+    ROBOSSIS_THROW_UNLESS(j != nullptr, doc.source << ": link '" << link << "' is not a descendant of link '"
+                                                   << ancestor << "'; expected it to be attached to '" << ancestor
                                                    << "' by fixed joints");
     ROBOSSIS_THROW_UNLESS(j->type == urdf::Joint::FIXED,
                           doc.source << ": joint '" << j->name << "' between link '" << link << "' and link '"
@@ -565,8 +589,8 @@ std::vector<CollisionBox> collision_boxes(const UrdfDocument& doc, const std::st
                                                                  << "\">: expected three sizes > 0 m");
     boxes.push_back({to_pose(c->origin), size});
   }
-  ROBOSSIS_THROW_UNLESS(!boxes.empty(), doc.source << ": link '" << link
-                                                   << "' has no <collision><box>; expected at least one");
+  ROBOSSIS_THROW_UNLESS(!boxes.empty(),
+                        doc.source << ": link '" << link << "' has no <collision><box>; expected at least one");
   return boxes;
 }
 

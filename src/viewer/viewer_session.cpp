@@ -52,7 +52,8 @@ void make_parts(ViewerSession::Parts& p, const SessionOptions& o) {
   if (o.fracture) {  // the session demo's fracture: -8 deg about the femur axis, 2 mm lateral
     p.config.start_pose_is_home = false;
     p.config.start_pose = {p.scene.robot.home_position + Vector3d(0.0, 0.002, 0.0),
-                           Eigen::AngleAxisd(-0.14, Vector3d::UnitZ()).toRotationMatrix() * p.scene.robot.home_rotation};
+                           Eigen::AngleAxisd(-0.14, Vector3d::UnitZ()).toRotationMatrix() *
+                               p.scene.robot.home_rotation};
   }
   p.mapper = std::make_unique<TeleopMapper>(0.025, 0.3, o.motion_scale, MapperMode::kSo3);
   p.mapper->set_registration(registration_FD());

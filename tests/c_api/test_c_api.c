@@ -10,12 +10,12 @@
 #include "robossis/c_api.h"
 
 static int failures = 0;
-#define CHECK(cond)                                                   \
-  do {                                                                \
-    if (!(cond)) {                                                    \
-      ++failures;                                                     \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    if (!(cond)) {                                                             \
+      ++failures;                                                              \
       fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-    }                                                                 \
+    }                                                                          \
   } while (0)
 #define CHECK_NEAR(a, b, tol) CHECK(fabs((a) - (b)) <= (tol))
 
@@ -58,10 +58,16 @@ static void test_contact(void) {
   memcpy(a.rotation, kIdentity, sizeof kIdentity);
   memcpy(b.rotation, kIdentity, sizeof kIdentity);
   a.center[0] = a.center[1] = a.center[2] = 0;
-  a.half_extents[0] = 0.01; a.half_extents[1] = 0.02; a.half_extents[2] = 0.05;
-  b.half_extents[0] = 0.01; b.half_extents[1] = 0.02; b.half_extents[2] = 0.05;
+  a.half_extents[0] = 0.01;
+  a.half_extents[1] = 0.02;
+  a.half_extents[2] = 0.05;
+  b.half_extents[0] = 0.01;
+  b.half_extents[1] = 0.02;
+  b.half_extents[2] = 0.05;
   /* Overlaps per axis: x 0.02-0.001, y 0.04-0.037 = 0.003, z 0.1-0.01: depth 3 mm along +y. */
-  b.center[0] = 0.001; b.center[1] = 0.037; b.center[2] = 0.01;
+  b.center[0] = 0.001;
+  b.center[1] = 0.037;
+  b.center[2] = 0.01;
   CHECK(robossis_obb_contact(&a, &b, &c) == ROBOSSIS_OK);
   CHECK(c.colliding == 1);
   CHECK_NEAR(c.depth, 0.003, 1e-12);
@@ -101,7 +107,9 @@ static void test_robot(void) {
   if (robot == NULL) return;
   CHECK(robossis_robot_home(robot, P0, R0) == ROBOSSIS_OK);
   /* IK at a pose off home, FK back: the pose must round-trip. */
-  P[0] = P0[0] + 0.01; P[1] = P0[1] - 0.004; P[2] = P0[2] + 0.006;
+  P[0] = P0[0] + 0.01;
+  P[1] = P0[1] - 0.004;
+  P[2] = P0[2] + 0.006;
   rot_x(0.04, Rx);
   matmul(R0, Rx, R);
   CHECK(robossis_robot_ik(robot, P, R, &ik) == ROBOSSIS_OK);
@@ -171,7 +179,9 @@ static void test_bone_contact(void) {
   matmul(R0, Rx, R);
   /* Push the ring toward the proximal fragment until some pair is in contact. */
   for (step = 0; step < 200 && ref_contacts == 0; ++step) {
-    P[0] = P0[0] + 0.002; P[1] = P0[1]; P[2] = P0[2] - 0.001 * step;
+    P[0] = P0[0] + 0.002;
+    P[1] = P0[1];
+    P[2] = P0[2] - 0.001 * step;
     ref[0] = ref[1] = ref[2] = 0;
     ref_contacts = 0;
     for (i = 0; i < np; ++i)
@@ -216,21 +226,29 @@ typedef struct fake_device {
   int opened, closed, enabled, reads, writes;
   int fail_write; /* the next write fails */
   int nan_read;
-  int freeze;  /* repeat the last sequence number (stale data) */
-  double dx;   /* x advances by dx [m] per read */
+  int freeze; /* repeat the last sequence number (stale data) */
+  double dx;  /* x advances by dx [m] per read */
   robossis_device_command last;
   char message[64];
 } fake_device;
 
-static int fake_open(void* u) { ((fake_device*)u)->opened++; return ROBOSSIS_DEVICE_RESULT_OK; }
+static int fake_open(void* u) {
+  ((fake_device*)u)->opened++;
+  return ROBOSSIS_DEVICE_RESULT_OK;
+}
 static void fake_close(void* u) { ((fake_device*)u)->closed++; }
-static int fake_enable(void* u, int on) { ((fake_device*)u)->enabled = on; return ROBOSSIS_DEVICE_RESULT_OK; }
+static int fake_enable(void* u, int on) {
+  ((fake_device*)u)->enabled = on;
+  return ROBOSSIS_DEVICE_RESULT_OK;
+}
 static int fake_read(void* u, robossis_device_reading* r) {
   fake_device* d = (fake_device*)u;
   if (!d->freeze) d->reads++;
   r->sequence = (uint64_t)d->reads;
   r->time = 0.001 * d->reads;
-  r->position[0] = 0.01 + d->dx * d->reads; r->position[1] = -0.02; r->position[2] = d->nan_read ? NAN : 0.03;
+  r->position[0] = 0.01 + d->dx * d->reads;
+  r->position[1] = -0.02;
+  r->position[2] = d->nan_read ? NAN : 0.03;
   memcpy(r->rotation, kIdentity, sizeof kIdentity);
   r->gripper_angle = 0.25;
   r->buttons = 1u;
@@ -247,7 +265,10 @@ static int fake_write(void* u, const robossis_device_command* c) {
   }
   return ROBOSSIS_DEVICE_RESULT_OK;
 }
-static int fake_reason(void* u) { (void)u; return ROBOSSIS_FAULT_DISCONNECTED; }
+static int fake_reason(void* u) {
+  (void)u;
+  return ROBOSSIS_FAULT_DISCONNECTED;
+}
 static const char* fake_message(void* u) { return ((fake_device*)u)->message; }
 
 static void test_device(void) {
@@ -280,7 +301,10 @@ static void test_device(void) {
   CHECK(r.sequence == 1 && r.position[1] == -0.02 && r.gripper_angle == 0.25 && r.buttons == 1u);
   CHECK(r.rotation[0] == 1.0 && r.rotation[4] == 1.0 && r.rotation[1] == 0.0);
   /* Disabled: the device receives an explicit zero. */
-  cmd.force_D[0] = 1.5; cmd.torque_D[2] = 0.05; cmd.gripper_force = 2.0; cmd.expiry = 1.0;
+  cmd.force_D[0] = 1.5;
+  cmd.torque_D[2] = 0.05;
+  cmd.gripper_force = 2.0;
+  cmd.expiry = 1.0;
   CHECK(robossis_device_write(dev, &cmd) == ROBOSSIS_OK);
   CHECK(fd.last.force_D[0] == 0.0 && fd.last.gripper_force == 0.0);
   CHECK(robossis_device_enable_forces(dev, 1) == ROBOSSIS_OK && fd.enabled == 1);

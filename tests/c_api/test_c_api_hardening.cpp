@@ -15,8 +15,8 @@
 
 namespace {
 
-constexpr int kLoopStatusInvalidDt = 2;   // robossis::LoopStatus::kInvalidDt
-constexpr int kLoopStatusStaleData = 4;   // robossis::LoopStatus::kStaleData
+constexpr int kLoopStatusInvalidDt = 2;  // robossis::LoopStatus::kInvalidDt
+constexpr int kLoopStatusStaleData = 4;  // robossis::LoopStatus::kStaleData
 
 std::string deep_urdf_file() {
   std::string xml = "<robot name=\"deep\">\n";

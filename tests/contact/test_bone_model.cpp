@@ -76,15 +76,17 @@ TEST(BoneModel, OffsetContactTorqueAboutTheRingCentreMatchesClosedForm) {
 TEST(BoneModel, WrenchIsTheSumOverEveryPairInContact) {
   // A custom model where both distal boxes hit both proximal boxes; compare with per-pair SAT results.
   const Matrix3d I = Matrix3d::Identity();
-  const BoneModel model = BoneModel::checked(
-      {Obb{Vector3d(0, 0, 0), I, Vector3d(0.05, 0.05, 0.05)}, Obb{Vector3d(0.08, 0, 0), I, Vector3d(0.03, 0.03, 0.03)}},
-      {Obb{Vector3d(0.02, 0, -0.01), I, Vector3d(0.04, 0.02, 0.02)}, Obb{Vector3d(0.06, 0.01, 0), I, Vector3d(0.03, 0.02, 0.02)}});
+  const BoneModel model = BoneModel::checked({Obb{Vector3d(0, 0, 0), I, Vector3d(0.05, 0.05, 0.05)},
+                                              Obb{Vector3d(0.08, 0, 0), I, Vector3d(0.03, 0.03, 0.03)}},
+                                             {Obb{Vector3d(0.02, 0, -0.01), I, Vector3d(0.04, 0.02, 0.02)},
+                                              Obb{Vector3d(0.06, 0.01, 0), I, Vector3d(0.03, 0.02, 0.02)}});
   robossis::test::Rng rng(21);
   BoneContactData data(model);
   const PenaltyParameters params = PenaltyParameters::checked(800.0, 5.0, 0.2);
   for (int trial = 0; trial < 200; ++trial) {
     const Pose X{Vector3d(0, 0, 0.06) + robossis::test::uniform_vector(rng, -0.01, 0.01),
-                 Eigen::AngleAxisd(robossis::test::uniform(rng, -0.3, 0.3), robossis::test::unit_vector(rng)).toRotationMatrix()};
+                 Eigen::AngleAxisd(robossis::test::uniform(rng, -0.3, 0.3), robossis::test::unit_vector(rng))
+                     .toRotationMatrix()};
     const Twist V{robossis::test::uniform_vector(rng, -0.05, 0.05), robossis::test::uniform_vector(rng, -0.5, 0.5)};
     ASSERT_EQ(robossis::compute_bone_contact(model, params, X, V, data), BoneContactStatus::kOk);
     Vector3d force = Vector3d::Zero(), torque = Vector3d::Zero();

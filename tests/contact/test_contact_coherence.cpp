@@ -96,7 +96,8 @@ TEST(ContactCoherence, DefaultOptionsEqualPaperForce) {
 
 // One pair: the shafts end to end, the distal fragment pushed down by d. HC: |F| = k d^p + lambda d^p d_dot.
 TEST(ContactCoherence, HuntCrossleyEqualsClosedForm) {
-  const BoneModel m{{box(Vector3d(0, 0, 0), Vector3d(0.014, 0.014, 0.1))}, {box(Vector3d(0, 0, 0), Vector3d(0.014, 0.014, 0.075))}};
+  const BoneModel m{{box(Vector3d(0, 0, 0), Vector3d(0.014, 0.014, 0.1))},
+                    {box(Vector3d(0, 0, 0), Vector3d(0.014, 0.014, 0.075))}};
   BoneContactData data(m);
   ContactCoherenceState st(m);
   ContactQualityOptions opt;
@@ -117,7 +118,13 @@ TEST(ContactCoherence, HuntCrossleyEqualsClosedForm) {
   // Pulling out fast: lambda would be negative -> clamped at zero (never pulls).
   compute_bone_contact(m, pp, opt, X, Twist{Vector3d(0, 0, 10.0), Vector3d::Zero()}, data, st);
   EXPECT_EQ(data.wrench_F.force.norm(), 0.0);
-  EXPECT_THROW({ ContactQualityOptions o; o.hunt_crossley_exponent = 3; o.validate(); }, InvalidArgument);
+  EXPECT_THROW(
+      {
+        ContactQualityOptions o;
+        o.hunt_crossley_exponent = 3;
+        o.validate();
+      },
+      InvalidArgument);
 }
 
 }  // namespace

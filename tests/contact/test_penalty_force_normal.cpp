@@ -89,7 +89,8 @@ TEST(ContactNormal, RotatedAboutTheFemurAxisTheEndFacesStayParallel) {
   // the force is normal to both faces.
   const BoneModel bones = BoneModel::default_femur();
   for (double deg : {-8.0, 5.0, 30.0}) {
-    Pose X{Vector3d(0.0, 0.0, 0.250 - 0.005 - 0.001), Eigen::AngleAxisd(deg * kDeg, Vector3d::UnitZ()).toRotationMatrix()};
+    Pose X{Vector3d(0.0, 0.0, 0.250 - 0.005 - 0.001),
+           Eigen::AngleAxisd(deg * kDeg, Vector3d::UnitZ()).toRotationMatrix()};
     const BoneContactData d = contact_at(bones, X);
     ASSERT_EQ(d.contact_count, 1u) << deg;
     const Contact& c = d.pairs[0].contact;
@@ -171,7 +172,9 @@ TEST(ContactNormal, LoopCoherenceCanKeepTheProximalAxisOfAnEarlierContact) {
 }
 
 // Eq. 5 as printed: OL = min(max BE_P, max BE_D) - max(min BE_P, min BE_D), with BE = L.C +- E (eq. 4).
-double eq5(double pa, double Ea, double pb, double Eb) { return std::min(pa + Ea, pb + Eb) - std::max(pa - Ea, pb - Eb); }
+double eq5(double pa, double Ea, double pb, double Eb) {
+  return std::min(pa + Ea, pb + Eb) - std::max(pa - Ea, pb - Eb);
+}
 
 TEST(ContactNormal, Eq5EqualsTheCodesOverlapUnlessOneIntervalContainsTheOther) {
   // Along x: a wide box (E_a = 50 mm) and a narrow one (E_b = 10 mm) whose centres are t apart. The code's

@@ -5,8 +5,8 @@
 #include "robossis/contact/sat.hpp"
 
 // None of the cores' macros may reach an includer.
-#if defined(ROBOSSIS_SAT_INLINE) || defined(ROBOSSIS_SAT_COLD) || defined(ROBOSSIS_SAT_SSE2) ||           \
-    defined(ROBOSSIS_SAT_AVX2) || defined(ROBOSSIS_SAT_AVX512) || defined(ROBOSSIS_SAT_SIMD_FN) ||         \
+#if defined(ROBOSSIS_SAT_INLINE) || defined(ROBOSSIS_SAT_COLD) || defined(ROBOSSIS_SAT_SSE2) ||    \
+    defined(ROBOSSIS_SAT_AVX2) || defined(ROBOSSIS_SAT_AVX512) || defined(ROBOSSIS_SAT_SIMD_FN) || \
     defined(ROBOSSIS_SAT_SIMD_NS) || defined(ROBOSSIS_SAT_SIMD_TARGET) || defined(ROBOSSIS_AVX2_FN)
 constexpr bool kSatMacroLeaked = true;
 #else
@@ -187,7 +187,7 @@ TEST(SatClosedForm, ConcentricBoxesPickTheSmallestSlab) {
   const Obb b{Vector3d::Zero(), I, Vector3d(0.5, 0.5, 0.5)};
   const Contact c = robossis::sat_contact(a, b);
   ASSERT_TRUE(c.colliding);
-  EXPECT_DOUBLE_EQ(c.depth, 1.5);  // along a's x: 1 + 0.5
+  EXPECT_DOUBLE_EQ(c.depth, 1.5);                       // along a's x: 1 + 0.5
   EXPECT_EIGEN_NEAR(c.normal, Vector3d(1, 0, 0), 0.0);  // zero projection: +axis
 }
 
@@ -259,8 +259,12 @@ TEST(SatProperties, ShallowContactPointLiesInTheContactRegion) {
     const Contact c = robossis::sat_contact(p.a, p.b);
     const double tol = c.depth + 1e-9 * p.scale();
     const bool in_a = p.a.contains(c.point, tol), in_b = p.b.contains(c.point, tol);
-    if (c.axis_kind() == SatAxisKind::kFaceA) { EXPECT_TRUE(in_a); }
-    if (c.axis_kind() == SatAxisKind::kFaceB) { EXPECT_TRUE(in_b); }
+    if (c.axis_kind() == SatAxisKind::kFaceA) {
+      EXPECT_TRUE(in_a);
+    }
+    if (c.axis_kind() == SatAxisKind::kFaceB) {
+      EXPECT_TRUE(in_b);
+    }
     if (c.axis_kind() == SatAxisKind::kEdge) {
       // Within kEdgePointBlend of the best face the point blends toward that face's point (inside its box).
       const ReferenceSat ref = reference_sat(p.a, p.b, 0.0);

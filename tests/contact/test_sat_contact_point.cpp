@@ -71,7 +71,8 @@ TEST(ContactPoint, FlatPressIsTheIntersectionCentroidWhicheverAxisWins) {
       // In the face plane the estimate is the patch centre up to the tilt's shift of the corner weights
       // (measured: at most 0.31 mm for tilts up to 2e-3 rad, 0.78 mm at 1e-2 rad; the edges' crossing
       // would be 16 mm off); along the normal it is halfway through the depth (0.07 mm at most).
-      EXPECT_LT((c.point - g).head<2>().norm(), ry < 5e-3 ? 0.4e-3 : 1e-3) << "rx " << rx << " ry " << ry << " axis " << c.axis;
+      EXPECT_LT((c.point - g).head<2>().norm(), ry < 5e-3 ? 0.4e-3 : 1e-3)
+          << "rx " << rx << " ry " << ry << " axis " << c.axis;
       EXPECT_NEAR(c.point.z(), g.z(), 0.1e-3) << "rx " << rx << " ry " << ry;
     }
   }
@@ -96,8 +97,8 @@ TEST(ContactPoint, NoJumpWhenTheEdgeAxisTakesOverFromTheFace) {
     prev = c.point;
     prev_axis = c.axis;
   }
-  EXPECT_GE(changes, 1);         // the sweep crosses a change of winner
-  EXPECT_LT(max_step, 1e-7);     // 0.1 um per 1e-8 rad (the jump to the crossing was 16 mm)
+  EXPECT_GE(changes, 1);      // the sweep crosses a change of winner
+  EXPECT_LT(max_step, 1e-7);  // 0.1 um per 1e-8 rad (the jump to the crossing was 16 mm)
 }
 
 }  // namespace

@@ -55,10 +55,10 @@ using Vec3r = Eigen::Matrix<Real, 3, 1>;
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kDepthTol = 1e-12;      ///< depth tolerance in units of L (sum of the six half extents)
-constexpr double kTie = 1e-9;            ///< relative difference below which two overlaps are a near tie
-constexpr double kSameDirection = 1e-10; ///< angle [rad] below which two axes count as one direction
-constexpr double kFclFudge = 1.05;       ///< boxBox2's handicap on edge axes
+constexpr double kDepthTol = 1e-12;       ///< depth tolerance in units of L (sum of the six half extents)
+constexpr double kTie = 1e-9;             ///< relative difference below which two overlaps are a near tie
+constexpr double kSameDirection = 1e-10;  ///< angle [rad] below which two axes count as one direction
+constexpr double kFclFudge = 1.05;        ///< boxBox2's handicap on edge axes
 
 /// The bounds sat.hpp states for a skipped near-parallel edge pair, in units of kParallelEdgeEpsilon * L:
 /// our depth exceeds the true minimum overlap by at most kSkipDepthBound, and a pair we report colliding
@@ -262,8 +262,7 @@ Prediction predict_fcl(const Reference& r) {
   for (int k = 0; k < 15; ++k) {
     if (!tested_by_fcl(r, k)) continue;
     const double competing = k < 6 ? r.fcl_o[k] : kFclFudge * r.fcl_o[k];
-    if (p.axis >= 0 && !same_direction(r, k, p.axis) &&
-        std::abs(competing - best) <= near_tie(r, best, k, p.axis)) {
+    if (p.axis >= 0 && !same_direction(r, k, p.axis) && std::abs(competing - best) <= near_tie(r, best, k, p.axis)) {
       p.tie = true;
     }
     if (competing < best) {
@@ -303,17 +302,17 @@ double normal_error(const Reference& r, int k, const Vector3d& normal) {
 // Families of pairs.
 
 enum class Family {
-  kGeneral,         ///< random boxes and centres, kept when FCL reports a collision
-  kShallow,         ///< just past first contact along a random direction (depth 1e-4 to 1e-1 x thinnest)
-  kAligned,         ///< axis permutations with perturbations of 0 and 1e-12 to 1e-1 rad; FCL-colliding
-  kTouching,        ///< within +-1e-5 L of first contact, either side
-  kParallelEdges,   ///< b = a turned about one of a's axes (exactly parallel edges); FCL-colliding
-  kMixed,           ///< anything: random centres in [-2, 2]^3, colliding or not
-  kNeedle,          ///< a needle (thickness 1e-3 to 1e-2, aspect 30 to 1000) against a needle or a box
-  kPlate,           ///< a plate (thickness 1e-3 to 1e-2) against a plate or a box
-  kBoneMm,          ///< 0.5-50 mm half extents, a's centre 0.5-2 m from the origin
-  kEdgesAboveEps,   ///< a near-parallel edge pair with |a_i x b_j| in (eps, 10 eps), corner against corner
-  kEdgesBelowEps,   ///< the same with |a_i x b_j| in (eps / 10, eps): the pair is skipped
+  kGeneral,        ///< random boxes and centres, kept when FCL reports a collision
+  kShallow,        ///< just past first contact along a random direction (depth 1e-4 to 1e-1 x thinnest)
+  kAligned,        ///< axis permutations with perturbations of 0 and 1e-12 to 1e-1 rad; FCL-colliding
+  kTouching,       ///< within +-1e-5 L of first contact, either side
+  kParallelEdges,  ///< b = a turned about one of a's axes (exactly parallel edges); FCL-colliding
+  kMixed,          ///< anything: random centres in [-2, 2]^3, colliding or not
+  kNeedle,         ///< a needle (thickness 1e-3 to 1e-2, aspect 30 to 1000) against a needle or a box
+  kPlate,          ///< a plate (thickness 1e-3 to 1e-2) against a plate or a box
+  kBoneMm,         ///< 0.5-50 mm half extents, a's centre 0.5-2 m from the origin
+  kEdgesAboveEps,  ///< a near-parallel edge pair with |a_i x b_j| in (eps, 10 eps), corner against corner
+  kEdgesBelowEps,  ///< the same with |a_i x b_j| in (eps / 10, eps): the pair is skipped
 };
 
 const char* family_name(Family f) {
@@ -525,8 +524,8 @@ struct Tally {
   int pairs = 0, band = 0, flag_compared = 0, both_colliding = 0;
   int exact = 0, clipped = 0, fcl_face = 0, ambiguous = 0, skipped = 0, skipped_fcl_axis = 0, skipped_apart = 0;
   int failures = 0;
-  double max_exact_depth = 0, max_exact_normal = 0;  ///< exact class: |depth - FCL| / L, |n - n_FCL|
-  double max_ref_depth = 0;                          ///< all colliding: |depth - reference| / L
+  double max_exact_depth = 0, max_exact_normal = 0;               ///< exact class: |depth - FCL| / L, |n - n_FCL|
+  double max_ref_depth = 0;                                       ///< all colliding: |depth - reference| / L
   double max_skip_depth = 0, max_skip_fcl = 0, max_skip_gap = 0;  ///< skipped class, in eps * L
   int near_edge_wins = 0;        ///< our axis is an edge pair with |a_i x b_j| < 10 kParallelEdgeEpsilon
   double max_near_edge_ref = 0;  ///< ... there, |depth - reference| / L
@@ -550,8 +549,8 @@ void check(const BoxPair& p, Tally& t) {
   const bool band_ours = std::abs(po.depth) <= depth_tol(r, po.axis);
   const bool band_fcl = std::abs(all_fcl.depth) <= depth_tol(r, all_fcl.axis);
   if (!band_ours && ours.colliding != (po.depth >= 0)) {
-    fail("colliding " + std::to_string(ours.colliding) + ", reference minimum overlap " +
-         num(po.depth / r.L) + " L on axis " + std::to_string(po.axis));
+    fail("colliding " + std::to_string(ours.colliding) + ", reference minimum overlap " + num(po.depth / r.L) +
+         " L on axis " + std::to_string(po.axis));
   }
   if (!band_fcl && fcl.colliding != (all_fcl.depth >= 0)) {
     fail("FCL colliding " + std::to_string(fcl.colliding) + " but the reference minimum overlap is " +
@@ -567,8 +566,8 @@ void check(const BoxPair& p, Tally& t) {
       const double gap = -all.depth / epsL;
       t.max_skip_gap = std::max(t.max_skip_gap, gap);
       if (tested_by_us(r, all.axis) || gap > kSkipGapBound) {
-        fail("colliding, FCL apart: reference gap " + num(gap) + " eps L on axis " +
-             std::to_string(all.axis) + " (|a_i x b_j| = " + num(r.l[all.axis]) + ")");
+        fail("colliding, FCL apart: reference gap " + num(gap) + " eps L on axis " + std::to_string(all.axis) +
+             " (|a_i x b_j| = " + num(r.l[all.axis]) + ")");
       }
     } else if (!ours.colliding && fcl.colliding) {
       fail("apart, FCL colliding: reference minimum overlap " + num(po.depth / r.L) + " L");
@@ -582,8 +581,7 @@ void check(const BoxPair& p, Tally& t) {
   const double ref_err = std::abs(ours.depth - po.depth);
   t.max_ref_depth = std::max(t.max_ref_depth, ref_err / r.L);
   if (ref_err > depth_tol(r, po.axis)) {
-    fail("depth " + num(ours.depth) + ", reference " + num(po.depth) + " on axis " +
-         std::to_string(po.axis));
+    fail("depth " + num(ours.depth) + ", reference " + num(po.depth) + " on axis " + std::to_string(po.axis));
   }
   // Our normal on our axis (or on an axis tied with it).
   bool normal_ok = false;
@@ -604,10 +602,9 @@ void check(const BoxPair& p, Tally& t) {
                               ? std::abs(fcl.depth - r.fcl_o[pf.axis]) <= tol
                               : fcl.depth >= std::min(po.depth, all.depth) - tol && fcl.depth <= r.o[pf.axis] + tol;
     if (!depth_ok || dn > normal_tol(r, pf.axis)) {
-      fail(std::string(cls) + ": FCL off its predicted axis " + std::to_string(pf.axis) + ": depth " +
-           num(fcl.depth) + ", FCL's overlap there " + num(r.fcl_o[pf.axis]) + ", our minimum " + num(po.depth) +
-           ", |n - axis| = " + num(dn) + ", smallest overlap " + num(all.depth) + " on axis " +
-           std::to_string(all.axis));
+      fail(std::string(cls) + ": FCL off its predicted axis " + std::to_string(pf.axis) + ": depth " + num(fcl.depth) +
+           ", FCL's overlap there " + num(r.fcl_o[pf.axis]) + ", our minimum " + num(po.depth) + ", |n - axis| = " +
+           num(dn) + ", smallest overlap " + num(all.depth) + " on axis " + std::to_string(all.axis));
     }
   };
 
@@ -690,17 +687,19 @@ class FclCrossCheck : public ::testing::Test {
     Rng rng(seed);
     Tally t;
     for (std::size_t k = 0; k < n; ++k) check(make_pair(family, rng), t);
-    std::printf("[fcl cross-check] %-15s pairs %6d | yes/no compared %6d, band %5d | both colliding %6d: exact %6d "
-                "(%5.1f%%), FCL clipped %4d, FCL face %5d, ambiguous %5d, skipped edge %4d (FCL on it %4d) | "
-                "apart only on a skipped edge %4d | failures %d\n",
-                family_name(family), t.pairs, t.flag_compared, t.band, t.both_colliding, t.exact,
-                t.both_colliding ? 100.0 * t.exact / t.both_colliding : 0.0, t.clipped, t.fcl_face, t.ambiguous,
-                t.skipped, t.skipped_fcl_axis, t.skipped_apart, t.failures);
-    std::printf("[fcl cross-check] %-15s exact: max |dd| %.1e L, max |dn| %.1e | max |depth - reference| %.1e L | "
-                "skipped: depth error max %.3f eps L (vs FCL %.3f), gap max %.3f eps L | our axis a near-parallel "
-                "edge pair %d: max |depth - reference| %.1e L\n",
-                family_name(family), t.max_exact_depth, t.max_exact_normal, t.max_ref_depth, t.max_skip_depth,
-                t.max_skip_fcl, t.max_skip_gap, t.near_edge_wins, t.max_near_edge_ref);
+    std::printf(
+        "[fcl cross-check] %-15s pairs %6d | yes/no compared %6d, band %5d | both colliding %6d: exact %6d "
+        "(%5.1f%%), FCL clipped %4d, FCL face %5d, ambiguous %5d, skipped edge %4d (FCL on it %4d) | "
+        "apart only on a skipped edge %4d | failures %d\n",
+        family_name(family), t.pairs, t.flag_compared, t.band, t.both_colliding, t.exact,
+        t.both_colliding ? 100.0 * t.exact / t.both_colliding : 0.0, t.clipped, t.fcl_face, t.ambiguous, t.skipped,
+        t.skipped_fcl_axis, t.skipped_apart, t.failures);
+    std::printf(
+        "[fcl cross-check] %-15s exact: max |dd| %.1e L, max |dn| %.1e | max |depth - reference| %.1e L | "
+        "skipped: depth error max %.3f eps L (vs FCL %.3f), gap max %.3f eps L | our axis a near-parallel "
+        "edge pair %d: max |depth - reference| %.1e L\n",
+        family_name(family), t.max_exact_depth, t.max_exact_normal, t.max_ref_depth, t.max_skip_depth, t.max_skip_fcl,
+        t.max_skip_gap, t.near_edge_wins, t.max_near_edge_ref);
     EXPECT_EQ(t.failures, 0);
     // The band must stay a band: nearly every yes/no answer is compared.
     EXPECT_GE(t.flag_compared, 0.95 * t.pairs) << family_name(family);

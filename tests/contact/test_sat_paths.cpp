@@ -111,8 +111,10 @@ TEST(SatPaths, SameBitsOnDegenerateInput) {
     Obb a, b;
     a.center = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
     b.center = Eigen::Vector3d(u(rng), u(rng), u(rng)) * 0.1;
-    a.rotation = Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
-    b.rotation = Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    a.rotation =
+        Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    b.rotation =
+        Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
     a.half_extents = Eigen::Vector3d(0.06, 0.02, 0.03);
     b.half_extents = Eigen::Vector3d(0.05, 0.04, 0.01);
     // Corrupt one of the 30 values with NaN, +-Inf, a huge or a tiny value, or scale a rotation (not a

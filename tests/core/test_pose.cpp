@@ -70,7 +70,8 @@ TEST(Pose, QuaternionRoundTripAndZeroQuaternionRejected) {
   const Pose X = Pose::from_quaternion(Vector3d(0.1, 0.2, 0.3), Eigen::Quaterniond(2.0 * q.coeffs()));
   EXPECT_EIGEN_NEAR(X.rotation, q.toRotationMatrix(), 1e-15);
   EXPECT_NEAR(std::abs(X.quaternion().dot(q)), 1.0, 1e-15);
-  EXPECT_THROW((void)Pose::from_quaternion(Vector3d::Zero(), Eigen::Quaterniond(0, 0, 0, 0)), robossis::InvalidArgument);
+  EXPECT_THROW((void)Pose::from_quaternion(Vector3d::Zero(), Eigen::Quaterniond(0, 0, 0, 0)),
+               robossis::InvalidArgument);
 }
 
 TEST(Spatial, VectorOrderIsLinearThenAngular) {

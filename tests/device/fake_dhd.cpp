@@ -65,10 +65,22 @@ const char* dhdGetSystemName(char ID) {
   record("dhdGetSystemName", {static_cast<double>(ID)});
   return device().name.c_str();
 }
-bool dhdIsLeftHanded(char ID) { record("dhdIsLeftHanded", {static_cast<double>(ID)}); return device().left_handed; }
-bool dhdHasWrist(char ID) { record("dhdHasWrist", {static_cast<double>(ID)}); return device().wrist; }
-bool dhdHasActiveWrist(char ID) { record("dhdHasActiveWrist", {static_cast<double>(ID)}); return device().active_wrist; }
-bool dhdHasGripper(char ID) { record("dhdHasGripper", {static_cast<double>(ID)}); return device().gripper; }
+bool dhdIsLeftHanded(char ID) {
+  record("dhdIsLeftHanded", {static_cast<double>(ID)});
+  return device().left_handed;
+}
+bool dhdHasWrist(char ID) {
+  record("dhdHasWrist", {static_cast<double>(ID)});
+  return device().wrist;
+}
+bool dhdHasActiveWrist(char ID) {
+  record("dhdHasActiveWrist", {static_cast<double>(ID)});
+  return device().active_wrist;
+}
+bool dhdHasGripper(char ID) {
+  record("dhdHasGripper", {static_cast<double>(ID)});
+  return device().gripper;
+}
 bool dhdHasActiveGripper(char ID) {
   record("dhdHasActiveGripper", {static_cast<double>(ID)});
   return device().active_gripper;

@@ -27,8 +27,8 @@ struct Device {
   double gripper_angle = 0.0;
   unsigned buttons = 0;
   double time = 0.0;
-  int position_return = 0;  ///< return of dhdGetPositionAndOrientationFrame (e.g. DHD_TIMEGUARD)
-  int force_return = 0;     ///< return of dhdSetForceAndTorqueAndGripperForce (e.g. DHD_MOTOR_SATURATED)
+  int position_return = 0;       ///< return of dhdGetPositionAndOrientationFrame (e.g. DHD_TIMEGUARD)
+  int force_return = 0;          ///< return of dhdSetForceAndTorqueAndGripperForce (e.g. DHD_MOTOR_SATURATED)
   std::array<int, 17> status{};  ///< dhdGetStatus; reset() sets power, connected and force on
   bool forces_on = false;
   // scripting

@@ -40,8 +40,8 @@ std::string error_of(const std::string& path) {
 }
 
 TEST(CsvReplay, ButtonsMustBeAnUnsignedThirtyTwoBitMask) {
-  for (const std::string bad : {"-5", "1.5", "123456789012345678901234567890", "4294967296", "1e3", "0x3", "+1",
-                                "3 4", "nan"}) {
+  for (const std::string bad :
+       {"-5", "1.5", "123456789012345678901234567890", "4294967296", "1e3", "0x3", "+1", "3 4", "nan"}) {
     const std::string msg = error_of(write_replay("bad_buttons", bad));
     EXPECT_THAT(msg, HasSubstr("line 3")) << bad;
     EXPECT_THAT(msg, HasSubstr("'buttons'")) << bad;

@@ -65,8 +65,8 @@ TEST_F(ForceDimension, OpenBySerialSetsLimitsAndWatchdogWithForcesOff) {
   EXPECT_EQ(d.device_id(), 3);
   EXPECT_THAT(fake_dhd::call_names(),
               ElementsAre("dhdOpenSerial", "dhdGetSystemName", "dhdIsLeftHanded", "dhdHasWrist", "dhdHasActiveWrist",
-                          "dhdHasGripper", "dhdHasActiveGripper", "dhdEnableForce", "dhdSetMaxForce",
-                          "dhdSetMaxTorque", "dhdSetMaxGripperForce", "dhdSetWatchdog"));
+                          "dhdHasGripper", "dhdHasActiveGripper", "dhdEnableForce", "dhdSetMaxForce", "dhdSetMaxTorque",
+                          "dhdSetMaxGripperForce", "dhdSetWatchdog"));
   EXPECT_EQ(fake_dhd::last_call("dhdOpenSerial")->args, std::vector<double>({1234}));
   EXPECT_EQ(fake_dhd::last_call("dhdEnableForce")->args, std::vector<double>({DHD_OFF, 3}));
   EXPECT_EQ(fake_dhd::last_call("dhdSetMaxForce")->args, std::vector<double>({10.0, 3}));

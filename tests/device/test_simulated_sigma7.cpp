@@ -40,7 +40,10 @@ TEST(DeviceScript, InterpolatePoseIsLinearAndTheQuaternionSlerp) {
   // Hand case: halfway from the identity to 90 deg about z is 45 deg about z.
   const Pose z90{Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix()};
   EXPECT_LT((interpolate_pose(Pose{}, z90, 0.5).rotation -
-             Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitZ()).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
+             Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitZ()).toRotationMatrix())
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-15);
 }
 
 TEST(SimulatedSigma7, JointsAreConsistentWithThePose) {
@@ -168,7 +171,7 @@ TEST(SimulatedSigma7, FaultInjection) {
   EXPECT_EQ(dev.write(DeviceCommand{}), DeviceResult::kFault);
   EXPECT_EQ(dev.enable_forces(true), DeviceResult::kFault);  // still gone
   dev.clear_fault();
-  EXPECT_EQ(dev.state(), DeviceState::kFault);                // stays in fault until re-enabled
+  EXPECT_EQ(dev.state(), DeviceState::kFault);  // stays in fault until re-enabled
   EXPECT_EQ(dev.enable_forces(true), DeviceResult::kOk);
   EXPECT_EQ(dev.state(), DeviceState::kEnabled);
   ASSERT_EQ(dev.read(r), DeviceResult::kOk);

@@ -153,7 +153,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         double p[3], r[9];
         s = robossis_robot_home(op & 32 ? nullptr : t.robot[i], p, r);
         if (s == ROBOSSIS_OK) {
-          check_out(s, p, 3); check_out(s, r, 9);
+          check_out(s, p, 3);
+          check_out(s, r, 9);
         }
         break;
       }
@@ -164,18 +165,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         robossis_ik_result out;
         s = robossis_robot_ik(t.robot[i], p, r, &out);
         if (s == ROBOSSIS_OK || s == ROBOSSIS_ERROR_UNREACHABLE) {
-          check_out(s, out.lengths, 3); check_out(s, out.angles, 3); check_out(s, out.passive_angles, 3);
+          check_out(s, out.lengths, 3);
+          check_out(s, out.angles, 3);
+          check_out(s, out.passive_angles, 3);
           if (s == ROBOSSIS_OK && (out.status != 0 || out.failed_leg != -1)) std::abort();
         }
         break;
       }
       case 4: {
         double d[3], a[3], seed[3];
-        in.fill(d, 3); in.fill(a, 3); in.fill(seed, 3);
+        in.fill(d, 3);
+        in.fill(a, 3);
+        in.fill(seed, 3);
         robossis_fk_result out;
         s = robossis_robot_fk(t.robot[i], d, a, op & 32 ? nullptr : seed, &out);
         if (s == ROBOSSIS_OK || s == ROBOSSIS_ERROR_NOT_CONVERGED) {
-          check_out(s, out.position, 3); check_out(s, out.rotation, 9); check_out(s, out.passive_angles, 3);
+          check_out(s, out.position, 3);
+          check_out(s, out.rotation, 9);
+          check_out(s, out.passive_angles, 3);
           check_out(s, &out.residual, 1);
         }
         break;
@@ -209,12 +216,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       case 8: {  // SAT contact from raw boxes
         robossis_obb a, b;
-        in.fill(a.center, 3); in.rotation(a.rotation); in.fill(a.half_extents, 3);
-        in.fill(b.center, 3); in.rotation(b.rotation); in.fill(b.half_extents, 3);
+        in.fill(a.center, 3);
+        in.rotation(a.rotation);
+        in.fill(a.half_extents, 3);
+        in.fill(b.center, 3);
+        in.rotation(b.rotation);
+        in.fill(b.half_extents, 3);
         robossis_contact c;
         s = robossis_obb_contact(&a, op & 32 ? nullptr : &b, &c);
         if (s == ROBOSSIS_OK) {
-          check_out(s, &c.depth, 1); check_out(s, c.normal, 3); check_out(s, c.point, 3); check_out(s, &c.separation, 1);
+          check_out(s, &c.depth, 1);
+          check_out(s, c.normal, 3);
+          check_out(s, c.point, 3);
+          check_out(s, &c.separation, 1);
           if (c.depth < 0 || c.axis < 0 || c.axis > 14) std::abort();
         }
         break;
@@ -222,7 +236,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 9:  // bone contact create (robot NULL = the default femur; params raw or NULL) / free
         if (t.bones[i] == nullptr) {
           robossis_penalty_parameters p;
-          in.fill(&p.stiffness, 1); in.fill(&p.damping, 1); in.fill(&p.angular_damping, 1);
+          in.fill(&p.stiffness, 1);
+          in.fill(&p.damping, 1);
+          in.fill(&p.angular_damping, 1);
           s = robossis_bone_contact_create(op & 32 ? t.robot[i] : nullptr, op & 64 ? nullptr : &p, &t.bones[i]);
           if ((s == ROBOSSIS_OK) != (t.bones[i] != nullptr)) std::abort();
         } else {
@@ -234,10 +250,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         double p[3], r[9], v[6], w[6];
         int contacts = -1;
         double depth = 0.0;
-        in.fill(p, 3); in.rotation(r); in.fill(v, 6);
+        in.fill(p, 3);
+        in.rotation(r);
+        in.fill(v, 6);
         s = robossis_bone_contact_compute(t.bones[i], p, r, op & 32 ? nullptr : v, w, &contacts, &depth);
         if (s == ROBOSSIS_OK || s == ROBOSSIS_ERROR_INVALID_ARGUMENT) {
-          check_out(s, w, 6); check_out(s, &depth, 1);
+          check_out(s, w, 6);
+          check_out(s, &depth, 1);
           if (s == ROBOSSIS_OK && (contacts < 0 || depth < 0)) std::abort();
         }
         break;
@@ -250,7 +269,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const int sd = robossis_bone_contact_box(t.bones[i], in.byte() % 3, index, &box);
         check(sd);
         if (sd == ROBOSSIS_OK) {
-          check_out(sd, box.center, 3); check_out(sd, box.rotation, 9); check_out(sd, box.half_extents, 3);
+          check_out(sd, box.center, 3);
+          check_out(sd, box.rotation, 9);
+          check_out(sd, box.half_extents, 3);
         }
         break;
       }
@@ -280,17 +301,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           case 2:
             s = robossis_device_read(t.device[i], &r);
             if (s == ROBOSSIS_OK) {
-              check_out(s, r.position, 3); check_out(s, r.rotation, 9); check_out(s, r.twist, 6);
+              check_out(s, r.position, 3);
+              check_out(s, r.rotation, 9);
+              check_out(s, r.twist, 6);
             }
             break;
           case 3:
-            in.fill(c.force, 3); in.fill(c.torque, 3); in.fill(&c.gripper_force, 1); in.fill(&c.expiry, 1);
+            in.fill(c.force, 3);
+            in.fill(c.torque, 3);
+            in.fill(&c.gripper_force, 1);
+            in.fill(&c.expiry, 1);
             s = robossis_device_write(t.device[i], &c);
             break;
           default: robossis_device_close(t.device[i]);
         }
         const int state = robossis_device_state(t.device[i]), reason = robossis_device_fault_reason(t.device[i]);
-        if (state < ROBOSSIS_DEVICE_CLOSED || state > ROBOSSIS_DEVICE_FAULT || reason < 0 || reason > ROBOSSIS_FAULT_OTHER)
+        if (state < ROBOSSIS_DEVICE_CLOSED || state > ROBOSSIS_DEVICE_FAULT || reason < 0 ||
+            reason > ROBOSSIS_FAULT_OTHER)
           std::abort();
         break;
       }
@@ -321,9 +348,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           s = robossis_haptic_loop_tick(t.loop[i], dt, op & 64 ? nullptr : &snap);
           check(s);
           if (!(op & 64) && t.loop[i] != nullptr) {
-            check_out(s, snap.X_FM_command_position, 3); check_out(s, snap.X_FM_command_rotation, 9);
-            check_out(s, snap.X_FM_position, 3); check_out(s, snap.X_FM_rotation, 9); check_out(s, snap.q, 6);
-            check_out(s, snap.wrench_F, 6); check_out(s, snap.command_force_D, 3); check_out(s, snap.command_torque_D, 3);
+            check_out(s, snap.X_FM_command_position, 3);
+            check_out(s, snap.X_FM_command_rotation, 9);
+            check_out(s, snap.X_FM_position, 3);
+            check_out(s, snap.X_FM_rotation, 9);
+            check_out(s, snap.q, 6);
+            check_out(s, snap.wrench_F, 6);
+            check_out(s, snap.command_force_D, 3);
+            check_out(s, snap.command_torque_D, 3);
             check_out(s, &snap.max_depth, 1);
             if ((s == ROBOSSIS_OK) != (snap.status == 0)) std::abort();
           }

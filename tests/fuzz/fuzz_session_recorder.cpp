@@ -117,7 +117,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (s.status == LoopStatus::kOk) {
       if (!finite_pose(s.X_FM_command) || !finite_pose(s.X_FM) || !s.q.allFinite()) std::abort();
       if (!is_rotation(s.X_FM.rotation, 1e-6) || !is_rotation(s.X_FM_command.rotation, 1e-6)) std::abort();
-      if (!s.wrench_F.force.allFinite() || !s.wrench_F.torque.allFinite() || !s.command.force_D.allFinite() || !s.command.torque_D.allFinite()) std::abort();
+      if (!s.wrench_F.force.allFinite() || !s.wrench_F.torque.allFinite() || !s.command.force_D.allFinite() ||
+          !s.command.torque_D.allFinite())
+        std::abort();
     }
     recorder.record(s);
   }

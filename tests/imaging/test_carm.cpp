@@ -81,7 +81,8 @@ TEST(CArm, PixelPitchAndDetectorPointInTheApView) {
   CArm c(1.2, 0.7, 0.24, 300, iso);
   EXPECT_DOUBLE_EQ(c.pixel_pitch(), 0.24 / 300);
   const double pitch = 0.0008;
-  for (const auto& [u, v] : {std::pair{150.0, 150.0}, std::pair{0.0, 0.0}, std::pair{300.0, 17.5}, std::pair{42.25, 280.0}}) {
+  for (const auto& [u, v] :
+       {std::pair{150.0, 150.0}, std::pair{0.0, 0.0}, std::pair{300.0, 17.5}, std::pair{42.25, 280.0}}) {
     const Vector3d expected(iso.x() - (u - 150.0) * pitch, iso.y() + 0.5, iso.z() + (v - 150.0) * pitch);
     EXPECT_NEAR((c.detector_point(u, v) - expected).norm(), 0.0, 1e-14) << u << ", " << v;
     // And the pixel ray ends there, starting SOD before the isocenter.
@@ -180,8 +181,9 @@ TEST(CArm, StandardViews) {
   EXPECT_NEAR(c.orbital(), kPi / 2, 1e-15);
   CArm d;
   d.set_view(robossis::CArmView::kLateral);
-  EXPECT_NEAR((d.rotation() - Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Vector3d::UnitZ())) *
-                                  CArm::zero_rotation()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((d.rotation() - Eigen::Matrix3d(Eigen::AngleAxisd(kPi / 2, Vector3d::UnitZ())) * CArm::zero_rotation())
+                  .norm(),
+              0.0, 1e-15);
   EXPECT_NEAR(CArm::zero_rotation().determinant(), 1.0, 1e-15);
   EXPECT_THROW(c.set_view("oblique"), robossis::InvalidArgument);
 }

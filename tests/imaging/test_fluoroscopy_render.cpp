@@ -61,7 +61,8 @@ void expect_matches_reference(const XrayScene& s, const CArm& c) {
 XrayScene mixed_scene() {
   XrayScene s;
   const auto R = [](double a, double b) {
-    return Matrix3d((Eigen::AngleAxisd(a, Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Vector3d::UnitX())).toRotationMatrix());
+    return Matrix3d(
+        (Eigen::AngleAxisd(a, Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Vector3d::UnitX())).toRotationMatrix());
   };
   s.add_cylinder(Vector3d(0, 0, 0), R(0, 0), 0.08, 0.3, 0.7);  // larger than the field of view
   s.add_box(Vector3d(0.02, 0.01, -0.03), R(0.5, 0.3), Vector3d(0.01, 0.03, 0.02), 50);

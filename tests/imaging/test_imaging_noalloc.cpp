@@ -19,9 +19,10 @@ TEST(ImagingNoAlloc, RenderAndSetPose) {
   robossis::FluoroImage img;
   robossis::render_fluoroscopy(s.scene(), c, img);  // sizes the image once
   EXPECT_GT(robossis::test::count_allocations([] {
-    int* volatile p = new int(1);
-    delete p;
-  }), 0);  // the counter works
+              int* volatile p = new int(1);
+              delete p;
+            }),
+            0);  // the counter works
   // The counter sees Eigen's dynamic storage (malloc, not operator new).
   const robossis::test::HeapCalls control = robossis::test::count_heap_calls([] {
     Eigen::VectorXd v(100);

@@ -55,11 +55,11 @@ TEST(Chord, EllipsoidClosedForms) {
   const Vector3d c(0.01, 0.02, -0.03);
   const robossis::XrayEllipsoid sphere{c, Matrix3d::Identity(), Vector3d::Constant(0.05)};
   for (const double b : {0.0, 0.01, 0.03, 0.049}) {
-    EXPECT_NEAR(chord_length(sphere, ray(c + Vector3d(-1, b, 0), Vector3d(3, 0, 0))), 2 * std::sqrt(0.05 * 0.05 - b * b),
-                1e-13);
+    EXPECT_NEAR(chord_length(sphere, ray(c + Vector3d(-1, b, 0), Vector3d(3, 0, 0))),
+                2 * std::sqrt(0.05 * 0.05 - b * b), 1e-13);
   }
   EXPECT_NEAR(chord_length(sphere, ray(c + Vector3d(-1, 0.05, 0), Vector3d::UnitX())), 0.0, 1e-12);  // tangent
-  EXPECT_EQ(chord_length(sphere, ray(c + Vector3d(-1, 0.0501, 0), Vector3d::UnitX())), 0.0);          // miss
+  EXPECT_EQ(chord_length(sphere, ray(c + Vector3d(-1, 0.0501, 0), Vector3d::UnitX())), 0.0);         // miss
   EXPECT_NEAR(chord_length(sphere, ray(c, Vector3d(0, 0, -2))), 0.05, 1e-14);                        // inside
   // Rotated ellipsoid, ray through the centre along w: 2 / sqrt(w_L^T diag(1/r^2) w_L).
   const Matrix3d R = some_rotation(-0.5, 0.2, 1.1);
@@ -79,12 +79,12 @@ TEST(Chord, CylinderClosedForms) {
   for (const double b : {0.0, 0.005, 0.0149}) {
     EXPECT_NEAR(chord_length(cyl, ray(c + 0.05 * ax - n1 + b * n2, n1)), 2 * std::sqrt(0.015 * 0.015 - b * b), 1e-13);
   }
-  EXPECT_NEAR(chord_length(cyl, ray(c - n1 + 0.015 * n2, n1)), 0.0, 1e-12);   // tangent
-  EXPECT_EQ(chord_length(cyl, ray(c + 0.1001 * ax - n1, n1)), 0.0);           // beyond the cap
-  EXPECT_NEAR(chord_length(cyl, ray(c - ax, ax)), 0.2, 1e-14);                 // along the axis
-  EXPECT_NEAR(chord_length(cyl, ray(c + 0.01 * n1 - ax, ax)), 0.2, 1e-14);     // parallel, inside
-  EXPECT_EQ(chord_length(cyl, ray(c + 0.02 * n1 - ax, ax)), 0.0);              // parallel, outside
-  for (const double beta : {0.05, 0.3, 1.2}) {  // through the centre at beta from the axis
+  EXPECT_NEAR(chord_length(cyl, ray(c - n1 + 0.015 * n2, n1)), 0.0, 1e-12);  // tangent
+  EXPECT_EQ(chord_length(cyl, ray(c + 0.1001 * ax - n1, n1)), 0.0);          // beyond the cap
+  EXPECT_NEAR(chord_length(cyl, ray(c - ax, ax)), 0.2, 1e-14);               // along the axis
+  EXPECT_NEAR(chord_length(cyl, ray(c + 0.01 * n1 - ax, ax)), 0.2, 1e-14);   // parallel, inside
+  EXPECT_EQ(chord_length(cyl, ray(c + 0.02 * n1 - ax, ax)), 0.0);            // parallel, outside
+  for (const double beta : {0.05, 0.3, 1.2}) {                               // through the centre at beta from the axis
     const Vector3d w = std::cos(beta) * ax + std::sin(beta) * n2;
     EXPECT_NEAR(chord_length(cyl, ray(c - w, w)), std::min(0.2 / std::cos(beta), 0.03 / std::sin(beta)), 1e-13);
   }
@@ -97,8 +97,8 @@ TEST(Chord, CapsuleClosedForms) {
   const double r = 0.01, h = 0.04;
   const robossis::XrayCapsule cap{c, R, r, h};
   const Vector3d ax = R.col(2), n1 = R.col(0), n2 = R.col(1);
-  EXPECT_NEAR(chord_length(cap, ray(c - ax, ax)), 2 * (h + r), 1e-14);        // along the axis
-  EXPECT_NEAR(chord_length(cap, ray(c - n1, n1)), 2 * r, 1e-14);              // across the core
+  EXPECT_NEAR(chord_length(cap, ray(c - ax, ax)), 2 * (h + r), 1e-14);  // along the axis
+  EXPECT_NEAR(chord_length(cap, ray(c - n1, n1)), 2 * r, 1e-14);        // across the core
   for (const double b : {0.003, 0.0099}) {  // parallel to the axis at offset b: 2 h + 2 sqrt(r^2 - b^2)
     EXPECT_NEAR(chord_length(cap, ray(c + b * n1 - ax, ax)), 2 * h + 2 * std::sqrt(r * r - b * b), 1e-13);
   }
@@ -106,8 +106,8 @@ TEST(Chord, CapsuleClosedForms) {
     EXPECT_NEAR(chord_length(cap, ray(c + z * ax - n1, n1)), 2 * std::sqrt(r * r - (z - h) * (z - h)), 1e-12);
   }
   EXPECT_NEAR(chord_length(cap, ray(c + 0.05 * ax - n1, n1)), 0.0, 1e-12);  // tangent to the cap's tip
-  EXPECT_EQ(chord_length(cap, ray(c + 0.02 * n2 - n1, n1)), 0.0);            // miss
-  EXPECT_NEAR(chord_length(cap, ray(c, ax)), h + r, 1e-14);                  // inside
+  EXPECT_EQ(chord_length(cap, ray(c + 0.02 * n2 - n1, n1)), 0.0);           // miss
+  EXPECT_NEAR(chord_length(cap, ray(c, ax)), h + r, 1e-14);                 // inside
   // A sphere (h = 0).
   const robossis::XrayCapsule ball{c, R, r, 0.0};
   EXPECT_NEAR(chord_length(ball, ray(c + 0.005 * n2 - n1, n1)), 2 * std::sqrt(r * r - 0.005 * 0.005), 1e-13);
@@ -127,7 +127,7 @@ TEST(Chord, TubeClosedForms) {
     EXPECT_NEAR(chord_length(tube, ray(c - n1 + b * n2, n1)), 2 * std::sqrt(ro * ro - b * b), 1e-13);
   }
   EXPECT_NEAR(chord_length(tube, ray(c + 0.011 * n1 - ax, ax)), 2 * h, 1e-14);  // along the axis in the wall
-  EXPECT_EQ(chord_length(tube, ray(c + 0.005 * n1 - ax, ax)), 0.0);            // along the axis in the bore
+  EXPECT_EQ(chord_length(tube, ray(c + 0.005 * n1 - ax, ax)), 0.0);             // along the axis in the bore
   EXPECT_EQ(chord_length(tube, ray(c + 0.0701 * ax - n1, n1)), 0.0);            // beyond the end
   EXPECT_NEAR(chord_length(tube, ray(c, n1)), ro - ri, 1e-14);                  // from the axis outward
   EXPECT_NEAR(chord_length(tube, ray(c - n1 + ro * n2, n1)), 0.0, 1e-12);       // tangent

@@ -24,7 +24,9 @@ using robossis::test::LoopSetup;
 // Static equilibrium of hand spring and contact: the hand target is e (device) past the contact point, the
 // robot moves s times the device, the device feels g k d. k_h (e - x) = g k d, d = s x  =>
 // d = s k_h e / (k_h + g k s).
-double predicted_depth(double s, double k_hand, double e, double g, double k) { return s * k_hand * e / (k_hand + g * k * s); }
+double predicted_depth(double s, double k_hand, double e, double g, double k) {
+  return s * k_hand * e / (k_hand + g * k * s);
+}
 
 void check_push(DriveMode mode, double rel_tol) {
   const double s = 0.5, gap = 0.005, e = 0.010;
@@ -40,7 +42,8 @@ void check_push(DriveMode mode, double rel_tol) {
     if (snap.contact_count > 0) {
       // The fragment is pushed back up the femur axis (+z of {F}), the hand back along +y of {D}.
       EXPECT_GT(snap.spring_F.force.z(), 0.0);
-      EXPECT_LT(std::abs(snap.spring_F.force.x()) + std::abs(snap.spring_F.force.y()), 1e-9 * snap.spring_F.force.norm());
+      EXPECT_LT(std::abs(snap.spring_F.force.x()) + std::abs(snap.spring_F.force.y()),
+                1e-9 * snap.spring_F.force.norm());
       EXPECT_LT((snap.force_D_request - L.loop->mapper().to_device(snap.wrench_F.force)).norm(), 1e-12);
       EXPECT_GT(snap.command.force_D.y(), 0.0);
     }
@@ -286,7 +289,8 @@ TEST(HapticLoop, DynamicDriveTrackingErrorIsSmallAndTheRecorderAgrees) {
 
 TEST(HapticLoop, ClutchButtonFreezesTheRobotWithoutJump) {
   std::vector<Waypoint> w;
-  const Pose p0{}, up{Vector3d(0.0, 0.010, 0.0), Matrix3d::Identity()}, up2{Vector3d(0.0, 0.005, 0.0), Matrix3d::Identity()};
+  const Pose p0{}, up{Vector3d(0.0, 0.010, 0.0), Matrix3d::Identity()},
+      up2{Vector3d(0.0, 0.005, 0.0), Matrix3d::Identity()};
   w.push_back({0.0, p0, 0u, 0.0});
   w.push_back({0.5, up, 0u, 0.0});
   w.push_back({1.0, p0, 1u, 0.0});  // clutched while the hand goes back down
@@ -305,7 +309,8 @@ TEST(HapticLoop, ClutchButtonFreezesTheRobotWithoutJump) {
   }
   ASSERT_TRUE(held.allFinite());
   // The robot moved by s (10 mm + 5 mm) along +z of {F}; the clutched 10 mm back did not count.
-  EXPECT_LT((L.loop->snapshot().X_FM_command.position - (L.scene.robot.home_position + Vector3d(0, 0, 0.0075))).norm(), 1e-8);  // device FK/IK round trip
+  EXPECT_LT((L.loop->snapshot().X_FM_command.position - (L.scene.robot.home_position + Vector3d(0, 0, 0.0075))).norm(),
+            1e-8);  // device FK/IK round trip
   EXPECT_GT(L.loop->snapshot().counters.clutched, 400u);
 }
 
@@ -330,7 +335,9 @@ TEST(HapticLoop, TimingJitterUsesTheDeviceClock) {
   const Vector3d p0 = L.loop->snapshot().X_FM_command.position;
   const Vector3d d0 = L.loop->snapshot().reading.X_DH.position;
   const HapticSnapshot& s = L.run(1500);
-  EXPECT_LT((s.X_FM_command.position - p0 - 0.5 * (robossis::test::test_registration() * (s.reading.X_DH.position - d0))).norm(),
+  EXPECT_LT((s.X_FM_command.position - p0 -
+             0.5 * (robossis::test::test_registration() * (s.reading.X_DH.position - d0)))
+                .norm(),
             1e-12);
   EXPECT_GT(std::abs(s.device_dt - 1e-3), 0.0);
 }

@@ -46,10 +46,10 @@ class CyclicPushScript final : public DeviceScript {
 
 TEST(HapticLoopQuality, SlewLimitHoldsTickToTickAndAFaultStillZeroesAtOnce) {
   HapticLoopConfig c = ideal_config();
-  c.force_rate_limit = 100.0;   // 0.1 N per 1 ms tick: far below what the fast push asks for
+  c.force_rate_limit = 100.0;  // 0.1 N per 1 ms tick: far below what the fast push asks for
   c.torque_rate_limit = 0.5;
   c.torque_gain = 1.0;
-  c.force_rise_time = 0.05;     // composes with the rise
+  c.force_rise_time = 0.05;                                                        // composes with the rise
   LoopSetup L(robossis::test::push_script(0.03, 0.05), mapper_with(1.0, 0.5), c);  // into contact at once
   const double dt = 1e-3;
   Vector3d f_prev = L.loop->snapshot().command.force_D, t_prev = L.loop->snapshot().command.torque_D;
@@ -113,10 +113,10 @@ TEST(HapticLoopQuality, DefaultSlewLimitDoesNotTouchNormalRendering) {
 // n+1: one tick of delay). Spring only (c = 0): the delay is what makes the wall active.
 
 struct EnergyRun {
-  double into_hand = 0.0;     // sum over device steps of applied force . handle displacement [J]
-  double max_into_hand = 0.0; // largest running value
-  double reference = 0.0;     // closed form of the sampled spring (below)
-  double observed = 0.0;      // the loop's passivity observer E (energy into the environment)
+  double into_hand = 0.0;      // sum over device steps of applied force . handle displacement [J]
+  double max_into_hand = 0.0;  // largest running value
+  double reference = 0.0;      // closed form of the sampled spring (below)
+  double observed = 0.0;       // the loop's passivity observer E (energy into the environment)
   double dissipated = 0.0;
   long contact_ticks = 0, damped = 0;
 };
@@ -150,8 +150,11 @@ EnergyRun cyclic_energy(bool passivity) {
   e.observed = s.passivity_energy;
   e.dissipated = s.passivity_dissipated;
   e.damped = static_cast<long>(s.counters.passivity_damped);
-  std::printf("passivity %s: into hand %.4e J (max %.4e, reference %.4e), observed %.4e J, dissipated %.4e J, damped ticks %ld, contact ticks %ld\n",
-              passivity ? "on " : "off", e.into_hand, e.max_into_hand, e.reference, e.observed, e.dissipated, e.damped, e.contact_ticks);
+  std::printf(
+      "passivity %s: into hand %.4e J (max %.4e, reference %.4e), observed %.4e J, dissipated %.4e J, damped ticks "
+      "%ld, contact ticks %ld\n",
+      passivity ? "on " : "off", e.into_hand, e.max_into_hand, e.reference, e.observed, e.dissipated, e.damped,
+      e.contact_ticks);
   return e;
 }
 

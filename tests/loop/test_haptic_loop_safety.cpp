@@ -388,7 +388,8 @@ TEST(HapticLoopSafety, ThresholdZeroIsTheRiseAloneBitForBit) {
   // Starting out of contact the default wait ends on the first tick: bit for bit the same as no wait,
   // through the push into contact.
   LoopSetup a(robossis::test::push_script(0.03), mapper_with(0.05), ideal_config(0.0));
-  LoopSetup b(robossis::test::push_script(0.03), mapper_with(0.05), ideal_config(HapticLoopConfig{}.force_enable_threshold));
+  LoopSetup b(robossis::test::push_script(0.03), mapper_with(0.05),
+              ideal_config(HapticLoopConfig{}.force_enable_threshold));
   for (int k = 0; k < 2500; ++k) {
     const HapticSnapshot& sa = a.loop->tick(dt);
     const HapticSnapshot& sb = b.loop->tick(dt);

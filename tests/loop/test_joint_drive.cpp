@@ -13,7 +13,7 @@ using namespace robossis;
 TEST(JointDrive, StepResponseMatchesTheDampedOscillator) {
   JointDriveParameters p;
   p.velocity_feedforward = false;
-  p.linear = {1.0e4, 100.0, 1e9, 1.0};   // omega_n = 100 rad/s, zeta = 0.5, no saturation
+  p.linear = {1.0e4, 100.0, 1e9, 1.0};  // omega_n = 100 rad/s, zeta = 0.5, no saturation
   p.rotary = {1.0e4, 100.0, 1e9, 1.0};
   JointDrive d(p);
   d.reset(Vector6d::Zero());

@@ -102,7 +102,8 @@ TEST(LoopHardening, ANanDeviceClockIsADeviceFaultAndNoCommandExpiresAtNan) {
     r.loop.reenable();
     ADD_FAILURE() << "reenable accepted a NaN device time";
   } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("time = nan s; expected a finite device clock"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("time = nan s; expected a finite device clock"), std::string::npos)
+        << e.what();
   }
   EXPECT_TRUE(r.loop.fault_latched());
   r.dev.nan_time = false;
@@ -208,8 +209,8 @@ TEST(JointDriveHardening, LargeStepsStayStableAndTooLargeOnesAreRefused) {
   const JointDriveParameters p = JointDriveParameters::for_model(m);
   JointDrive d(p);
   // The documented bound: kMaxSubsteps substeps with omega_n h = 0.25, omega_n of the stiffer drive.
-  const double omega = std::max(std::sqrt(p.linear.stiffness / p.linear.inertia),
-                                std::sqrt(p.rotary.stiffness / p.rotary.inertia));
+  const double omega =
+      std::max(std::sqrt(p.linear.stiffness / p.linear.inertia), std::sqrt(p.rotary.stiffness / p.rotary.inertia));
   EXPECT_DOUBLE_EQ(d.max_step(), JointDrive::kMaxSubsteps * 0.25 / omega);
   Vector6d q0, qt;
   q0 << 0.2, -0.3, 0.2, -0.3, 0.2, -0.3;
@@ -258,8 +259,8 @@ TEST(JointDriveHardening, JointLimitsAreHardStops) {
   upper << 0.33, 0.61, 0.33, 0.61, 0.33, 0.61;
   Vector6d q0 = (lower + upper) / 2;
   Vector6d beyond = q0;
-  beyond[0] = 0.5;    // d1 past its upper limit
-  beyond[3] = -1.0;   // theta2 past its lower limit
+  beyond[0] = 0.5;   // d1 past its upper limit
+  beyond[3] = -1.0;  // theta2 past its lower limit
   for (const DriveMode mode : {DriveMode::kDynamic, DriveMode::kIdeal}) {
     JointDriveParameters p;
     p.mode = mode;
@@ -306,7 +307,9 @@ TEST(LatencyHistogramHardening, QuantilesBeyondTheRangeReportTheTrueMaximum) {
   v.push_back(0.07);
   for (double x : v) g.add(x);
   std::sort(v.begin(), v.end());
-  const auto brute = [&](double q) { return v[static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1]; };
+  const auto brute = [&](double q) {
+    return v[static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1];
+  };
   EXPECT_EQ(g.overflow(), 3u);
   EXPECT_GE(g.quantile(0.5), brute(0.5));
   EXPECT_LE(g.quantile(0.5), brute(0.5) + g.bin_width());

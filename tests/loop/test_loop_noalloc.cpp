@@ -163,7 +163,8 @@ TEST(TeleopNoAlloc, GuardAtTheBoundaryDoesNotAllocate) {
   m.reset(Vector3d::Zero(), Matrix3d::Identity(), robot.home_position, robot.home_rotation);
   int guarded = 0;
   const long n = count_allocations([&] {
-    for (int k = 1; k <= 500; ++k) guarded += m.step(Vector3d(0.0, 0.0, 0.001 * k), Matrix3d::Identity(), 1e-3).guarded();
+    for (int k = 1; k <= 500; ++k)
+      guarded += m.step(Vector3d(0.0, 0.0, 0.001 * k), Matrix3d::Identity(), 1e-3).guarded();
   });
   EXPECT_EQ(n, 0);
   EXPECT_GT(guarded, 0);

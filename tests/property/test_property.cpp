@@ -67,12 +67,27 @@ class Hostile {
   explicit Hostile(std::uint64_t seed) : rng_(seed) {}
 
   double special() {
-    static constexpr double kPool[] = {0.0,   -0.0,   std::numeric_limits<double>::denorm_min(),
+    static constexpr double kPool[] = {0.0,
+                                       -0.0,
+                                       std::numeric_limits<double>::denorm_min(),
                                        -std::numeric_limits<double>::denorm_min(),
                                        std::numeric_limits<double>::min() / 8,  // a denormal
-                                       1e-300, -1e-300, 1e300, -1e300, 1e308, -1e308, kMax, -kMax,
+                                       1e-300,
+                                       -1e-300,
+                                       1e300,
+                                       -1e300,
+                                       1e308,
+                                       -1e308,
+                                       kMax,
+                                       -kMax,
                                        1.3e154,  // squares overflow
-                                       kNan,  kInf,   -kInf,  1e15, -1e15, 1e100, 1e101};
+                                       kNan,
+                                       kInf,
+                                       -kInf,
+                                       1e15,
+                                       -1e15,
+                                       1e100,
+                                       1e101};
     return kPool[index(sizeof(kPool) / sizeof(kPool[0]))];
   }
   /// nominal + spread * U(-1, 1) half of the time, else a special value; `lo`, `hi` (a documented range)
@@ -283,7 +298,8 @@ TEST(PropertyContact, SatContactOverlapAndBatch) {
     h.next_case();
     const Obb A = hostile_box(h, Vector3d::Zero());
     const Obb B = hostile_box(h, Vector3d(0.04, 0.0, 0.03));
-    for (SatOutput o : {SatOutput::kWithPoint, SatOutput::kDepthNormal}) check_contact(single, A, B, sat_contact(A, B, o), o, sat_overlap(A, B));
+    for (SatOutput o : {SatOutput::kWithPoint, SatOutput::kDepthNormal})
+      check_contact(single, A, B, sat_contact(A, B, o), o, sat_overlap(A, B));
     a[n % kBatch] = A;
     b[n % kBatch] = B;
     if (n % kBatch == kBatch - 1) {
@@ -304,7 +320,8 @@ TEST(PropertyContact, ComputeBoneContactAndPenaltyParameters) {
     h.next_case();
     ++params.cases;
     if (throws_only_invalid_argument(params, [&] {
-          const PenaltyParameters p = PenaltyParameters::checked(h.around(1000, 900, 0), h.around(10, 9, 0), h.around(0.1, 0.1, 0));
+          const PenaltyParameters p =
+              PenaltyParameters::checked(h.around(1000, 900, 0), h.around(10, 9, 0), h.around(0.1, 0.1, 0));
           params.check(std::isfinite(p.stiffness) && p.stiffness > 0 && std::isfinite(p.damping) && p.damping >= 0 &&
                            std::isfinite(p.angular_damping) && p.angular_damping >= 0,
                        "accepted parameters out of range");
@@ -336,7 +353,8 @@ bool within(const JointRange& r, double x) { return x >= r.lower - 1e-12 && x <=
 TEST(PropertyRobot, IkJacobianStaticsFkWorkspace) {
   Hostile h(404);
   const RobossisModel m = make_robossis_model<double>();
-  Tally tik{"ik"}, tj{"jacobian"}, ts{"wrench_from_efforts_checked/efforts_from_wrench"}, tfk{"fk"}, tw{"reachable/workspace_pose"};
+  Tally tik{"ik"}, tj{"jacobian"}, ts{"wrench_from_efforts_checked/efforts_from_wrench"}, tfk{"fk"},
+      tw{"reachable/workspace_pose"};
   const IkResult home = ik(m, m.home_position, m.home_rotation);
   ASSERT_TRUE(home.ok());
   for (std::size_t n = 0; n < property_cases(); ++n) {
@@ -350,7 +368,8 @@ TEST(PropertyRobot, IkJacobianStaticsFkWorkspace) {
       bool in = r.lengths.allFinite() && r.angles.allFinite() && r.passive_angles.allFinite();
       for (int i = 0; i < 3; ++i) {
         const auto& leg = m.legs[static_cast<std::size_t>(i)];
-        in = in && within(leg.length, r.lengths[i]) && within(leg.active, r.angles[i]) && within(leg.passive, r.passive_angles[i]);
+        in = in && within(leg.length, r.lengths[i]) && within(leg.active, r.angles[i]) &&
+             within(leg.passive, r.passive_angles[i]);
       }
       tik.check(in, "ok IK outside the joint limits or non-finite at P = " + str(P));
       const Matrix6d J = jacobian(r);
@@ -381,14 +400,15 @@ TEST(PropertyRobot, IkJacobianStaticsFkWorkspace) {
 
     FkOptions opt;
     opt.check_limits = (n % 2) == 0;
-    const Vector3d l = h.vector(home.lengths, 0.02), th = h.vector(home.angles, 0.1), seed = h.vector(home.passive_angles, 0.1);
+    const Vector3d l = h.vector(home.lengths, 0.02), th = h.vector(home.angles, 0.1),
+                   seed = h.vector(home.passive_angles, 0.1);
     const FkResult f = fk(m, l, th, seed, opt);
     ++tfk.cases;
     tfk.check(f.position.allFinite() && f.rotation.allFinite() && std::isfinite(f.residual), "FK output not finite");
     if (f.ok()) {
       ++tfk.ok;
-      tfk.check(is_rotation(f.rotation, 1e-6) && f.residual < 1e-6, "converged FK with a non-rotation or residual " +
-                                                                         std::to_string(f.residual));
+      tfk.check(is_rotation(f.rotation, 1e-6) && f.residual < 1e-6,
+                "converged FK with a non-rotation or residual " + std::to_string(f.residual));
       if (opt.check_limits) {
         bool in = true;
         for (int i = 0; i < 3; ++i) in = in && within(m.legs[static_cast<std::size_t>(i)].passive, f.passive_angles[i]);
@@ -444,13 +464,15 @@ TEST(PropertySigma7, DeltaWristAndDeviceState) {
     if (q.allFinite()) wr.check(is_rotation(Rw, 1e-6), "wrist_fk of finite q = " + str(q) + " not a rotation");
     const WristIkResult wi = m.wrist_ik_detailed(h.rotation(0.8));
     wr.check(wi.angles.allFinite(), "wrist_ik angles not finite");
-    if (wi.ok()) ++wr.ok; else ++wr.refused;
+    if (wi.ok()) ++wr.ok;
+    else ++wr.refused;
 
     Sigma7Joints j;
     for (int k = 0; k < 7; ++k) {
       const double lo = k < 3 ? m.delta_lower[k] : k < 6 ? m.wrist_lower[k - 3] : m.grasp_lower();
       const double hi = k < 3 ? m.delta_upper[k] : k < 6 ? m.wrist_upper[k - 3] : m.grasp_upper();
-      j[k] = (n % 3 == 0) ? h.around(0.5 * (lo + hi), 0.5 * (hi - lo), lo, hi) : 0.5 * (lo + hi) + 0.45 * (hi - lo) * test::uniform(h.rng(), -1, 1);
+      j[k] = (n % 3 == 0) ? h.around(0.5 * (lo + hi), 0.5 * (hi - lo), lo, hi)
+                          : 0.5 * (lo + hi) + 0.45 * (hi - lo) * test::uniform(h.rng(), -1, 1);
     }
     const Sigma7StateResult s = state_from_joints(m, j);
     ++st.cases;
@@ -459,7 +481,8 @@ TEST(PropertySigma7, DeltaWristAndDeviceState) {
       ++st.ok;
       bool in = m.delta_limit_violation(j.head<3>()) < 0 && m.wrist_limit_violation(j.segment<3>(3)) < 0 &&
                 j[6] >= m.grasp_lower() && j[6] <= m.grasp_upper();
-      st.check(in && finite_pose(s.state.pose) && std::isfinite(s.state.gripper_gap), "ok state out of limits or non-finite");
+      st.check(in && finite_pose(s.state.pose) && std::isfinite(s.state.gripper_gap),
+               "ok state out of limits or non-finite");
     } else {
       ++st.refused;
     }
@@ -487,7 +510,8 @@ TEST(PropertyTeleop, MapperConstructionAndStep) {
     std::unique_ptr<TeleopMapper> mp;
     ++ctor.cases;
     if (!throws_only_invalid_argument(ctor, [&] {
-          mp = std::make_unique<TeleopMapper>(h.around(0.2, 0.19, 0), h.around(1.0, 0.9, 0), h.around(1.0, 0.9, 0, kTeleopMaxScale),
+          mp = std::make_unique<TeleopMapper>(h.around(0.2, 0.19, 0), h.around(1.0, 0.9, 0),
+                                              h.around(1.0, 0.9, 0, kTeleopMaxScale),
                                               run % 2 ? MapperMode::kPaper : MapperMode::kSo3);
         })) {
       continue;
@@ -497,7 +521,9 @@ TEST(PropertyTeleop, MapperConstructionAndStep) {
     const RobossisModel& m = mp->guard_model();
     ++ctor.cases;
     Vector3d p = Vector3d::Zero();
-    if (!throws_only_invalid_argument(ctor, [&] { mp->reset(p, Matrix3d::Identity(), h.vector(m.home_position, 0.002), h.rotation(0.05, m.home_rotation)); })) {
+    if (!throws_only_invalid_argument(ctor, [&] {
+          mp->reset(p, Matrix3d::Identity(), h.vector(m.home_position, 0.002), h.rotation(0.05, m.home_rotation));
+        })) {
       mp->reset(p, Matrix3d::Identity(), m.home_position, m.home_rotation);
     } else {
       ++ctor.ok;
@@ -510,8 +536,8 @@ TEST(PropertyTeleop, MapperConstructionAndStep) {
       ++step.cases;
       if (o.ok() || o.guarded()) {
         ++step.ok;
-        step.check(o.robot_position.allFinite() && is_rotation(o.robot_rotation, 1e-6) && o.linear_increment.allFinite() &&
-                       o.angular_increment.allFinite(),
+        step.check(o.robot_position.allFinite() && is_rotation(o.robot_rotation, 1e-6) &&
+                       o.linear_increment.allFinite() && o.angular_increment.allFinite(),
                    "ok step with a non-finite target " + str(o.robot_position));
       } else {
         ++step.refused;
@@ -547,9 +573,9 @@ TEST(PropertyTeleop, DeviceScriptsSample) {
       ++sample.cases;
       ++sample.ok;
       sample.check(finite_pose(o.X_DH) && std::isfinite(o.gripper_angle),
-                   std::string(run % 2 ? "LineScript" : "SineScript") + " sample(" + num(t) + ") = " +
-                       str(o.X_DH.position) + ", is_rotation " + std::to_string(is_rotation(o.X_DH.rotation, 1e-6)) +
-                       ", duration " + num(s->duration()));
+                   std::string(run % 2 ? "LineScript" : "SineScript") + " sample(" + num(t) +
+                       ") = " + str(o.X_DH.position) + ", is_rotation " +
+                       std::to_string(is_rotation(o.X_DH.rotation, 1e-6)) + ", duration " + num(s->duration()));
     }
   }
 }
@@ -569,7 +595,8 @@ TEST(PropertyImaging, CArmProjectAndRender) {
     proj.check(!std::isinf(pr.u) && !std::isinf(pr.v) && (std::isfinite(pr.depth) || !p.allFinite()),
                "project(" + str(p) + ") = (" + std::to_string(pr.u) + ", " + std::to_string(pr.v) + ", " +
                    std::to_string(pr.depth) + ")");
-    if (pr.ok()) ++proj.ok; else ++proj.refused;
+    if (pr.ok()) ++proj.ok;
+    else ++proj.refused;
   }
   const std::size_t runs = property_cases() / 100 + 1;
   for (std::size_t run = 0; run < runs; ++run) {
@@ -587,7 +614,8 @@ TEST(PropertyImaging, CArmProjectAndRender) {
     XrayScene scene;
     ++rend.cases;
     const bool added = throws_only_invalid_argument(rend, [&] {
-      scene.add_box(h.vector(Vector3d::Zero(), 0.05), h.rotation(), h.vector(Vector3d::Constant(0.02), 0.015), h.around(20, 19, 0));
+      scene.add_box(h.vector(Vector3d::Zero(), 0.05), h.rotation(), h.vector(Vector3d::Constant(0.02), 0.015),
+                    h.around(20, 19, 0));
     });
     if (!added) continue;
     scene.add_ellipsoid(Vector3d::Zero(), Matrix3d::Identity(), Vector3d::Constant(0.03), 30.0);
@@ -614,7 +642,10 @@ class GeneratedDevice final : public HapticDevice {
   std::size_t writes = 0, bad_writes = 0;
 
   [[nodiscard]] DeviceCapabilities capabilities() const override { return caps_; }
-  DeviceResult open() override { state_ = DeviceState::kDisabled; return DeviceResult::kOk; }
+  DeviceResult open() override {
+    state_ = DeviceState::kDisabled;
+    return DeviceResult::kOk;
+  }
   void close() override { state_ = DeviceState::kClosed; }
   DeviceResult enable_forces(bool on) override {
     state_ = on ? DeviceState::kEnabled : DeviceState::kDisabled;
@@ -638,7 +669,8 @@ class GeneratedDevice final : public HapticDevice {
   DeviceResult write(const DeviceCommand& c) noexcept override {
     ++writes;
     const bool good = c.force_D.allFinite() && c.torque_D.allFinite() && std::isfinite(c.gripper_force) &&
-                      c.force_D.norm() <= caps_.max_force * (1 + 1e-9) && c.torque_D.norm() <= caps_.max_torque * (1 + 1e-9) &&
+                      c.force_D.norm() <= caps_.max_force * (1 + 1e-9) &&
+                      c.torque_D.norm() <= caps_.max_torque * (1 + 1e-9) &&
                       std::abs(c.gripper_force) <= caps_.max_gripper_force * (1 + 1e-9);
     if (!good) ++bad_writes;
     return DeviceResult::kOk;

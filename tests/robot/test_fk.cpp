@@ -126,8 +126,8 @@ TEST(RobossisAssemblyModes, ColdStartEnumerationContainsTheTruePose) {
       for (int l = 0; l < 3; ++l) {
         const Leg& leg = m.legs[static_cast<std::size_t>(l)];
         const Eigen::Vector3d B = a.position + a.rotation * leg.platform_anchor;
-        const Eigen::Vector3d normal = leg.frame * Eigen::AngleAxisd(q.angles[l], Eigen::Vector3d::UnitX()) *
-                                       Eigen::Vector3d::UnitY();
+        const Eigen::Vector3d normal =
+            leg.frame * Eigen::AngleAxisd(q.angles[l], Eigen::Vector3d::UnitX()) * Eigen::Vector3d::UnitY();
         EXPECT_NEAR((B - leg.base_anchor).norm(), q.lengths[l], 1e-9) << k << " mode " << i;
         EXPECT_NEAR((B - leg.base_anchor).dot(normal), 0.0, 1e-9) << k << " mode " << i;
       }
@@ -145,7 +145,10 @@ TEST(RobossisAssemblyModes, ColdStartEnumerationContainsTheTruePose) {
     for (int i = 0; i < modes.count; ++i)
       for (int j = i + 1; j < modes.count; ++j)
         EXPECT_GT((modes.modes[static_cast<std::size_t>(i)].passive_angles -
-                   modes.modes[static_cast<std::size_t>(j)].passive_angles).cwiseAbs().maxCoeff(), 1e-7);
+                   modes.modes[static_cast<std::size_t>(j)].passive_angles)
+                      .cwiseAbs()
+                      .maxCoeff(),
+                  1e-7);
   }
   EXPECT_GE(max_count, 4);  // several branches exist; the within-limits one is the IK branch
 }
@@ -188,8 +191,11 @@ TEST(RobossisAssemblyModes, FindsEveryModeThatMultiStartNewtonFinds) {
           if (f.status != FkStatus::kConverged) continue;
           bool known = false;
           for (const auto& s : seen)
-            known = known || (Eigen::Vector3d(wrap_angle(s[0] - f.passive_angles[0]), wrap_angle(s[1] - f.passive_angles[1]),
-                                              wrap_angle(s[2] - f.passive_angles[2])).cwiseAbs().maxCoeff() < 1e-6);
+            known = known ||
+                    (Eigen::Vector3d(wrap_angle(s[0] - f.passive_angles[0]), wrap_angle(s[1] - f.passive_angles[1]),
+                                     wrap_angle(s[2] - f.passive_angles[2]))
+                         .cwiseAbs()
+                         .maxCoeff() < 1e-6);
           if (known) continue;
           seen.push_back(f.passive_angles);
           ++oracle_distinct;

@@ -93,9 +93,10 @@ TEST(LoadRobossis, EditedCopyChangesTheKinematics) {
   text = replaced(text, "<origin xyz=\"0 0 0.25\" rpy=\"0 0 0\"/>", "<origin xyz=\"0 0 0.26\" rpy=\"0 0 0\"/>");
   text = replaced(text, "<child link=\"ring_anchor1\"/>\n    <origin xyz=\"0.15 0 0\"",
                   "<child link=\"ring_anchor1\"/>\n    <origin xyz=\"0.16 0 0.01\"");
-  text = replaced(text, "</link>\n  <joint name=\"proximal_bone_mount\"",
-                  "  <collision><origin xyz=\"0 0 -0.2\"/><geometry><box size=\"0.01 0.02 0.03\"/></geometry></collision>\n"
-                  "  </link>\n  <joint name=\"proximal_bone_mount\"");
+  text = replaced(
+      text, "</link>\n  <joint name=\"proximal_bone_mount\"",
+      "  <collision><origin xyz=\"0 0 -0.2\"/><geometry><box size=\"0.01 0.02 0.03\"/></geometry></collision>\n"
+      "  </link>\n  <joint name=\"proximal_bone_mount\"");
   const Scene edited = load_robossis_scene(write(dir, "robossis.urdf", text));
   const RobossisModel& m = edited.robot;
   const RobossisModel ref = load_robossis();
@@ -162,12 +163,12 @@ TEST(LoadRobossisRejects, MissingJoint) {
   expect_rejected<InvalidArgument>(replaced(bundled(), "name=\"leg2_psi\"", "name=\"leg2_passive\""),
                                    {"missing joint 'leg2_psi'", "leg 2"});
   // Removed: leg2_lower loses its parent.
-  expect_rejected<InvalidArgument>(removed(bundled(), "<joint name=\"moving_ring_float\"", "</joint>"),
-                                   {"root"});
+  expect_rejected<InvalidArgument>(removed(bundled(), "<joint name=\"moving_ring_float\"", "</joint>"), {"root"});
 }
 
 TEST(LoadRobossisRejects, WrongJointType) {
-  expect_rejected<InvalidArgument>(replaced(bundled(), "name=\"leg1_d\" type=\"prismatic\"", "name=\"leg1_d\" type=\"revolute\""),
+  expect_rejected<InvalidArgument>(replaced(bundled(), "name=\"leg1_d\" type=\"prismatic\"",
+                                            "name=\"leg1_d\" type=\"revolute\""),
                                    {"joint 'leg1_d' has type revolute", "expected prismatic"});
   expect_rejected<InvalidArgument>(replaced(bundled(), "type=\"floating\"", "type=\"fixed\""),
                                    {"moving_ring_float", "expected floating"});
@@ -258,20 +259,24 @@ TEST(LoadRobossisRejects, InputUrdfdomOnlyLogsOrAccepts) {
   // checks turn them into InvalidArgument naming the element.
   expect_rejected<InvalidArgument>(replaced(bundled(), "<robot name=\"robossis\">", "<robot>"),
                                    {"<robot> has no name attribute"});
-  expect_rejected<InvalidArgument>(replaced(bundled(), "<geometry><box size=\"0.028 0.028 0.2\"/></geometry></collision>",
+  expect_rejected<InvalidArgument>(replaced(bundled(),
+                                            "<geometry><box size=\"0.028 0.028 0.2\"/></geometry></collision>",
                                             "<geometry></geometry></collision>"),
                                    {"link 'proximal_bone'", "<geometry>", "no shape element"});
   expect_rejected<InvalidArgument>(replaced(bundled(), "<box size=\"0.028 0.028 0.2\"/></geometry></collision>",
                                             "<box/></geometry></collision>"),
                                    {"link 'proximal_bone'", "<box>", "missing attribute size"});
-  expect_rejected<InvalidArgument>(replaced(bundled(), "<child link=\"ring_anchor3\"/>", "<child link=\"ring_anchor2\"/>"),
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<child link=\"ring_anchor3\"/>",
+                                            "<child link=\"ring_anchor2\"/>"),
                                    {"joint 'ring_anchor3_mount'", "already the child of another joint"});
   // A joint whose parent is its own child: one parent per link and one root still hold, but the link never
   // reaches the root (urdfdom would build a shared-pointer cycle and leak it; found by fuzz_urdf).
-  expect_rejected<InvalidArgument>(replaced(bundled(), "<parent link=\"moving_ring\"/>\n    <child link=\"ring_anchor3\"/>",
+  expect_rejected<InvalidArgument>(replaced(bundled(),
+                                            "<parent link=\"moving_ring\"/>\n    <child link=\"ring_anchor3\"/>",
                                             "<parent link=\"ring_anchor3\"/>\n    <child link=\"ring_anchor3\"/>"),
                                    {"link 'ring_anchor3'", "cycle of joints"});
-  expect_rejected<InvalidArgument>(replaced(bundled(), "<material name=\"bone\"/></visual>", "<material name=\"ivory\"/></visual>"),
+  expect_rejected<InvalidArgument>(replaced(bundled(), "<material name=\"bone\"/></visual>",
+                                            "<material name=\"ivory\"/></visual>"),
                                    {"link 'proximal_bone'", "material 'ivory'"});
   expect_rejected<InvalidArgument>(replaced(bundled(), "type=\"prismatic\"", "type=\"telescopic\""),
                                    {"joint 'leg1_d'", "type=\"telescopic\""});

@@ -32,7 +32,8 @@ TEST(RobossisFkFinite, HugeLengthsNeverConvergeToANonFinitePose) {
   const IkResult home = ik(m, m.home_position, m.home_rotation);
   ASSERT_TRUE(home.ok());
   const auto ring_distance = [&](int i, int j) {
-    return (m.legs[static_cast<std::size_t>(i)].platform_anchor - m.legs[static_cast<std::size_t>(j)].platform_anchor).norm();
+    return (m.legs[static_cast<std::size_t>(i)].platform_anchor - m.legs[static_cast<std::size_t>(j)].platform_anchor)
+        .norm();
   };
   for (const double d : {1e20, 1e100, 1e154, 3e200, 1e300, 5e307, 1e308, std::numeric_limits<double>::max()}) {
     // Three equal lengths along the legs' home directions close the loop exactly (the ring far away), until

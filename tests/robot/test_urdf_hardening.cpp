@@ -82,7 +82,8 @@ TEST(UrdfHardening, TheLimitIsExactly64Levels) {
   std::size_t pos = over.find("<robot ");
   for (int k = 0; k < kDocumentedMaxDepth; ++k) pos = over.find("<ext>", pos + 1);
   const std::string m = message_of_robossis(over);
-  EXPECT_NE(m.find("deep.urdf:" + std::to_string(line_of(over, pos)) + ": element <ext> is nested 65"), std::string::npos)
+  EXPECT_NE(m.find("deep.urdf:" + std::to_string(line_of(over, pos)) + ": element <ext> is nested 65"),
+            std::string::npos)
       << m;
   // The sigma.7 loader applies the same limit.
   const std::string s7 = sigma7_text();
@@ -179,7 +180,8 @@ std::string load_error(const std::string& text) {
 TEST(UrdfHardening, JointLimitsThatMakeNoPhysicalSenseAreRefused) {
   const std::string text = robossis_text();
   const std::string linear = R"(<limit lower="0.18" upper="0.33" effort="500" velocity="0.05"/>)";
-  const std::string rotary = R"(<limit lower="-0.6108652381980153" upper="0.6108652381980153" effort="50" velocity="1.0"/>)";
+  const std::string rotary =
+      R"(<limit lower="-0.6108652381980153" upper="0.6108652381980153" effort="50" velocity="1.0"/>)";
   struct Case {
     std::string from, to, expected;
   };

@@ -78,8 +78,8 @@ TEST(LatencyHistogram, QuantilesCountMeanAndMaxAgainstASortedCopy) {
   std::vector<double> x;
   for (int k = 0; k < 5000; ++k) x.push_back(robossis::test::uniform(rng, 0.0, 8e-4) * (k % 10 == 0 ? 0.1 : 1.0));
   for (double v : x) h.add(v);
-  h.add(-1e-6);                // ignored
-  h.add(std::nan(""));         // ignored
+  h.add(-1e-6);         // ignored
+  h.add(std::nan(""));  // ignored
   EXPECT_EQ(h.count(), x.size());
   std::vector<double> sorted = x;
   std::sort(sorted.begin(), sorted.end());
@@ -88,7 +88,8 @@ TEST(LatencyHistogram, QuantilesCountMeanAndMaxAgainstASortedCopy) {
   EXPECT_NEAR(h.mean(), sum / static_cast<double>(x.size()), 1e-15);
   EXPECT_EQ(h.max(), sorted.back());
   for (double q : {0.0, 0.01, 0.1, 0.5, 0.9, 0.99, 0.999, 1.0}) {
-    const std::size_t rank = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(x.size()))));
+    const std::size_t rank =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(x.size()))));
     const double v = sorted[rank - 1];
     const double edge = std::min((std::floor(v / w) + 1.0) * w, sorted.back());
     EXPECT_NEAR(h.quantile(q), edge, 1e-15) << "q = " << q;

@@ -86,7 +86,7 @@ struct Session {
   HapticLoop loop;
   SessionRecorder rec;
   Session(const Vector3d& v, const Vector3d& w, const TeleopMapper& m, const HapticLoopConfig& c, std::size_t capacity,
-      double period = 1e-3)
+          double period = 1e-3)
       : device(v, w, period), loop(scene, device, m, c), rec(capacity, m) {
     loop.start();
   }
@@ -291,7 +291,7 @@ TEST(SessionRecorderDeviation, CsvKeepsItsColumnsAndAppendsTheDeviation) {
   std::stringstream ss(last);
   for (std::string cell; std::getline(ss, cell, ',');) values.push_back(std::stod(cell));
   ASSERT_EQ(values.size(), 62u);
-  EXPECT_NEAR(values[60], 0.010 * 49 * 1e-3, 1e-8);  // (s v - v_max) t [m]
+  EXPECT_NEAR(values[60], 0.010 * 49 * 1e-3, 1e-8);               // (s v - v_max) t [m]
   EXPECT_NEAR(values[56] - values[22], 0.010 * 49 * 1e-3, 1e-8);  // ref_z - rob_z
 }
 
@@ -323,7 +323,8 @@ TEST(SessionRecorder, WritesOneRowPerTickAndDropsWhenFull) {
   CsvReplayScript replay(path.string());
   EXPECT_EQ(replay.size(), 100u);
   std::filesystem::remove(path);
-  EXPECT_THROW(rec.write_csv((std::filesystem::temp_directory_path() / "no_such_dir_robossis" / "x.csv").string()), FileError);
+  EXPECT_THROW(rec.write_csv((std::filesystem::temp_directory_path() / "no_such_dir_robossis" / "x.csv").string()),
+               FileError);
 }
 
 }  // namespace

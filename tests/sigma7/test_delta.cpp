@@ -25,7 +25,9 @@ constexpr double kPi = 3.14159265358979323846;
 // Uniform point in a ball of radius r (device frame, around the workspace centre).
 Vector3d point_in_ball(Rng& rng, double r) {
   Vector3d p;
-  do { p = robossis::test::uniform_vector(rng, -r, r); } while (p.norm() > r);
+  do {
+    p = robossis::test::uniform_vector(rng, -r, r);
+  } while (p.norm() > r);
   return p;
 }
 
@@ -139,7 +141,7 @@ TEST(Sigma7Delta, ForearmLengthConstraintsHold) {
 // ṗ = J q̇ in the device frame, against central differences of delta_fk.
 TEST(Sigma7Delta, JacobianMatchesCentralDifferences) {
   Sigma7Model m;
-  m.delta_sign = Vector3d(1.0, -1.0, 1.0);     // exercise the joint sign and offset maps too
+  m.delta_sign = Vector3d(1.0, -1.0, 1.0);  // exercise the joint sign and offset maps too
   m.delta_offset = Vector3d(0.1, -0.05, 0.02);
   Rng rng(3);
   const double h = 1e-6;

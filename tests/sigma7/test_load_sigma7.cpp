@@ -52,8 +52,8 @@ class TempDir {
  public:
   TempDir() {
     static int counter = 0;
-    path_ = fs::temp_directory_path() /
-            ("robossis_sigma7_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    path_ =
+        fs::temp_directory_path() / ("robossis_sigma7_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     fs::create_directories(path_);
   }
   ~TempDir() {
@@ -151,18 +151,18 @@ TEST(LoadSigma7, FromStringParsesTheTextAndNamesTheSource) {
 TEST(LoadSigma7, EditsOfACopyPropagate) {
   TempDir dir;
   std::string t = read_text(kBundled);
-  t = edit(t, "xyz=\"0.16 0 0\"", "xyz=\"0.17 0 0\"", 3);              // L_b
-  t = edit(t, "xyz=\"0.1 0 0\"", "xyz=\"0.11 0 0\"", 3);               // L_a
+  t = edit(t, "xyz=\"0.16 0 0\"", "xyz=\"0.17 0 0\"", 3);                   // L_b
+  t = edit(t, "xyz=\"0.1 0 0\"", "xyz=\"0.11 0 0\"", 3);                    // L_a
   t = edit(t, "<origin xyz=\"-0.150 0 0\"", "<origin xyz=\"-0.160 0 0\"");  // c_0 ...
   t = edit(t, "<origin xyz=\"0 0 -0.150\"", "<origin xyz=\"0 0 -0.160\"");  // ... and the home pose
-  t = edit(t, "upper=\"1.3962634015954636\"", "upper=\"1.2\"", 3);     // motor range
+  t = edit(t, "upper=\"1.3962634015954636\"", "upper=\"1.2\"", 3);          // motor range
   // wrist order x-z-y with the last axis reversed
   t = edit(t, "<child link=\"wrist_link_2\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 1 0\"/>",
            "<child link=\"wrist_link_2\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>");
   t = edit(t, "<child link=\"handle\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>",
            "<child link=\"handle\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 -1 0\"/>");
   t = edit(t, "lower=\"0\" upper=\"0.5235987755982988\"", "lower=\"-0.4\" upper=\"0\"");  // left-hand grasp
-  t = edit(t, "<origin xyz=\"0.048 0 0\"", "<origin xyz=\"0.03 0.04 0.5\"");             // L_g = 0.05
+  t = edit(t, "<origin xyz=\"0.048 0 0\"", "<origin xyz=\"0.03 0.04 0.5\"");              // L_g = 0.05
   const Sigma7Model m = robossis::load_sigma7(dir.write("edited.urdf", t));
 
   EXPECT_NEAR(m.delta.forearm(), 0.170, 1e-15);
@@ -233,21 +233,25 @@ TEST(LoadSigma7, MalformedFilesAreRejectedNamingTheElement) {
   expect_rejected<InvalidArgument>(edit(t, "joint name=\"arm1_elbow_swing\"", "joint name=\"arm1_swing\""),
                                    {"arm1_elbow_swing"});
   // wrong type
-  expect_rejected<InvalidArgument>(
-      edit(t, "<joint name=\"arm2_motor\" type=\"revolute\">", "<joint name=\"arm2_motor\" type=\"prismatic\">"),
-      {"arm2_motor", "prismatic"});
-  expect_rejected<InvalidArgument>(
-      edit(t, "<joint name=\"effector_floating\" type=\"floating\">", "<joint name=\"effector_floating\" type=\"fixed\">"),
-      {"effector_floating"});
+  expect_rejected<InvalidArgument>(edit(t, "<joint name=\"arm2_motor\" type=\"revolute\">",
+                                        "<joint name=\"arm2_motor\" type=\"prismatic\">"),
+                                   {"arm2_motor", "prismatic"});
+  expect_rejected<InvalidArgument>(edit(t, "<joint name=\"effector_floating\" type=\"floating\">",
+                                        "<joint name=\"effector_floating\" type=\"fixed\">"),
+                                   {"effector_floating"});
   // missing limit
-  expect_rejected<InvalidArgument>(
-      edit(t, "<limit lower=\"-1.7453\" upper=\"1.7453\" effort=\"0.4\" velocity=\"20.0\"/>", ""), {"wrist_3"});
+  expect_rejected<InvalidArgument>(edit(t,
+                                        "<limit lower=\"-1.7453\" upper=\"1.7453\" effort=\"0.4\" velocity=\"20.0\"/>",
+                                        ""),
+                                   {"wrist_3"});
   // NaN and empty attributes
-  expect_rejected<InvalidArgument>(edit(t, "<origin xyz=\"0.1 0 0\"", "<origin xyz=\"nan 0 0\"", 3), {"arm0_elbow_flex"});
+  expect_rejected<InvalidArgument>(edit(t, "<origin xyz=\"0.1 0 0\"", "<origin xyz=\"nan 0 0\"", 3),
+                                   {"arm0_elbow_flex"});
   expect_rejected<InvalidArgument>(edit(t, "upper=\"2.0507\"", "upper=\"\""), {"wrist_1"});
   // not XML, missing file
   expect_rejected<FileError>("this is <robot not xml", {"bad.urdf"});
-  const std::string missing = (std::filesystem::temp_directory_path() / "robossis-no-such-dir" / "sigma7.urdf").string();
+  const std::string missing =
+      (std::filesystem::temp_directory_path() / "robossis-no-such-dir" / "sigma7.urdf").string();
   try {
     (void)robossis::load_sigma7(missing);
     ADD_FAILURE() << "no exception";
@@ -278,9 +282,9 @@ TEST(LoadSigma7, InconsistentGeometryIsRejectedNamingTheElement) {
            "<child link=\"handle\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"1 0 0\"/>"),
       {"wrist_3", "distinct"});
   // Non-intersecting wrist axes.
-  expect_rejected<InvalidArgument>(
-      edit(t, "<child link=\"wrist_link_2\"/>\n    <origin xyz=\"0 0 0\"", "<child link=\"wrist_link_2\"/>\n    <origin xyz=\"0 0.01 0\""),
-      {"wrist_2", "intersect"});
+  expect_rejected<InvalidArgument>(edit(t, "<child link=\"wrist_link_2\"/>\n    <origin xyz=\"0 0 0\"",
+                                        "<child link=\"wrist_link_2\"/>\n    <origin xyz=\"0 0.01 0\""),
+                                   {"wrist_2", "intersect"});
   // Grasp range straddling zero: handedness undefined.
   expect_rejected<InvalidArgument>(edit(t, "lower=\"0\" upper=\"0.5235987755982988\"", "lower=\"-0.1\" upper=\"0.5\""),
                                    {"grasp"});
@@ -292,12 +296,13 @@ TEST(LoadSigma7, InconsistentGeometryIsRejectedNamingTheElement) {
                                         "<origin xyz=\"0 0 -0.150\"", "<origin xyz=\"0 0 -0.300\""),
                                    {"not reachable"});
   // Motor off the base plane, and a loop-closure frame at the wrong angle.
-  expect_rejected<InvalidArgument>(edit(t, "<origin xyz=\"0.06 0 0\" rpy=\"0 0 0\"/>", "<origin xyz=\"0.06 0 0.01\" rpy=\"0 0 0\"/>"),
+  expect_rejected<InvalidArgument>(edit(t, "<origin xyz=\"0.06 0 0\" rpy=\"0 0 0\"/>",
+                                        "<origin xyz=\"0.06 0 0.01\" rpy=\"0 0 0\"/>"),
                                    {"arm0_motor"});
-  expect_rejected<InvalidArgument>(
-      edit(t, "<origin xyz=\"-0.01 0.01732050807568877 0\" rpy=\"0 0 2.0943951023931953\"/>",
-           "<origin xyz=\"-0.01 0.01732050807568877 0\" rpy=\"0 0 2.2\"/>"),
-      {"effector_arm1_mount"});
+  expect_rejected<InvalidArgument>(edit(t,
+                                        "<origin xyz=\"-0.01 0.01732050807568877 0\" rpy=\"0 0 2.0943951023931953\"/>",
+                                        "<origin xyz=\"-0.01 0.01732050807568877 0\" rpy=\"0 0 2.2\"/>"),
+                                   {"effector_arm1_mount"});
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ using robossis::Matrix3d;
 using robossis::Vector3d;
 
 TEST(Sigma7NoHeap, HotPathDoesNotAllocate) {
-  const robossis::Sigma7Model m;   // setup may allocate
+  const robossis::Sigma7Model m;  // setup may allocate
   const Vector3d p(0.01, -0.02, 0.03), F(1.0, 2.0, -3.0);
   const Vector3d qw(0.2, -0.3, 0.4);
   robossis::Sigma7Joints j;

@@ -105,9 +105,7 @@ inline bool boxes_overlap_by_projection(const Obb& a, const Obb& b) {
   return true;
 }
 
-inline double log_uniform(Rng& rng, double lo, double hi) {
-  return std::exp(uniform(rng, std::log(lo), std::log(hi)));
-}
+inline double log_uniform(Rng& rng, double lo, double hi) { return std::exp(uniform(rng, std::log(lo), std::log(hi))); }
 
 /// Distance along `dir` (from a's centre) at which b, moving inward from far away, first touches a.
 inline double first_contact_distance(const Obb& a, Obb b, const Eigen::Vector3d& dir) {
@@ -144,7 +142,8 @@ inline BoxPair make_pair(Family family, Rng& rng) {
         p.b = random_box(rng, uniform_rotation(rng));
         const Eigen::Vector3d dir = unit_vector(rng);
         const double d0 = first_contact_distance(p.a, p.b, dir);
-        const double push = log_uniform(rng, 1e-4, 1e-1) * std::min(p.a.half_extents.minCoeff(), p.b.half_extents.minCoeff());
+        const double push =
+            log_uniform(rng, 1e-4, 1e-1) * std::min(p.a.half_extents.minCoeff(), p.b.half_extents.minCoeff());
         p.b.center = (d0 - push) * dir;
         break;
       }

@@ -20,8 +20,10 @@ template <class A, class B>
   const double err = (a - b).cwiseAbs().maxCoeff();
   if (err <= tol) return ::testing::AssertionSuccess();
   const Eigen::IOFormat fmt(Eigen::FullPrecision, 0, ", ", "\n", "[", "]");
-  return ::testing::AssertionFailure() << "max |" << a_expr << " - " << b_expr << "| = " << err << " > " << tol
-                                       << "\n" << a_expr << " =\n" << a.format(fmt) << "\n" << b_expr << " =\n"
+  return ::testing::AssertionFailure() << "max |" << a_expr << " - " << b_expr << "| = " << err << " > " << tol << "\n"
+                                       << a_expr << " =\n"
+                                       << a.format(fmt) << "\n"
+                                       << b_expr << " =\n"
                                        << b.format(fmt);
 }
 

@@ -20,7 +20,9 @@ inline Eigen::Vector3d uniform_vector(Rng& rng, double lo, double hi) {
 inline Eigen::Vector3d unit_vector(Rng& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   Eigen::Vector3d v;
-  do { v = {n(rng), n(rng), n(rng)}; } while (v.norm() < 1e-9);
+  do {
+    v = {n(rng), n(rng), n(rng)};
+  } while (v.norm() < 1e-9);
   return v.normalized();
 }
 

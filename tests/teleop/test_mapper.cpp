@@ -23,7 +23,9 @@ using robossis::TeleopMapper;
 using robossis::Vector3d;
 using robossis::test::Rng;
 
-Matrix3d axis_angle(double a, const Vector3d& axis) { return Eigen::AngleAxisd(a, axis.normalized()).toRotationMatrix(); }
+Matrix3d axis_angle(double a, const Vector3d& axis) {
+  return Eigen::AngleAxisd(a, axis.normalized()).toRotationMatrix();
+}
 
 // Roll-pitch-yaw (alpha, beta, gamma) of R = Rz(gamma) Ry(beta) Rx(alpha), read here from the matrix entries
 // (R20 = -sin beta, R21 / R22 = tan alpha, R10 / R00 = tan gamma) away from gimbal lock, as the reference
@@ -32,7 +34,8 @@ Vector3d reference_rpy(const Matrix3d& R) {
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
 }
 Matrix3d rz_ry_rx(double alpha, double beta, double gamma) {
-  return axis_angle(gamma, Vector3d::UnitZ()) * axis_angle(beta, Vector3d::UnitY()) * axis_angle(alpha, Vector3d::UnitX());
+  return axis_angle(gamma, Vector3d::UnitZ()) * axis_angle(beta, Vector3d::UnitY()) *
+         axis_angle(alpha, Vector3d::UnitX());
 }
 
 TEST(TeleopMapper, BelowCapsIncrementsEqualScaledDeviceIncrements) {
@@ -46,8 +49,8 @@ TEST(TeleopMapper, BelowCapsIncrementsEqualScaledDeviceIncrements) {
     Matrix3d R = axis_angle(0.3, Vector3d(1, 2, 3));
     m.reset(p, R, Vector3d(0.0, 0.0, 0.25), axis_angle(0.1, Vector3d(0, 0, 1)));
     for (int k = 0; k < 200; ++k) {
-      const Vector3d dp = robossis::test::uniform_vector(rng, -1e-4, 1e-4);   // <= 0.17 m/s x 0.37
-      const Vector3d dw = robossis::test::uniform_vector(rng, -1e-3, 1e-3);   // <= 1.7 rad/s
+      const Vector3d dp = robossis::test::uniform_vector(rng, -1e-4, 1e-4);  // <= 0.17 m/s x 0.37
+      const Vector3d dw = robossis::test::uniform_vector(rng, -1e-3, 1e-3);  // <= 1.7 rad/s
       const Vector3d P0 = m.robot_position();
       const Matrix3d R0 = m.robot_rotation();
       const Matrix3d Rd0 = R;
@@ -325,7 +328,8 @@ TEST(RollPitchYaw, RotationFromRpyIsRzRyRx) {
     EXPECT_LT((robossis::rpy_from_rotation(rz_ry_rx(a[0], a[1], a[2])) - a).cwiseAbs().maxCoeff(), 1e-12);
   }
   // A hand case: 90 deg of yaw maps x to y.
-  EXPECT_LT((robossis::rotation_from_rpy(Vector3d(0, 0, M_PI / 2)) * Vector3d::UnitX() - Vector3d::UnitY()).norm(), 1e-15);
+  EXPECT_LT((robossis::rotation_from_rpy(Vector3d(0, 0, M_PI / 2)) * Vector3d::UnitX() - Vector3d::UnitY()).norm(),
+            1e-15);
   // Gimbal lock (beta = 90 deg): alpha is folded into gamma, the rotation is kept.
   const Matrix3d lock = rz_ry_rx(0.3, M_PI / 2, 0.2);
   const Vector3d a = robossis::rpy_from_rotation(lock);

@@ -49,7 +49,8 @@ inline std::string pattern_string(const std::vector<py::ssize_t>& shape) {
   s << "(";
   for (std::size_t k = 0; k < shape.size(); ++k) {
     s << (k ? ", " : "");
-    if (shape[k] < 0) s << "N"; else s << shape[k];
+    if (shape[k] < 0) s << "N";
+    else s << shape[k];
   }
   if (shape.size() == 1) s << ",";
   s << ")";
@@ -59,7 +60,7 @@ inline std::string pattern_string(const std::vector<py::ssize_t>& shape) {
 /// Validated float64 C-contiguous array of the given shape (entries -1 match any size).
 /// `finite`: also require every entry finite.
 inline py::array_t<double, py::array::c_style> as_array(const py::handle& obj, const char* name,
-                                                         const std::vector<py::ssize_t>& shape, bool finite = true) {
+                                                        const std::vector<py::ssize_t>& shape, bool finite = true) {
   // Built only for an error message: the happy path must stay cheap (per-call overhead).
   const auto expected = [&shape] { return std::string("a float64 array of shape ") + pattern_string(shape); };
   py::array a;
@@ -70,7 +71,8 @@ inline py::array_t<double, py::array::c_style> as_array(const py::handle& obj, c
                                         << shape_string(a));
     }
   } else {
-    if (obj.is_none() || py::isinstance<py::str>(obj) || !(py::isinstance<py::sequence>(obj) || py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj))) {
+    if (obj.is_none() || py::isinstance<py::str>(obj) ||
+        !(py::isinstance<py::sequence>(obj) || py::isinstance<py::float_>(obj) || py::isinstance<py::int_>(obj))) {
       ROBOSSIS_THROW_UNLESS(false, name << ": expected " << expected() << ", got "
                                         << py::str(py::type::of(obj)).cast<std::string>());
     }
@@ -83,12 +85,13 @@ inline py::array_t<double, py::array::c_style> as_array(const py::handle& obj, c
     }
   }
   bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
-  for (std::size_t k = 0; ok && k < shape.size(); ++k) ok = shape[k] < 0 || a.shape(static_cast<py::ssize_t>(k)) == shape[k];
-  ROBOSSIS_THROW_UNLESS(ok, name << ": expected " << expected() << ", got " << dtype_string(a) << " " << shape_string(a));
+  for (std::size_t k = 0; ok && k < shape.size(); ++k)
+    ok = shape[k] < 0 || a.shape(static_cast<py::ssize_t>(k)) == shape[k];
+  ROBOSSIS_THROW_UNLESS(ok,
+                        name << ": expected " << expected() << ", got " << dtype_string(a) << " " << shape_string(a));
   ROBOSSIS_THROW_UNLESS((a.flags() & py::array::c_style) != 0,
                         name << ": expected a C-contiguous float64 array of shape " << pattern_string(shape)
-                             << ", got a non-contiguous array " << shape_string(a)
-                             << " (use numpy.ascontiguousarray)");
+                             << ", got a non-contiguous array " << shape_string(a) << " (use numpy.ascontiguousarray)");
   auto out = py::array_t<double, py::array::c_style>::ensure(a);
   if (finite) {
     const double* p = out.data();
@@ -178,9 +181,8 @@ namespace robossis::python {
 /// an embedded NUL (the C++ loaders would silently open the path cut at the NUL).
 inline std::string path_string(const py::handle& obj, const char* name) {
   const auto checked = [name](std::string s) {
-    ROBOSSIS_THROW_UNLESS(s.find('\0') == std::string::npos,
-                          name << ": the path contains a NUL character at index " << s.find('\0')
-                               << "; expected a path without NUL");
+    ROBOSSIS_THROW_UNLESS(s.find('\0') == std::string::npos, name << ": the path contains a NUL character at index "
+                                                                  << s.find('\0') << "; expected a path without NUL");
     return s;
   };
   if (py::isinstance<py::str>(obj)) return checked(obj.cast<std::string>());
@@ -213,8 +215,9 @@ T int_value(const py::handle& obj, const char* name, T lo = std::numeric_limits<
   static_assert(std::is_integral_v<T> && sizeof(T) <= sizeof(long long), "an integer type of at most 64 bits");
   // +x: a one-byte type prints as a number, not a character.
   if (!obj || !PyIndex_Check(obj.ptr())) {
-    ROBOSSIS_THROW_UNLESS(false, name << ": expected an integer in [" << +lo << ", " << +hi << "], got "
-                                      << (obj ? py::str(py::type::of(obj)).cast<std::string>() : std::string("nothing")));
+    ROBOSSIS_THROW_UNLESS(false,
+                          name << ": expected an integer in [" << +lo << ", " << +hi << "], got "
+                               << (obj ? py::str(py::type::of(obj)).cast<std::string>() : std::string("nothing")));
   }
   py::object v = py::reinterpret_steal<py::object>(PyNumber_Index(obj.ptr()));
   if (!v) throw py::error_already_set();
@@ -240,7 +243,7 @@ T int_value(const py::handle& obj, const char* name, T lo = std::numeric_limits<
     out = static_cast<T>(u);
   }
   ROBOSSIS_THROW_UNLESS(ok, name << " = " << py::repr(v).cast<std::string>() << "; expected an integer in [" << +lo
-                                  << ", " << +hi << "]");
+                                 << ", " << +hi << "]");
   return out;
 }
 
@@ -264,7 +267,8 @@ inline Pose pose_arg(const py::object& obj, const char* name, const Pose& fallba
 }
 
 inline double positive(double x, const char* name, const char* unit) {
-  ROBOSSIS_THROW_UNLESS(std::isfinite(x) && x > 0, name << " = " << x << " " << unit << "; expected a finite value > 0");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(x) && x > 0,
+                        name << " = " << x << " " << unit << "; expected a finite value > 0");
   return x;
 }
 

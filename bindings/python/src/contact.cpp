@@ -13,7 +13,8 @@
 namespace robossis::python {
 namespace {
 
-Obb make_obb(const py::object& center, const py::object& rotation, const py::object& half_extents, const std::string& what) {
+Obb make_obb(const py::object& center, const py::object& rotation, const py::object& half_extents,
+             const std::string& what) {
   const Vector3d c = vec3(center, (what + ".center").c_str());
   const Matrix3d R = mat3(rotation, (what + ".rotation").c_str());
   const Vector3d e = vec3(half_extents, (what + ".half_extents").c_str());
@@ -21,7 +22,8 @@ Obb make_obb(const py::object& center, const py::object& rotation, const py::obj
 }
 
 std::string obb_repr(const Obb& b) {
-  return "Obb(center=" + fmt(b.center) + ", rotation=" + fmt_rot(b.rotation) + ", half_extents=" + fmt(b.half_extents) + ")";
+  return "Obb(center=" + fmt(b.center) + ", rotation=" + fmt_rot(b.rotation) + ", half_extents=" + fmt(b.half_extents) +
+         ")";
 }
 
 // Batch input of one side: centers (N, 3), rotations (N, 3, 3), half_extents (N, 3), validated in Python
@@ -35,9 +37,9 @@ BoxArrays box_arrays(const py::object& c, const py::object& r, const py::object&
   BoxArrays out{as_array(c, (s + "_centers").c_str(), {-1, 3}), as_array(r, (s + "_rotations").c_str(), {-1, 3, 3}),
                 as_array(e, (s + "_half_extents").c_str(), {-1, 3})};
   const auto n = rows(out.c);
-  ROBOSSIS_THROW_UNLESS(rows(out.r) == n && rows(out.e) == n,
-                        s << "_centers, " << s << "_rotations, " << s << "_half_extents: expected the same N, got "
-                          << n << ", " << rows(out.r) << ", " << rows(out.e));
+  ROBOSSIS_THROW_UNLESS(rows(out.r) == n && rows(out.e) == n, s << "_centers, " << s << "_rotations, " << s
+                                                                << "_half_extents: expected the same N, got " << n
+                                                                << ", " << rows(out.r) << ", " << rows(out.e));
   return out;
 }
 
@@ -72,77 +74,90 @@ void bind_obb(py::module_& m) {
   py::class_<Obb>(m, "Obb",
                   "Oriented box: center [m] (3,), rotation (3, 3) whose columns are the box axes, half_extents [m] "
                   "(3,) along those axes, all in one frame A.")
-      .def(py::init([](const py::object& c, const py::object& r, const py::object& e) { return make_obb(c, r, e, "obb"); }),
+      .def(py::init(
+               [](const py::object& c, const py::object& r, const py::object& e) { return make_obb(c, r, e, "obb"); }),
            "center"_a, "rotation"_a, "half_extents"_a,
            "Obb(center [m] (3,), rotation (3, 3) orthonormal det +1, half_extents [m] (3,) each > 0). ValueError "
            "names the bad argument.")
-      .def_property_readonly("center", [](const Obb& b) { return to_numpy<3>(b.center); },
-                             "Box centre in frame A [m], numpy (3,).")
-      .def_property_readonly("rotation", [](const Obb& b) { return to_numpy(b.rotation); },
-                             "R_AO, numpy (3, 3): the box axes (columns) in frame A.")
-      .def_property_readonly("half_extents", [](const Obb& b) { return to_numpy<3>(b.half_extents); },
-                             "Half-lengths along the box axes [m], numpy (3,), each > 0.")
+      .def_property_readonly(
+          "center", [](const Obb& b) { return to_numpy<3>(b.center); }, "Box centre in frame A [m], numpy (3,).")
+      .def_property_readonly(
+          "rotation", [](const Obb& b) { return to_numpy(b.rotation); },
+          "R_AO, numpy (3, 3): the box axes (columns) in frame A.")
+      .def_property_readonly(
+          "half_extents", [](const Obb& b) { return to_numpy<3>(b.half_extents); },
+          "Half-lengths along the box axes [m], numpy (3,), each > 0.")
       .def("transformed", &Obb::transformed, "X_AB"_a, "This box (given in B) expressed in A through the Pose X_AB.")
-      .def("corners",
-           [](const Obb& b) {
-             py::array_t<double> out({8, 3});
-             auto a = out.mutable_unchecked<2>();
-             for (int k = 0; k < 8; ++k) {
-               const Vector3d c = b.corner(k);
-               for (int i = 0; i < 3; ++i) a(k, i) = c[i];
-             }
-             return out;
-           },
-           "The 8 corners [m], numpy (8, 3); bit b of row k selects the sign along local axis b.")
-      .def("contains", [](const Obb& b, const py::object& p, double tol) { return b.contains(vec3(p, "p"), finite_scalar(tol, "tol", "m")); },
-           "p"_a, "tol"_a = 0.0, "True when point p [m] (3,) lies inside the box inflated by tol [m].")
+      .def(
+          "corners",
+          [](const Obb& b) {
+            py::array_t<double> out({8, 3});
+            auto a = out.mutable_unchecked<2>();
+            for (int k = 0; k < 8; ++k) {
+              const Vector3d c = b.corner(k);
+              for (int i = 0; i < 3; ++i) a(k, i) = c[i];
+            }
+            return out;
+          },
+          "The 8 corners [m], numpy (8, 3); bit b of row k selects the sign along local axis b.")
+      .def(
+          "contains",
+          [](const Obb& b, const py::object& p, double tol) {
+            return b.contains(vec3(p, "p"), finite_scalar(tol, "tol", "m"));
+          },
+          "p"_a, "tol"_a = 0.0, "True when point p [m] (3,) lies inside the box inflated by tol [m].")
       .def("__repr__", &obb_repr);
-
 }
 
 void bind_contact_types(py::module_& m) {
-  py::class_<Contact>(m, "Contact",
-                      "Result of sat_contact(a, b) (not constructible from Python); vectors in the boxes' frame. normal "
-                      "points from a toward b, so the force on b is +k * depth * normal.")
+  py::class_<Contact>(
+      m, "Contact",
+      "Result of sat_contact(a, b) (not constructible from Python); vectors in the boxes' frame. normal "
+      "points from a toward b, so the force on b is +k * depth * normal.")
       .def_readonly("colliding", &Contact::colliding, "True when the boxes overlap or touch.")
       .def_readonly("depth", &Contact::depth, "Minimum overlap [m] over the unit candidate axes (0 if not colliding).")
-      .def_property_readonly("normal", [](const Contact& c) { return to_numpy<3>(c.normal); },
-                             "Unit normal from a toward b, numpy (3,); zero when not colliding.")
-      .def_property_readonly("point", [](const Contact& c) { return to_numpy<3>(c.point); },
-                             "Contact point estimate [m], numpy (3,) (for torques); zero when not colliding.")
+      .def_property_readonly(
+          "normal", [](const Contact& c) { return to_numpy<3>(c.normal); },
+          "Unit normal from a toward b, numpy (3,); zero when not colliding.")
+      .def_property_readonly(
+          "point", [](const Contact& c) { return to_numpy<3>(c.point); },
+          "Contact point estimate [m], numpy (3,) (for torques); zero when not colliding.")
       .def_readonly("separation", &Contact::separation,
                     "When not colliding: gap [m] along the separating axis found (a lower bound on the distance).")
-      .def_readonly("axis", &Contact::axis,
-                    "Winning (or separating) axis: 0-2 faces of a, 3-5 faces of b, 6 + 3 i + j edge a_i x b_j; -1 none.")
-      .def_property_readonly("axis_kind", [](const Contact& c) { return to_string(c.axis_kind()); },
-                             "'face_a', 'face_b', 'edge' or 'none'.")
+      .def_readonly(
+          "axis", &Contact::axis,
+          "Winning (or separating) axis: 0-2 faces of a, 3-5 faces of b, 6 + 3 i + j edge a_i x b_j; -1 none.")
+      .def_property_readonly(
+          "axis_kind", [](const Contact& c) { return to_string(c.axis_kind()); },
+          "'face_a', 'face_b', 'edge' or 'none'.")
       .def("__repr__", [](const Contact& c) {
         std::ostringstream s;
         s << "Contact(colliding=" << (c.colliding ? "True" : "False") << ", depth=" << c.depth
           << ", normal=" << fmt(c.normal) << ", point=" << fmt(c.point) << ", axis=" << c.axis << ")";
         return s.str();
       });
-
 }
 
 void bind_sat(py::module_& m) {
-  m.def("sat_contact", [](const Obb& a, const Obb& b) { return sat_contact(a, b); }, "a"_a, "b"_a,
-        "Separating-axis contact of two boxes in the same frame (paper eq. 3-5, Alg. 2): colliding flag, depth "
-        "[m], normal (from a toward b), axis and contact point. Touching counts as colliding.");
-  m.def("sat_overlap", [](const Obb& a, const Obb& b) { return sat_overlap(a, b); }, "a"_a, "b"_a,
-        "Boolean overlap test, equal to sat_contact(a, b).colliding (faster: early exit).");
-  m.def("sat_axis_overlaps",
-        [](const Obb& a, const Obb& b) {
-          double ov[15];
-          sat_axis_overlaps(a, b, ov);
-          py::array_t<double> out(15);
-          std::copy(ov, ov + 15, out.mutable_data());
-          return out;
-        },
-        "a"_a, "b"_a,
-        "Overlap [m] on each of the 15 SAT axes, numpy (15,) (axis numbering as Contact.axis; +inf for a "
-        "skipped near-parallel edge pair). For diagnostics.");
-
+  m.def(
+      "sat_contact", [](const Obb& a, const Obb& b) { return sat_contact(a, b); }, "a"_a, "b"_a,
+      "Separating-axis contact of two boxes in the same frame (paper eq. 3-5, Alg. 2): colliding flag, depth "
+      "[m], normal (from a toward b), axis and contact point. Touching counts as colliding.");
+  m.def(
+      "sat_overlap", [](const Obb& a, const Obb& b) { return sat_overlap(a, b); }, "a"_a, "b"_a,
+      "Boolean overlap test, equal to sat_contact(a, b).colliding (faster: early exit).");
+  m.def(
+      "sat_axis_overlaps",
+      [](const Obb& a, const Obb& b) {
+        double ov[15];
+        sat_axis_overlaps(a, b, ov);
+        py::array_t<double> out(15);
+        std::copy(ov, ov + 15, out.mutable_data());
+        return out;
+      },
+      "a"_a, "b"_a,
+      "Overlap [m] on each of the 15 SAT axes, numpy (15,) (axis numbering as Contact.axis; +inf for a "
+      "skipped near-parallel edge pair). For diagnostics.");
 }
 
 void bind_sat_batch_contact(py::module_& m) {
@@ -152,8 +167,8 @@ void bind_sat_batch_contact(py::module_& m) {
          const py::object& be) {
         const BoxArrays A = box_arrays(ac, ar, ae, "a"), B = box_arrays(bc, br, be, "b");
         const py::ssize_t n = rows(A.c);
-        ROBOSSIS_THROW_UNLESS(rows(B.c) == n, "sat_contact_batch: a has N = " << n << " boxes and b has N = " << rows(B.c)
-                                                                                << "; expected the same N");
+        ROBOSSIS_THROW_UNLESS(rows(B.c) == n, "sat_contact_batch: a has N = " << n << " boxes and b has N = "
+                                                                              << rows(B.c) << "; expected the same N");
         py::array_t<bool> colliding(n);
         py::array_t<double> depth(n);
         py::array_t<double> normal({n, py::ssize_t(3)});
@@ -191,7 +206,6 @@ void bind_sat_batch_contact(py::module_& m) {
       "(colliding (N,) bool, depth (N,) [m], normal (N, 3)), each row equal to sat_contact(a[k], b[k]). "
       "ValueError for a wrong shape/dtype, a non-contiguous array, NaN/Inf, a non-rotation or an extent <= 0 "
       "(the message names the array and row).");
-
 }
 
 void bind_sat_batch_overlap(py::module_& m) {
@@ -201,8 +215,8 @@ void bind_sat_batch_overlap(py::module_& m) {
          const py::object& be) {
         const BoxArrays A = box_arrays(ac, ar, ae, "a"), B = box_arrays(bc, br, be, "b");
         const py::ssize_t n = rows(A.c);
-        ROBOSSIS_THROW_UNLESS(rows(B.c) == n, "sat_overlap_batch: a has N = " << n << " boxes and b has N = " << rows(B.c)
-                                                                                << "; expected the same N");
+        ROBOSSIS_THROW_UNLESS(rows(B.c) == n, "sat_overlap_batch: a has N = " << n << " boxes and b has N = "
+                                                                              << rows(B.c) << "; expected the same N");
         py::array_t<bool> out(n);
         bool* o = out.mutable_data();
         py::ssize_t bad = -1;
@@ -227,7 +241,6 @@ void bind_sat_batch_overlap(py::module_& m) {
       },
       "a_centers"_a, "a_rotations"_a, "a_half_extents"_a, "b_centers"_a, "b_rotations"_a, "b_half_extents"_a,
       "sat_overlap over N pairs (GIL released); same inputs as sat_contact_batch; returns colliding (N,) bool.");
-
 }
 
 void bind_bone_model(py::module_& m) {
@@ -240,14 +253,15 @@ void bind_bone_model(py::module_& m) {
            "proximal"_a, "distal"_a, "BoneModel(proximal: list[Obb] in {F}, distal: list[Obb] in {M}); each >= 1 box.")
       .def_static("default_femur", &BoneModel::default_femur,
                   "Default adult femur with a mid-shaft fracture (2 + 2 boxes; sizes are documented assumptions).")
-      .def_property_readonly("proximal", [](const BoneModel& b) { return b.proximal_F; }, "list[Obb], in {F}.")
-      .def_property_readonly("distal", [](const BoneModel& b) { return b.distal_M; }, "list[Obb], in {M}.")
+      .def_property_readonly(
+          "proximal", [](const BoneModel& b) { return b.proximal_F; }, "list[Obb], in {F}.")
+      .def_property_readonly(
+          "distal", [](const BoneModel& b) { return b.distal_M; }, "list[Obb], in {M}.")
       .def_property_readonly("pair_count", &BoneModel::pair_count, "Number of proximal x distal pairs.")
       .def("__repr__", [](const BoneModel& b) {
         return "BoneModel(" + std::to_string(b.proximal_F.size()) + " proximal boxes, " +
                std::to_string(b.distal_M.size()) + " distal boxes)";
       });
-
 }
 
 void bind_penalty_force(py::module_& m) {
@@ -258,8 +272,9 @@ void bind_penalty_force(py::module_& m) {
       .def_readonly("stiffness", &PenaltyParameters::stiffness, "Contact stiffness k [N/m] of eq. 6 (> 0).")
       .def_readonly("damping", &PenaltyParameters::damping,
                     "Linear damping c [N s/m] of eq. 7 on the ring velocity, applied only in contact (>= 0).")
-      .def_readonly("angular_damping", &PenaltyParameters::angular_damping,
-                    "Angular damping [N m s/rad] on the ring's angular velocity, in contact only (>= 0; not in the paper).")
+      .def_readonly(
+          "angular_damping", &PenaltyParameters::angular_damping,
+          "Angular damping [N m s/rad] on the ring's angular velocity, in contact only (>= 0; not in the paper).")
       .def("__repr__", [](const PenaltyParameters& p) {
         std::ostringstream s;
         s << "PenaltyParameters(stiffness=" << p.stiffness << ", damping=" << p.damping
@@ -278,27 +293,35 @@ void bind_penalty_force(py::module_& m) {
                ", colliding=" + (p.contact.colliding ? "True" : "False") + ")";
       });
 
-  py::class_<BoneContactData>(m, "BoneContactData",
-                              "Result of compute_bone_contact (not constructible from Python): the wrench on the distal "
-                              "fragment in {F} (torque about the moving-ring centre) and every pair's contact.")
-      .def_property_readonly("force", [](const BoneContactData& d) { return to_numpy<3>(d.wrench_F.force); },
-                             "Eq. 7 force F_g = sum k d n - c v [N], numpy (3,).")
-      .def_property_readonly("torque", [](const BoneContactData& d) { return to_numpy<3>(d.wrench_F.torque); },
-                             "Torque [N m] about the ring centre, numpy (3,).")
-      .def_property_readonly("spring_force", [](const BoneContactData& d) { return to_numpy<3>(d.spring_F.force); },
-                             "Eq. 6 alone: sum k d n [N], numpy (3,).")
-      .def_property_readonly("spring_torque", [](const BoneContactData& d) { return to_numpy<3>(d.spring_F.torque); },
-                             "Torque of eq. 6 alone [N m], numpy (3,).")
-      .def_property_readonly("wrench_F", [](const BoneContactData& d) { return d.wrench_F; },
-                             "Wrench (eq. 7) on the distal fragment in {F}, torque about the ring centre (Wrench).")
-      .def_property_readonly("spring_F", [](const BoneContactData& d) { return d.spring_F; },
-                             "Eq. 6 part alone, in {F} (Wrench).")
+  py::class_<BoneContactData>(
+      m, "BoneContactData",
+      "Result of compute_bone_contact (not constructible from Python): the wrench on the distal "
+      "fragment in {F} (torque about the moving-ring centre) and every pair's contact.")
+      .def_property_readonly(
+          "force", [](const BoneContactData& d) { return to_numpy<3>(d.wrench_F.force); },
+          "Eq. 7 force F_g = sum k d n - c v [N], numpy (3,).")
+      .def_property_readonly(
+          "torque", [](const BoneContactData& d) { return to_numpy<3>(d.wrench_F.torque); },
+          "Torque [N m] about the ring centre, numpy (3,).")
+      .def_property_readonly(
+          "spring_force", [](const BoneContactData& d) { return to_numpy<3>(d.spring_F.force); },
+          "Eq. 6 alone: sum k d n [N], numpy (3,).")
+      .def_property_readonly(
+          "spring_torque", [](const BoneContactData& d) { return to_numpy<3>(d.spring_F.torque); },
+          "Torque of eq. 6 alone [N m], numpy (3,).")
+      .def_property_readonly(
+          "wrench_F", [](const BoneContactData& d) { return d.wrench_F; },
+          "Wrench (eq. 7) on the distal fragment in {F}, torque about the ring centre (Wrench).")
+      .def_property_readonly(
+          "spring_F", [](const BoneContactData& d) { return d.spring_F; }, "Eq. 6 part alone, in {F} (Wrench).")
       .def_readonly("contact_count", &BoneContactData::contact_count, "Number of box pairs in contact.")
-      .def_readonly("max_depth", &BoneContactData::max_depth, "Penetration depth of the deepest pair [m] (0 without contact).")
+      .def_readonly("max_depth", &BoneContactData::max_depth,
+                    "Penetration depth of the deepest pair [m] (0 without contact).")
       .def_readonly("pairs", &BoneContactData::pairs, "list[PairContact], index = proximal * n_distal + distal.")
       .def_readonly("distal_boxes", &BoneContactData::distal_F, "Distal boxes in {F} at this pose, list[Obb].")
-      .def_property_readonly("status", [](const BoneContactData& d) { return to_string(d.status); },
-                             "'ok', 'non-finite input' or 'size mismatch'.")
+      .def_property_readonly(
+          "status", [](const BoneContactData& d) { return to_string(d.status); },
+          "'ok', 'non-finite input' or 'size mismatch'.")
       .def("__repr__", [](const BoneContactData& d) {
         std::ostringstream s;
         s << "BoneContactData(contact_count=" << d.contact_count << ", max_depth=" << d.max_depth
@@ -308,8 +331,8 @@ void bind_penalty_force(py::module_& m) {
 
   m.def(
       "compute_bone_contact",
-      [](const BoneModel& bones, const py::object& position, const py::object& rotation, const py::object& linear_velocity,
-         const py::object& angular_velocity, const PenaltyParameters& params) {
+      [](const BoneModel& bones, const py::object& position, const py::object& rotation,
+         const py::object& linear_velocity, const py::object& angular_velocity, const PenaltyParameters& params) {
         const Pose X{vec3(position, "position"), rotation3(rotation, "rotation")};
         const Twist V{linear_velocity.is_none() ? Vector3d::Zero() : vec3(linear_velocity, "linear_velocity"),
                       angular_velocity.is_none() ? Vector3d::Zero() : vec3(angular_velocity, "angular_velocity")};

@@ -74,7 +74,8 @@ class PyHapticDevice : public HapticDevice {
     DeviceResult r = state_ == DeviceState::kClosed ? DeviceResult::kNotOpen : DeviceResult::kOk;
     {
       py::gil_scoped_acquire gil;
-      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "enable_forces")) r = result_of(f(on));
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "enable_forces"))
+        r = result_of(f(on));
     }
     if (r == DeviceResult::kOk) {
       state_ = on ? DeviceState::kEnabled : DeviceState::kDisabled;
@@ -158,7 +159,8 @@ class PyHapticDevice : public HapticDevice {
     if (!python_alive()) return state_;
     try {
       py::gil_scoped_acquire gil;
-      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "state")) return f().cast<DeviceState>();
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "state"))
+        return f().cast<DeviceState>();
     } catch (const std::exception&) {  // not catch (...): see read()
     }
     return state_;
@@ -167,7 +169,8 @@ class PyHapticDevice : public HapticDevice {
     if (!python_alive()) return fault_;
     try {
       py::gil_scoped_acquire gil;
-      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "fault_reason")) return f().cast<FaultReason>();
+      if (py::function f = py::get_override(static_cast<const HapticDevice*>(this), "fault_reason"))
+        return f().cast<FaultReason>();
     } catch (const std::exception&) {  // not catch (...): see read()
     }
     return fault_;
@@ -238,7 +241,8 @@ class PyHapticDevice : public HapticDevice {
 };
 
 double non_negative_limit(double v, const char* name, const char* unit) {
-  ROBOSSIS_THROW_UNLESS(std::isfinite(v) && v >= 0.0, name << " = " << v << " " << unit << "; expected a finite value >= 0");
+  ROBOSSIS_THROW_UNLESS(std::isfinite(v) && v >= 0.0,
+                        name << " = " << v << " " << unit << "; expected a finite value >= 0");
   return v;
 }
 
@@ -300,36 +304,44 @@ void bind_device_enums(py::module_& m) {
       .value("SDK_ERROR", FaultReason::kSdkError, "The vendor SDK reported an error (see fault_message()).")
       .value("WATCHDOG", FaultReason::kWatchdog, "The device's own watchdog fired.")
       .value("TIMING", FaultReason::kTiming, "The loop missed its deadline beyond tolerance.")
-      .value("OTHER", FaultReason::kOther, "Anything else, e.g. an exception in a Python device (see fault_message()).");
+      .value("OTHER", FaultReason::kOther,
+             "Anything else, e.g. an exception in a Python device (see fault_message()).");
   py::enum_<DeviceResult>(m, "DeviceResult", "Result of a device call.")
       .value("OK", DeviceResult::kOk, "The call succeeded.")
       .value("NOT_OPEN", DeviceResult::kNotOpen, "The call needs an open device.")
-      .value("REJECTED", DeviceResult::kRejected, "The input was invalid (e.g. a non-finite command); nothing was applied.")
+      .value("REJECTED", DeviceResult::kRejected,
+             "The input was invalid (e.g. a non-finite command); nothing was applied.")
       .value("FAULT", DeviceResult::kFault, "The device is in fault; see fault_reason().");
-
 }
 
 void bind_device_capabilities(py::module_& m) {
-  py::class_<DeviceCapabilities>(m, "DeviceCapabilities",
-                                 "What a device can render. The defaults declare nothing (zero limits: a loop renders no "
-                                 "force); sigma7_capabilities() gives the Sigma.7's.")
-      .def(py::init<>(), "Declares nothing (zero force, torque, stiffness and damping limits); set the fields afterwards.")
+  py::class_<DeviceCapabilities>(
+      m, "DeviceCapabilities",
+      "What a device can render. The defaults declare nothing (zero limits: a loop renders no "
+      "force); sigma7_capabilities() gives the Sigma.7's.")
+      .def(py::init<>(),
+           "Declares nothing (zero force, torque, stiffness and damping limits); set the fields afterwards.")
       .def_readwrite("name", &DeviceCapabilities::name, "Device name, e.g. 'sigma.7'.")
-      .def_property("max_force", [](const DeviceCapabilities& c) { return c.max_force; },
-                    [](DeviceCapabilities& c, double v) { c.max_force = non_negative_limit(v, "max_force", "N"); },
-                    "Largest force [N] the device renders (the loop saturates to it); finite and >= 0.")
-      .def_property("max_torque", [](const DeviceCapabilities& c) { return c.max_torque; },
-                    [](DeviceCapabilities& c, double v) { c.max_torque = non_negative_limit(v, "max_torque", "N m"); },
-                    "Largest torque [N m] the device renders (the loop saturates to it); finite and >= 0.")
-      .def_property("max_gripper_force", [](const DeviceCapabilities& c) { return c.max_gripper_force; },
-                    [](DeviceCapabilities& c, double v) {
-                      c.max_gripper_force = non_negative_limit(v, "max_gripper_force", "N");
-                    },
-                    "Largest gripper force [N]; finite and >= 0.")
-      .def("validate", [](const DeviceCapabilities& c) { c.validate(); },
-           "ValueError naming the field unless every limit is valid (the HapticLoop checks this too).")
-      .def_readwrite("max_linear_stiffness", &DeviceCapabilities::max_linear_stiffness,
-                     "Largest linear stiffness [N/m] the device renders stably at rated_rate_hz (>= 0; inf: unlimited).")
+      .def_property(
+          "max_force", [](const DeviceCapabilities& c) { return c.max_force; },
+          [](DeviceCapabilities& c, double v) { c.max_force = non_negative_limit(v, "max_force", "N"); },
+          "Largest force [N] the device renders (the loop saturates to it); finite and >= 0.")
+      .def_property(
+          "max_torque", [](const DeviceCapabilities& c) { return c.max_torque; },
+          [](DeviceCapabilities& c, double v) { c.max_torque = non_negative_limit(v, "max_torque", "N m"); },
+          "Largest torque [N m] the device renders (the loop saturates to it); finite and >= 0.")
+      .def_property(
+          "max_gripper_force", [](const DeviceCapabilities& c) { return c.max_gripper_force; },
+          [](DeviceCapabilities& c, double v) {
+            c.max_gripper_force = non_negative_limit(v, "max_gripper_force", "N");
+          },
+          "Largest gripper force [N]; finite and >= 0.")
+      .def(
+          "validate", [](const DeviceCapabilities& c) { c.validate(); },
+          "ValueError naming the field unless every limit is valid (the HapticLoop checks this too).")
+      .def_readwrite(
+          "max_linear_stiffness", &DeviceCapabilities::max_linear_stiffness,
+          "Largest linear stiffness [N/m] the device renders stably at rated_rate_hz (>= 0; inf: unlimited).")
       .def_readwrite("max_angular_stiffness", &DeviceCapabilities::max_angular_stiffness,
                      "Largest angular stiffness [N m/rad] at rated_rate_hz (>= 0; inf: unlimited).")
       .def_readwrite("max_linear_damping", &DeviceCapabilities::max_linear_damping,
@@ -340,13 +352,14 @@ void bind_device_capabilities(py::module_& m) {
                      "Loop rate [Hz] at which the stiffness and damping limits hold (> 0).")
       .def_readwrite("workspace_radius", &DeviceCapabilities::workspace_radius,
                      "Radius [m] of the usable workspace around the origin of {D} (>= 0).")
-      .def_property("handedness", [](const DeviceCapabilities& c) { return std::string(to_string(c.handedness)); },
-                    [](DeviceCapabilities& c, const std::string& h) {
-                      c.handedness = handedness_from_string(h);
-                    }, "'right' or 'left'.")
+      .def_property(
+          "handedness", [](const DeviceCapabilities& c) { return std::string(to_string(c.handedness)); },
+          [](DeviceCapabilities& c, const std::string& h) { c.handedness = handedness_from_string(h); },
+          "'right' or 'left'.")
       .def_readwrite("has_wrist", &DeviceCapabilities::has_wrist, "The device measures the handle orientation (wrist).")
       .def_readwrite("has_active_wrist", &DeviceCapabilities::has_active_wrist, "The wrist renders torques.")
-      .def_readwrite("has_gripper", &DeviceCapabilities::has_gripper, "The device has a gripper (DeviceReading.gripper_angle).")
+      .def_readwrite("has_gripper", &DeviceCapabilities::has_gripper,
+                     "The device has a gripper (DeviceReading.gripper_angle).")
       .def_readwrite("has_active_gripper", &DeviceCapabilities::has_active_gripper, "The gripper renders a force.")
       .def_readwrite("button_count", &DeviceCapabilities::button_count, "Number of buttons, 0..32.")
       .def("__repr__", [](const DeviceCapabilities& c) {
@@ -358,7 +371,6 @@ void bind_device_capabilities(py::module_& m) {
   m.def("sigma7_capabilities", &sigma7_capabilities,
         "The Sigma.7's rendering limits as CHAI3D configures it: 12 N, 0.2 N m, 8 N grasp, 4000 N/m and 30 N s/m at "
         "4 kHz, workspace radius 0.075 m.");
-
 }
 
 void bind_device_reading(py::module_& m) {
@@ -384,42 +396,53 @@ void bind_device_reading(py::module_& m) {
            "state"_a = DeviceState::kEnabled,
            "DeviceReading(sequence, time [s], position [m] (3,), rotation (3, 3), linear_velocity [m/s] (3,), "
            "angular_velocity [rad/s] (3,), buttons (bit mask), state).")
-      .def_property("sequence", [](const DeviceReading& r) { return r.sequence; },
-                    [](DeviceReading& r, const IntArg& v) { r.sequence = int_value<std::uint64_t>(v, "sequence"); },
-                    "Sample counter: advances by >= 1 for every new sample (the loop calls a sample stale if it does not).")
-      .def_property("time", [](const DeviceReading& r) { return r.time; },
-                    [](DeviceReading& r, double t) { r.time = finite_scalar(t, "time", "s"); },
-                    "Device-clock time [s] of the sample (finite).")
-      .def_property("position", [](const DeviceReading& r) { return to_numpy<3>(r.X_DH.position); },
-                    [](DeviceReading& r, const py::object& p) { r.X_DH.position = vec3(p, "position"); },
-                    "Handle position [m] in {D}, numpy (3,) (X_DH.position).")
-      .def_property("rotation", [](const DeviceReading& r) { return to_numpy(r.X_DH.rotation); },
-                    [](DeviceReading& r, const py::object& R) { r.X_DH.rotation = rotation3(R, "rotation"); },
-                    "Handle rotation R_DH, numpy (3, 3).")
-      .def_property("pose", [](const DeviceReading& r) { return r.X_DH; }, [](DeviceReading& r, const Pose& X) { r.X_DH = X; },
-                    "Handle pose X_DH (handle {H} in {D}) as a Pose.")
-      .def_property("linear_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.linear); },
-                    [](DeviceReading& r, const py::object& v) { r.V_D.linear = vec3(v, "linear_velocity"); },
-                    "Handle linear velocity [m/s] (of the handle origin) in {D}, numpy (3,).")
-      .def_property("angular_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.angular); },
-                    [](DeviceReading& r, const py::object& v) { r.V_D.angular = vec3(v, "angular_velocity"); },
-                    "Handle angular velocity [rad/s] in {D}, numpy (3,).")
-      .def_property("delta_joints", [](const DeviceReading& r) { return to_numpy<3>(r.delta_joints); },
-                    [](DeviceReading& r, const py::object& v) { r.delta_joints = vec3(v, "delta_joints"); },
-                    "Delta motor angles [rad] (SDK joints 0-2), numpy (3,).")
-      .def_property("wrist_joints", [](const DeviceReading& r) { return to_numpy<3>(r.wrist_joints); },
-                    [](DeviceReading& r, const py::object& v) { r.wrist_joints = vec3(v, "wrist_joints"); },
-                    "Wrist joint angles [rad] (SDK joints 3-5), numpy (3,).")
-      .def_readwrite("gripper_angle", &DeviceReading::gripper_angle, "Gripper angle [rad] (SDK joint 6), signed by handedness.")
-      .def_property("buttons", [](const DeviceReading& r) { return r.buttons; },
-                    [](DeviceReading& r, const IntArg& v) { r.buttons = int_value<std::uint32_t>(v, "buttons"); },
-                    "Button bit mask: bit i set = button i pressed.")
+      .def_property(
+          "sequence", [](const DeviceReading& r) { return r.sequence; },
+          [](DeviceReading& r, const IntArg& v) { r.sequence = int_value<std::uint64_t>(v, "sequence"); },
+          "Sample counter: advances by >= 1 for every new sample (the loop calls a sample stale if it does not).")
+      .def_property(
+          "time", [](const DeviceReading& r) { return r.time; },
+          [](DeviceReading& r, double t) { r.time = finite_scalar(t, "time", "s"); },
+          "Device-clock time [s] of the sample (finite).")
+      .def_property(
+          "position", [](const DeviceReading& r) { return to_numpy<3>(r.X_DH.position); },
+          [](DeviceReading& r, const py::object& p) { r.X_DH.position = vec3(p, "position"); },
+          "Handle position [m] in {D}, numpy (3,) (X_DH.position).")
+      .def_property(
+          "rotation", [](const DeviceReading& r) { return to_numpy(r.X_DH.rotation); },
+          [](DeviceReading& r, const py::object& R) { r.X_DH.rotation = rotation3(R, "rotation"); },
+          "Handle rotation R_DH, numpy (3, 3).")
+      .def_property(
+          "pose", [](const DeviceReading& r) { return r.X_DH; }, [](DeviceReading& r, const Pose& X) { r.X_DH = X; },
+          "Handle pose X_DH (handle {H} in {D}) as a Pose.")
+      .def_property(
+          "linear_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.linear); },
+          [](DeviceReading& r, const py::object& v) { r.V_D.linear = vec3(v, "linear_velocity"); },
+          "Handle linear velocity [m/s] (of the handle origin) in {D}, numpy (3,).")
+      .def_property(
+          "angular_velocity", [](const DeviceReading& r) { return to_numpy<3>(r.V_D.angular); },
+          [](DeviceReading& r, const py::object& v) { r.V_D.angular = vec3(v, "angular_velocity"); },
+          "Handle angular velocity [rad/s] in {D}, numpy (3,).")
+      .def_property(
+          "delta_joints", [](const DeviceReading& r) { return to_numpy<3>(r.delta_joints); },
+          [](DeviceReading& r, const py::object& v) { r.delta_joints = vec3(v, "delta_joints"); },
+          "Delta motor angles [rad] (SDK joints 0-2), numpy (3,).")
+      .def_property(
+          "wrist_joints", [](const DeviceReading& r) { return to_numpy<3>(r.wrist_joints); },
+          [](DeviceReading& r, const py::object& v) { r.wrist_joints = vec3(v, "wrist_joints"); },
+          "Wrist joint angles [rad] (SDK joints 3-5), numpy (3,).")
+      .def_readwrite("gripper_angle", &DeviceReading::gripper_angle,
+                     "Gripper angle [rad] (SDK joint 6), signed by handedness.")
+      .def_property(
+          "buttons", [](const DeviceReading& r) { return r.buttons; },
+          [](DeviceReading& r, const IntArg& v) { r.buttons = int_value<std::uint32_t>(v, "buttons"); },
+          "Button bit mask: bit i set = button i pressed.")
       .def_readwrite("state", &DeviceReading::state, "DeviceState of the device at this sample.")
       .def_readwrite("fault", &DeviceReading::fault, "FaultReason of the device at this sample (NONE unless in fault).")
-      .def("button", [](const DeviceReading& r, const IntArg& i) { return r.button(int_value<int>(i, "i", 0, 31)); }, "i"_a,
-           "True when button i (0..31) is pressed.")
+      .def(
+          "button", [](const DeviceReading& r, const IntArg& i) { return r.button(int_value<int>(i, "i", 0, 31)); },
+          "i"_a, "True when button i (0..31) is pressed.")
       .def("__repr__", &reading_repr);
-
 }
 
 void bind_device_command(py::module_& m) {
@@ -434,23 +457,25 @@ void bind_device_command(py::module_& m) {
            }),
            "force_D"_a = py::none(), "torque_D"_a = py::none(), "gripper_force"_a = 0.0, "expiry"_a = 0.0,
            "DeviceCommand(force_D [N] (3,), torque_D [N m] (3,), gripper_force [N], expiry [s] device clock).")
-      .def_property("force_D", [](const DeviceCommand& c) { return to_numpy<3>(c.force_D); },
-                    [](DeviceCommand& c, const py::object& f) { c.force_D = vec3(f, "force_D"); },
-                    "Force [N] on the handle in {D}, numpy (3,).")
-      .def_property("torque_D", [](const DeviceCommand& c) { return to_numpy<3>(c.torque_D); },
-                    [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque_D"); },
-                    "Torque [N m] about the handle origin in {D}, numpy (3,).")
+      .def_property(
+          "force_D", [](const DeviceCommand& c) { return to_numpy<3>(c.force_D); },
+          [](DeviceCommand& c, const py::object& f) { c.force_D = vec3(f, "force_D"); },
+          "Force [N] on the handle in {D}, numpy (3,).")
+      .def_property(
+          "torque_D", [](const DeviceCommand& c) { return to_numpy<3>(c.torque_D); },
+          [](DeviceCommand& c, const py::object& t) { c.torque_D = vec3(t, "torque_D"); },
+          "Torque [N m] about the handle origin in {D}, numpy (3,).")
       .def_readwrite("gripper_force", &DeviceCommand::gripper_force, "Gripper force [N], positive closes.")
-      .def_property("expiry", [](const DeviceCommand& c) { return c.expiry; },
-                    [](DeviceCommand& c, double t) { c.expiry = finite_scalar(t, "expiry", "s"); },
-                    "Device-clock time [s] after which the command is void and the device applies zero (finite).")
+      .def_property(
+          "expiry", [](const DeviceCommand& c) { return c.expiry; },
+          [](DeviceCommand& c, double t) { c.expiry = finite_scalar(t, "expiry", "s"); },
+          "Device-clock time [s] after which the command is void and the device applies zero (finite).")
       .def("__repr__", [](const DeviceCommand& c) {
         std::ostringstream s;
-        s << "DeviceCommand(force_D=" << fmt(c.force_D) << ", torque_D=" << fmt(c.torque_D) << ", gripper_force=" << c.gripper_force
-          << ", expiry=" << c.expiry << ")";
+        s << "DeviceCommand(force_D=" << fmt(c.force_D) << ", torque_D=" << fmt(c.torque_D)
+          << ", gripper_force=" << c.gripper_force << ", expiry=" << c.expiry << ")";
         return s.str();
       });
-
 }
 
 void bind_haptic_device(py::module_& m) {
@@ -469,29 +494,30 @@ void bind_haptic_device(py::module_& m) {
       .def("enable_forces", &HapticDevice::enable_forces, "on"_a, "Forces on/off; enabling also clears a fault.")
       .def("read", &read_py,
            "Read one sample: a DeviceReading, or the DeviceResult (NOT_OPEN, FAULT, ...) when there is none.")
-      .def("write",
-           [](HapticDevice& d, const DeviceCommand& c) {
-             DeviceResult r;
-             {
-               py::gil_scoped_release release;
-               r = d.write(c);
-             }
-             raise_device_interrupt(d);
-             return r;
-           },
-           "command"_a, "Send a DeviceCommand; returns a DeviceResult.")
+      .def(
+          "write",
+          [](HapticDevice& d, const DeviceCommand& c) {
+            DeviceResult r;
+            {
+              py::gil_scoped_release release;
+              r = d.write(c);
+            }
+            raise_device_interrupt(d);
+            return r;
+          },
+          "command"_a, "Send a DeviceCommand; returns a DeviceResult.")
       .def("state", &HapticDevice::state, "Current DeviceState.")
       .def("fault_reason", &HapticDevice::fault_reason, "FaultReason (NONE unless in fault).")
-      .def("fault_message", [](const HapticDevice& d) { return std::string(d.fault_message()); },
-           "Detail of the last fault (e.g. the Python exception); empty if none.")
+      .def(
+          "fault_message", [](const HapticDevice& d) { return std::string(d.fault_message()); },
+          "Detail of the last fault (e.g. the Python exception); empty if none.")
       .def("__repr__", [](const HapticDevice& d) {
         return "<HapticDevice '" + d.capabilities().name + "' state=" + to_string(d.state()) + ">";
       });
 
-  py::class_<NullDevice, HapticDevice, std::shared_ptr<NullDevice>>(m, "NullDevice",
-                                                                    "A device that reports the origin and ignores commands.")
+  py::class_<NullDevice, HapticDevice, std::shared_ptr<NullDevice>>(
+      m, "NullDevice", "A device that reports the origin and ignores commands.")
       .def(py::init<>(), "A closed NullDevice: after open(), reads give the identity pose with a rising sequence.");
-
 }
 
 void bind_poll_device(py::module_& m) {
@@ -537,7 +563,6 @@ void bind_poll_device(py::module_& m) {
       "values), sequences (N,) uint64, times (N,) [s], positions (N, 3) [m].");
 }
 
-
 void bind_line_and_sine_scripts(py::module_& m) {
   py::class_<DeviceScript, std::shared_ptr<DeviceScript>>(m, "DeviceScript",
                                                           "A scripted hand motion in the device frame {D}: the base "
@@ -545,21 +570,27 @@ void bind_line_and_sine_scripts(py::module_& m) {
                                                           "CsvReplayScript.")
       .def("sample", &sample_tuple, "t"_a,
            "Desired hand state at time t [s]: (position [m] (3,), rotation (3, 3), gripper_angle [rad], buttons).")
-      .def_property_readonly("duration", &DeviceScript::duration, "Script length [s]; later times hold the last sample.");
+      .def_property_readonly("duration", &DeviceScript::duration,
+                             "Script length [s]; later times hold the last sample.");
   py::class_<LineScript, DeviceScript, std::shared_ptr<LineScript>>(m, "LineScript",
                                                                     "Minimum-jerk motion from start to end (Pose).")
-      .def(py::init([](const Pose& start, const Pose& end, double duration) { return std::make_shared<LineScript>(start, end, duration); }),
+      .def(py::init([](const Pose& start, const Pose& end, double duration) {
+             return std::make_shared<LineScript>(start, end, duration);
+           }),
            "start"_a, "end"_a, "duration"_a, "LineScript(start: Pose, end: Pose, duration [s] > 0).");
   py::class_<SineScript, DeviceScript, std::shared_ptr<SineScript>>(
-      m, "SineScript", "6-DOF sine about a centre pose: x_i = a_i sin(2 pi f_i t + phase_i) (x, y, z [m]; rx, ry, rz [rad]).")
-      .def(py::init([](const py::object& centre, const py::object& amplitude, const py::object& frequency, const py::object& phase,
-                       double duration) {
+      m, "SineScript",
+      "6-DOF sine about a centre pose: x_i = a_i sin(2 pi f_i t + phase_i) (x, y, z [m]; rx, ry, rz [rad]).")
+      .def(py::init([](const py::object& centre, const py::object& amplitude, const py::object& frequency,
+                       const py::object& phase, double duration) {
              return std::make_shared<SineScript>(pose_arg(centre, "centre", Pose{}), vecn<6>(amplitude, "amplitude"),
                                                  vecn<6>(frequency, "frequency_hz"),
-                                                 phase.is_none() ? Vector6d::Zero() : vecn<6>(phase, "phase"), duration);
+                                                 phase.is_none() ? Vector6d::Zero() : vecn<6>(phase, "phase"),
+                                                 duration);
            }),
            "centre"_a, "amplitude"_a, "frequency_hz"_a, "phase"_a = py::none(), "duration"_a = 10.0,
-           "SineScript(centre: Pose or None, amplitude (6,) [m, rad], frequency_hz (6,), phase (6,) [rad], duration [s]).");
+           "SineScript(centre: Pose or None, amplitude (6,) [m, rad], frequency_hz (6,), phase (6,) [rad], duration "
+           "[s]).");
 }
 
 void bind_waypoint_and_csv_scripts(py::module_& m) {
@@ -571,18 +602,22 @@ void bind_waypoint_and_csv_scripts(py::module_& m) {
              const auto P = as_array(positions, "positions", {-1, 3});
              const auto R = as_array(rotations, "rotations", {-1, 3, 3});
              const py::ssize_t n = rows(T);
-             ROBOSSIS_THROW_UNLESS(rows(P) == n && rows(R) == n, "times, positions, rotations: expected the same N, got "
-                                                                     << n << ", " << rows(P) << ", " << rows(R));
+             ROBOSSIS_THROW_UNLESS(rows(P) == n && rows(R) == n,
+                                   "times, positions, rotations: expected the same N, got " << n << ", " << rows(P)
+                                                                                            << ", " << rows(R));
              std::vector<std::uint32_t> b(static_cast<std::size_t>(n), 0u);
              if (!buttons.is_none()) {
                ROBOSSIS_THROW_UNLESS(py::isinstance<py::sequence>(buttons) && !py::isinstance<py::str>(buttons),
-                                     "buttons: expected a sequence of N = " << n << " integers, got "
-                                                                            << py::str(py::type::of(buttons)).cast<std::string>());
+                                     "buttons: expected a sequence of N = "
+                                         << n << " integers, got "
+                                         << py::str(py::type::of(buttons)).cast<std::string>());
                const auto seq = py::reinterpret_borrow<py::sequence>(buttons);
-               ROBOSSIS_THROW_UNLESS(static_cast<py::ssize_t>(seq.size()) == n, "buttons: expected N = " << n << " values, got " << seq.size());
+               ROBOSSIS_THROW_UNLESS(static_cast<py::ssize_t>(seq.size()) == n,
+                                     "buttons: expected N = " << n << " values, got " << seq.size());
                for (py::ssize_t k = 0; k < n; ++k) {
                  const std::string name = "buttons[" + std::to_string(k) + "]";
-                 b[static_cast<std::size_t>(k)] = int_value<std::uint32_t>(seq[static_cast<std::size_t>(k)], name.c_str());
+                 b[static_cast<std::size_t>(k)] =
+                     int_value<std::uint32_t>(seq[static_cast<std::size_t>(k)], name.c_str());
                }
              }
              py::array_t<double, py::array::c_style> G;
@@ -602,9 +637,11 @@ void bind_waypoint_and_csv_scripts(py::module_& m) {
              return std::make_shared<WaypointScript>(std::move(w));
            }),
            "times"_a, "positions"_a, "rotations"_a, "buttons"_a = py::none(), "gripper"_a = py::none(),
-           "WaypointScript(times (N,) [s], positions (N, 3) [m], rotations (N, 3, 3), buttons (N,) ints, gripper (N,) [rad]).");
+           "WaypointScript(times (N,) [s], positions (N, 3) [m], rotations (N, 3, 3), buttons (N,) ints, gripper (N,) "
+           "[rad]).");
   py::class_<CsvReplayScript, DeviceScript, std::shared_ptr<CsvReplayScript>>(
-      m, "CsvReplayScript", "Replay of a recorded session CSV (columns time, dev_x..dev_z, dev_qw..dev_qz, gripper, buttons).")
+      m, "CsvReplayScript",
+      "Replay of a recorded session CSV (columns time, dev_x..dev_z, dev_qw..dev_qz, gripper, buttons).")
       .def(py::init([](const py::object& path) {
              const std::string p = path_string(path, "path");
              set_last_path(p);
@@ -624,8 +661,10 @@ void bind_fracture_reduction_script(py::module_& m) {
         FractureReductionParameters p;
         p.femur_axis_D = vec3(femur_axis, "femur_axis");
         p.lateral_D = vec3(lateral_direction, "lateral_direction");
-        ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < kUnitVectorTolerance, "femur_axis = " << fmt(p.femur_axis_D) << "; expected a unit vector");
-        ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < kUnitVectorTolerance, "lateral_direction = " << fmt(p.lateral_D) << "; expected a unit vector");
+        ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < kUnitVectorTolerance,
+                              "femur_axis = " << fmt(p.femur_axis_D) << "; expected a unit vector");
+        ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < kUnitVectorTolerance,
+                              "lateral_direction = " << fmt(p.lateral_D) << "; expected a unit vector");
         p.traction = finite_scalar(traction, "traction", "m");
         p.derotation = finite_scalar(derotation, "derotation", "rad");
         p.lateral = finite_scalar(lateral, "lateral", "m");
@@ -647,8 +686,8 @@ void bind_simulated_sigma7(py::module_& m) {
       "A simulated Sigma.7 (HapticDevice): the hand follows a DeviceScript through a mass-spring-damper hand model "
       "so rendered forces change the motion; readings are kinematically consistent (joints <-> pose). Fault "
       "injection: 'freeze' (stale data), 'disconnect', 'nan', and timing jitter.")
-      .def(py::init([](const Sigma7Model& model, std::shared_ptr<DeviceScript> script, double sample_period, bool auto_advance,
-                       bool hand_model, const IntArg& seed, const py::object& capabilities) {
+      .def(py::init([](const Sigma7Model& model, std::shared_ptr<DeviceScript> script, double sample_period,
+                       bool auto_advance, bool hand_model, const IntArg& seed, const py::object& capabilities) {
              ROBOSSIS_THROW_UNLESS(script != nullptr, "script: expected a DeviceScript, got None");
              SimulatedSigma7Options o;
              o.sample_period = positive(sample_period, "sample_period", "s");
@@ -662,35 +701,50 @@ void bind_simulated_sigma7(py::module_& m) {
            "seed"_a = 0x5eed, "capabilities"_a = py::none(),
            "SimulatedSigma7(model: Sigma7Model, script: DeviceScript, sample_period [s], auto_advance (each read "
            "advances one period), hand_model, seed (timing jitter), capabilities).")
-      .def("advance", [](SimulatedSigma7& d, double dt) { d.advance(positive(dt, "dt", "s")); }, "dt"_a,
-           "Advance the device clock and the hand by dt [s] under the current output.")
-      .def("inject_fault", [](SimulatedSigma7& d, const std::string& f) { d.inject_fault(simulated_fault_from_string(f)); }, "fault"_a,
-           "'freeze', 'disconnect', 'nan' or 'none'.")
-      .def("clear_fault", &SimulatedSigma7::clear_fault, "The link is back (after a disconnect: enable_forces(True) too).")
-      .def_property_readonly("injected_fault", [](const SimulatedSigma7& d) { return std::string(to_string(d.injected_fault())); },
-                             "The injected fault: 'none', 'freeze', 'disconnect' or 'nan'.")
-      .def("set_timing_jitter", [](SimulatedSigma7& d, double f) {
-             ROBOSSIS_THROW_UNLESS(std::isfinite(f) && f >= 0 && f <= 0.9, "timing jitter = " << f << "; expected in [0, 0.9]");
-             d.set_timing_jitter(f);
-           }, "fraction"_a, "Sample intervals vary by +-fraction of the period (uniform), fraction in [0, 0.9].")
+      .def(
+          "advance", [](SimulatedSigma7& d, double dt) { d.advance(positive(dt, "dt", "s")); }, "dt"_a,
+          "Advance the device clock and the hand by dt [s] under the current output.")
+      .def(
+          "inject_fault",
+          [](SimulatedSigma7& d, const std::string& f) { d.inject_fault(simulated_fault_from_string(f)); }, "fault"_a,
+          "'freeze', 'disconnect', 'nan' or 'none'.")
+      .def("clear_fault", &SimulatedSigma7::clear_fault,
+           "The link is back (after a disconnect: enable_forces(True) too).")
+      .def_property_readonly(
+          "injected_fault", [](const SimulatedSigma7& d) { return std::string(to_string(d.injected_fault())); },
+          "The injected fault: 'none', 'freeze', 'disconnect' or 'nan'.")
+      .def(
+          "set_timing_jitter",
+          [](SimulatedSigma7& d, double f) {
+            ROBOSSIS_THROW_UNLESS(std::isfinite(f) && f >= 0 && f <= 0.9,
+                                  "timing jitter = " << f << "; expected in [0, 0.9]");
+            d.set_timing_jitter(f);
+          },
+          "fraction"_a, "Sample intervals vary by +-fraction of the period (uniform), fraction in [0, 0.9].")
       .def_property_readonly("time", &SimulatedSigma7::time, "Device clock [s].")
-      .def_property_readonly("hand_position", [](const SimulatedSigma7& d) { return to_numpy<3>(d.hand().X_DH.position); },
-                             "Simulated hand (handle) position [m] in {D}, numpy (3,).")
-      .def_property_readonly("hand_rotation", [](const SimulatedSigma7& d) { return to_numpy(d.hand().X_DH.rotation); },
-                             "Simulated hand rotation R_DH, numpy (3, 3).")
-      .def_property_readonly("applied_force", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_force()); },
-                             "Force [N] on the handle in {D} (saturated), numpy (3,).")
-      .def_property_readonly("applied_torque", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_torque()); },
-                             "Torque [N m] on the handle in {D} (saturated), numpy (3,).")
+      .def_property_readonly(
+          "hand_position", [](const SimulatedSigma7& d) { return to_numpy<3>(d.hand().X_DH.position); },
+          "Simulated hand (handle) position [m] in {D}, numpy (3,).")
+      .def_property_readonly(
+          "hand_rotation", [](const SimulatedSigma7& d) { return to_numpy(d.hand().X_DH.rotation); },
+          "Simulated hand rotation R_DH, numpy (3, 3).")
+      .def_property_readonly(
+          "applied_force", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_force()); },
+          "Force [N] on the handle in {D} (saturated), numpy (3,).")
+      .def_property_readonly(
+          "applied_torque", [](const SimulatedSigma7& d) { return to_numpy<3>(d.applied_torque()); },
+          "Torque [N m] on the handle in {D} (saturated), numpy (3,).")
       .def_property_readonly("force_saturated", &SimulatedSigma7::force_saturated,
                              "The last applied force was saturated to the capabilities' max_force.")
       .def_property_readonly("expired_ticks", &SimulatedSigma7::expired_ticks,
                              "Device periods (advance steps) in which the last command had expired (zero force).")
       .def_property_readonly("rejected_commands", &SimulatedSigma7::rejected_commands,
                              "Commands write() rejected (non-finite values; nothing applied).")
-      .def_property_readonly("joints", [](const SimulatedSigma7& d) { return to_numpy<7>(d.joints()); },
-                             "The 7 joint angles [rad] (SDK order).")
-      .def_property_readonly("model", [](const SimulatedSigma7& d) { return d.model(); }, "The Sigma7Model (a copy).");
+      .def_property_readonly(
+          "joints", [](const SimulatedSigma7& d) { return to_numpy<7>(d.joints()); },
+          "The 7 joint angles [rad] (SDK order).")
+      .def_property_readonly(
+          "model", [](const SimulatedSigma7& d) { return d.model(); }, "The Sigma7Model (a copy).");
 }
 
 }  // namespace

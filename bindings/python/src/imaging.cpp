@@ -33,45 +33,53 @@ void bind_xray_scene(py::module_& m) {
                         "X-ray scene of analytic primitives with linear attenuation mu [1/m] (world frame, m). Each "
                         "add_* returns the primitive's index (for set_pose / set_mu).")
       .def(py::init<>(), "An empty scene.")
-      .def("add_box",
-           [](XrayScene& s, const py::object& c, const py::object& R, const py::object& e, double mu) {
-             return s.add_box(vec3(c, "center"), rotation3(R, "rotation"), vec3(e, "half_extents"), mu_arg(mu));
-           },
-           "center"_a, "rotation"_a, "half_extents"_a, "mu"_a, "Box: center [m] (3,), rotation (3, 3), half_extents [m] (3,), mu [1/m].")
-      .def("add_ellipsoid",
-           [](XrayScene& s, const py::object& c, const py::object& R, const py::object& r, double mu) {
-             return s.add_ellipsoid(vec3(c, "center"), rotation3(R, "rotation"), vec3(r, "radii"), mu_arg(mu));
-           },
-           "center"_a, "rotation"_a, "radii"_a, "mu"_a,
-           "Ellipsoid: center [m] (3,), rotation (3, 3), radii [m] (3,) along its axes, mu [1/m].")
-      .def("add_cylinder",
-           [](XrayScene& s, const py::object& c, const py::object& R, double radius, double half_length, double mu) {
-             return s.add_cylinder(vec3(c, "center"), rotation3(R, "rotation"), radius, half_length, mu_arg(mu));
-           },
-           "center"_a, "rotation"_a, "radius"_a, "half_length"_a, "mu"_a,
-           "Cylinder along the local z axis: center [m] (3,), rotation (3, 3), radius [m], half_length [m], mu [1/m].")
-      .def("add_capsule",
-           [](XrayScene& s, const py::object& c, const py::object& R, double radius, double half_length, double mu) {
-             return s.add_capsule(vec3(c, "center"), rotation3(R, "rotation"), radius, half_length, mu_arg(mu));
-           },
-           "center"_a, "rotation"_a, "radius"_a, "half_length"_a, "mu"_a,
-           "Capsule (cylinder with hemispherical caps) along local z: radius, half_length of the cylinder part [m].")
-      .def("add_cylinder_between",
-           [](XrayScene& s, const py::object& p0, const py::object& p1, double radius, double mu) {
-             return s.add_cylinder_between(vec3(p0, "p0"), vec3(p1, "p1"), radius, mu_arg(mu));
-           },
-           "p0"_a, "p1"_a, "radius"_a, "mu"_a, "Cylinder from p0 to p1 [m] with radius [m].")
-      .def("set_pose",
-           [](XrayScene& s, const IntArg& i, const py::object& c, const py::object& R) {
-             s.set_pose(int_value<std::size_t>(i, "index"), vec3(c, "center"), rotation3(R, "rotation"));
-           },
-           "index"_a, "center"_a, "rotation"_a,
-           "Move primitive `index`: new center [m] (3,) and rotation (3, 3) in the world frame.")
-      .def("set_mu", [](XrayScene& s, const IntArg& i, double mu) { s.set_mu(int_value<std::size_t>(i, "index"), mu_arg(mu)); },
-           "index"_a, "mu"_a, "Change the attenuation mu [1/m] (finite, >= 0; 0 hides it) of primitive `index`.")
+      .def(
+          "add_box",
+          [](XrayScene& s, const py::object& c, const py::object& R, const py::object& e, double mu) {
+            return s.add_box(vec3(c, "center"), rotation3(R, "rotation"), vec3(e, "half_extents"), mu_arg(mu));
+          },
+          "center"_a, "rotation"_a, "half_extents"_a, "mu"_a,
+          "Box: center [m] (3,), rotation (3, 3), half_extents [m] (3,), mu [1/m].")
+      .def(
+          "add_ellipsoid",
+          [](XrayScene& s, const py::object& c, const py::object& R, const py::object& r, double mu) {
+            return s.add_ellipsoid(vec3(c, "center"), rotation3(R, "rotation"), vec3(r, "radii"), mu_arg(mu));
+          },
+          "center"_a, "rotation"_a, "radii"_a, "mu"_a,
+          "Ellipsoid: center [m] (3,), rotation (3, 3), radii [m] (3,) along its axes, mu [1/m].")
+      .def(
+          "add_cylinder",
+          [](XrayScene& s, const py::object& c, const py::object& R, double radius, double half_length, double mu) {
+            return s.add_cylinder(vec3(c, "center"), rotation3(R, "rotation"), radius, half_length, mu_arg(mu));
+          },
+          "center"_a, "rotation"_a, "radius"_a, "half_length"_a, "mu"_a,
+          "Cylinder along the local z axis: center [m] (3,), rotation (3, 3), radius [m], half_length [m], mu [1/m].")
+      .def(
+          "add_capsule",
+          [](XrayScene& s, const py::object& c, const py::object& R, double radius, double half_length, double mu) {
+            return s.add_capsule(vec3(c, "center"), rotation3(R, "rotation"), radius, half_length, mu_arg(mu));
+          },
+          "center"_a, "rotation"_a, "radius"_a, "half_length"_a, "mu"_a,
+          "Capsule (cylinder with hemispherical caps) along local z: radius, half_length of the cylinder part [m].")
+      .def(
+          "add_cylinder_between",
+          [](XrayScene& s, const py::object& p0, const py::object& p1, double radius, double mu) {
+            return s.add_cylinder_between(vec3(p0, "p0"), vec3(p1, "p1"), radius, mu_arg(mu));
+          },
+          "p0"_a, "p1"_a, "radius"_a, "mu"_a, "Cylinder from p0 to p1 [m] with radius [m].")
+      .def(
+          "set_pose",
+          [](XrayScene& s, const IntArg& i, const py::object& c, const py::object& R) {
+            s.set_pose(int_value<std::size_t>(i, "index"), vec3(c, "center"), rotation3(R, "rotation"));
+          },
+          "index"_a, "center"_a, "rotation"_a,
+          "Move primitive `index`: new center [m] (3,) and rotation (3, 3) in the world frame.")
+      .def(
+          "set_mu",
+          [](XrayScene& s, const IntArg& i, double mu) { s.set_mu(int_value<std::size_t>(i, "index"), mu_arg(mu)); },
+          "index"_a, "mu"_a, "Change the attenuation mu [1/m] (finite, >= 0; 0 hides it) of primitive `index`.")
       .def("__len__", &XrayScene::size, "Number of primitives in the scene.")
       .def("__repr__", [](const XrayScene& s) { return "XrayScene(" + std::to_string(s.size()) + " primitives)"; });
-
 }
 
 void bind_carm(py::module_& m) {
@@ -84,38 +92,51 @@ void bind_carm(py::module_& m) {
            }),
            "source_to_detector"_a = 1.0, "source_to_isocenter"_a = 0.6, "detector_size"_a = 0.3, "pixels"_a = 512,
            "isocenter"_a = py::make_tuple(0.0, 0.0, 0.0),
-           "CArm(source_to_detector [m], source_to_isocenter [m] (< SID), detector_size [m], pixels, isocenter [m] (3,)).")
-      .def("set_angles",
-           [](CArm& c, double orbital, double angular) {
-             c.set_angles(finite_scalar(orbital, "orbital", "rad"), finite_scalar(angular, "angular", "rad"));
-           },
-           "orbital"_a, "angular"_a, "Orbital and angular rotation [rad] about the isocenter.")
-      .def("set_view", [](CArm& c, const std::string& v) { c.set_view(v); }, "view"_a,
-           "Standard view: 'ap' (orbital = angular = 0, beam along +y_W) or 'lateral' (orbital = +pi/2, beam along -x_W).")
-      .def("set_isocenter", [](CArm& c, const py::object& p) { c.set_isocenter(vec3(p, "isocenter")); }, "isocenter"_a,
-           "World point [m] (3,) the C-arm rotates about at zero translation.")
-      .def("set_translation", [](CArm& c, const py::object& t) { c.set_translation(vec3(t, "translation")); }, "translation"_a,
-           "Translation of the whole C-arm in the world frame [m] (3,): the rotation centre becomes isocenter + translation.")
-      .def("project",
-           [](const CArm& c, const py::object& p) {
-             const Projection pr = c.project(vec3(p, "point"));
-             return py::make_tuple(pr.u, pr.v, pr.depth);
-           },
-           "point"_a, "Project a world point [m] (3,): (u, v) [pixels] and depth [m] from the source (<= 0: behind).")
+           "CArm(source_to_detector [m], source_to_isocenter [m] (< SID), detector_size [m], pixels, isocenter [m] "
+           "(3,)).")
+      .def(
+          "set_angles",
+          [](CArm& c, double orbital, double angular) {
+            c.set_angles(finite_scalar(orbital, "orbital", "rad"), finite_scalar(angular, "angular", "rad"));
+          },
+          "orbital"_a, "angular"_a, "Orbital and angular rotation [rad] about the isocenter.")
+      .def(
+          "set_view", [](CArm& c, const std::string& v) { c.set_view(v); }, "view"_a,
+          "Standard view: 'ap' (orbital = angular = 0, beam along +y_W) or 'lateral' (orbital = +pi/2, beam along "
+          "-x_W).")
+      .def(
+          "set_isocenter", [](CArm& c, const py::object& p) { c.set_isocenter(vec3(p, "isocenter")); }, "isocenter"_a,
+          "World point [m] (3,) the C-arm rotates about at zero translation.")
+      .def(
+          "set_translation", [](CArm& c, const py::object& t) { c.set_translation(vec3(t, "translation")); },
+          "translation"_a,
+          "Translation of the whole C-arm in the world frame [m] (3,): the rotation centre becomes isocenter + "
+          "translation.")
+      .def(
+          "project",
+          [](const CArm& c, const py::object& p) {
+            const Projection pr = c.project(vec3(p, "point"));
+            return py::make_tuple(pr.u, pr.v, pr.depth);
+          },
+          "point"_a, "Project a world point [m] (3,): (u, v) [pixels] and depth [m] from the source (<= 0: behind).")
       .def_property_readonly("pixels", &CArm::pixels, "Detector resolution N [pixels]; images are (N, N).")
       .def_property_readonly("source_to_detector", &CArm::source_to_detector, "Source-to-detector distance SID [m].")
       .def_property_readonly("source_to_isocenter", &CArm::source_to_isocenter, "Source-to-isocenter distance SOD [m].")
       .def_property_readonly("detector_size", &CArm::detector_size, "Side length of the square detector [m].")
-      .def_property_readonly("magnification", &CArm::magnification, "SID / SOD: the magnification of a point at the isocenter.")
+      .def_property_readonly("magnification", &CArm::magnification,
+                             "SID / SOD: the magnification of a point at the isocenter.")
       .def_property_readonly("orbital", &CArm::orbital,
                              "Orbital angle [rad]: the C turning in its track about z_W (+pi/2: lateral).")
       .def_property_readonly("angular", &CArm::angular, "Angular (cranio-caudal) tilt [rad] of the whole C about x_W.")
-      .def_property_readonly("rotation", [](const CArm& c) { return to_numpy(c.rotation()); },
-                             "R_WC, numpy (3, 3): columns x_C (u), y_C (v) and z_C (central ray) in the world frame.")
-      .def_property_readonly("source_position", [](const CArm& c) { return to_numpy<3>(c.source_position()); },
-                             "X-ray source position in the world frame [m], numpy (3,).")
-      .def_property_readonly("beam_direction", [](const CArm& c) { return to_numpy<3>(c.beam_direction()); },
-                             "Central-ray direction z_C (source to detector) in the world frame, unit numpy (3,).")
+      .def_property_readonly(
+          "rotation", [](const CArm& c) { return to_numpy(c.rotation()); },
+          "R_WC, numpy (3, 3): columns x_C (u), y_C (v) and z_C (central ray) in the world frame.")
+      .def_property_readonly(
+          "source_position", [](const CArm& c) { return to_numpy<3>(c.source_position()); },
+          "X-ray source position in the world frame [m], numpy (3,).")
+      .def_property_readonly(
+          "beam_direction", [](const CArm& c) { return to_numpy<3>(c.beam_direction()); },
+          "Central-ray direction z_C (source to detector) in the world frame, unit numpy (3,).")
       .def("__repr__", [](const CArm& c) {
         std::ostringstream s;
         s << "CArm(source_to_detector=" << c.source_to_detector() << ", source_to_isocenter=" << c.source_to_isocenter()
@@ -123,7 +144,6 @@ void bind_carm(py::module_& m) {
           << ", angular=" << c.angular() << ")";
         return s.str();
       });
-
 }
 
 void bind_fluoroscopy(py::module_& m) {

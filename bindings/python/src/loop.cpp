@@ -212,7 +212,8 @@ void bind_haptic_loop_init(py::class_<PyHapticLoop>& c) {
         "stale_timeout"_a = HapticLoopConfig{}.stale_timeout,
         "latch_device_faults"_a = HapticLoopConfig{}.latch_device_faults,
         py::keep_alive<1, 3>(),  // the device's Python object (a Python subclass's overrides live there)
-        "HapticLoop(scene: Scene (robot and bones, copied), device: HapticDevice (kept alive), mapper: TeleopMapper (copied), "
+        "HapticLoop(scene: Scene (robot and bones, copied), device: HapticDevice (kept alive), mapper: TeleopMapper "
+        "(copied), "
         "stiffness k [N/m], damping c [N s/m], drive 'dynamic' | 'ideal', force_gain, torque_gain, command_lifetime "
         "[s], clutch_button (-1 none), start_pose: Pose (default: home), force_rate_limit [N/s] and torque_rate_limit "
         "[N m/s] (0: off), coherence: SAT axis coherence + pop-through guard, passivity: passivity controller on the "
@@ -342,7 +343,8 @@ void bind_haptic_loop_state(py::class_<PyHapticLoop>& c) {
           "The HapticDevice the loop drives (the object passed in).")
       .def_property_readonly(
           "model", [](const PyHapticLoop& l) { return l.scene->robot; }, "The loop's RobossisModel (a copy).")
-      .def_property_readonly("scene", [](const PyHapticLoop& l) { return *l.scene; }, "The loop's Scene (a copy).")
+      .def_property_readonly(
+          "scene", [](const PyHapticLoop& l) { return *l.scene; }, "The loop's Scene (a copy).")
       .def("__repr__", [](const PyHapticLoop& l) {
         if (l.running_runners != 0) return std::string("HapticLoop(started=True, run by a LoopRunner)");
         const HapticSnapshot& s = l.loop->snapshot();

@@ -49,12 +49,10 @@ struct BoneModelT {
   /// The distal boxes are stored in {M}, i.e. shifted by -0.250 m in z.
   [[nodiscard]] static BoneModelT default_femur() {
     const Matrix3<S> I = Matrix3<S>::Identity();
-    std::vector<ObbT<S>> proximal{
-        {Vector3<S>(S(0), S(0), S(0.050)), I, Vector3<S>(S(0.014), S(0.014), S(0.100))},
-        {Vector3<S>(S(0), S(0), S(-0.080)), I, Vector3<S>(S(0.035), S(0.025), S(0.030))}};
-    std::vector<ObbT<S>> distal{
-        {Vector3<S>(S(0), S(0), S(-0.020)), I, Vector3<S>(S(0.014), S(0.014), S(0.075))},
-        {Vector3<S>(S(0), S(0), S(0.0775)), I, Vector3<S>(S(0.040), S(0.030), S(0.0225))}};
+    std::vector<ObbT<S>> proximal{{Vector3<S>(S(0), S(0), S(0.050)), I, Vector3<S>(S(0.014), S(0.014), S(0.100))},
+                                  {Vector3<S>(S(0), S(0), S(-0.080)), I, Vector3<S>(S(0.035), S(0.025), S(0.030))}};
+    std::vector<ObbT<S>> distal{{Vector3<S>(S(0), S(0), S(-0.020)), I, Vector3<S>(S(0.014), S(0.014), S(0.075))},
+                                {Vector3<S>(S(0), S(0), S(0.0775)), I, Vector3<S>(S(0.040), S(0.030), S(0.0225))}};
     return {std::move(proximal), std::move(distal)};
   }
 };

@@ -33,13 +33,13 @@ namespace robossis {
 
 template <class S>
 struct ContactQualityOptionsT {
-  bool coherence = false;            ///< keep the previous axis unless another is smaller by the margin
-  S relative_margin = S(0.05);       ///< rel: fraction of the previous axis's overlap
-  S absolute_margin = S(1e-4);       ///< abs [m]  // structure: not-a-tolerance (a default parameter)
-  bool pop_through_guard = false;    ///< keep the previous normal's orientation once deeper than half a box
-  bool hunt_crossley = false;        ///< lambda = k d^p + lambda_c d^p d_dot instead of eq. 7's damping
-  S hunt_crossley_damping = S(0);    ///< lambda_c [N*s/m^(p+1)]
-  S hunt_crossley_exponent = S(1);   ///< p (1..1.5 typical); k of PenaltyParameters then has unit N/m^p
+  bool coherence = false;           ///< keep the previous axis unless another is smaller by the margin
+  S relative_margin = S(0.05);      ///< rel: fraction of the previous axis's overlap
+  S absolute_margin = S(1e-4);      ///< abs [m]  // structure: not-a-tolerance (a default parameter)
+  bool pop_through_guard = false;   ///< keep the previous normal's orientation once deeper than half a box
+  bool hunt_crossley = false;       ///< lambda = k d^p + lambda_c d^p d_dot instead of eq. 7's damping
+  S hunt_crossley_damping = S(0);   ///< lambda_c [N*s/m^(p+1)]
+  S hunt_crossley_exponent = S(1);  ///< p (1..1.5 typical); k of PenaltyParameters then has unit N/m^p
 
   /// All of the paper's behaviour plus coherence and the guard (the recommended setting).
   [[nodiscard]] static ContactQualityOptionsT coherent() noexcept {
@@ -66,17 +66,18 @@ using ContactQualityOptions = ContactQualityOptionsT<double>;
 /// What a pair remembers between ticks.
 template <class S>
 struct PairCoherenceT {
-  int axis = -1;                          ///< axis in contact at the last tick, -1: not in contact
-  Vector3<S> normal = Vector3<S>::Zero(); ///< oriented normal of the last tick
-  bool kept = false;                      ///< this tick: coherence kept the previous axis over the argmin
-  bool guarded = false;                   ///< this tick: the pop-through guard kept the orientation
+  int axis = -1;                           ///< axis in contact at the last tick, -1: not in contact
+  Vector3<S> normal = Vector3<S>::Zero();  ///< oriented normal of the last tick
+  bool kept = false;                       ///< this tick: coherence kept the previous axis over the argmin
+  bool guarded = false;                    ///< this tick: the pop-through guard kept the orientation
 };
 using PairCoherence = PairCoherenceT<double>;
 
 /// Half width of box o along unit direction L: sum_i w_i |A_i . L|.
 template <class S>
 [[nodiscard]] inline S obb_radius_along(const ObbT<S>& o, const Vector3<S>& L) noexcept {
-  return o.half_extents[0] * std::abs(o.rotation.col(0).dot(L)) + o.half_extents[1] * std::abs(o.rotation.col(1).dot(L)) +
+  return o.half_extents[0] * std::abs(o.rotation.col(0).dot(L)) +
+         o.half_extents[1] * std::abs(o.rotation.col(1).dot(L)) +
          o.half_extents[2] * std::abs(o.rotation.col(2).dot(L));
 }
 

@@ -11,7 +11,6 @@
 
 namespace robossis {
 
-
 /// Relative margin by which an edge axis's overlap must undercut every face overlap before sat_contact's
 /// contact point is the edges' crossing alone; closer to the best face it blends toward that face's point
 /// (see sat_contact_from_core). The same 5 % as the handicap FCL's boxBox2 gives edge axes.
@@ -55,7 +54,7 @@ enum class SatAxisKind : std::uint8_t {
 }
 
 [[nodiscard]] constexpr SatAxisKind sat_axis_kind(int axis) noexcept {
-  return axis < 0                        ? SatAxisKind::kNone
+  return axis < 0                      ? SatAxisKind::kNone
          : axis < kSatFirstFaceAxisOfB ? SatAxisKind::kFaceA
          : axis < kSatFirstEdgeAxis    ? SatAxisKind::kFaceB
                                        : SatAxisKind::kEdge;
@@ -72,12 +71,12 @@ enum class ContactStatus : std::uint8_t {
 template <class S>
 struct ContactT {
   bool colliding = false;
-  S depth = S(0);                            ///< [m] minimum overlap over the unit axes; 0 when not colliding
-  Vector3<S> normal = Vector3<S>::Zero();    ///< unit, from a's centre toward b's; zero when not colliding
-  Vector3<S> point = Vector3<S>::Zero();     ///< contact point estimate (for torques); zero when not colliding
-  S separation = S(0);                       ///< [m] when not colliding: the gap along the separating axis
-                                             ///< found (a lower bound on the distance); 0 otherwise
-  int axis = -1;                             ///< winning axis (colliding) or separating axis (not), see above
+  S depth = S(0);                          ///< [m] minimum overlap over the unit axes; 0 when not colliding
+  Vector3<S> normal = Vector3<S>::Zero();  ///< unit, from a's centre toward b's; zero when not colliding
+  Vector3<S> point = Vector3<S>::Zero();   ///< contact point estimate (for torques); zero when not colliding
+  S separation = S(0);                     ///< [m] when not colliding: the gap along the separating axis
+                                           ///< found (a lower bound on the distance); 0 otherwise
+  int axis = -1;                           ///< winning axis (colliding) or separating axis (not), see above
   ContactStatus status = ContactStatus::kOk;
 
   [[nodiscard]] SatAxisKind axis_kind() const noexcept { return sat_axis_kind(axis); }

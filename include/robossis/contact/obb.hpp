@@ -25,8 +25,8 @@ struct ObbT {
   /// is <= 0, or rotation is not a rotation matrix (orthonormal, det +1 within 1e-9).
   [[nodiscard]] static ObbT checked(const Vector3<S>& center, const Matrix3<S>& rotation,
                                     const Vector3<S>& half_extents, const std::string& what = "obb") {
-    ROBOSSIS_THROW_UNLESS(center.allFinite(),
-                          what << ".center = [" << center.transpose() << "] is not finite; expected finite values in m");
+    ROBOSSIS_THROW_UNLESS(center.allFinite(), what << ".center = [" << center.transpose()
+                                                   << "] is not finite; expected finite values in m");
     ROBOSSIS_THROW_UNLESS(half_extents.allFinite() && (half_extents.array() > S(0)).all(),
                           what << ".half_extents = [" << half_extents.transpose()
                                << "]; expected three finite values > 0 in m");

@@ -30,9 +30,9 @@ namespace robossis {
 
 template <class S>
 struct PenaltyParametersT {
-  S stiffness = S(1000);      ///< k [N/m], eq. 6 (paper: 1000 N/m)
-  S damping = S(10);          ///< c [N*s/m], eq. 7 (paper: 10 N*s/m)
-  S angular_damping = S(0);   ///< [N*m*s/rad] on the ring's angular velocity; not in the paper
+  S stiffness = S(1000);     ///< k [N/m], eq. 6 (paper: 1000 N/m)
+  S damping = S(10);         ///< c [N*s/m], eq. 7 (paper: 10 N*s/m)
+  S angular_damping = S(0);  ///< [N*m*s/rad] on the ring's angular velocity; not in the paper
 
   /// Throws InvalidArgument naming the value unless all are finite and k > 0, c >= 0, angular >= 0.
   [[nodiscard]] static PenaltyParametersT checked(S stiffness, S damping, S angular_damping = S(0)) {
@@ -77,8 +77,7 @@ enum class BoneContactStatus : std::uint8_t {
 template <class S>
 struct BoneContactDataT {
   BoneContactDataT() = default;
-  explicit BoneContactDataT(const BoneModelT<S>& model)
-      : distal_F(model.distal_M.size()), pairs(model.pair_count()) {}
+  explicit BoneContactDataT(const BoneModelT<S>& model) : distal_F(model.distal_M.size()), pairs(model.pair_count()) {}
 
   std::vector<ObbT<S>> distal_F;       ///< distal boxes in {F} at the last update
   std::vector<PairContactT<S>> pairs;  ///< every pair, index = proximal * n_distal + distal
@@ -116,8 +115,7 @@ template <class S>
 /// On failure the wrench is zero and the status says why; a wrench that overflows is a failure too.
 template <class S>
 BoneContactStatus compute_bone_contact(const BoneModelT<S>& model, const PenaltyParametersT<S>& params,
-                                       const PoseT<S>& X_FM, const TwistT<S>& V_F,
-                                       BoneContactDataT<S>& data) noexcept {
+                                       const PoseT<S>& X_FM, const TwistT<S>& V_F, BoneContactDataT<S>& data) noexcept {
   data.contact_count = 0;
   data.max_depth = S(0);
   data.spring_F = {};

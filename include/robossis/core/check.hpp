@@ -28,11 +28,11 @@ class FileError : public std::runtime_error {
 
 /// Throw robossis::InvalidArgument unless `cond` holds. `message` is a stream expression, e.g.
 /// `ROBOSSIS_THROW_UNLESS(k > 0, "stiffness k = " << k << " N/m, expected > 0")`.
-#define ROBOSSIS_THROW_UNLESS(cond, message)                      \
-  do {                                                            \
-    if (!(cond)) {                                                \
-      std::ostringstream robossis_throw_stream_;                  \
-      robossis_throw_stream_ << message;                          \
+#define ROBOSSIS_THROW_UNLESS(cond, message)                           \
+  do {                                                                 \
+    if (!(cond)) {                                                     \
+      std::ostringstream robossis_throw_stream_;                       \
+      robossis_throw_stream_ << message;                               \
       throw ::robossis::InvalidArgument(robossis_throw_stream_.str()); \
-    }                                                             \
+    }                                                                  \
   } while (false)

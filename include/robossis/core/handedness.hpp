@@ -12,9 +12,7 @@ namespace robossis {
 /// Right- or left-handed device (Force Dimension: DHD_DEVICE_SIGMA7_RIGHT = 104, _LEFT = 105).
 enum class Handedness { kRight, kLeft };
 
-[[nodiscard]] inline const char* to_string(Handedness h) noexcept {
-  return h == Handedness::kRight ? "right" : "left";
-}
+[[nodiscard]] inline const char* to_string(Handedness h) noexcept { return h == Handedness::kRight ? "right" : "left"; }
 
 /// "right" or "left"; throws InvalidArgument otherwise.
 [[nodiscard]] inline Handedness handedness_from_string(const std::string& s) {

@@ -42,7 +42,8 @@ void validate_rotation(const Eigen::MatrixBase<Derived>& R, const std::string& w
   if (is_rotation(R, tol)) return;
   const Eigen::IOFormat fmt(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]");
   if (!R.allFinite()) {
-    ROBOSSIS_THROW_UNLESS(false, what << " = " << R.format(fmt) << " has a non-finite entry; expected a rotation matrix");
+    ROBOSSIS_THROW_UNLESS(false,
+                          what << " = " << R.format(fmt) << " has a non-finite entry; expected a rotation matrix");
   }
   const S ortho = (R.transpose() * R - Matrix3<S>::Identity()).cwiseAbs().maxCoeff();
   ROBOSSIS_THROW_UNLESS(false, what << " = " << R.format(fmt) << " is not a rotation: max|R^T R - I| = " << ortho

@@ -18,7 +18,9 @@ struct TwistT {
     x << linear, angular;
     return x;
   }
-  [[nodiscard]] static TwistT from_vector(const Vector6<S>& x) noexcept { return {x.template head<3>(), x.template tail<3>()}; }
+  [[nodiscard]] static TwistT from_vector(const Vector6<S>& x) noexcept {
+    return {x.template head<3>(), x.template tail<3>()};
+  }
   [[nodiscard]] bool is_finite() const noexcept { return linear.allFinite() && angular.allFinite(); }
 };
 
@@ -32,7 +34,9 @@ struct WrenchT {
     x << force, torque;
     return x;
   }
-  [[nodiscard]] static WrenchT from_vector(const Vector6<S>& x) noexcept { return {x.template head<3>(), x.template tail<3>()}; }
+  [[nodiscard]] static WrenchT from_vector(const Vector6<S>& x) noexcept {
+    return {x.template head<3>(), x.template tail<3>()};
+  }
   [[nodiscard]] bool is_finite() const noexcept { return force.allFinite() && torque.allFinite(); }
   /// Power [W] of this wrench on a twist expressed in the same frame about the same point.
   [[nodiscard]] S power(const TwistT<S>& V) const noexcept { return force.dot(V.linear) + torque.dot(V.angular); }

@@ -20,12 +20,17 @@
 
 namespace robossis {
 
-template <class S> using Vector3 = Eigen::Matrix<S, 3, 1>;
-template <class S> using Vector6 = Eigen::Matrix<S, 6, 1>;  ///< [linear; angular]
-template <class S> using Matrix3 = Eigen::Matrix<S, 3, 3>;
-template <class S> using Matrix6 = Eigen::Matrix<S, 6, 6>;
+template <class S>
+using Vector3 = Eigen::Matrix<S, 3, 1>;
+template <class S>
+using Vector6 = Eigen::Matrix<S, 6, 1>;  ///< [linear; angular]
+template <class S>
+using Matrix3 = Eigen::Matrix<S, 3, 3>;
+template <class S>
+using Matrix6 = Eigen::Matrix<S, 6, 6>;
 /// Row-major N x 3 block: the layout of a numpy (N, 3) array.
-template <class S> using MatrixX3R = Eigen::Matrix<S, Eigen::Dynamic, 3, Eigen::RowMajor>;
+template <class S>
+using MatrixX3R = Eigen::Matrix<S, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 using Vector3d = Vector3<double>;
 using Vector6d = Vector6<double>;

@@ -63,7 +63,8 @@ class DeviceScript {
 class LineScript final : public DeviceScript {
  public:
   LineScript(const Pose& start, const Pose& end, double duration) : start_(start), end_(end), duration_(duration) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0, "line duration = " << duration << " s; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0,
+                          "line duration = " << duration << " s; expected > 0");
     (void)Pose::checked(start.position, start.rotation, "line start");
     (void)Pose::checked(end.position, end.rotation, "line end");
     // sample() interpolates start + s (end - start): that difference must be finite for every sample to be.
@@ -99,21 +100,25 @@ class SineScript final : public DeviceScript {
       : centre_(centre), amplitude_(amplitude), frequency_(frequency_hz), phase_(phase), duration_(duration) {
     ROBOSSIS_THROW_UNLESS(amplitude.allFinite() && frequency_hz.allFinite() && phase.allFinite(),
                           "sine amplitude/frequency/phase must be finite");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0, "sine duration = " << duration << " s; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(duration) && duration > 0,
+                          "sine duration = " << duration << " s; expected > 0");
     for (int i = 0; i < 6; ++i) {
       const double a = std::abs(amplitude[i]), f = std::abs(frequency_hz[i]);
-      ROBOSSIS_THROW_UNLESS(a <= kSineScriptMaxAmplitude, "sine amplitude[" << i << "] = " << amplitude[i]
-                                                                           << (i < 3 ? " m" : " rad") << "; expected |a| <= "
-                                                                           << kSineScriptMaxAmplitude);
+      ROBOSSIS_THROW_UNLESS(a <= kSineScriptMaxAmplitude, "sine amplitude["
+                                                              << i << "] = " << amplitude[i] << (i < 3 ? " m" : " rad")
+                                                              << "; expected |a| <= " << kSineScriptMaxAmplitude);
       ROBOSSIS_THROW_UNLESS(2.0 * EIGEN_PI * f * a <= kSineScriptMaxRate,
-                            "sine axis " << i << " peak rate 2 pi f a = " << 2.0 * EIGEN_PI * f * a << (i < 3 ? " m/s" : " rad/s")
-                                         << " (amplitude " << amplitude[i] << ", frequency " << frequency_hz[i]
+                            "sine axis " << i << " peak rate 2 pi f a = " << 2.0 * EIGEN_PI * f * a
+                                         << (i < 3 ? " m/s" : " rad/s") << " (amplitude " << amplitude[i]
+                                         << ", frequency " << frequency_hz[i]
                                          << " Hz); expected <= " << kSineScriptMaxRate);
       ROBOSSIS_THROW_UNLESS(2.0 * EIGEN_PI * f * duration <= kSineScriptMaxArgument,
                             "sine frequency_hz[" << i << "] = " << frequency_hz[i] << " Hz over duration " << duration
-                                                 << " s; expected 2 pi f duration <= " << kSineScriptMaxArgument << " rad");
+                                                 << " s; expected 2 pi f duration <= " << kSineScriptMaxArgument
+                                                 << " rad");
       ROBOSSIS_THROW_UNLESS(std::abs(phase[i]) <= kSineScriptMaxArgument,
-                            "sine phase[" << i << "] = " << phase[i] << " rad; expected |phase| <= " << kSineScriptMaxArgument);
+                            "sine phase[" << i << "] = " << phase[i]
+                                          << " rad; expected |phase| <= " << kSineScriptMaxArgument);
     }
     (void)Pose::checked(centre.position, centre.rotation, "sine centre");
   }
@@ -162,8 +167,8 @@ class WaypointScript : public DeviceScript {
                                         << (wp_[i].pose.position - wp_[i - 1].pose.position).transpose()
                                         << "] m overflows; expected finite positions closer than 1.8e308 m");
       ROBOSSIS_THROW_UNLESS(std::abs(wp_[i].gripper_angle) <= kScriptMaxGripperAngle,
-                            "waypoint " << i << " gripper_angle = " << wp_[i].gripper_angle << " rad; expected |angle| <= "
-                                        << kScriptMaxGripperAngle);
+                            "waypoint " << i << " gripper_angle = " << wp_[i].gripper_angle
+                                        << " rad; expected |angle| <= " << kScriptMaxGripperAngle);
     }
   }
   void sample(double t, ScriptSample& out) const noexcept override {
@@ -198,27 +203,29 @@ class WaypointScript : public DeviceScript {
 /// registration): hold, pull traction along the femur axis, derotate about it, correct the lateral offset,
 /// push the fragments together past contact and press, then back off. Distances are device motion [m].
 struct FractureReductionParameters {
-  Vector3d femur_axis_D = Vector3d::UnitZ();     ///< femur axis (distal direction) in {D}, unit
-  Vector3d lateral_D = Vector3d::UnitX();         ///< direction of the lateral correction in {D}, unit
-  double traction = 0.024;                        ///< pull along +axis [m]
-  double derotation = 0.14;                       ///< rotation about +axis [rad]
-  double lateral = -0.004;                        ///< lateral correction [m]
-  double push = 0.060;                            ///< push along -axis from the traction position [m]
-  double back_off = 0.030;                        ///< release along +axis at the end [m]
-  double hold = 0.3, traction_time = 1.2, derotation_time = 1.2, lateral_time = 0.6, push_time = 1.4,
-         press_time = 1.0, back_off_time = 0.6;   ///< phase durations [s]
-  Pose start;                                     ///< hand pose at t = 0
+  Vector3d femur_axis_D = Vector3d::UnitZ();  ///< femur axis (distal direction) in {D}, unit
+  Vector3d lateral_D = Vector3d::UnitX();     ///< direction of the lateral correction in {D}, unit
+  double traction = 0.024;                    ///< pull along +axis [m]
+  double derotation = 0.14;                   ///< rotation about +axis [rad]
+  double lateral = -0.004;                    ///< lateral correction [m]
+  double push = 0.060;                        ///< push along -axis from the traction position [m]
+  double back_off = 0.030;                    ///< release along +axis at the end [m]
+  double hold = 0.3, traction_time = 1.2, derotation_time = 1.2, lateral_time = 0.6, push_time = 1.4, press_time = 1.0,
+         back_off_time = 0.6;  ///< phase durations [s]
+  Pose start;                  ///< hand pose at t = 0
 };
 
 /// Builds the fracture-reduction waypoint path.
-[[nodiscard]] inline std::shared_ptr<WaypointScript> fracture_reduction_script(const FractureReductionParameters& p = {}) {
+[[nodiscard]] inline std::shared_ptr<WaypointScript> fracture_reduction_script(
+    const FractureReductionParameters& p = {}) {
   ROBOSSIS_THROW_UNLESS(std::abs(p.femur_axis_D.norm() - 1.0) < kUnitVectorTolerance,
                         "femur_axis_D must be a unit vector");
   ROBOSSIS_THROW_UNLESS(std::abs(p.lateral_D.norm() - 1.0) < kUnitVectorTolerance, "lateral_D must be a unit vector");
   // The lateral correction must leave the femur axis: a direction along it would double the traction.
   ROBOSSIS_THROW_UNLESS(p.femur_axis_D.cross(p.lateral_D).norm() >= kParallelSineTolerance,
                         "lateral_D = [" << p.lateral_D.transpose() << "] is parallel to femur_axis_D = ["
-                                        << p.femur_axis_D.transpose() << "]; expected a direction across the femur axis");
+                                        << p.femur_axis_D.transpose()
+                                        << "]; expected a direction across the femur axis");
   std::vector<Waypoint> w;
   double t = 0.0;
   Pose x = p.start;
@@ -273,7 +280,8 @@ class CsvReplayScript final : public DeviceScript {
   void sample(double t, ScriptSample& out) const noexcept override {
     out = ScriptSample{};
     t = (t > 0.0 ? t : 0.0) + t0_;  // a NaN t holds the first row
-    const auto it = std::upper_bound(rows_.begin(), rows_.end(), t, [](double x, const Waypoint& w) { return x < w.time; });
+    const auto it =
+        std::upper_bound(rows_.begin(), rows_.end(), t, [](double x, const Waypoint& w) { return x < w.time; });
     const Waypoint& b = it == rows_.end() ? rows_.back() : *it;
     const Waypoint& a = it == rows_.begin() ? rows_.front() : (it == rows_.end() ? rows_.back() : *(it - 1));
     const double s = b.time > a.time ? std::clamp((t - a.time) / (b.time - a.time), 0.0, 1.0) : 0.0;
@@ -344,9 +352,9 @@ class CsvReplayScript final : public DeviceScript {
       }
       mask = mask * 10 + static_cast<std::uint64_t>(ch - '0');
     }
-    ROBOSSIS_THROW_UNLESS(digits && mask <= 0xFFFFFFFFull, row.where("buttons")
-                                                                << ": '" << c
-                                                                << "'; expected a bit mask, an integer in [0, 4294967295]");
+    ROBOSSIS_THROW_UNLESS(digits && mask <= 0xFFFFFFFFull,
+                          row.where("buttons")
+                              << ": '" << c << "'; expected a bit mask, an integer in [0, 4294967295]");
     return static_cast<std::uint32_t>(mask);
   }
 
@@ -361,9 +369,9 @@ class CsvReplayScript final : public DeviceScript {
     ROBOSSIS_THROW_UNLESS(std::isfinite(w.time) && p.allFinite() && q.coeffs().allFinite() &&
                               q.norm() > kReplayQuaternionNormFloor,
                           "replay CSV '" << path << "' line " << lineno << ": non-finite time, position or quaternion");
-    ROBOSSIS_THROW_UNLESS(rows_.empty() || w.time > rows_.back().time,
-                          "replay CSV '" << path << "' line " << lineno << ": time " << w.time
-                                         << " s does not increase");
+    ROBOSSIS_THROW_UNLESS(rows_.empty() || w.time > rows_.back().time, "replay CSV '" << path << "' line " << lineno
+                                                                                      << ": time " << w.time
+                                                                                      << " s does not increase");
     ROBOSSIS_THROW_UNLESS(rows_.empty() || (p - rows_.back().pose.position).allFinite(),
                           "replay CSV '" << path << "' line " << lineno << ": position [" << p.transpose()
                                          << "] m is too far from the previous row's to interpolate (the "

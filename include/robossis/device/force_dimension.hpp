@@ -32,7 +32,7 @@ struct ForceDimensionOptions {
   /// Which device: a serial number (> 0) wins over an index (>= 0); both negative: the first device.
   int serial_number = -1;
   int device_index = -1;
-  double max_force = sigma7_capabilities().max_force;  ///< [N] dhdSetMaxForce (12 N, CHAI3D's Sigma.7 limit)
+  double max_force = sigma7_capabilities().max_force;    ///< [N] dhdSetMaxForce (12 N, CHAI3D's Sigma.7 limit)
   double max_torque = sigma7_capabilities().max_torque;  ///< [N*m] dhdSetMaxTorque (0.2 N m)
   double max_gripper_force = sigma7_capabilities().max_gripper_force;  ///< [N] dhdSetMaxGripperForce (8 N)
   /// [s] SDK watchdog: forces drop if no command arrives within it. 0 disables (not recommended).

@@ -26,22 +26,25 @@ inline constexpr double kDefaultHandMaxSubstep = 1e-3;  // structure: not-a-tole
 inline constexpr int kHandMaxSubsteps = 1000;
 
 struct HandModelParameters {
-  double mass = 0.3;                 ///< hand + handle effective mass [kg]
-  double stiffness = 300.0;          ///< grip stiffness toward the intended position [N/m]
-  double damping = 15.0;             ///< [N*s/m]
-  double inertia = kDefaultHandInertia;  ///< [kg*m^2]
-  double angular_stiffness = 2.0;    ///< [N*m/rad]
-  double angular_damping = 0.07;     ///< [N*m*s/rad]
+  double mass = 0.3;                            ///< hand + handle effective mass [kg]
+  double stiffness = 300.0;                     ///< grip stiffness toward the intended position [N/m]
+  double damping = 15.0;                        ///< [N*s/m]
+  double inertia = kDefaultHandInertia;         ///< [kg*m^2]
+  double angular_stiffness = 2.0;               ///< [N*m/rad]
+  double angular_damping = 0.07;                ///< [N*m*s/rad]
   double max_substep = kDefaultHandMaxSubstep;  ///< [s]
 
   /// Throws InvalidArgument naming the value unless all are finite, mass/inertia/stiffness/substep > 0, damping >= 0.
   void validate() const {
     ROBOSSIS_THROW_UNLESS(std::isfinite(mass) && mass > 0, "hand mass = " << mass << " kg; expected > 0");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(inertia) && inertia > 0, "hand inertia = " << inertia << " kg m^2; expected > 0");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(stiffness) && stiffness > 0, "hand stiffness = " << stiffness << " N/m; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(inertia) && inertia > 0,
+                          "hand inertia = " << inertia << " kg m^2; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(stiffness) && stiffness > 0,
+                          "hand stiffness = " << stiffness << " N/m; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(angular_stiffness) && angular_stiffness > 0,
                           "hand angular_stiffness = " << angular_stiffness << " N m/rad; expected > 0");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(damping) && damping >= 0, "hand damping = " << damping << " N s/m; expected >= 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(damping) && damping >= 0,
+                          "hand damping = " << damping << " N s/m; expected >= 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(angular_damping) && angular_damping >= 0,
                           "hand angular_damping = " << angular_damping << " N m s/rad; expected >= 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(max_substep) && max_substep > 0,
@@ -63,12 +66,13 @@ inline void step_hand(const HandModelParameters& p, const Pose& target, const Tw
   const int n = std::clamp(static_cast<int>(std::ceil(dt / p.max_substep)), 1, kHandMaxSubsteps);
   const double h = dt / n;
   for (int k = 0; k < n; ++k) {
-    const Vector3d f = p.stiffness * (target.position - s.X_DH.position) +
-                       p.damping * (target_twist.linear - s.V_D.linear) + force_D;
+    const Vector3d f =
+        p.stiffness * (target.position - s.X_DH.position) + p.damping * (target_twist.linear - s.V_D.linear) + force_D;
     s.V_D.linear += (h / p.mass) * f;
     s.X_DH.position += h * s.V_D.linear;
     const Vector3d e = so3_log(Matrix3d(target.rotation * s.X_DH.rotation.transpose()));
-    const Vector3d tau = p.angular_stiffness * e + p.angular_damping * (target_twist.angular - s.V_D.angular) + torque_D;
+    const Vector3d tau =
+        p.angular_stiffness * e + p.angular_damping * (target_twist.angular - s.V_D.angular) + torque_D;
     s.V_D.angular += (h / p.inertia) * tau;
     s.X_DH.rotation = so3_exp(Vector3d(h * s.V_D.angular)) * s.X_DH.rotation;
   }

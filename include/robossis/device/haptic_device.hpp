@@ -84,7 +84,7 @@ struct DeviceCapabilities {
   /// [Hz] rate at which the stiffness/damping limits hold. Any finite rate > 0 is neutral with zero limits
   /// (the guard scales the limits by it, never divides by a limit).
   double rated_rate_hz = 1000.0;
-  double workspace_radius = 0.0;       ///< [m] around the origin of {D}
+  double workspace_radius = 0.0;  ///< [m] around the origin of {D}
   Handedness handedness = Handedness::kRight;
   bool has_wrist = false, has_active_wrist = false, has_gripper = false, has_active_gripper = false;
   int button_count = 0;
@@ -98,11 +98,13 @@ struct DeviceCapabilities {
       const char* name;
       double value;
       const char* unit;
-    } finite_fields[] = {{"max_force", max_force, "N"}, {"max_torque", max_torque, "N m"},
+    } finite_fields[] = {{"max_force", max_force, "N"},
+                         {"max_torque", max_torque, "N m"},
                          {"max_gripper_force", max_gripper_force, "N"}};
     for (const auto& f : finite_fields) {
-      ROBOSSIS_THROW_UNLESS(std::isfinite(f.value) && f.value >= 0.0,
-                            where << ": " << f.name << " = " << f.value << " " << f.unit << "; expected a finite value >= 0");
+      ROBOSSIS_THROW_UNLESS(std::isfinite(f.value) && f.value >= 0.0, where << ": " << f.name << " = " << f.value << " "
+                                                                            << f.unit
+                                                                            << "; expected a finite value >= 0");
     }
     const struct {
       const char* name;
@@ -126,14 +128,14 @@ struct DeviceCapabilities {
 
 /// One timestamped reading of the device.
 struct DeviceReading {
-  std::uint64_t sequence = 0;          ///< advances by >= 1 for every new sample; stale if it does not
-  double time = 0.0;                   ///< [s] device clock of the sample
-  Pose X_DH;                           ///< handle pose in the device frame
-  Twist V_D;                           ///< handle twist [v; w] in {D} (v of the handle origin)
+  std::uint64_t sequence = 0;                ///< advances by >= 1 for every new sample; stale if it does not
+  double time = 0.0;                         ///< [s] device clock of the sample
+  Pose X_DH;                                 ///< handle pose in the device frame
+  Twist V_D;                                 ///< handle twist [v; w] in {D} (v of the handle origin)
   Vector3d delta_joints = Vector3d::Zero();  ///< [rad] delta motor angles (SDK joint indices 0-2)
   Vector3d wrist_joints = Vector3d::Zero();  ///< [rad] wrist angles (SDK indices 3-5)
-  double gripper_angle = 0.0;          ///< [rad], signed by handedness (SDK index 6)
-  std::uint32_t buttons = 0;           ///< bit i = button i pressed
+  double gripper_angle = 0.0;                ///< [rad], signed by handedness (SDK index 6)
+  std::uint32_t buttons = 0;                 ///< bit i = button i pressed
   DeviceState state = DeviceState::kClosed;
   FaultReason fault = FaultReason::kNone;
 

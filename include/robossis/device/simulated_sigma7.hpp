@@ -68,10 +68,10 @@ enum class SimulatedFault : std::uint8_t {
 struct SimulatedSigma7Options {
   double sample_period = 0.001;  ///< [s] advance per read() when auto_advance
   bool auto_advance = true;
-  bool hand_model = true;        ///< false: the handle follows the script exactly (forces ignored)
+  bool hand_model = true;  ///< false: the handle follows the script exactly (forces ignored)
   HandModelParameters hand{};
   DeviceCapabilities capabilities = sigma7_capabilities();
-  std::uint64_t seed = 0x5eed;       ///< for the timing jitter
+  std::uint64_t seed = 0x5eed;  ///< for the timing jitter
 };
 
 /// Largest timing jitter of SimulatedSigma7 (fraction of the sample period): every interval stays at least a
@@ -81,7 +81,8 @@ inline constexpr double kMaxTimingJitter = 0.9;
 class SimulatedSigma7 final : public HapticDevice {
  public:
   /// Throws InvalidArgument for a null script, a bad period, hand parameters, capabilities or model.
-  SimulatedSigma7(const Sigma7Model& model, std::shared_ptr<const DeviceScript> script, SimulatedSigma7Options options = {})
+  SimulatedSigma7(const Sigma7Model& model, std::shared_ptr<const DeviceScript> script,
+                  SimulatedSigma7Options options = {})
       : model_(model), script_(std::move(script)), opt_(std::move(options)), rng_(opt_.seed) {
     ROBOSSIS_THROW_UNLESS(script_ != nullptr, "SimulatedSigma7: script is null; expected a DeviceScript");
     ROBOSSIS_THROW_UNLESS(std::isfinite(opt_.sample_period) && opt_.sample_period > 0,
@@ -156,7 +157,8 @@ class SimulatedSigma7 final : public HapticDevice {
   DeviceResult write(const DeviceCommand& c) noexcept override {
     if (state_ == DeviceState::kClosed) return DeviceResult::kNotOpen;
     if (state_ == DeviceState::kFault) return DeviceResult::kFault;
-    if (!c.force_D.allFinite() || !c.torque_D.allFinite() || !std::isfinite(c.gripper_force) || !std::isfinite(c.expiry)) {
+    if (!c.force_D.allFinite() || !c.torque_D.allFinite() || !std::isfinite(c.gripper_force) ||
+        !std::isfinite(c.expiry)) {
       ++rejected_;
       return DeviceResult::kRejected;  // nothing applied; the previous command runs out at its expiry
     }
@@ -236,8 +238,8 @@ class SimulatedSigma7 final : public HapticDevice {
     target_ = s0.X_DH;
     const Sigma7JointsResult j = joints_from_state(model_, hand_.X_DH, s0.gripper_angle);
     ROBOSSIS_THROW_UNLESS(j.ok() && hand_.X_DH.position.norm() <= radius_,
-                          "SimulatedSigma7: the script's start pose (position [" << hand_.X_DH.position.transpose()
-                                                                                 << "] m) is outside the device workspace");
+                          "SimulatedSigma7: the script's start pose (position ["
+                              << hand_.X_DH.position.transpose() << "] m) is outside the device workspace");
     joints_ = j.joints;
     reported_ = state_from_joints(model_, joints_).state.pose;
     buttons_ = s0.buttons;

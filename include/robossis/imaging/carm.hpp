@@ -81,9 +81,9 @@ class CArmT {
     ROBOSSIS_THROW_UNLESS(imaging_size_in_range(double(sod_)) && sod_ < sid_,
                           "C-arm source_to_isocenter = " << sod_ << " m; expected " << kMinImagingSize
                                                          << " m <= SOD < source_to_detector = " << sid_ << " m");
-    ROBOSSIS_THROW_UNLESS(imaging_size_in_range(double(size_)),
-                          "C-arm detector_size = " << size_ << " m; expected " << kMinImagingSize << " to "
-                                                   << kMaxImagingLength << " m");
+    ROBOSSIS_THROW_UNLESS(imaging_size_in_range(double(size_)), "C-arm detector_size = " << size_ << " m; expected "
+                                                                                         << kMinImagingSize << " to "
+                                                                                         << kMaxImagingLength << " m");
     ROBOSSIS_THROW_UNLESS(pixels_ >= 1 && pixels_ <= 16384, "C-arm pixels = " << pixels_ << "; expected 1..16384");
     set_isocenter(isocenter);
     update();
@@ -92,16 +92,14 @@ class CArmT {
   /// Orbital and angular angles [rad]; throws InvalidArgument if not finite (no range limit here; the
   /// controller jog applies the mechanical limits and says so).
   void set_angles(S orbital, S angular) {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(orbital) && std::isfinite(angular),
-                          "C-arm angles (orbital, angular) = (" << orbital << ", " << angular
-                                                                << ") rad; expected finite values");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(orbital) && std::isfinite(angular), "C-arm angles (orbital, angular) = ("
+                                                                                << orbital << ", " << angular
+                                                                                << ") rad; expected finite values");
     orbital_ = orbital;
     angular_ = angular;
     update();
   }
-  void set_view(CArmView view) {
-    set_angles(view == CArmView::kLateral ? S(EIGEN_PI / 2) : S(0), S(0));
-  }
+  void set_view(CArmView view) { set_angles(view == CArmView::kLateral ? S(EIGEN_PI / 2) : S(0), S(0)); }
   /// "ap" or "lateral" (Python: `carm.set_view("ap")`); anything else throws InvalidArgument.
   void set_view(const std::string& name) {
     if (name == "ap" || name == "AP") return set_view(CArmView::kAp);
@@ -110,15 +108,16 @@ class CArmT {
   }
   /// World point the C-arm rotates about at zero translation [m].
   void set_isocenter(const Vector3<S>& p) {
-    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(p), "C-arm isocenter = [" << p.transpose() << "] m; expected each within +-"
-                                                                            << kMaxImagingLength << " m");
+    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(p), "C-arm isocenter = [" << p.transpose()
+                                                                              << "] m; expected each within +-"
+                                                                              << kMaxImagingLength << " m");
     isocenter_ = p;
   }
   /// Translation of the whole C-arm in {W} [m]: the rotation centre becomes isocenter + translation.
   void set_translation(const Vector3<S>& t) {
     ROBOSSIS_THROW_UNLESS(imaging_position_in_range(t), "C-arm translation = [" << t.transpose()
-                                                                              << "] m; expected each within +-"
-                                                                              << kMaxImagingLength << " m");
+                                                                                << "] m; expected each within +-"
+                                                                                << kMaxImagingLength << " m");
     translation_ = t;
   }
 
@@ -141,9 +140,7 @@ class CArmT {
   /// Central-ray direction z_C in {W}.
   [[nodiscard]] Vector3<S> beam_direction() const noexcept { return R_WC_.col(2); }
   [[nodiscard]] Vector3<S> source_position() const noexcept { return rotation_center() - sod_ * R_WC_.col(2); }
-  [[nodiscard]] Vector3<S> detector_center() const noexcept {
-    return rotation_center() + (sid_ - sod_) * R_WC_.col(2);
-  }
+  [[nodiscard]] Vector3<S> detector_center() const noexcept { return rotation_center() + (sid_ - sod_) * R_WC_.col(2); }
 
   /// Project a world point (noexcept). Status in ProjectionT::ok(): a point on or behind the source plane,
   /// or one whose depth or image coordinates overflow, gives u = v = NaN (never Inf) and a depth that is

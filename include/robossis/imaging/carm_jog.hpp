@@ -17,21 +17,21 @@ namespace robossis {
 /// One controller sample: axes in [-1, 1] (thumbstick values).
 template <class S>
 struct CArmJogInputT {
-  S orbital = S(0);  ///< orbital rate command
-  S angular = S(0);  ///< angular rate command
+  S orbital = S(0);                             ///< orbital rate command
+  S angular = S(0);                             ///< angular rate command
   Vector3<S> translation = Vector3<S>::Zero();  ///< translation rate command along x_W, y_W, z_W
 };
 
 /// Rates and ranges of a typical mobile C-arm (assumptions, documented in docs/fluoroscopy.md).
 template <class S>
 struct CArmJogLimitsT {
-  S max_rotation_rate = S(30.0 * kDegree);      ///< 30 deg/s at full stick [rad/s]
-  S max_translation_speed = S(0.05);            ///< [m/s] at full stick
-  S orbital_min = S(-110.0 * kDegree);          ///< -110 deg
-  S orbital_max = S(110.0 * kDegree);           ///< +110 deg
-  S angular_min = S(-EIGEN_PI);                 ///< -180 deg
-  S angular_max = S(EIGEN_PI);                  ///< +180 deg
-  S max_translation = S(0.3);                   ///< |translation_k| <= this [m] per axis
+  S max_rotation_rate = S(30.0 * kDegree);  ///< 30 deg/s at full stick [rad/s]
+  S max_translation_speed = S(0.05);        ///< [m/s] at full stick
+  S orbital_min = S(-110.0 * kDegree);      ///< -110 deg
+  S orbital_max = S(110.0 * kDegree);       ///< +110 deg
+  S angular_min = S(-EIGEN_PI);             ///< -180 deg
+  S angular_max = S(EIGEN_PI);              ///< +180 deg
+  S max_translation = S(0.3);               ///< |translation_k| <= this [m] per axis
 };
 
 /// What jog() did. ok(): the commanded increments were applied in full.
@@ -79,10 +79,10 @@ CArmJogStatus jog(CArmT<S>& carm, const CArmJogInputT<S>& in, S dt,
     t[k] = limit(t[k] + ax * lim.max_translation_speed * dt, -lim.max_translation, lim.max_translation,
                  st.translation_at_limit);
   }
-  const S orbital = limit(carm.orbital() + o * lim.max_rotation_rate * dt, lim.orbital_min, lim.orbital_max,
-                          st.orbital_at_limit);
-  const S angular = limit(carm.angular() + a * lim.max_rotation_rate * dt, lim.angular_min, lim.angular_max,
-                          st.angular_at_limit);
+  const S orbital =
+      limit(carm.orbital() + o * lim.max_rotation_rate * dt, lim.orbital_min, lim.orbital_max, st.orbital_at_limit);
+  const S angular =
+      limit(carm.angular() + a * lim.max_rotation_rate * dt, lim.angular_min, lim.angular_max, st.angular_at_limit);
   // All values are finite here, so the setters cannot throw.
   try {
     carm.set_translation(t);

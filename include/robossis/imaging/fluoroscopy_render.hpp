@@ -49,11 +49,11 @@ namespace imaging_detail {
 
 /// One primitive's ray set in its unit frame.
 struct UnitRays {
-  double ox, oy, oz;        // source
-  double ax, ay, az;        // direction of pixel (0, 0)
-  double ux, uy, uz;        // + one column
-  double vx, vy, vz;        // + one row
-  double L;                 // capsule: core half length / radius; tube: (inner / outer radius)^2
+  double ox, oy, oz;  // source
+  double ax, ay, az;  // direction of pixel (0, 0)
+  double ux, uy, uz;  // + one column
+  double vx, vy, vz;  // + one row
+  double L;           // capsule: core half length / radius; tube: (inner / outer radius)^2
   float mu;
 };
 
@@ -142,8 +142,8 @@ inline void draw_primitive(const XrayPrimitive& p, const CArm& carm, float* acc,
   const Vector3d a = (Rt * D00).cwiseProduct(inv);
   const Vector3d du = (Rt * (R.col(0) * pitch)).cwiseProduct(inv);
   const Vector3d dv = (Rt * (R.col(1) * pitch)).cwiseProduct(inv);
-  const UnitRays r{o.x(), o.y(), o.z(), a.x(), a.y(), a.z(), du.x(), du.y(), du.z(),
-                   dv.x(), dv.y(), dv.z(), L, static_cast<float>(p.mu)};
+  const UnitRays r{o.x(),  o.y(),  o.z(),  a.x(),  a.y(),  a.z(), du.x(),
+                   du.y(), du.z(), dv.x(), dv.y(), dv.z(), L,     static_cast<float>(p.mu)};
 
   // Bounding-box corners in the C frame.
   const Matrix3d RcT = R.transpose();
@@ -230,9 +230,8 @@ inline RenderStats render_fluoroscopy(const XrayScene& scene, const CArm& carm, 
                                       std::size_t cols) {
   const auto n = static_cast<std::size_t>(carm.pixels());
   ROBOSSIS_THROW_UNLESS(data != nullptr, "fluoroscopy buffer is null; expected " << n << " x " << n << " floats");
-  ROBOSSIS_THROW_UNLESS(rows == n && cols == n, "fluoroscopy buffer is " << rows << " x " << cols
-                                                                        << "; expected " << n << " x " << n
-                                                                        << " (C-arm pixels)");
+  ROBOSSIS_THROW_UNLESS(rows == n && cols == n, "fluoroscopy buffer is " << rows << " x " << cols << "; expected " << n
+                                                                         << " x " << n << " (C-arm pixels)");
   return render_fluoroscopy_unchecked(scene, carm, data);
 }
 

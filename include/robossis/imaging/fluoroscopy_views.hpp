@@ -12,9 +12,9 @@
 namespace robossis {
 
 struct FluoroscopyViewFiles {
-  std::string ap;             ///< path of the AP image
-  std::string lateral;        ///< path of the lateral image
-  double render_seconds = 0;  ///< wall time of the two renders (not the PNG encoding) [s]
+  std::string ap;                      ///< path of the AP image
+  std::string lateral;                 ///< path of the lateral image
+  double render_seconds = 0;           ///< wall time of the two renders (not the PNG encoding) [s]
   IkStatus ik_status = IkStatus::kOk;  ///< IK status of X_FM (the legs are drawn from it)
 };
 
@@ -22,9 +22,8 @@ struct FluoroscopyViewFiles {
 /// scene at X_FM and write `<directory>/<prefix>_ap.png` and `<directory>/<prefix>_lateral.png`
 /// (the directory is created). Throws InvalidArgument for a bad pose, prefix or pixel count, FileError
 /// naming the path when a file cannot be written.
-FluoroscopyViewFiles write_fluoroscopy_views(const Scene& scene, const Pose& X_FM,
-                                             const std::string& directory, const std::string& prefix,
-                                             const PngWriteOptions& png = {}, int pixels = 512,
-                                             const RobossisXrayOptions& options = {});
+FluoroscopyViewFiles write_fluoroscopy_views(const Scene& scene, const Pose& X_FM, const std::string& directory,
+                                             const std::string& prefix, const PngWriteOptions& png = {},
+                                             int pixels = 512, const RobossisXrayOptions& options = {});
 
 }  // namespace robossis

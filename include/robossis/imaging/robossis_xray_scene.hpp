@@ -48,22 +48,22 @@ namespace robossis {
 
 struct RobossisXrayOptions {
   XrayMaterials materials;
-  double thigh_radius = 0.08;             ///< [m] (160 mm thigh)
-  double thigh_margin = 0.06;             ///< soft tissue beyond the femur's ends [m]
+  double thigh_radius = 0.08;  ///< [m] (160 mm thigh)
+  double thigh_margin = 0.06;  ///< soft tissue beyond the femur's ends [m]
   /// Medullary canal radius / shaft radius (0: solid shaft). The cortex gets mu = bone / (1 - ratio), so
   /// a ray through the shaft's axis keeps the bone's opacity (0.8 over the diameter).
   double canal_ratio = 0.55;
-  bool robot = true;                      ///< draw rings, pins and legs
-  double ring_tube_radius = 0.008;        ///< [m]
+  bool robot = true;                        ///< draw rings, pins and legs
+  double ring_tube_radius = 0.008;          ///< [m]
   double ring_arc_begin = -30.0 * kDegree;  ///< [rad]
   double ring_arc_end = 210.0 * kDegree;    ///< [rad]
   int ring_segments = 12;
-  double pin_radius = 0.0025;             ///< 5 mm Schanz pin [m]
-  double post_radius = 0.006;             ///< pin post [m]
+  double pin_radius = 0.0025;                                         ///< 5 mm Schanz pin [m]
+  double post_radius = 0.006;                                         ///< pin post [m]
   std::array<double, 2> pin_angles{45.0 * kDegree, 135.0 * kDegree};  ///< [rad]
-  double fixed_pin_offset = 0.08;         ///< [m] from the fixed ring toward the fracture
-  double moving_pin_offset = 0.05;        ///< [m] from the moving ring toward the fracture
-  double pin_overshoot = 0.015;           ///< [m] past the ring axis
+  double fixed_pin_offset = 0.08;                                     ///< [m] from the fixed ring toward the fracture
+  double moving_pin_offset = 0.05;                                    ///< [m] from the moving ring toward the fracture
+  double pin_overshoot = 0.015;                                       ///< [m] past the ring axis
 };
 
 /// The legs' <visual> shapes of the URDF: lower actuator cylinder, radius [m] and half length [m] (it

@@ -49,15 +49,15 @@ template <class S>
 struct XrayCylinderT {
   Vector3<S> center = Vector3<S>::Zero();
   Matrix3<S> rotation = Matrix3<S>::Identity();  ///< axis = rotation.col(2)
-  S radius = S(0.01);       ///< [m]
-  S half_length = S(0.01);  ///< half the axial length [m]
+  S radius = S(0.01);                            ///< [m]
+  S half_length = S(0.01);                       ///< half the axial length [m]
 };
 template <class S>
 struct XrayCapsuleT {
   Vector3<S> center = Vector3<S>::Zero();
   Matrix3<S> rotation = Matrix3<S>::Identity();  ///< axis = rotation.col(2)
-  S radius = S(0.01);       ///< [m]
-  S half_length = S(0.01);  ///< half length of the core segment (caps excluded) [m]
+  S radius = S(0.01);                            ///< [m]
+  S half_length = S(0.01);                       ///< half length of the core segment (caps excluded) [m]
 };
 
 /// Hollow cylinder: outer radius, bore radius (0 < inner_radius < radius), flat ends.
@@ -65,9 +65,9 @@ template <class S>
 struct XrayTubeT {
   Vector3<S> center = Vector3<S>::Zero();
   Matrix3<S> rotation = Matrix3<S>::Identity();  ///< axis = rotation.col(2)
-  S radius = S(0.014);       ///< outer radius [m]
-  S inner_radius = S(0.007); ///< bore radius [m]
-  S half_length = S(0.01);   ///< [m]
+  S radius = S(0.014);                           ///< outer radius [m]
+  S inner_radius = S(0.007);                     ///< bore radius [m]
+  S half_length = S(0.01);                       ///< [m]
 };
 
 using Ray = RayT<double>;
@@ -251,8 +251,8 @@ template <class S>
   Vector3<S> o, d;
   const Vector3<S> inv = Vector3<S>::Constant(S(1) / c.radius);
   imaging_detail::to_unit_frame(ray, c.center, c.rotation, inv, o, d);
-  const S dt = imaging_detail::unit_capsule(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), c.half_length / c.radius,
-                                            S(0), ray.t_max);
+  const S dt =
+      imaging_detail::unit_capsule(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), c.half_length / c.radius, S(0), ray.t_max);
   return dt > S(0) ? dt * ray.direction.norm() : S(0);
 }
 

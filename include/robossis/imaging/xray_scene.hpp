@@ -111,8 +111,8 @@ class XrayScene {
       ROBOSSIS_THROW_UNLESS(p.size.z() >= 0, "capsule half_length = " << p.size.z() << " m; expected >= 0");
     }
     if (p.shape == XrayShape::kTube) {
-      ROBOSSIS_THROW_UNLESS(p.size.y() < p.size.x(), "tube inner_radius = " << p.size.y() << " m; expected < radius = "
-                                                                             << p.size.x() << " m");
+      ROBOSSIS_THROW_UNLESS(p.size.y() < p.size.x(),
+                            "tube inner_radius = " << p.size.y() << " m; expected < radius = " << p.size.x() << " m");
     }
     prims_.push_back(p);
     return prims_.size() - 1;
@@ -121,9 +121,9 @@ class XrayScene {
   /// Move primitive `index` (validated; throws InvalidArgument for a bad index or pose).
   void set_pose(std::size_t index, const Vector3d& center, const Matrix3d& rotation) {
     check_index(index);
-    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(center), "primitive " << index << " center = ["
-                                                                          << center.transpose() << "] m; expected each within +-"
-                                                                          << kMaxImagingLength << " m");
+    ROBOSSIS_THROW_UNLESS(imaging_position_in_range(center),
+                          "primitive " << index << " center = [" << center.transpose() << "] m; expected each within +-"
+                                       << kMaxImagingLength << " m");
     if (!is_rotation(rotation, kXrayRotationTolerance))
       validate_rotation(rotation, "primitive " + std::to_string(index) + " rotation", kXrayRotationTolerance);
     prims_[index].center = center;
@@ -133,8 +133,8 @@ class XrayScene {
   void set_mu(std::size_t index, double mu) {
     check_index(index);
     ROBOSSIS_THROW_UNLESS(mu >= 0 && mu <= kMaxAttenuation, "primitive " << index << " mu = " << mu
-                                                                          << " 1/m; expected 0 to " << kMaxAttenuation
-                                                                          << " 1/m");
+                                                                         << " 1/m; expected 0 to " << kMaxAttenuation
+                                                                         << " 1/m");
     prims_[index].mu = mu;
   }
 
@@ -180,9 +180,9 @@ class XrayScene {
                                                                                << "]; expected finite values in m");
     const Vector3d a = p1 - p0;
     const double len = a.norm();
-    ROBOSSIS_THROW_UNLESS(len > kXrayMinSegmentLength, "rod end points coincide (|p1 - p0| = " << len << " m); expected > "
-                                                                                             << kXrayMinSegmentLength
-                                                                                             << " m");
+    ROBOSSIS_THROW_UNLESS(len > kXrayMinSegmentLength,
+                          "rod end points coincide (|p1 - p0| = " << len << " m); expected > " << kXrayMinSegmentLength
+                                                                  << " m");
     return add({shape, 0.5 * (p0 + p1), rotation_with_z_axis(a / len), Vector3d(radius, radius, 0.5 * len), mu});
   }
 

@@ -28,7 +28,8 @@ class ContactStage {
   /// Forget the per-pair axis memory (a new session).
   void reset() noexcept { coherence_.reset(); }
 
-  const ContactResult& tick(const Pose& X_FM, const Twist& V_F, const PenaltyParameters& penalty, ContactResult& out) noexcept {
+  const ContactResult& tick(const Pose& X_FM, const Twist& V_F, const PenaltyParameters& penalty,
+                            ContactResult& out) noexcept {
     compute_bone_contact(bones_, penalty, quality_, X_FM, V_F, contact_, coherence_);
     out.contact_count = static_cast<int>(contact_.contact_count);
     out.max_depth = contact_.max_depth;
@@ -42,7 +43,8 @@ class ContactStage {
     }
     out.any_pair_kept = kept;
     out.any_pair_guarded = guarded;
-    for (int i = 0; i < out.pair_count; ++i) store_pair(static_cast<std::size_t>(i), out.pairs[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < out.pair_count; ++i)
+      store_pair(static_cast<std::size_t>(i), out.pairs[static_cast<std::size_t>(i)]);
     return out;
   }
 

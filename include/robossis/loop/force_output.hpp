@@ -99,8 +99,10 @@ class ForceOutput {
     out.force_ramp = rise(out, time);
     c.force_D *= out.force_ramp;
     c.torque_D *= out.force_ramp;
-    if (force_rate_limit_ > 0) out.force_slew_limited = slew_limit(c.force_D, last_written_.force_D, force_rate_limit_ * dt);
-    if (torque_rate_limit_ > 0) out.torque_slew_limited = slew_limit(c.torque_D, last_written_.torque_D, torque_rate_limit_ * dt);
+    if (force_rate_limit_ > 0)
+      out.force_slew_limited = slew_limit(c.force_D, last_written_.force_D, force_rate_limit_ * dt);
+    if (torque_rate_limit_ > 0)
+      out.torque_slew_limited = slew_limit(c.torque_D, last_written_.torque_D, torque_rate_limit_ * dt);
     c.expiry = r.time + command_lifetime_;
     return finish(c, out);
   }

@@ -97,7 +97,8 @@ class HapticLoop {
     stability_.report(snapshot_);
   }
   /// A temporary scene would dangle: the loop keeps a reference to it.
-  HapticLoop(const Scene&&, HapticDevice&, const TeleopMapper&, const HapticLoopConfig& = {}, const MuscleSet* = nullptr) = delete;
+  HapticLoop(const Scene&&, HapticDevice&, const TeleopMapper&, const HapticLoopConfig& = {},
+             const MuscleSet* = nullptr) = delete;
 
   /// Open the device if needed, enable forces, read a first sample and anchor the mapper there with the
   /// robot at its start pose. Throws InvalidArgument if the device gives no valid sample or the start pose
@@ -111,11 +112,13 @@ class HapticLoop {
                                                       << to_string(device_.fault_reason()) << ")");
     DeviceReading r;
     const DeviceResult rr = device_.read(r);
-    ROBOSSIS_THROW_UNLESS(rr == DeviceResult::kOk && is_valid_sample(r), "HapticLoop::start: no valid first device sample");
+    ROBOSSIS_THROW_UNLESS(rr == DeviceResult::kOk && is_valid_sample(r),
+                          "HapticLoop::start: no valid first device sample");
     const Pose X0 = config_.start_pose_is_home ? scene_.robot.home() : config_.start_pose;
     const IkResult& at_start = motion_.solve(X0);
     ROBOSSIS_THROW_UNLESS(at_start.ok(), "HapticLoop::start: start pose [" << X0.position.transpose()
-                                                                           << "] m is not reachable (IK " << to_string(at_start.status) << ")");
+                                                                           << "] m is not reachable (IK "
+                                                                           << to_string(at_start.status) << ")");
     counters_ = LoopCounters{};
     stability_.reset();
     stability_.run_or_throw(motion_.mapper(), "HapticLoop::start");
@@ -160,8 +163,9 @@ class HapticLoop {
       mapper.set_scale(old);
       (void)stability_.run(mapper);
       ROBOSSIS_THROW_UNLESS(false, "HapticLoop::set_motion_scale: scale = "
-                                       << scale << " refused by the stability guard (hand stiffness " << bad.hand_stiffness
-                                       << " N/m, limit " << bad.stiffness_limit << "; passivity margin " << bad.passivity_margin
+                                       << scale << " refused by the stability guard (hand stiffness "
+                                       << bad.hand_stiffness << " N/m, limit " << bad.stiffness_limit
+                                       << "; passivity margin " << bad.passivity_margin
                                        << " N s/m, expected > 0); scale kept at " << old);
     }
     stability_.report(snapshot_);
@@ -192,8 +196,9 @@ class HapticLoop {
       const IkResult& at_rest = motion_.solve(X);
       ROBOSSIS_THROW_UNLESS(at_rest.ok(), "HapticLoop::reenable: latched fault '"
                                               << latched_name() << "'; FK " << to_string(snapshot_.fk_status)
-                                              << " and the last achieved pose [" << X.position.transpose() << "] m has no IK ("
-                                              << to_string(at_rest.status) << "); expected start() to restart from the start pose");
+                                              << " and the last achieved pose [" << X.position.transpose()
+                                              << "] m has no IK (" << to_string(at_rest.status)
+                                              << "); expected start() to restart from the start pose");
       motion_.reset(r, X, at_rest.q(), snapshot_);
       follower_.reset(at_rest.q(), at_rest.passive_angles, X, snapshot_);
     }
@@ -223,7 +228,9 @@ class HapticLoop {
   [[nodiscard]] const TunnellingCheck& tunnelling() const noexcept { return stability_.tunnelling(); }
   /// Penalty parameters in use (the config's, or the guard's clamp under StabilityAction::kClamp).
   [[nodiscard]] const PenaltyParameters& penalty() const noexcept { return stability_.penalty(); }
-  [[nodiscard]] const PassivityController& passivity_controller() const noexcept { return force_.passivity_controller(); }
+  [[nodiscard]] const PassivityController& passivity_controller() const noexcept {
+    return force_.passivity_controller();
+  }
 
  private:
   friend class LoopRunner;
@@ -265,8 +272,8 @@ class HapticLoop {
   // The first problem in stage order; a latched fault overrides them all.
   static LoopStatus tick_status(const HapticSnapshot& s) noexcept {
     if (s.fault_latched) return LoopStatus::kFaultLatched;
-    const LoopStatus in_order[] = {s.sample_status, s.motion_status, gives_pose(s.fk_status) ? LoopStatus::kOk : LoopStatus::kFkFailed,
-                                   s.force_status};
+    const LoopStatus in_order[] = {s.sample_status, s.motion_status,
+                                   gives_pose(s.fk_status) ? LoopStatus::kOk : LoopStatus::kFkFailed, s.force_status};
     for (const LoopStatus status : in_order)
       if (status != LoopStatus::kOk) return status;
     return LoopStatus::kOk;
@@ -320,28 +327,32 @@ class HapticLoop {
       ROBOSSIS_THROW_UNLESS(e == DeviceResult::kOk, "HapticLoop::reenable: latched fault '"
                                                         << latched_name() << "'; enable_forces failed (device state "
                                                         << to_string(device_.state()) << ", fault "
-                                                        << to_string(device_.fault_reason()) << "); expected a working device");
+                                                        << to_string(device_.fault_reason())
+                                                        << "); expected a working device");
     }
     const DeviceResult rr = device_.read(r);
     ROBOSSIS_THROW_UNLESS(rr == DeviceResult::kOk && r.state != DeviceState::kFault,
-                          "HapticLoop::reenable: latched fault '" << latched_name() << "'; the device read failed (state "
-                                                                  << to_string(device_.state()) << ", fault "
-                                                                  << to_string(device_.fault_reason())
-                                                                  << "); expected a valid fresh sample");
-    ROBOSSIS_THROW_UNLESS(r.sequence > gate_.last_sequence(), "HapticLoop::reenable: latched fault '"
-                                                                  << latched_name() << "'; the device is still stale (sequence "
-                                                                  << r.sequence << " did not advance past " << gate_.last_sequence()
-                                                                  << "); expected a fresh sample with a larger sequence number "
-                                                                     "(start() again if the device restarted its counter)");
+                          "HapticLoop::reenable: latched fault '"
+                              << latched_name() << "'; the device read failed (state " << to_string(device_.state())
+                              << ", fault " << to_string(device_.fault_reason()) << "); expected a valid fresh sample");
+    ROBOSSIS_THROW_UNLESS(r.sequence > gate_.last_sequence(),
+                          "HapticLoop::reenable: latched fault '"
+                              << latched_name() << "'; the device is still stale (sequence " << r.sequence
+                              << " did not advance past " << gate_.last_sequence()
+                              << "); expected a fresh sample with a larger sequence number "
+                                 "(start() again if the device restarted its counter)");
     ROBOSSIS_THROW_UNLESS(std::isfinite(r.time), "HapticLoop::reenable: latched fault '"
                                                      << latched_name() << "'; the device sample time = " << r.time
                                                      << " s; expected a finite device clock");
-    ROBOSSIS_THROW_UNLESS(is_valid_sample(r), "HapticLoop::reenable: latched fault '"
-                                                  << latched_name()
-                                                  << "'; the device sample is non-finite or not a rotation; expected a valid sample");
+    ROBOSSIS_THROW_UNLESS(is_valid_sample(r),
+                          "HapticLoop::reenable: latched fault '"
+                              << latched_name()
+                              << "'; the device sample is non-finite or not a rotation; expected a valid sample");
     return rr;
   }
-  [[nodiscard]] const char* latched_name() const noexcept { return gate_.latched() ? to_string(gate_.latched_fault()) : "none"; }
+  [[nodiscard]] const char* latched_name() const noexcept {
+    return gate_.latched() ? to_string(gate_.latched_fault()) : "none";
+  }
   void require_no_runner(const char* where) const {
     ROBOSSIS_THROW_UNLESS(!runner_active(), where << ": a LoopRunner is running this loop; expected it stopped first");
   }

@@ -45,21 +45,24 @@ struct LoopStabilitySettings {
   /// would silently change the paper's force law; the loop reports it instead.
   StabilityAction action = StabilityAction::kWarn;
   double rate_hz = kDefaultLoopRateHz;  ///< nominal loop rate for the bounds (T = 1 / rate)
-  double delay = 0.0;               ///< [s] extra pure delay t_d between the sample and the force
-  double physical_damping = -1.0;   ///< b [N s/m]; < 0: estimated from the device capabilities
-  double safety = 0.9;              ///< clamped values are safety x the limit
-  double tunnelling_fraction = 0.1; ///< v_max T must stay below this fraction of the smallest half extent
+  double delay = 0.0;                   ///< [s] extra pure delay t_d between the sample and the force
+  double physical_damping = -1.0;       ///< b [N s/m]; < 0: estimated from the device capabilities
+  double safety = 0.9;                  ///< clamped values are safety x the limit
+  double tunnelling_fraction = 0.1;     ///< v_max T must stay below this fraction of the smallest half extent
 
   void validate() const {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz > 0, "stability.rate_hz = " << rate_hz << " Hz; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz > 0,
+                          "stability.rate_hz = " << rate_hz << " Hz; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(delay) && delay >= 0, "stability.delay = " << delay << " s; expected >= 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(physical_damping),
-                          "stability.physical_damping = " << physical_damping << " N s/m; expected finite (< 0: estimated)");
+                          "stability.physical_damping = " << physical_damping
+                                                          << " N s/m; expected finite (< 0: estimated)");
     ROBOSSIS_THROW_UNLESS(std::isfinite(safety) && safety > 0 && safety <= 1,
                           "stability.safety = " << safety << "; expected 0 < safety <= 1");
     ROBOSSIS_THROW_UNLESS(std::isfinite(tunnelling_fraction) && tunnelling_fraction > 0 && tunnelling_fraction <= 1,
                           "stability.tunnelling_fraction = " << tunnelling_fraction << "; expected 0 < value <= 1");
-    ROBOSSIS_THROW_UNLESS(action == StabilityAction::kWarn || action == StabilityAction::kClamp || action == StabilityAction::kRefuse,
+    ROBOSSIS_THROW_UNLESS(action == StabilityAction::kWarn || action == StabilityAction::kClamp ||
+                              action == StabilityAction::kRefuse,
                           "stability.action = " << static_cast<int>(action) << "; expected warn, clamp or refuse");
   }
 };
@@ -70,11 +73,11 @@ struct LoopStabilitySettings {
 inline constexpr double kMaxTickDt = 0.1;
 
 struct HapticLoopConfig {
-  PenaltyParameters penalty{};           ///< k, c of eq. 6-7 (paper: 1000 N/m, 10 N s/m)
-  JointDriveParameters drive{};           ///< actuator drives (DriveMode::kIdeal for a kinematic robot)
-  double force_gain = 1.0;                ///< device force = gain * R_FD^T F_F
-  double torque_gain = 0.0;               ///< device torque = gain * R_FD^T tau_F (0: force only, as the paper)
-  double command_lifetime = 0.005;        ///< [s] expiry = sample time + lifetime
+  PenaltyParameters penalty{};      ///< k, c of eq. 6-7 (paper: 1000 N/m, 10 N s/m)
+  JointDriveParameters drive{};     ///< actuator drives (DriveMode::kIdeal for a kinematic robot)
+  double force_gain = 1.0;          ///< device force = gain * R_FD^T F_F
+  double torque_gain = 0.0;         ///< device torque = gain * R_FD^T tau_F (0: force only, as the paper)
+  double command_lifetime = 0.005;  ///< [s] expiry = sample time + lifetime
   /// [s] the force rises linearly from 0 over this time after start(), reenable() and every recovery from
   /// bad data, once the enable wait below has ended (CHAI3D's force rise; no force step into the hand). 0: off.
   double force_rise_time = 0.1;
@@ -114,16 +117,18 @@ struct HapticLoopConfig {
   bool passivity_control = false;
   PassivityControllerParameters passivity{};
   LoopStabilitySettings stability{};
-  int clutch_button = 0;                  ///< button that engages the clutch; -1: none
-  bool start_pose_is_home = true;         ///< robot starts at the model's home pose, else at `start_pose`
+  int clutch_button = 0;           ///< button that engages the clutch; -1: none
+  bool start_pose_is_home = true;  ///< robot starts at the model's home pose, else at `start_pose`
   Pose start_pose{};
-  TissueLoadConfig tissue{};              ///< muscle and soft-tissue load (inactive without muscles or gains)
+  TissueLoadConfig tissue{};  ///< muscle and soft-tissue load (inactive without muscles or gains)
 
   void validate() const {
     (void)PenaltyParameters::checked(penalty.stiffness, penalty.damping, penalty.angular_damping);
     drive.validate();
-    ROBOSSIS_THROW_UNLESS(std::isfinite(force_gain) && force_gain >= 0, "force_gain = " << force_gain << "; expected >= 0");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(torque_gain) && torque_gain >= 0, "torque_gain = " << torque_gain << "; expected >= 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(force_gain) && force_gain >= 0,
+                          "force_gain = " << force_gain << "; expected >= 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(torque_gain) && torque_gain >= 0,
+                          "torque_gain = " << torque_gain << "; expected >= 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(command_lifetime) && command_lifetime > 0,
                           "command_lifetime = " << command_lifetime << " s; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(force_rise_time) && force_rise_time >= 0,
@@ -140,7 +145,8 @@ struct HapticLoopConfig {
     passivity.validate();
     stability.validate();
     tissue.validate();
-    ROBOSSIS_THROW_UNLESS(clutch_button >= -1 && clutch_button < 32, "clutch_button = " << clutch_button << "; expected -1..31");
+    ROBOSSIS_THROW_UNLESS(clutch_button >= -1 && clutch_button < 32,
+                          "clutch_button = " << clutch_button << "; expected -1..31");
   }
 };
 

@@ -34,9 +34,12 @@ struct ActuatorDrive {
   double inertia = 0.0;     ///< m [kg] or [kg*m^2]
 
   void validate(const char* what) const {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(stiffness) && stiffness > 0, what << " stiffness = " << stiffness << "; expected > 0");
-    ROBOSSIS_THROW_UNLESS(std::isfinite(damping) && damping >= 0, what << " damping = " << damping << "; expected >= 0");
-    ROBOSSIS_THROW_UNLESS(max_effort > 0 && !std::isnan(max_effort), what << " max_effort = " << max_effort << "; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(stiffness) && stiffness > 0,
+                          what << " stiffness = " << stiffness << "; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(damping) && damping >= 0,
+                          what << " damping = " << damping << "; expected >= 0");
+    ROBOSSIS_THROW_UNLESS(max_effort > 0 && !std::isnan(max_effort),
+                          what << " max_effort = " << max_effort << "; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(inertia) && inertia > 0, what << " inertia = " << inertia << "; expected > 0");
   }
 };
@@ -46,7 +49,9 @@ enum class DriveMode : std::uint8_t {
   kIdeal,    ///< joints equal their targets (kinematic)
 };
 
-[[nodiscard]] inline const char* to_string(DriveMode d) noexcept { return d == DriveMode::kIdeal ? "ideal" : "dynamic"; }
+[[nodiscard]] inline const char* to_string(DriveMode d) noexcept {
+  return d == DriveMode::kIdeal ? "ideal" : "dynamic";
+}
 
 /// "dynamic" or "ideal"; throws InvalidArgument otherwise.
 [[nodiscard]] inline DriveMode drive_mode_from_string(const std::string& s) {

@@ -62,7 +62,8 @@ class LatencyHistogram {
     for (std::size_t i = 0; i < n_; ++i) total += bins_[i].load(std::memory_order_relaxed);
     if (total == 0) return 0.0;
     q = std::clamp(q, 0.0, 1.0);
-    const std::uint64_t rank = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(total))));
+    const std::uint64_t rank =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(q * static_cast<double>(total))));
     std::uint64_t acc = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       acc += bins_[i].load(std::memory_order_relaxed);

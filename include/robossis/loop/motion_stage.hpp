@@ -39,7 +39,9 @@ class MotionStage {
     out.q_target = q;
   }
   /// Measure the next increment from this sample without moving the robot target.
-  void reanchor(const DeviceReading& reading) noexcept { mapper_.reanchor(reading.X_DH.position, reading.X_DH.rotation); }
+  void reanchor(const DeviceReading& reading) noexcept {
+    mapper_.reanchor(reading.X_DH.position, reading.X_DH.rotation);
+  }
 
   /// `sample` is the sample gate's verdict: an accepted sample has passed is_valid_sample, so the mapper
   /// does not check it a second time.

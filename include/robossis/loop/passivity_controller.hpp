@@ -32,21 +32,23 @@
 namespace robossis {
 
 struct PassivityControllerParameters {
-  double max_damping = 30.0;      ///< alpha cap [N*s/m] (SAI2 POPC; sigma.7 damping limit 30 N*s/m)
-  double velocity_floor = kPassivityVelocityFloor;  ///< [m/s] below this speed no damping is added (alpha would blow up)
+  double max_damping = 30.0;  ///< alpha cap [N*s/m] (SAI2 POPC; sigma.7 damping limit 30 N*s/m)
+  double velocity_floor =
+      kPassivityVelocityFloor;  ///< [m/s] below this speed no damping is added (alpha would blow up)
   void validate() const {
-    ROBOSSIS_THROW_UNLESS(std::isfinite(max_damping) && max_damping > 0, "max_damping = " << max_damping << "; expected > 0");
+    ROBOSSIS_THROW_UNLESS(std::isfinite(max_damping) && max_damping > 0,
+                          "max_damping = " << max_damping << "; expected > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(velocity_floor) && velocity_floor > 0,
                           "velocity_floor = " << velocity_floor << " m/s; expected > 0");
   }
 };
 
 enum class PassivityStatus : std::uint8_t {
-  kPassive,      ///< E >= 0: force unchanged
-  kDamped,       ///< E < 0 was dissipated this tick
-  kSaturated,    ///< alpha hit max_damping: E still negative (the remainder is carried)
-  kTooSlow,      ///< E < 0 but |v| < velocity_floor: force unchanged, E carried
-  kInvalidInput, ///< NaN/Inf or dt <= 0: zero force, observer unchanged
+  kPassive,       ///< E >= 0: force unchanged
+  kDamped,        ///< E < 0 was dissipated this tick
+  kSaturated,     ///< alpha hit max_damping: E still negative (the remainder is carried)
+  kTooSlow,       ///< E < 0 but |v| < velocity_floor: force unchanged, E carried
+  kInvalidInput,  ///< NaN/Inf or dt <= 0: zero force, observer unchanged
 };
 
 struct PassivityOutput {
@@ -97,8 +99,8 @@ class PassivityController {
   PassivityOutput step_delayed(const Vector3d& applied_force, const Vector3d& displacement, const Vector3d& force,
                                const Vector3d& velocity, double dt) noexcept {
     PassivityOutput o;
-    if (!(dt > 0.0) || !std::isfinite(dt) || !applied_force.allFinite() || !displacement.allFinite() || !force.allFinite() ||
-        !velocity.allFinite()) {
+    if (!(dt > 0.0) || !std::isfinite(dt) || !applied_force.allFinite() || !displacement.allFinite() ||
+        !force.allFinite() || !velocity.allFinite()) {
       o.energy = energy_;
       o.status = PassivityStatus::kInvalidInput;
       pending_damping_.setZero();
@@ -126,7 +128,7 @@ class PassivityController {
     o.energy = energy_;
     return o;
   }
-  [[nodiscard]] double energy() const noexcept { return energy_; }        ///< E [J] (>= 0: passive so far)
+  [[nodiscard]] double energy() const noexcept { return energy_; }  ///< E [J] (>= 0: passive so far)
   /// Energy taken out by alpha [J] (step_delayed: measured as alpha v(n) . (x(n+1) - x(n)) of the commanded damper)
   [[nodiscard]] double dissipated() const noexcept { return dissipated_; }
   void reset() noexcept {

@@ -17,13 +17,14 @@ namespace robossis {
 /// limits (CHAI3D's margin) scaled to the loop rate (a stiffness limit quoted at rated_rate_hz scales with
 /// the rate).
 struct RenderedImpedance {
-  double stiffness = 0.0, damping = 0.0;          ///< [N/m], [N*s/m] at the hand
+  double stiffness = 0.0, damping = 0.0;              ///< [N/m], [N*s/m] at the hand
   double stiffness_limit = 0.0, damping_limit = 0.0;  ///< 0.5 x device limits at the loop rate
   [[nodiscard]] bool ok() const noexcept { return stiffness <= stiffness_limit && damping <= damping_limit; }
 };
 
 [[nodiscard]] inline RenderedImpedance rendered_impedance(const HapticLoopConfig& c, const TeleopMapper& m,
-                                                          const DeviceCapabilities& caps, double rate_hz = kDefaultLoopRateHz) noexcept {
+                                                          const DeviceCapabilities& caps,
+                                                          double rate_hz = kDefaultLoopRateHz) noexcept {
   RenderedImpedance r;
   r.stiffness = c.force_gain * m.scale() * c.penalty.stiffness;
   r.damping = c.force_gain * m.scale() * c.penalty.damping;

@@ -100,12 +100,15 @@ class SampleGate {
 
  private:
   // The checks of an unlatched loop, in order; may latch. Returns the sample's problem (kOk: none).
-  LoopStatus judge(const HapticDevice& device, const DeviceReading& r, bool answered, DeviceResult read_result) noexcept {
+  LoopStatus judge(const HapticDevice& device, const DeviceReading& r, bool answered,
+                   DeviceResult read_result) noexcept {
     if (!answered) {
       if (latch_device_faults_) {
         const FaultReason why = r.fault != FaultReason::kNone ? r.fault : device.fault_reason();
         const bool fault = read_result == DeviceResult::kFault || r.state == DeviceState::kFault;
-        latch(why == FaultReason::kDisconnected ? LoopFault::kDisconnected : fault ? LoopFault::kDeviceFault : LoopFault::kDeviceError,
+        latch(why == FaultReason::kDisconnected ? LoopFault::kDisconnected
+              : fault                           ? LoopFault::kDeviceFault
+                                                : LoopFault::kDeviceError,
               why);
       }
       return LoopStatus::kDeviceError;
@@ -139,12 +142,12 @@ class SampleGate {
   double stale_timeout_;
   bool latch_device_faults_;
   std::uint64_t last_sequence_ = 0;
-  double last_time_ = 0.0;         // device time of the last accepted sample
-  double stale_time_ = 0.0;         // [s] loop time since the sequence number last advanced
+  double last_time_ = 0.0;   // device time of the last accepted sample
+  double stale_time_ = 0.0;  // [s] loop time since the sequence number last advanced
   bool latched_ = false;
   LoopFault latched_fault_ = LoopFault::kNone;
   FaultReason latched_reason_ = FaultReason::kNone;
-  bool last_rejected_ = false;          // the last sample was rejected: the next accepted one is a recovery
+  bool last_rejected_ = false;  // the last sample was rejected: the next accepted one is a recovery
 };
 
 }  // namespace robossis

@@ -39,11 +39,12 @@ class SimulatedFollower final : public Follower {
     ROBOSSIS_THROW_UNLESS(drive_.max_step() >= kMaxTickDt,
                           "HapticLoop: drive.linear/rotary stiffness / inertia give a largest stable step of "
                               << drive_.max_step() << " s; expected at least kMaxTickDt = " << kMaxTickDt
-                              << " s (stiffness / inertia <= " << std::pow(JointDrive::kMaxSubsteps * 0.25 / kMaxTickDt, 2)
-                              << " s^-2)");
+                              << " s (stiffness / inertia <= "
+                              << std::pow(JointDrive::kMaxSubsteps * 0.25 / kMaxTickDt, 2) << " s^-2)");
   }
 
-  void reset(const Vector6d& q, const Vector3d& passive_angles, const Pose& X_FM, FollowerResult& out) noexcept override {
+  void reset(const Vector6d& q, const Vector3d& passive_angles, const Pose& X_FM,
+             FollowerResult& out) noexcept override {
     drive_.reset(q);
     passive_angles_ = passive_angles;
     achieved_ = X_FM;

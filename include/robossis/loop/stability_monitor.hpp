@@ -25,7 +25,10 @@ class StabilityMonitor {
  public:
   /// `bones` must outlive the monitor (the tunnelling check reads their half extents).
   StabilityMonitor(const HapticLoopConfig& config, const BoneModel& bones) noexcept
-      : settings_(config.stability), configured_penalty_(config.penalty), force_gain_(config.force_gain), bones_(bones) {
+      : settings_(config.stability),
+        configured_penalty_(config.penalty),
+        force_gain_(config.force_gain),
+        bones_(bones) {
     penalty_ = config.penalty;
   }
   /// The device side of the guard's input (copied once here: a run must not copy the name string).
@@ -73,17 +76,19 @@ class StabilityMonitor {
   void run_or_throw(const TeleopMapper& mapper, const char* where) {
     if (run(mapper) || settings_.action != StabilityAction::kRefuse) return;
     const StabilityGuardResult& r = guard_result_;
-    ROBOSSIS_THROW_UNLESS(false, where << ": the stability guard refuses the configuration (stability.action = refuse): "
-                                       << "motion scale " << guard_input_.motion_scale << ", hand stiffness "
-                                       << r.hand_stiffness << " N/m (limit " << r.stiffness_limit << "), hand damping "
-                                       << r.hand_damping << " N s/m (limit " << r.damping_limit << "), passivity margin "
-                                       << r.passivity_margin << " N s/m (expected > 0); tunnelling step " << tunnelling_.step
-                                       << " m vs " << settings_.tunnelling_fraction << " x smallest half extent "
-                                       << tunnelling_.smallest_half_extent << " m");
+    ROBOSSIS_THROW_UNLESS(false,
+                          where << ": the stability guard refuses the configuration (stability.action = refuse): "
+                                << "motion scale " << guard_input_.motion_scale << ", hand stiffness "
+                                << r.hand_stiffness << " N/m (limit " << r.stiffness_limit << "), hand damping "
+                                << r.hand_damping << " N s/m (limit " << r.damping_limit << "), passivity margin "
+                                << r.passivity_margin << " N s/m (expected > 0); tunnelling step " << tunnelling_.step
+                                << " m vs " << settings_.tunnelling_fraction << " x smallest half extent "
+                                << tunnelling_.smallest_half_extent << " m");
   }
   /// Re-run when the scale or the cap changed since the last run (a few flops, no heap).
   void follow(const TeleopMapper& mapper) noexcept {
-    if (mapper.scale() != guard_input_.motion_scale || mapper.max_linear_velocity() != checked_max_velocity_) (void)run(mapper);
+    if (mapper.scale() != guard_input_.motion_scale || mapper.max_linear_velocity() != checked_max_velocity_)
+      (void)run(mapper);
   }
   void report(StabilityReport& out) const noexcept {
     out.stability = guard_result_;

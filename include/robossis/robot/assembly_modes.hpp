@@ -42,7 +42,7 @@ struct AssemblyModesT {
   static constexpr int kMaxModes = 16;
   std::array<AssemblyModeT<S>, kMaxModes> modes{};
   int count = 0;
-  int current = -1;  ///< index of the mode nearest the reference psi (-1 without a reference or modes)
+  int current = -1;        ///< index of the mode nearest the reference psi (-1 without a reference or modes)
   bool truncated = false;  ///< more than kMaxModes distinct candidates were found (should not happen)
 };
 
@@ -88,8 +88,8 @@ inline bool partner_angles(const LegCircleT<S>& c, const Vector3<NonDeduced<S>>&
 
 /// f(psi_1) on branch pair (b2, b3); false where a branch does not exist.
 template <class S>
-inline bool branch_residual(const std::array<LegCircleT<S>, 3>& c, const Vector3<NonDeduced<S>>& l2, S psi1, int b2, int b3,
-                            Vector3<S>& psi, S& f) noexcept {
+inline bool branch_residual(const std::array<LegCircleT<S>, 3>& c, const Vector3<NonDeduced<S>>& l2, S psi1, int b2,
+                            int b3, Vector3<S>& psi, S& f) noexcept {
   const Vector3<S> B1 = c[0].point(psi1);
   S p2[2], p3[2];
   if (!partner_angles(c[1], B1, l2[0], p2[0], p2[1])) return false;
@@ -229,8 +229,9 @@ inline void select_current_mode(AssemblyModesT<S>& out, const Vector3<NonDeduced
 
 /// All real assembly modes for (lengths, angles). `reference` (optional) selects `current`.
 template <class S>
-inline void assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths, const Vector3<NonDeduced<S>>& angles,
-                           AssemblyModesT<S>& out, const Vector3<NonDeduced<S>>* reference = nullptr,
+inline void assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths,
+                           const Vector3<NonDeduced<S>>& angles, AssemblyModesT<S>& out,
+                           const Vector3<NonDeduced<S>>* reference = nullptr,
                            const AssemblyModeOptionsT<S>& opt = {}) noexcept {
   out = AssemblyModesT<S>{};
   if (!lengths.allFinite() || !angles.allFinite() || !(lengths.minCoeff() > S(0)) ||
@@ -238,7 +239,8 @@ inline void assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDedu
     return;
   detail::AssemblyModeSearchT<S> search{model, lengths, {}, RingTriangleT<S>::from(model), {}, opt.dedupe, out};
   for (std::size_t i = 0; i < 3; ++i)
-    search.c[i] = LegCircleT<S>::from(model.legs[i], lengths[static_cast<Eigen::Index>(i)], angles[static_cast<Eigen::Index>(i)]);
+    search.c[i] =
+        LegCircleT<S>::from(model.legs[i], lengths[static_cast<Eigen::Index>(i)], angles[static_cast<Eigen::Index>(i)]);
   search.polish.max_iterations = kAssemblyModePolishIterations;
   search.polish.check_limits = false;
   for (int b2 = 0; b2 < 2; ++b2) {
@@ -249,8 +251,10 @@ inline void assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDedu
 
 /// Returning overload.
 template <class S>
-[[nodiscard]] inline AssemblyModesT<S> assembly_modes(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths,
-                                                      const Vector3<NonDeduced<S>>& angles, const Vector3<NonDeduced<S>>* reference = nullptr,
+[[nodiscard]] inline AssemblyModesT<S> assembly_modes(const RobossisModelT<S>& model,
+                                                      const Vector3<NonDeduced<S>>& lengths,
+                                                      const Vector3<NonDeduced<S>>& angles,
+                                                      const Vector3<NonDeduced<S>>* reference = nullptr,
                                                       const AssemblyModeOptionsT<S>& opt = {}) noexcept {
   AssemblyModesT<S> r;
   assembly_modes(model, lengths, angles, r, reference, opt);

@@ -54,7 +54,8 @@ template <class S>
 
 /// Conditioning at (position, rotation).
 template <class S>
-[[nodiscard]] inline ConditioningT<S> conditioning(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& position,
+[[nodiscard]] inline ConditioningT<S> conditioning(const RobossisModelT<S>& model,
+                                                   const Vector3<NonDeduced<S>>& position,
                                                    const Matrix3<NonDeduced<S>>& rotation,
                                                    const SingularityThresholdsT<S>& th = {}) noexcept {
   return conditioning(model, ik(model, position, rotation), th);
@@ -63,7 +64,8 @@ template <class S>
 /// Singularity flag at (position, rotation).
 template <class S>
 [[nodiscard]] inline bool is_singular(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& position,
-                                      const Matrix3<NonDeduced<S>>& rotation, const SingularityThresholdsT<S>& th = {}) noexcept {
+                                      const Matrix3<NonDeduced<S>>& rotation,
+                                      const SingularityThresholdsT<S>& th = {}) noexcept {
   return conditioning(model, position, rotation, th).singular;
 }
 

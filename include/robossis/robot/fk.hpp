@@ -50,7 +50,8 @@ struct RingTriangleT {
   Matrix3<S> F_b = Matrix3<S>::Identity();
   Vector3<S> centroid_b = Vector3<S>::Zero();
 
-  [[nodiscard]] static Matrix3<S> frame_of(const Vector3<NonDeduced<S>>& p1, const Vector3<NonDeduced<S>>& p2, const Vector3<NonDeduced<S>>& p3) noexcept {
+  [[nodiscard]] static Matrix3<S> frame_of(const Vector3<NonDeduced<S>>& p1, const Vector3<NonDeduced<S>>& p2,
+                                           const Vector3<NonDeduced<S>>& p3) noexcept {
     const Vector3<S> x = (p2 - p1).normalized();
     const Vector3<S> z = x.cross(p3 - p1).normalized();
     Matrix3<S> F;
@@ -61,8 +62,8 @@ struct RingTriangleT {
     const Vector3<NonDeduced<S>>& b1 = m.legs[0].platform_anchor;
     const Vector3<NonDeduced<S>>& b2 = m.legs[1].platform_anchor;
     const Vector3<NonDeduced<S>>& b3 = m.legs[2].platform_anchor;
-    return {Vector3<S>((b1 - b2).squaredNorm(), (b2 - b3).squaredNorm(), (b1 - b3).squaredNorm()),
-            frame_of(b1, b2, b3), (b1 + b2 + b3) / S(3)};
+    return {Vector3<S>((b1 - b2).squaredNorm(), (b2 - b3).squaredNorm(), (b1 - b3).squaredNorm()), frame_of(b1, b2, b3),
+            (b1 + b2 + b3) / S(3)};
   }
   /// X_FM from the three spherical centres (docs/robossis_kinematics.md §6).
   void pose_from_points(const std::array<Vector3<S>, 3>& B, Vector3<S>& P, Matrix3<S>& R) const noexcept {
@@ -73,8 +74,9 @@ struct RingTriangleT {
 
 /// Residual g(psi) and its Jacobian dg/dpsi (docs/robossis_kinematics.md §6).
 template <class S>
-inline void fk_residual(const std::array<LegCircleT<S>, 3>& c, const Vector3<NonDeduced<S>>& l2, const Vector3<NonDeduced<S>>& psi,
-                        Vector3<S>& g, Matrix3<S>& J, std::array<Vector3<S>, 3>& B) noexcept {
+inline void fk_residual(const std::array<LegCircleT<S>, 3>& c, const Vector3<NonDeduced<S>>& l2,
+                        const Vector3<NonDeduced<S>>& psi, Vector3<S>& g, Matrix3<S>& J,
+                        std::array<Vector3<S>, 3>& B) noexcept {
   std::array<Vector3<S>, 3> dB;
   for (std::size_t i = 0; i < 3; ++i) {
     const S s = std::sin(psi[static_cast<Eigen::Index>(i)]), co = std::cos(psi[static_cast<Eigen::Index>(i)]);
@@ -89,12 +91,12 @@ inline void fk_residual(const std::array<LegCircleT<S>, 3>& c, const Vector3<Non
 }
 
 enum class FkStatus : std::uint8_t {
-  kConverged,     ///< |g| below tolerance and every joint within limits
-  kJointLimit,    ///< converged, but a joint (input d/theta, or psi / cone) is outside its limits
-  kMaxIterations, ///< not converged within max_iterations (pose holds the best iterate)
-  kSingular,      ///< no step could reduce |g| (singular configuration / no assembly near the seed)
-  kInvalidInput,  ///< non-finite lengths, angles or seed, a length <= 0, or lengths so large that the
-                  ///< iterates overflow (outputs zero / identity, never Inf or NaN)
+  kConverged,      ///< |g| below tolerance and every joint within limits
+  kJointLimit,     ///< converged, but a joint (input d/theta, or psi / cone) is outside its limits
+  kMaxIterations,  ///< not converged within max_iterations (pose holds the best iterate)
+  kSingular,       ///< no step could reduce |g| (singular configuration / no assembly near the seed)
+  kInvalidInput,   ///< non-finite lengths, angles or seed, a length <= 0, or lengths so large that the
+                   ///< iterates overflow (outputs zero / identity, never Inf or NaN)
 };
 
 [[nodiscard]] inline const char* to_string(FkStatus s) noexcept {
@@ -135,12 +137,13 @@ struct FkOptionsT {
 /// FK result. Python: `.ok`, `.position`, `.rotation`.
 template <class S>
 struct FkResultT {
-  Vector3<S> position = Vector3<S>::Zero();         ///< P [m]
-  Matrix3<S> rotation = Matrix3<S>::Identity();     ///< R
-  Vector3<S> passive_angles = Vector3<S>::Zero();   ///< psi_i [rad], wrapped to (-pi, pi]
-  std::array<Vector3<S>, 3> spherical_centers{Vector3<S>::Zero(), Vector3<S>::Zero(), Vector3<S>::Zero()};    ///< B_i in {F}
-  std::array<LegStatusT<S>, 3> legs{};              ///< limit status per leg (when check_limits)
-  int iterations = 0;                               ///< accepted Newton / LM steps
+  Vector3<S> position = Vector3<S>::Zero();        ///< P [m]
+  Matrix3<S> rotation = Matrix3<S>::Identity();    ///< R
+  Vector3<S> passive_angles = Vector3<S>::Zero();  ///< psi_i [rad], wrapped to (-pi, pi]
+  std::array<Vector3<S>, 3> spherical_centers{Vector3<S>::Zero(), Vector3<S>::Zero(),
+                                              Vector3<S>::Zero()};  ///< B_i in {F}
+  std::array<LegStatusT<S>, 3> legs{};                              ///< limit status per leg (when check_limits)
+  int iterations = 0;                                               ///< accepted Newton / LM steps
   S residual = S(0);  ///< max_ij | |B_i - B_j| - l_ij | [m] at the returned pose
   /// max_i |wrap(psi_i - seed_i)| [rad]: how far the solution moved from the warm start. A jump much larger
   /// than one control period's motion suggests a switch of assembly branch (docs/robossis_kinematics.md §6: a fault).
@@ -207,8 +210,8 @@ inline int fk_solve_passive(const std::array<LegCircleT<S>, 3>& c, const Vector3
         accepted = true;
       } else {
         const Matrix3<S> JtJ = J.transpose() * J;
-        lambda = std::max(lambda * S(kFkDampingIncrease),
-                          S(kFkInitialDamping) * (JtJ.trace() / S(3) + S(kFkDampingFloor)));
+        lambda =
+            std::max(lambda * S(kFkDampingIncrease), S(kFkInitialDamping) * (JtJ.trace() / S(3) + S(kFkDampingFloor)));
       }
     }
     if (!accepted) {
@@ -225,8 +228,9 @@ inline int fk_solve_passive(const std::array<LegCircleT<S>, 3>& c, const Vector3
 /// `seed` = initial passive angles psi (the previous solution for a warm start; zeros at start-up).
 /// Noexcept, no heap. Python: `model.fk(lengths, angles, seed=None)`.
 template <class S>
-inline void fk(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths, const Vector3<NonDeduced<S>>& angles,
-               const Vector3<NonDeduced<S>>& seed, FkResultT<S>& out, const FkOptionsT<S>& opt = {}) noexcept {
+inline void fk(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths,
+               const Vector3<NonDeduced<S>>& angles, const Vector3<NonDeduced<S>>& seed, FkResultT<S>& out,
+               const FkOptionsT<S>& opt = {}) noexcept {
   out = FkResultT<S>{};
   if (!lengths.allFinite() || !angles.allFinite() || !seed.allFinite() || !(lengths.minCoeff() > S(0))) {
     out.status = FkStatus::kInvalidInput;
@@ -235,7 +239,8 @@ inline void fk(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& len
   const RingTriangleT<S> tri = RingTriangleT<S>::from(model);
   std::array<LegCircleT<S>, 3> c;
   for (std::size_t i = 0; i < 3; ++i)
-    c[i] = LegCircleT<S>::from(model.legs[i], lengths[static_cast<Eigen::Index>(i)], angles[static_cast<Eigen::Index>(i)]);
+    c[i] =
+        LegCircleT<S>::from(model.legs[i], lengths[static_cast<Eigen::Index>(i)], angles[static_cast<Eigen::Index>(i)]);
   Vector3<S> psi = seed;
   std::array<Vector3<S>, 3> B;
   const int it = fk_solve_passive(c, tri.l2, psi, opt, B);
@@ -292,7 +297,8 @@ inline void fk(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& len
 /// Returning overload.
 template <class S>
 [[nodiscard]] inline FkResultT<S> fk(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& lengths,
-                                     const Vector3<NonDeduced<S>>& angles, const Vector3<NonDeduced<S>>& seed = Vector3<S>::Zero(),
+                                     const Vector3<NonDeduced<S>>& angles,
+                                     const Vector3<NonDeduced<S>>& seed = Vector3<S>::Zero(),
                                      const FkOptionsT<S>& opt = {}) noexcept {
   FkResultT<S> r;
   fk(model, lengths, angles, seed, r, opt);

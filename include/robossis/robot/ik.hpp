@@ -89,12 +89,16 @@ struct IkResultT {
   Vector3<S> angles = Vector3<S>::Zero();          ///< theta_i [rad] (actuated)
   Vector3<S> passive_angles = Vector3<S>::Zero();  ///< psi_i [rad]
   Vector3<S> cone_angles = Vector3<S>::Zero();     ///< kappa_i [rad]
-  std::array<Vector3<S>, 3> spherical_centers{Vector3<S>::Zero(), Vector3<S>::Zero(), Vector3<S>::Zero()};   ///< B_i in {F} [m]
-  std::array<Matrix3<S>, 3> leg_rotations{Matrix3<S>::Identity(), Matrix3<S>::Identity(), Matrix3<S>::Identity()};       ///< R_leg,i (z = leg axis u_i, y = passive axis y'_i)
-  std::array<Matrix3<S>, 3> spherical_rotations{Matrix3<S>::Identity(), Matrix3<S>::Identity(), Matrix3<S>::Identity()}; ///< R_S,i = R_leg,i^T R C_i
+  std::array<Vector3<S>, 3> spherical_centers{Vector3<S>::Zero(), Vector3<S>::Zero(),
+                                              Vector3<S>::Zero()};  ///< B_i in {F} [m]
+  std::array<Matrix3<S>, 3>
+      leg_rotations{Matrix3<S>::Identity(), Matrix3<S>::Identity(),
+                    Matrix3<S>::Identity()};  ///< R_leg,i (z = leg axis u_i, y = passive axis y'_i)
+  std::array<Matrix3<S>, 3> spherical_rotations{Matrix3<S>::Identity(), Matrix3<S>::Identity(),
+                                                Matrix3<S>::Identity()};  ///< R_S,i = R_leg,i^T R C_i
   std::array<LegStatusT<S>, 3> legs{};
-  Vector3<S> position = Vector3<S>::Zero();         ///< the input P
-  Matrix3<S> rotation = Matrix3<S>::Identity();     ///< the input R
+  Vector3<S> position = Vector3<S>::Zero();      ///< the input P
+  Matrix3<S> rotation = Matrix3<S>::Identity();  ///< the input R
   IkStatus status = IkStatus::kInvalidInput;
 
   [[nodiscard]] bool ok() const noexcept { return status == IkStatus::kOk; }
@@ -111,9 +115,13 @@ struct IkResultT {
     return v;
   }
   /// Leg direction u_i.
-  [[nodiscard]] Vector3<S> leg_direction(int i) const noexcept { return leg_rotations[static_cast<std::size_t>(i)].col(2); }
+  [[nodiscard]] Vector3<S> leg_direction(int i) const noexcept {
+    return leg_rotations[static_cast<std::size_t>(i)].col(2);
+  }
   /// Passive axis y'_i = Q_i Rx(theta_i) e_y.
-  [[nodiscard]] Vector3<S> passive_axis(int i) const noexcept { return leg_rotations[static_cast<std::size_t>(i)].col(1); }
+  [[nodiscard]] Vector3<S> passive_axis(int i) const noexcept {
+    return leg_rotations[static_cast<std::size_t>(i)].col(1);
+  }
   /// ZYX Euler angles (z, y, x) of R_S,i, i.e. the URDF joint values leg{i}_sph_z, _y, _x.
   [[nodiscard]] Vector3<S> spherical_euler_zyx(int i) const noexcept {
     const Matrix3<NonDeduced<S>>& Rs = spherical_rotations[static_cast<std::size_t>(i)];
@@ -191,8 +199,8 @@ inline bool leg_ik(const LegT<S>& leg, const Vector3<NonDeduced<S>>& P, const Ma
 /// Closed-form IK for the moving-ring pose X_FM = (position, rotation). Noexcept, no heap.
 /// @pre rotation is a rotation matrix (not checked on this path; non-finite input -> kInvalidInput).
 template <class S>
-inline void ik(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& position, const Matrix3<NonDeduced<S>>& rotation,
-               IkResultT<S>& out) noexcept {
+inline void ik(const RobossisModelT<S>& model, const Vector3<NonDeduced<S>>& position,
+               const Matrix3<NonDeduced<S>>& rotation, IkResultT<S>& out) noexcept {
   out.position = position;
   out.rotation = rotation;
   if (!position.allFinite() || !rotation.allFinite()) {
@@ -232,9 +240,9 @@ template <class S>
     const LegT<S>& x = a.legs[i];
     const LegT<S>& y = b.legs[i];
     if (x.base_anchor != y.base_anchor || x.platform_anchor != y.platform_anchor || x.frame != y.frame ||
-        x.socket_rotation != y.socket_rotation || x.length.lower != y.length.lower || x.length.upper != y.length.upper ||
-        x.active.lower != y.active.lower || x.active.upper != y.active.upper || x.passive.lower != y.passive.lower ||
-        x.passive.upper != y.passive.upper || x.cone_limit != y.cone_limit)
+        x.socket_rotation != y.socket_rotation || x.length.lower != y.length.lower ||
+        x.length.upper != y.length.upper || x.active.lower != y.active.lower || x.active.upper != y.active.upper ||
+        x.passive.lower != y.passive.lower || x.passive.upper != y.passive.upper || x.cone_limit != y.cone_limit)
       return false;
   }
   return true;

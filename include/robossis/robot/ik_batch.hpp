@@ -67,11 +67,12 @@ struct IkBatchResultT {
 
 /// Allocating twin. Throws InvalidArgument if positions and rotations have different row counts.
 template <class S>
-[[nodiscard]] IkBatchResultT<S> ik_batch(const RobossisModelT<S>& model, const Eigen::Ref<const MatrixX3R<NonDeduced<S>>>& positions,
+[[nodiscard]] IkBatchResultT<S> ik_batch(const RobossisModelT<S>& model,
+                                         const Eigen::Ref<const MatrixX3R<NonDeduced<S>>>& positions,
                                          const Eigen::Ref<const MatrixX9R<NonDeduced<S>>>& rotations) {
-  ROBOSSIS_THROW_UNLESS(positions.rows() == rotations.rows(),
-                        "ik_batch: positions has " << positions.rows() << " rows but rotations has "
-                                                   << rotations.rows() << "; expected the same N");
+  ROBOSSIS_THROW_UNLESS(positions.rows() == rotations.rows(), "ik_batch: positions has "
+                                                                  << positions.rows() << " rows but rotations has "
+                                                                  << rotations.rows() << "; expected the same N");
   const Eigen::Index n = positions.rows();
   IkBatchResultT<S> out{VectorXb(n), MatrixX3R<S>(n, 3), MatrixX3R<S>(n, 3), MatrixX3R<S>(n, 3)};
   (void)ik_batch(model, positions, rotations, out.ok, out.lengths, out.angles, out.passive_angles);

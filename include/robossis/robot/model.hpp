@@ -58,18 +58,18 @@ inline constexpr double kDefaultConeLimit = 40.0 * kDegree;
 /// One RRPS leg (see the file comment for the meaning of each member).
 template <class S>
 struct LegT {
-  Vector3<S> base_anchor = Vector3<S>::Zero();      ///< A_i in {F} [m]: universal-joint centre
-  Vector3<S> platform_anchor = Vector3<S>::Zero();  ///< b_i in {M} [m]: spherical-joint centre
-  Matrix3<S> frame = Matrix3<S>::Identity();        ///< Q_i = [a1 a2 e0] in {F}
+  Vector3<S> base_anchor = Vector3<S>::Zero();          ///< A_i in {F} [m]: universal-joint centre
+  Vector3<S> platform_anchor = Vector3<S>::Zero();      ///< b_i in {M} [m]: spherical-joint centre
+  Matrix3<S> frame = Matrix3<S>::Identity();            ///< Q_i = [a1 a2 e0] in {F}
   Matrix3<S> socket_rotation = Matrix3<S>::Identity();  ///< C_i in {M}
-  JointRangeT<S> length{S(0.18), S(0.33)};          ///< d_i [m], pivot to pivot
+  JointRangeT<S> length{S(0.18), S(0.33)};              ///< d_i [m], pivot to pivot
   JointRangeT<S> active{S(-kDefaultLegJointLimit), S(kDefaultLegJointLimit)};   ///< theta_i [rad]
   JointRangeT<S> passive{S(-kDefaultLegJointLimit), S(kDefaultLegJointLimit)};  ///< psi_i [rad]
-  S cone_limit = S(kDefaultConeLimit);              ///< max spherical cone angle kappa_i [rad]
-  S max_force = S(500);                             ///< linear actuator force rating [N] (URDF effort)
-  S max_torque = S(50);                             ///< rotary actuator torque rating [N*m] (URDF effort)
-  S length_offset = S(0);  ///< calibration: actuator reading s_i = d_i - length_offset [m]
-  S angle_offset = S(0);   ///< calibration: motor angle = theta_i + angle_offset [rad]
+  S cone_limit = S(kDefaultConeLimit);  ///< max spherical cone angle kappa_i [rad]
+  S max_force = S(500);                 ///< linear actuator force rating [N] (URDF effort)
+  S max_torque = S(50);                 ///< rotary actuator torque rating [N*m] (URDF effort)
+  S length_offset = S(0);               ///< calibration: actuator reading s_i = d_i - length_offset [m]
+  S angle_offset = S(0);                ///< calibration: motor angle = theta_i + angle_offset [rad]
 
   [[nodiscard]] Vector3<S> actuated_axis() const noexcept { return frame.col(0); }
   [[nodiscard]] Vector3<S> passive_axis_at_zero() const noexcept { return frame.col(1); }
@@ -128,8 +128,8 @@ struct RobossisModelT {
     for (std::size_t i = 0; i < 3; ++i) {
       const LegT<S>& l = legs[i];
       const std::string leg = "leg " + std::to_string(i + 1);
-      ROBOSSIS_THROW_UNLESS(l.base_anchor.allFinite(), leg << " base_anchor = [" << l.base_anchor.transpose()
-                                                           << "]; expected finite values in m");
+      ROBOSSIS_THROW_UNLESS(l.base_anchor.allFinite(),
+                            leg << " base_anchor = [" << l.base_anchor.transpose() << "]; expected finite values in m");
       ROBOSSIS_THROW_UNLESS(l.platform_anchor.allFinite(), leg << " platform_anchor = ["
                                                                << l.platform_anchor.transpose()
                                                                << "]; expected finite values in m");
@@ -140,7 +140,8 @@ struct RobossisModelT {
                             leg << " length range [" << l.length.lower << ", " << l.length.upper
                                 << "] m; expected 0 < lower <= upper");
       ROBOSSIS_THROW_UNLESS(l.active.lower <= l.active.upper, leg << " active range [" << l.active.lower << ", "
-                                                                  << l.active.upper << "] rad; expected lower <= upper");
+                                                                  << l.active.upper
+                                                                  << "] rad; expected lower <= upper");
       const S half_pi = S(EIGEN_PI / 2);
       ROBOSSIS_THROW_UNLESS(l.passive.lower <= l.passive.upper && l.passive.lower > -half_pi &&
                                 l.passive.upper < half_pi,
@@ -150,8 +151,8 @@ struct RobossisModelT {
       ROBOSSIS_THROW_UNLESS(l.cone_limit > S(0) && l.cone_limit <= S(EIGEN_PI),
                             leg << " cone_limit = " << l.cone_limit << " rad; expected in (0, pi]");
     }
-    const Vector3<S> n = (legs[1].platform_anchor - legs[0].platform_anchor)
-                             .cross(legs[2].platform_anchor - legs[0].platform_anchor);
+    const Vector3<S> n =
+        (legs[1].platform_anchor - legs[0].platform_anchor).cross(legs[2].platform_anchor - legs[0].platform_anchor);
     ROBOSSIS_THROW_UNLESS(n.norm() > S(kCollinearAnchorsFloor),
                           "platform anchors b_1, b_2, b_3 are collinear (|(b2-b1)x(b3-b1)| = "
                               << n.norm() << " m^2); expected a triangle");

@@ -22,7 +22,8 @@ namespace robossis {
 /// w = J^T tau. No status: where the efforts may come near the double range (the product can overflow),
 /// use wrench_from_efforts_checked.
 template <class S>
-[[nodiscard]] inline Vector6<S> wrench_from_efforts(const Matrix6<S>& J, const Vector6<NonDeduced<S>>& efforts) noexcept {
+[[nodiscard]] inline Vector6<S> wrench_from_efforts(const Matrix6<S>& J,
+                                                    const Vector6<NonDeduced<S>>& efforts) noexcept {
   return J.transpose() * efforts;
 }
 
@@ -54,7 +55,8 @@ struct EffortsResultT {
 
 /// Efforts that balance the wrench: J^T tau = wrench (FullPivLU on the fixed 6x6, no heap).
 template <class S>
-[[nodiscard]] inline EffortsResultT<S> efforts_from_wrench(const Matrix6<S>& J, const Vector6<NonDeduced<S>>& wrench) noexcept {
+[[nodiscard]] inline EffortsResultT<S> efforts_from_wrench(const Matrix6<S>& J,
+                                                           const Vector6<NonDeduced<S>>& wrench) noexcept {
   EffortsResultT<S> r;
   if (!J.allFinite() || !wrench.allFinite()) return r;
   Eigen::FullPivLU<Matrix6<S>> lu(J.transpose());
@@ -69,13 +71,15 @@ template <class S>
 
 /// The same for a Wrench on the moving ring, expressed in {F} with the torque about the ring centre.
 template <class S>
-[[nodiscard]] inline EffortsResultT<S> efforts_from_wrench(const Matrix6<S>& J, const WrenchT<NonDeduced<S>>& wrench_F) noexcept {
+[[nodiscard]] inline EffortsResultT<S> efforts_from_wrench(const Matrix6<S>& J,
+                                                           const WrenchT<NonDeduced<S>>& wrench_F) noexcept {
   return efforts_from_wrench(J, Vector6<S>(wrench_F.vector()));
 }
 
 /// True when every effort is within the leg ratings (|f_i| <= max_force, |tau_i| <= max_torque).
 template <class S>
-[[nodiscard]] inline bool efforts_within_ratings(const RobossisModelT<S>& model, const Vector6<NonDeduced<S>>& efforts) noexcept {
+[[nodiscard]] inline bool efforts_within_ratings(const RobossisModelT<S>& model,
+                                                 const Vector6<NonDeduced<S>>& efforts) noexcept {
   for (int i = 0; i < 3; ++i) {
     const auto& leg = model.legs[static_cast<std::size_t>(i)];
     if (!(std::abs(efforts[2 * i]) <= leg.max_force) || !(std::abs(efforts[2 * i + 1]) <= leg.max_torque)) return false;

@@ -42,13 +42,13 @@ inline constexpr std::size_t kWorkspaceMaxSamples = 1000000000;
 
 template <class S>
 struct WorkspaceOptionsT {
-  S max_translation = S(0.5);       ///< search bound per translation axis [m], (0, kWorkspaceMaxTranslation]
-  S max_rotation = S(EIGEN_PI);     ///< search bound per rotation axis [rad], (0, pi]
-  S translation_step = S(0.002);    ///< marching step [m], [max_translation / 1e6, max_translation]
-  S rotation_step = S(0.01);        ///< marching step [rad], [max_rotation / 1e6, max_rotation]
+  S max_translation = S(0.5);     ///< search bound per translation axis [m], (0, kWorkspaceMaxTranslation]
+  S max_rotation = S(EIGEN_PI);   ///< search bound per rotation axis [rad], (0, pi]
+  S translation_step = S(0.002);  ///< marching step [m], [max_translation / 1e6, max_translation]
+  S rotation_step = S(0.01);      ///< marching step [rad], [max_rotation / 1e6, max_rotation]
   /// bisection tolerance [m or rad], > 0 (stops at double resolution too)
   S tolerance = S(kWorkspaceBisectionTolerance);
-  std::size_t samples = 20000;      ///< random samples for the reachable fraction (0: skip), <= 1e9
+  std::size_t samples = 20000;  ///< random samples for the reachable fraction (0: skip), <= 1e9
   std::uint64_t seed = 42;
 
   /// Throws InvalidArgument naming the first field outside its range: a zero or tiny step, a NaN bound or
@@ -73,8 +73,8 @@ struct WorkspaceOptionsT {
     const S min_step = bound / S(kWorkspaceMaxStepsPerAxis);
     ROBOSSIS_THROW_UNLESS(step >= min_step && step <= bound,
                           "workspace " << name << " = " << step << " " << unit << "; expected [" << min_step << ", "
-                                       << bound << "] (" << bound_name << " / " << kWorkspaceMaxStepsPerAxis
-                                       << " to " << bound_name << ")");
+                                       << bound << "] (" << bound_name << " / " << kWorkspaceMaxStepsPerAxis << " to "
+                                       << bound_name << ")");
   }
 };
 
@@ -91,7 +91,8 @@ struct WorkspaceReportT {
 /// Pose displaced from home by `offset` (x, y, z, rx, ry, rz): P = P0 + offset.head(3),
 /// R = exp([rx, ry, rz]) R0 for the sampled box; a single-axis offset is a rotation about that base axis.
 template <class S>
-[[nodiscard]] inline PoseT<S> workspace_pose(const RobossisModelT<S>& model, const Vector6<NonDeduced<S>>& offset) noexcept {
+[[nodiscard]] inline PoseT<S> workspace_pose(const RobossisModelT<S>& model,
+                                             const Vector6<NonDeduced<S>>& offset) noexcept {
   const Vector3<S> w = offset.template tail<3>();
   return {model.home_position + offset.template head<3>(), so3_exp(w) * model.home_rotation};
 }

@@ -68,15 +68,15 @@ class SeqlockCell {
 
 struct RunnerStatistics {
   std::uint64_t ticks = 0;
-  double elapsed = 0.0;         ///< [s] wall time since start
-  double achieved_rate = 0.0;   ///< [Hz] ticks / elapsed
+  double elapsed = 0.0;        ///< [s] wall time since start
+  double achieved_rate = 0.0;  ///< [Hz] ticks / elapsed
   /// tick() duration [s]. A quantile among the ticks longer than latency_range is reported as latency_max
   /// (it lies between latency_range and latency_max; latency_overflows says how many ticks are there).
   double latency_p50 = 0.0, latency_p99 = 0.0, latency_max = 0.0, latency_mean = 0.0;
-  double latency_range = 0.0;            ///< [s] range of the latency histogram's bins
-  std::uint64_t latency_overflows = 0;   ///< ticks that took longer than latency_range
-  std::uint64_t overruns = 0;   ///< ticks that ended after the next deadline
-  double period = 0.0;          ///< [s] nominal
+  double latency_range = 0.0;           ///< [s] range of the latency histogram's bins
+  std::uint64_t latency_overflows = 0;  ///< ticks that took longer than latency_range
+  std::uint64_t overruns = 0;           ///< ticks that ended after the next deadline
+  double period = 0.0;                  ///< [s] nominal
 };
 
 class LoopRunner {
@@ -85,7 +85,8 @@ class LoopRunner {
   static constexpr double kMinRateHz = 1.0 / kMaxTickDt;  ///< the period is the loop's dt
 
   /// The loop must be started (HapticLoop::start) and outlive the runner. rate in [10, 4000] Hz.
-  explicit LoopRunner(HapticLoop& loop, double rate_hz = kDefaultLoopRateHz) : loop_(loop), hist_(kLatencyBinWidth, kLatencyRange) {
+  explicit LoopRunner(HapticLoop& loop, double rate_hz = kDefaultLoopRateHz)
+      : loop_(loop), hist_(kLatencyBinWidth, kLatencyRange) {
     ROBOSSIS_THROW_UNLESS(std::isfinite(rate_hz) && rate_hz >= kMinRateHz && rate_hz <= kMaxRateHz,
                           "rate = " << rate_hz << " Hz; expected in [" << kMinRateHz << ", " << kMaxRateHz
                                     << "] (the period is the loop's dt, at most kMaxTickDt = " << kMaxTickDt << " s)");
@@ -188,7 +189,7 @@ class LoopRunner {
   double period_ = 1.0 / kDefaultLoopRateHz;
   std::unique_ptr<SeqlockCell<HapticSnapshot>> cell_;
   std::atomic<bool> running_{false};
-  std::mutex mutex_;                 // guards stop_requested_ (the wait's predicate)
+  std::mutex mutex_;  // guards stop_requested_ (the wait's predicate)
   std::condition_variable wake_;
   bool stop_requested_ = false;
   std::atomic<std::uint64_t> overruns_{0}, ticks_{0};

@@ -55,7 +55,8 @@ struct SessionRow {
   Vector3d contact_point_F = Vector3d::Zero();  ///< depth-weighted mean of the contact points (0 without contact)
   Vector3d force_D = Vector3d::Zero();          ///< written to the device (saturated)
   double tracking_translation = 0.0, tracking_rotation = 0.0;  ///< robot vs the mapper's (capped) target [m], [rad]
-  Vector3d reference_position = Vector3d::Zero(), reference_rotvec = Vector3d::Zero();  ///< scaled device motion, caps not applied
+  Vector3d reference_position = Vector3d::Zero(),
+           reference_rotvec = Vector3d::Zero();                  ///< scaled device motion, caps not applied
   double deviation_translation = 0.0, deviation_rotation = 0.0;  ///< robot vs the reference [m], [rad]
   std::uint8_t loop_status = 0, mapper_status = 0;
   bool linear_capped = false, angular_capped = false, clutched = false, force_saturated = false;
@@ -70,12 +71,12 @@ struct TrackingErrorSummary {
 /// What the demo prints, from the recorded rows.
 struct SessionSummary {
   std::size_t ticks = 0;
-  double duration = 0.0;        ///< [s] simulated
-  double peak_force = 0.0;      ///< [N] |F_g| on the distal fragment
+  double duration = 0.0;           ///< [s] simulated
+  double peak_force = 0.0;         ///< [N] |F_g| on the distal fragment
   double peak_device_force = 0.0;  ///< [N] written to the device
-  double contact_time = 0.0;    ///< [s] with at least one pair in contact
-  double max_penetration = 0.0; ///< [m]
-  double first_contact = -1.0;  ///< [s], -1 if none
+  double contact_time = 0.0;       ///< [s] with at least one pair in contact
+  double max_penetration = 0.0;    ///< [m]
+  double first_contact = -1.0;     ///< [s], -1 if none
   std::size_t capped_ticks = 0, saturated_ticks = 0, clutched_ticks = 0, guard_ticks = 0, ik_refusals = 0,
               faulty_ticks = 0;
 };
@@ -187,7 +188,8 @@ class SessionRecorder {
       const auto ms = static_cast<MapperStatus>(r.mapper_status);
       if (ms == MapperStatus::kGuardHeld || ms == MapperStatus::kGuardBoundary) ++s.guard_ticks;
       const auto ls = static_cast<LoopStatus>(r.loop_status);
-      if (ms == MapperStatus::kGuardHeld || ms == MapperStatus::kGuardBoundary || ls == LoopStatus::kIkRefused) ++s.ik_refusals;
+      if (ms == MapperStatus::kGuardHeld || ms == MapperStatus::kGuardBoundary || ls == LoopStatus::kIkRefused)
+        ++s.ik_refusals;
       if (ls == LoopStatus::kDeviceError || ls == LoopStatus::kStaleData || ls == LoopStatus::kNonFiniteData ||
           ls == LoopStatus::kFaultLatched)
         ++s.faulty_ticks;
@@ -217,12 +219,13 @@ class SessionRecorder {
                    r.command_rotvec.z(), r.robot_position.x(), r.robot_position.y(), r.robot_position.z(),
                    r.robot_rotvec.x(), r.robot_rotvec.y(), r.robot_rotvec.z());
       for (int i = 0; i < 6; ++i) std::fprintf(f, "%.9g,", r.q[i]);
-      std::fprintf(f, "%d,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u,%d,%d,%d,%d,",
+      std::fprintf(f,
+                   "%d,%.9g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u,%d,%d,%d,%d,",
                    r.contact_count, r.max_depth, r.force_F.x(), r.force_F.y(), r.force_F.z(), r.torque_F.x(),
                    r.torque_F.y(), r.torque_F.z(), r.contact_point_F.x(), r.contact_point_F.y(), r.contact_point_F.z(),
                    r.force_D.x(), r.force_D.y(), r.force_D.z(), r.tracking_translation, r.tracking_rotation,
-                   static_cast<unsigned>(r.loop_status), static_cast<unsigned>(r.mapper_status), r.linear_capped ? 1 : 0,
-                   r.angular_capped ? 1 : 0, r.clutched ? 1 : 0, r.force_saturated ? 1 : 0);
+                   static_cast<unsigned>(r.loop_status), static_cast<unsigned>(r.mapper_status),
+                   r.linear_capped ? 1 : 0, r.angular_capped ? 1 : 0, r.clutched ? 1 : 0, r.force_saturated ? 1 : 0);
       std::fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g\n", r.reference_position.x(), r.reference_position.y(),
                    r.reference_position.z(), r.reference_rotvec.x(), r.reference_rotvec.y(), r.reference_rotvec.z(),
                    r.deviation_translation, r.deviation_rotation);

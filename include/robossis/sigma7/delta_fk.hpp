@@ -13,9 +13,9 @@
 namespace robossis {
 
 enum class DeltaFkStatus {
-  kOk,          ///< position holds the branch below the base
-  kNoSolution,  ///< the three spheres do not meet (h² < 0): no assembly for these angles
-  kDegenerate,  ///< two sphere centres coincide or the three are collinear (no unique circle)
+  kOk,            ///< position holds the branch below the base
+  kNoSolution,    ///< the three spheres do not meet (h² < 0): no assembly for these angles
+  kDegenerate,    ///< two sphere centres coincide or the three are collinear (no unique circle)
   kInvalidInput,  ///< an angle is NaN, infinite or beyond one turn (|θ| > kDeltaMaxAngle): not a joint reading
   kJointLimit,    ///< device state (state_from_joints): a joint outside the model's limits
 };
@@ -39,7 +39,8 @@ template <class S>
 struct DeltaFkResultT {
   Vector3<S> position = Vector3<S>::Zero();  ///< effector centre [m]; zero unless ok()
   DeltaFkStatus status = DeltaFkStatus::kNoSolution;
-  S h_squared = S(0);  ///< h² of docs/sigma7_kinematics.md §6 [m²]; -> 0 at the direct singularity, < 0 without solution
+  S h_squared =
+      S(0);  ///< h² of docs/sigma7_kinematics.md §6 [m²]; -> 0 at the direct singularity, < 0 without solution
   [[nodiscard]] bool ok() const noexcept { return status == DeltaFkStatus::kOk; }
 };
 

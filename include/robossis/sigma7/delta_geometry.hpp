@@ -53,8 +53,8 @@ class DeltaGeometryT {
                           "delta upper arm L_a = " << upper_arm << " m; expected finite and > 0");
     ROBOSSIS_THROW_UNLESS(std::isfinite(forearm) && forearm > S(0),
                           "delta forearm L_b = " << forearm << " m; expected finite and > 0");
-    ROBOSSIS_THROW_UNLESS(arm_angles.allFinite(), "delta arm angles phi = [" << arm_angles.transpose()
-                                                                              << "] rad; expected finite values");
+    ROBOSSIS_THROW_UNLESS(arm_angles.allFinite(),
+                          "delta arm angles phi = [" << arm_angles.transpose() << "] rad; expected finite values");
     for (int i = 0; i < 3; ++i) {
       for (int j = i + 1; j < 3; ++j) {
         ROBOSSIS_THROW_UNLESS(std::abs(std::sin((arm_angles[i] - arm_angles[j]) / S(2))) > S(kDeltaArmSeparation),
@@ -74,10 +74,10 @@ class DeltaGeometryT {
     return Vector3<S>(S(0), S(2) * pi / S(3), S(4) * pi / S(3));
   }
 
-  [[nodiscard]] S base_radius() const noexcept { return base_radius_; }          ///< R_B [m]
-  [[nodiscard]] S effector_radius() const noexcept { return effector_radius_; }  ///< r_E [m]
-  [[nodiscard]] S upper_arm() const noexcept { return upper_arm_; }              ///< L_a [m]
-  [[nodiscard]] S forearm() const noexcept { return forearm_; }                  ///< L_b [m]
+  [[nodiscard]] S base_radius() const noexcept { return base_radius_; }                ///< R_B [m]
+  [[nodiscard]] S effector_radius() const noexcept { return effector_radius_; }        ///< r_E [m]
+  [[nodiscard]] S upper_arm() const noexcept { return upper_arm_; }                    ///< L_a [m]
+  [[nodiscard]] S forearm() const noexcept { return forearm_; }                        ///< L_b [m]
   [[nodiscard]] const Vector3<S>& arm_angles() const noexcept { return arm_angles_; }  ///< φ_i [rad]
   [[nodiscard]] S cos_phi(int i) const noexcept { return cos_phi_[i]; }
   [[nodiscard]] S sin_phi(int i) const noexcept { return sin_phi_[i]; }

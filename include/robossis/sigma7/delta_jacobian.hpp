@@ -16,7 +16,7 @@ namespace robossis {
 
 template <class S>
 struct DeltaJacobianResultT {
-  Matrix3<S> J = Matrix3<S>::Zero();       ///< ṗ = J θ̇ [m/rad]; zero when !ok()
+  Matrix3<S> J = Matrix3<S>::Zero();         ///< ṗ = J θ̇ [m/rad]; zero when !ok()
   Vector3<S> position = Vector3<S>::Zero();  ///< effector centre the Jacobian was evaluated at [m]
   /// det A / L_b³: |value| ≤ 1; 0 at the direct singularity.
   S direct_measure = S(0);
@@ -35,8 +35,8 @@ namespace sigma7_detail {
 
 /// A, B and J from sin/cos of θ and the forearm vectors s_i (docs/sigma7_kinematics.md §7).
 template <class S>
-void delta_jacobian_from_trig(const DeltaGeometryT<S>& g, const S* st, const S* ct, const Vector3<S>* s,
-                              S tolerance, DeltaJacobianResultT<S>& out) noexcept {
+void delta_jacobian_from_trig(const DeltaGeometryT<S>& g, const S* st, const S* ct, const Vector3<S>* s, S tolerance,
+                              DeltaJacobianResultT<S>& out) noexcept {
   Matrix3<S> A;
   Vector3<S> b;
   const S La = g.upper_arm(), Lb = g.forearm();

@@ -15,13 +15,14 @@
 
 namespace robossis {
 
-template <class S> using Sigma7JointsT = Eigen::Matrix<S, 7, 1>;
+template <class S>
+using Sigma7JointsT = Eigen::Matrix<S, 7, 1>;
 using Sigma7Joints = Sigma7JointsT<double>;
 
 /// What the SDK reports as the device state.
 template <class S>
 struct Sigma7StateT {
-  PoseT<S> pose{};        ///< X_DH: handle (wrist-axes intersection) in the device frame {D}
+  PoseT<S> pose{};         ///< X_DH: handle (wrist-axes intersection) in the device frame {D}
   S gripper_angle = S(0);  ///< [rad], signed by handedness
   S gripper_gap = S(0);    ///< [m]
 };

@@ -31,7 +31,7 @@ inline constexpr double kDefaultGraspMaxOpening = 30.0 * kDegree;
 
 template <class S>
 struct GraspGeometryT {
-  S finger_radius = S(0.048);          ///< L_g [m], grasp axis to finger tip (assumption)
+  S finger_radius = S(0.048);                  ///< L_g [m], grasp axis to finger tip (assumption)
   S max_opening = S(kDefaultGraspMaxOpening);  ///< largest |angle| [rad]
 
   /// Throws InvalidArgument unless L_g > 0 and 0 < max_opening < π.

@@ -37,9 +37,9 @@ namespace robossis {
 
 template <class S>
 struct DeltaTorquesResultT {
-  Vector3<S> torques = Vector3<S>::Zero();  ///< τ = Jᵀ F [N·m] per device joint; zero unless ok()
+  Vector3<S> torques = Vector3<S>::Zero();               ///< τ = Jᵀ F [N·m] per device joint; zero unless ok()
   DeltaFkStatus fk_status = DeltaFkStatus::kNoSolution;  ///< of the FK run for q
-  bool direct_singular = true;                          ///< J unavailable (det A ≈ 0)
+  bool direct_singular = true;                           ///< J unavailable (det A ≈ 0)
   [[nodiscard]] bool ok() const noexcept { return fk_status == DeltaFkStatus::kOk && !direct_singular; }
 };
 
@@ -63,8 +63,8 @@ struct Sigma7ModelT {
   Vector3<S> delta_upper = Vector3<S>::Constant(S(kDefaultDeltaUpper));
   /// Motor torque limits [N·m] (URDF `effort`), informative only.
   Vector3<S> delta_effort = Vector3<S>::Constant(S(1.0));
-  Vector3<S> delta_sign = Vector3<S>::Ones();     ///< θ = sign ∘ q + offset; each ±1 (assumed +1)
-  Vector3<S> delta_offset = Vector3<S>::Zero();   ///< [rad] (assumed 0)
+  Vector3<S> delta_sign = Vector3<S>::Ones();    ///< θ = sign ∘ q + offset; each ±1 (assumed +1)
+  Vector3<S> delta_offset = Vector3<S>::Zero();  ///< [rad] (assumed 0)
 
   // ---- wrist (docs/sigma7_kinematics.md §8) ----------------------------------------------------------
   WristAxesT<S> wrist{};  ///< order x-y-z, signs +1 (assumption)
@@ -87,8 +87,8 @@ struct Sigma7ModelT {
   /// Throws InvalidArgument naming the offending value unless the parameters are consistent.
   void validate() const {
     validate_rotation(delta_to_device, "sigma7 delta_to_device M");
-    ROBOSSIS_THROW_UNLESS(workspace_centre.allFinite(), "sigma7 workspace_centre c_0 = ["
-                                                            << workspace_centre.transpose() << "] m; expected finite");
+    ROBOSSIS_THROW_UNLESS(workspace_centre.allFinite(),
+                          "sigma7 workspace_centre c_0 = [" << workspace_centre.transpose() << "] m; expected finite");
     ROBOSSIS_THROW_UNLESS(workspace_centre.z() < S(0), "sigma7 workspace_centre c_0 = ["
                                                            << workspace_centre.transpose()
                                                            << "] m; expected below the base (z < 0)");
@@ -112,9 +112,11 @@ struct Sigma7ModelT {
                           "sigma7 singularity_tolerance = " << singularity_tolerance << "; expected > 0");
     // The workspace centre (device origin) must be an assembled, in-limit configuration.
     const DeltaIkResultT<S> home = delta_ik(Vector3<S>::Zero());
-    ROBOSSIS_THROW_UNLESS(home.ok(), "sigma7 workspace_centre c_0 = [" << workspace_centre.transpose()
+    ROBOSSIS_THROW_UNLESS(home.ok(), "sigma7 workspace_centre c_0 = ["
+                                         << workspace_centre.transpose()
                                          << "] m is not reachable within the motor limits (" << to_string(home.status)
-                                         << ", arm " << home.arm << "); expected the device origin inside the workspace");
+                                         << ", arm " << home.arm
+                                         << "); expected the device origin inside the workspace");
   }
 
   // ---- frames and angle conventions -----------------------------------------------------------------
@@ -183,7 +185,8 @@ struct Sigma7ModelT {
   /// J (3x3) with ṗ_dev = J q̇ [m/rad]; zero where no configuration exists or at a direct singularity.
   [[nodiscard]] Matrix3<S> delta_jacobian(const Vector3<S>& q) const noexcept { return delta_jacobian_detailed(q).J; }
   /// Joint torques τ = Jᵀ F [N·m] for a force F [N] on the effector, in {D} (docs/sigma7_kinematics.md §7).
-  [[nodiscard]] DeltaTorquesResultT<S> delta_joint_torques(const Vector3<S>& q, const Vector3<S>& force) const noexcept {
+  [[nodiscard]] DeltaTorquesResultT<S> delta_joint_torques(const Vector3<S>& q,
+                                                           const Vector3<S>& force) const noexcept {
     const DeltaJacobianResultT<S> r = delta_jacobian_detailed(q);
     DeltaTorquesResultT<S> out;
     out.fk_status = r.fk_status;

@@ -20,7 +20,7 @@ namespace robossis {
 
 template <class S>
 struct WorkspaceRadiusResultT {
-  S radius = S(0);                           ///< [m]
+  S radius = S(0);                                      ///< [m]
   Vector3<S> limiting_direction = Vector3<S>::UnitX();  ///< unit direction in {D} where the radius is reached
 };
 
@@ -43,11 +43,10 @@ template <class S>
 /// delta_condition_at <= max_condition. Rays are marched in steps of `step` and refined by bisection to
 /// `tolerance`; the result is the minimum over the rays.
 template <class S>
-[[nodiscard]] WorkspaceRadiusResultT<S> reachable_workspace_radius(const Sigma7ModelT<S>& model,
-                                                                   NonDeduced<S> max_condition = S(4), int directions = 2000,
-                                                                   NonDeduced<S> max_radius = S(0.2), NonDeduced<S> step = S(0.001),
-                                                                   NonDeduced<S> tolerance =
-                                                                       S(kSigma7WorkspaceRadiusTolerance)) noexcept {
+[[nodiscard]] WorkspaceRadiusResultT<S> reachable_workspace_radius(
+    const Sigma7ModelT<S>& model, NonDeduced<S> max_condition = S(4), int directions = 2000,
+    NonDeduced<S> max_radius = S(0.2), NonDeduced<S> step = S(0.001),
+    NonDeduced<S> tolerance = S(kSigma7WorkspaceRadiusTolerance)) noexcept {
   WorkspaceRadiusResultT<S> out;
   out.radius = max_radius;
   const S pi = S(kPi);

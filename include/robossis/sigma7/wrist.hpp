@@ -111,9 +111,9 @@ template <class S>
 
 enum class WristIkStatus {
   kOk,
-  kGimbal,      ///< axes 1 and 3 aligned (|q_2| = 90°): q_3 set to 0, q_1 carries the whole rotation
-  kJointLimit,  ///< solution outside the joint range (model-level check only)
-  kInvalidInput ///< R not finite
+  kGimbal,       ///< axes 1 and 3 aligned (|q_2| = 90°): q_3 set to 0, q_1 carries the whole rotation
+  kJointLimit,   ///< solution outside the joint range (model-level check only)
+  kInvalidInput  ///< R not finite
 };
 
 [[nodiscard]] inline const char* to_string(WristIkStatus s) noexcept {

@@ -112,7 +112,9 @@ class TeleopMapper {
   }
   [[nodiscard]] double jump_threshold() const noexcept { return settings_.jump_speed; }
   /// Bit mask of AxisLock values (components in {F}).
-  void set_locks(std::uint8_t mask) noexcept { settings_.locks = static_cast<std::uint8_t>(mask & (kLockTranslation | kLockRotation)); }
+  void set_locks(std::uint8_t mask) noexcept {
+    settings_.locks = static_cast<std::uint8_t>(mask & (kLockTranslation | kLockRotation));
+  }
   /// Workspace guard with the robot's IK (the model is copied). kOff disables it.
   void set_workspace_guard(const RobossisModel& model, WorkspaceGuardMode mode) { guard_.set(model, mode); }
   void disable_workspace_guard() noexcept { guard_.disable(); }
@@ -122,17 +124,17 @@ class TeleopMapper {
   /// input, non-rotations, or (guard on) an unreachable robot pose.
   void reset(const Vector3d& device_position, const Matrix3d& device_rotation, const Vector3d& robot_position,
              const Matrix3d& robot_rotation) {
-    ROBOSSIS_THROW_UNLESS(device_position.allFinite(), "device_position = [" << device_position.transpose()
-                                                                             << "]; expected finite values in m");
-    ROBOSSIS_THROW_UNLESS(robot_position.allFinite(), "robot_position = [" << robot_position.transpose()
-                                                                           << "]; expected finite values in m");
+    ROBOSSIS_THROW_UNLESS(device_position.allFinite(),
+                          "device_position = [" << device_position.transpose() << "]; expected finite values in m");
+    ROBOSSIS_THROW_UNLESS(robot_position.allFinite(),
+                          "robot_position = [" << robot_position.transpose() << "]; expected finite values in m");
     validate_rotation(device_rotation, "device_rotation", kPoseInputRotationTolerance);
     validate_rotation(robot_rotation, "robot_rotation", kPoseInputRotationTolerance);
     if (guard_.on()) {
       const IkResult r = ik(guard_.model(), robot_position, robot_rotation);
-      ROBOSSIS_THROW_UNLESS(r.ok(), "robot pose at reset (position [" << robot_position.transpose()
-                                                                    << "] m) is not reachable: IK " << to_string(r.status)
-                                                                    << "; expected a reachable pose with the guard on");
+      ROBOSSIS_THROW_UNLESS(r.ok(), "robot pose at reset (position ["
+                                        << robot_position.transpose() << "] m) is not reachable: IK "
+                                        << to_string(r.status) << "; expected a reachable pose with the guard on");
     }
     robot_.position = robot_position;
     robot_.rotation = orthonormalized(robot_rotation);
@@ -231,7 +233,8 @@ class TeleopMapper {
     commit(p, R, inc, target, out);
   }
   // kOk, or why the sample cannot be mapped at all (the target holds).
-  MapperStatus refusal(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt, InputCheck check) const noexcept {
+  MapperStatus refusal(const Vector3d& p, const Matrix3d& R, const Twist* twist, double dt,
+                       InputCheck check) const noexcept {
     if (!reset_) return MapperStatus::kNotReset;
     if (!(dt > 0.0) || !std::isfinite(dt)) return MapperStatus::kInvalidDt;
     if (check == InputCheck::kCheck && !is_valid_mapper_input(p, R, twist)) return MapperStatus::kInvalidInput;
@@ -262,8 +265,8 @@ class TeleopMapper {
   MapperSettings settings_{};
   WorkspaceGuard guard_{};
   bool reset_ = false, clutch_ = false;
-  MapperTarget robot_{};     // the target the last step returned
-  DeviceAnchor anchor_{};    // where the next increment is measured from
+  MapperTarget robot_{};   // the target the last step returned
+  DeviceAnchor anchor_{};  // where the next increment is measured from
 };
 
 }  // namespace robossis

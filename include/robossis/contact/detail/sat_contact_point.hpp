@@ -114,8 +114,8 @@ struct SatPortableMath {
 /// the closest points of the two contacting edges (a's edge furthest along +n, b's furthest along -n),
 /// each clamped to its edge. R is the relative rotation (column-major), t = R_a^T (c_b - c_a).
 template <class Math, class S>
-[[nodiscard]] ROBOSSIS_SAT_INLINE Vector3<S> sat_edge_point(const S* R, const S* t, S length2, const S* ea,
-                                                            const S* eb, int i, int j, const S* n) noexcept {
+[[nodiscard]] ROBOSSIS_SAT_INLINE Vector3<S> sat_edge_point(const S* R, const S* t, S length2, const S* ea, const S* eb,
+                                                            int i, int j, const S* n) noexcept {
   S pa[3], pb[3] = {t[0], t[1], t[2]};
   for (int m = 0; m < 3; ++m) pa[m] = Math::keep_if(m != i, ea[m] * sign_of(n[m]));
   for (int m = 0; m < 3; ++m) {

@@ -65,8 +65,8 @@ template <class S>
 struct SatCore {
   /// kNonFinite: NaN / Inf in the input, or a pair outside the documented range (sat_out_of_range).
   enum State : int { kColliding, kNonFinite, kFaceSeparated, kEdgeSeparated };
-  S R[9];  ///< column-major: R[3 j + i] = R(i, j)
-  S t[6];  ///< t (0-2), then tb (3-5): the projections of the centre offset on the face axes
+  S R[9];              ///< column-major: R[3 j + i] = R(i, j)
+  S t[6];              ///< t (0-2), then tb (3-5): the projections of the centre offset on the face axes
   S face_overlaps[6];  ///< overlaps of axes 0-5 (lengths)
   /// The edges by slot (kEdgeSlot): overlap, projection of the centre offset on L, and |L|^2.
   S edge_overlaps[9], edge_projections[9], edge_lengths2[9];

@@ -96,8 +96,8 @@ ROBOSSIS_SAT_INLINE void sat_contact_point(const ObbT<S>& a, const ObbT<S>& b, c
   const S excess = c.face_overlap(f) - depth, band = S(kEdgePointBlend) * depth;
   if (excess < band) {
     const S w = excess > S(0) ? excess / band : S(0);
-    const Vector3<S> pf = face_contact_point(
-        f, sign_of(f < 3 ? c.offset_in_a()[f] : c.offset_in_b()[f - 3]), c.face_overlap(f));
+    const Vector3<S> pf =
+        face_contact_point(f, sign_of(f < 3 ? c.offset_in_a()[f] : c.offset_in_b()[f - 3]), c.face_overlap(f));
     point = pf + w * (point - pf);
   }
 }
@@ -105,8 +105,8 @@ ROBOSSIS_SAT_INLINE void sat_contact_point(const ObbT<S>& a, const ObbT<S>& b, c
 /// sat_contact's result from a core computed by any path (Core = SatCore<S> or SatCoreSimd). Math: the
 /// helpers of the path (SatPortableMath, or SatSse2Math in src/contact/).
 template <class Math, class S, class Core>
-[[nodiscard]] ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const ObbT<S>& b,
-                                                                    const Core& c, SatOutput output) noexcept {
+[[nodiscard]] ROBOSSIS_SAT_INLINE ContactT<S> sat_contact_from_core(const ObbT<S>& a, const ObbT<S>& b, const Core& c,
+                                                                    SatOutput output) noexcept {
   ContactT<S> out;
   if (c.state != Core::kColliding) {
     sat_report_separation(a, b, c, out);
