@@ -307,8 +307,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             }
             break;
           case 3:
-            in.fill(c.force, 3);
-            in.fill(c.torque, 3);
+            in.fill(c.force_D, 3);
+            in.fill(c.torque_D, 3);
             in.fill(&c.gripper_force, 1);
             in.fill(&c.expiry, 1);
             s = robossis_device_write(t.device[i], &c);
