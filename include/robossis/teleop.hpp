@@ -4,6 +4,7 @@
 /// Header-only; the URDF loaders (robot/load_robossis.hpp, sigma7/load_sigma7.hpp) link robossis::urdf.
 #pragma once
 
+#include "robossis/device/csv_replay_script.hpp"
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/hand_model.hpp"
 #include "robossis/device/haptic_device.hpp"
@@ -13,5 +14,5 @@
 #include "robossis/loop/latency_histogram.hpp"
 #include "robossis/session/loop_runner.hpp"
 #include "robossis/session/session_recorder.hpp"
-#include "robossis/teleop/euler.hpp"
+#include "robossis/core/euler.hpp"
 #include "robossis/teleop/mapper.hpp"

@@ -3,7 +3,6 @@
 // message names the file, the muscle or frame, and the field.
 #include "robossis/tissue/load_muscles.hpp"
 
-#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -11,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "robossis/core/euler.hpp"
 #include "robossis/core/units.hpp"
 #include "robossis/robot/load_robossis.hpp"
 
@@ -75,12 +75,6 @@ Vector3d vector3(const Json& object, const char* key, const std::string& where, 
     }
   }
   return out;
-}
-
-Matrix3d rotation_from_rpy(const Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Vector3d::UnitX()))
-      .toRotationMatrix();
 }
 
 MuscleCurveParameters parse_curves(const Json& j, const std::string& where) {

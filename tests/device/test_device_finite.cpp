@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include "robossis/device/csv_replay_script.hpp"
 #include "robossis/device/device_script.hpp"
 #include "support/expect_invalid.hpp"
 

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "robossis/device/csv_replay_script.hpp"
 #include "robossis/device/device_script.hpp"
 
 namespace {

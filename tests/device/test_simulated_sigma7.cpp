@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "robossis/device/csv_replay_script.hpp"
 #include "robossis/device/simulated_sigma7.hpp"
 #include "robossis/sigma7/device_state.hpp"
 

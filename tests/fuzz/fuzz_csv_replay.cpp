@@ -15,6 +15,7 @@
 
 #include "robossis/core/check.hpp"
 #include "robossis/core/rotation.hpp"
+#include "robossis/device/csv_replay_script.hpp"
 #include "robossis/device/device_script.hpp"
 
 namespace {

@@ -19,6 +19,7 @@
 
 #include "robossis/robot/model.hpp"
 #include "robossis/loop/haptic_loop.hpp"
+#include "robossis/device/csv_replay_script.hpp"
 #include "robossis/session/session_recorder.hpp"
 #include "support/loop_fixture.hpp"
 

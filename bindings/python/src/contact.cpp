@@ -264,7 +264,7 @@ void bind_bone_model(py::module_& m) {
       });
 }
 
-void bind_penalty_force(py::module_& m) {
+void bind_penalty_parameters(py::module_& m) {
   py::class_<PenaltyParameters>(m, "PenaltyParameters", "Penalty force parameters (paper eq. 6-7).")
       .def(py::init([](double k, double c, double ca) { return PenaltyParameters::checked(k, c, ca); }),
            "stiffness"_a = 1000.0, "damping"_a = 10.0, "angular_damping"_a = 0.0,
@@ -281,7 +281,10 @@ void bind_penalty_force(py::module_& m) {
           << ", angular_damping=" << p.angular_damping << ")";
         return s.str();
       });
+}
 
+void bind_penalty_force(py::module_& m) {
+  bind_penalty_parameters(m);
   py::class_<PairContact>(m, "PairContact",
                           "One proximal x distal box pair and its SAT result (frame {F}); an element of "
                           "BoneContactData.pairs.")

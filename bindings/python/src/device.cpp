@@ -20,6 +20,7 @@
 
 #include "bindings.hpp"
 #include "common.hpp"
+#include "robossis/device/csv_replay_script.hpp"
 #include "robossis/device/device_script.hpp"
 #include "robossis/device/haptic_device.hpp"
 #include "robossis/device/simulated_sigma7.hpp"

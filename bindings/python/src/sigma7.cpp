@@ -243,10 +243,13 @@ void bind_sigma7_model_kinematics(py::class_<Sigma7Model>& c) {
       .def(
           "wrist_jacobian",
           [](const Sigma7Model& s, const py::object& q) { return to_numpy(s.wrist_jacobian(vec3(q, "angles"))); },
-          "angles"_a, "Wrist Jacobian (3, 3) at wrist angles [rad] (3,): omega [rad/s] in {D} = J_w q_dot.")
-      .def(
-          "grasp_gap", [](const Sigma7Model& s, double a) { return s.grasp_gap(finite_scalar(a, "angle", "rad")); },
-          "angle"_a, "Gripper gap [m] for a signed gripper angle [rad].")
+          "angles"_a, "Wrist Jacobian (3, 3) at wrist angles [rad] (3,): omega [rad/s] in {D} = J_w q_dot.");
+}
+
+void bind_sigma7_model_device_state(py::class_<Sigma7Model>& c) {
+  c.def(
+       "grasp_gap", [](const Sigma7Model& s, double a) { return s.grasp_gap(finite_scalar(a, "angle", "rad")); },
+       "angle"_a, "Gripper gap [m] for a signed gripper angle [rad].")
       .def(
           "grasp_angle", [](const Sigma7Model& s, double g) { return s.grasp_angle(finite_scalar(g, "gap", "m")); },
           "gap"_a, "Signed gripper angle [rad] for a gap [m].")
@@ -295,6 +298,7 @@ void bind_sigma7_model(py::module_& m) {
                             "operator, y right, z up, origin at the workspace centre. Load with load_sigma7().");
   bind_sigma7_model_geometry(c);
   bind_sigma7_model_kinematics(c);
+  bind_sigma7_model_device_state(c);
 }
 
 void bind_sigma7_loaders(py::module_& m) {

@@ -6,7 +6,7 @@
 /// (position, quaternion and rotation vector), commanded and achieved robot pose (position and rotation
 /// vector of R_FM), the six driven joints, contacts, the contact wrench, the device force, status columns,
 /// then the reference pose of the device deviation and the deviation itself.
-/// The replay script (device/device_script.hpp, CsvReplayScript) reads its device columns back.
+/// The replay script (device/csv_replay_script.hpp, CsvReplayScript) reads its device columns back.
 ///
 /// Two errors of the achieved robot pose (FK of the driven joints), in mm and deg (max and RMS):
 /// - tracking_error(): against the mapper's target X_FM_command, i.e. the device motion after the velocity

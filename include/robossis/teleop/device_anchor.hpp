@@ -5,7 +5,7 @@
 #pragma once
 
 #include "robossis/core/types.hpp"
-#include "robossis/teleop/euler.hpp"
+#include "robossis/core/euler.hpp"
 
 namespace robossis {
 

@@ -46,7 +46,7 @@
 #include "robossis/robot/ik.hpp"
 #include "robossis/robot/model.hpp"
 #include "robossis/teleop/device_anchor.hpp"
-#include "robossis/teleop/euler.hpp"
+#include "robossis/core/euler.hpp"
 #include "robossis/teleop/mapper_increment.hpp"
 #include "robossis/teleop/mapper_input.hpp"
 #include "robossis/teleop/mapper_mode.hpp"

@@ -8,7 +8,7 @@
 #include "robossis/core/rotation.hpp"
 #include "robossis/core/types.hpp"
 #include "robossis/teleop/device_anchor.hpp"
-#include "robossis/teleop/euler.hpp"
+#include "robossis/core/euler.hpp"
 #include "robossis/teleop/finite_entries.hpp"
 #include "robossis/teleop/mapper_settings.hpp"
 

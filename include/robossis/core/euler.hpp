@@ -2,7 +2,8 @@
 /// Roll-pitch-yaw angles (alpha, beta, gamma) of a rotation, R = Rz(gamma) Ry(beta) Rx(alpha): the
 /// orientation part of the paper's pose vector x in R^6 (section V.A, "orientation R(alpha, beta, gamma)"),
 /// and Unreal's FRotator convention (roll about x, pitch about y, yaw about z, applied in that order).
-/// Used only by the mapper's paper mode (teleop/mapper.hpp). Noexcept, no heap.
+/// Used by the mapper's paper mode (teleop/mapper.hpp) and by the muscle-set loader (the URDF-style rpy of
+/// its frames). Noexcept, no heap.
 #pragma once
 
 #include <cmath>
